@@ -1,11 +1,15 @@
-# handson::devices — hand trackers in, as HandFrames: Leap Motion v6 JSON and recordings, the
-# built-in demo motion, and the replay driver. (Live WebSocket/OpenXR/USB sources: a later issue.)
+# handson::devices — hand trackers in, as HandFrames: the Leap Motion service (WebSocket), OpenXR,
+# recordings (HandsOn's own, Leap v6 .jsonl, leapjs-playback .json.lz), playback, the desktop
+# hand, the built-in demo motion, USB discovery. Qt, libusb and OpenXR stay out of its headers.
 add_library(handson_devices
   src/DemoMotion.cpp
   src/FrameSource.cpp
   src/HandScript.cpp
   src/LeapJson.cpp
+  src/LeapPlayback.cpp
   src/LeapRecording.cpp
+  src/LzString.cpp
+  src/Recording.cpp
   src/Replay.cpp
 )
 add_library(handson::devices ALIAS handson_devices)

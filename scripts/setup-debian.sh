@@ -9,6 +9,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   # core: linear algebra, rigid bodies, kd-trees; devices and CLI: JSON
   libeigen3-dev libbullet-dev libflann-dev liblz4-dev nlohmann-json3-dev
+  # devices: Qt Core/Network/WebSockets (Leap service client), USB discovery, OpenXR loader
+  qtbase5-dev libqt5websockets5-dev libusb-1.0-0-dev libopenxr-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the formatting check that runs with the tests

@@ -34,6 +34,7 @@ handson_add_test(devices_tests
     devices/LeapJsonTest.cpp
     devices/LeapRecordingTest.cpp
     devices/RealRecordingsTest.cpp
+    devices/RecordingFormatsTest.cpp
   LIBS handson::devices nlohmann_json::nlohmann_json)
 
 handson_add_test(app_tests

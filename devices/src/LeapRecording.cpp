@@ -13,11 +13,6 @@ bool blank(const std::string& line) {
     return line.find_first_not_of(" \t\r\n") == std::string::npos;
 }
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() &&
-           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 }  // namespace
 
 LeapJsonlRecording::LeapJsonlRecording(const std::string& path, const MountTransform& mount)
@@ -26,11 +21,6 @@ LeapJsonlRecording::LeapJsonlRecording(const std::string& path, const MountTrans
     if (!std::filesystem::exists(path, ec)) throw RecordingError(path + ": no such file");
     if (std::filesystem::is_directory(path, ec)) {
         throw RecordingError(path + ": is a directory, not a recording");
-    }
-    if (endsWith(path, ".json.lz") || endsWith(path, ".lz")) {
-        throw RecordingError(path +
-                             ": compressed leapjs-playback files (.json.lz) are not read yet; "
-                             "give the decompressed .jsonl");
     }
     in_.open(path, std::ios::binary);
     if (!in_) throw RecordingError(path + ": cannot open: " + std::strerror(errno));
@@ -62,34 +52,37 @@ std::string LeapJsonlRecording::description() const {
     return "Leap v6 recording " + path_;
 }
 
+SourceItem leapSourceItem(std::string_view message, const MountTransform& mount,
+                          std::optional<std::int64_t>& firstTimestampUs, long line) {
+    SourceItem item;
+    item.line = line;
+    const LeapParseResult parsed = parseLeapFrame(message);
+    if (!parsed.frame) {
+        item.isFrame = false;
+        item.rejections.push_back(parsed.reason);
+        item.detail = parsed.detail;
+        return item;
+    }
+    if (!firstTimestampUs) firstTimestampUs = parsed.frame->timestampUs;
+    const double t = static_cast<double>(parsed.frame->timestampUs - *firstTimestampUs) * 1e-6;
+    MappedFrame mapped = mapLeapFrame(*parsed.frame, mount, t);
+    item.frame = std::move(mapped.frame);
+    for (const HandRejection& r : mapped.rejectedHands) {
+        item.rejections.push_back(r.reason);
+        if (item.detail.empty()) {
+            item.detail = "hand " + std::to_string(r.handId) + ", field " + r.field;
+        }
+    }
+    if (parsed.frame->hands.empty()) item.rejections.push_back(RejectReason::NoHands);
+    return item;
+}
+
 std::optional<SourceItem> LeapJsonlRecording::next() {
     std::string line;
     while (std::getline(in_, line)) {
         ++line_;
         if (blank(line)) continue;
-        SourceItem item;
-        item.line = line_;
-        const LeapParseResult parsed = parseLeapFrame(line);
-        if (!parsed.frame) {
-            item.isFrame = false;
-            item.rejections.push_back(parsed.reason);
-            item.detail = parsed.detail;
-            return item;
-        }
-        if (!firstTimestampUs_) firstTimestampUs_ = parsed.frame->timestampUs;
-        const double t = static_cast<double>(parsed.frame->timestampUs - *firstTimestampUs_) * 1e-6;
-        MappedFrame mapped = mapLeapFrame(*parsed.frame, mount_, t);
-        item.frame = std::move(mapped.frame);
-        for (const HandRejection& r : mapped.rejectedHands) {
-            item.rejections.push_back(r.reason);
-            if (item.detail.empty()) {
-                item.detail = "hand " + std::to_string(r.handId) + ", field " + r.field;
-            }
-        }
-        if (parsed.frame->hands.empty()) {
-            item.rejections.push_back(RejectReason::NoHands);
-        }
-        return item;
+        return leapSourceItem(line, mount_, firstTimestampUs_, line_);
     }
     return std::nullopt;
 }

@@ -36,8 +36,6 @@ TEST(LeapRecording, FilesThatAreNotRecordingsAreRefusedWithTheirNameAndWhy) {
     EXPECT_NE(e.find(notFrames.string()), std::string::npos) << e;
     EXPECT_NE(e.find("not a Leap Motion v6 recording"), std::string::npos) << e;
     EXPECT_NE(e.find("not_a_frame"), std::string::npos) << e;
-    const auto compressed = dir.file("grab.json.lz", {"N4Ig..."});
-    EXPECT_NE(errorOf(compressed.string()).find(".json.lz"), std::string::npos);
 }
 
 // The first frame of a real recording, as JSON to mutate.

@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace handson {
 
@@ -17,6 +18,11 @@ class RecordingError : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
 };
+
+/// One Leap v6 message (a line of a file, a WebSocket message) as a source item: parsed, mapped
+/// through `mount`, timed from the first frame's timestamp (set from this frame when empty).
+SourceItem leapSourceItem(std::string_view message, const MountTransform& mount,
+                          std::optional<std::int64_t>& firstTimestampUs, long line);
 
 class LeapJsonlRecording : public FrameSource {
   public:
