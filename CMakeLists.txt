@@ -35,6 +35,10 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 # FLANN's kd-tree is header-only; lz4 is what its headers call (not its hdf5-pulling .pc file)
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+# devices: the Leap service's WebSocket (Qt 5, as Debian's VTK uses), USB discovery, OpenXR
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Network WebSockets)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
 
 add_subdirectory(core)
 add_subdirectory(devices)

@@ -6,13 +6,17 @@ add_library(handson_devices
   src/FrameSource.cpp
   src/HandScript.cpp
   src/LeapJson.cpp
+  src/LeapServiceTracker.cpp
   src/LeapPlayback.cpp
   src/LeapRecording.cpp
   src/LzString.cpp
   src/Recording.cpp
   src/Replay.cpp
+  src/Tracker.cpp
 )
 add_library(handson::devices ALIAS handson_devices)
 target_include_directories(handson_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(handson_devices PUBLIC handson::core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(handson_devices
+  PUBLIC handson::core
+  PRIVATE nlohmann_json::nlohmann_json Qt5::Core Qt5::Network Qt5::WebSockets)
 handson_target_defaults(handson_devices)

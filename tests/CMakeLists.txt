@@ -55,3 +55,16 @@ handson_add_test(simulation_tests
   SOURCES
     core/SimulationTest.cpp
   LIBS handson::devices)
+
+# trackers that need a Qt event loop: one QCoreApplication for the process
+add_executable(tracker_tests
+  support/QtTestMain.cpp
+  devices/LeapServiceTrackerTest.cpp
+  devices/TrackerTest.cpp
+)
+target_link_libraries(tracker_tests PRIVATE handson::devices nlohmann_json::nlohmann_json
+                      Qt5::Core Qt5::Network Qt5::WebSockets GTest::gtest)
+target_compile_definitions(tracker_tests PRIVATE
+  HANDSON_LEAP_RECORDINGS_DIR="${HANDSON_LEAP_RECORDINGS_DIR}")
+handson_target_defaults(tracker_tests)
+gtest_discover_tests(tracker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,7 +1,7 @@
 // handson-cli replay: a recording (or the built-in demo motion) through the virtual hands.
 
 #include <handson/devices/DemoMotion.h>
-#include <handson/devices/LeapRecording.h>
+#include <handson/devices/Recording.h>
 #include <handson/devices/Replay.h>
 
 #include <nlohmann/json.hpp>
@@ -23,8 +23,10 @@ constexpr const char* kReplayUsage =
     "used and rejected (with a count per reason), the hands seen, the largest particle offset\n"
     "from its skin vertex, and the mean time per frame of skinning plus particle update.\n"
     "\n"
-    "  --input FILE          a Leap Motion v6 recording, one frame a line (.jsonl); without it,\n"
-    "                        the built-in demo motion: reach, open, fist, pinch, wrist turn\n"
+    "  --input FILE          a recording: HandsOn's own (.jsonl with a header, from 'record'),\n"
+    "                        Leap Motion v6 frames one a line (.jsonl), or leapjs-playback\n"
+    "                        (.json.lz); without it, the built-in demo motion: reach, open,\n"
+    "                        fist, pinch, wrist turn\n"
     "  --json                print exactly one JSON object instead of the text report\n"
     "  --literal-particles   the paper's undamped particle update (eq. 2 as printed)\n"
     "  --help                this text\n"
@@ -143,7 +145,7 @@ int replayCommand(const std::vector<std::string>& args) {
             "wrist turn)");
     } else {
         try {
-            source = std::make_unique<LeapJsonlRecording>(input);
+            source = openRecording(input);
         } catch (const RecordingError& e) {
             std::fprintf(stderr, "handson-cli replay: %s\n", e.what());
             return kExitInputError;

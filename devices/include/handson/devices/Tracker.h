@@ -1,0 +1,130 @@
+#pragma once
+// One interface for every live hand source: the Leap Motion service, OpenXR, the desktop hand,
+// a recording played at its own speed. A tracker is started and stopped, says what state it is
+// in (for the GUI), hands over every frame it received (for the simulation and the recorder),
+// and the latest hands with the short-dropout hold applied (for display).
+//
+// Thread safety: status(), takeFrames(), latest() and latestControllers() may be called from
+// any thread. start() and stop() belong to the thread that created the tracker (for the Leap
+// tracker, the thread whose Qt event loop runs its socket).
+
+#include <handson/core/HandFrame.h>
+#include <handson/core/Simulation.h>
+#include <handson/devices/Recording.h>
+
+#include <chrono>
+#include <deque>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace handson {
+
+enum class TrackerState {
+    Stopped,       ///< not started, or stopped
+    Connecting,    ///< opening the connection to the service or runtime
+    Searching,     ///< connected, waiting for a device or for its first frame
+    Streaming,     ///< frames with hands are arriving
+    HandsLost,     ///< frames arrive (or the device is there) but no hand for a while
+    Disconnected,  ///< the service went away; reconnecting with backoff
+    Error,         ///< cannot work; `detail` says why (nothing is retried)
+};
+std::string_view trackerStateName(TrackerState s);
+
+struct TrackerStatus {
+    TrackerState state = TrackerState::Stopped;
+    std::string detail;       ///< why, in words: the error, the device, the next retry
+    std::string device;       ///< what is streaming, e.g. "Leap Motion service 2.0.0+15368"
+    double frameRate = 0.0;   ///< Hz, measured over the last second of frames
+    double confidence = 0.0;  ///< mean tracking confidence of the hands in the latest frame
+    long framesReceived = 0;  ///< frames accepted and queued
+    long messagesRejected = 0;
+    std::map<std::string, long> rejectedByReason;  ///< messages and hands skipped, by reason
+    int reconnects = 0;                            ///< connections re-established
+};
+
+class Tracker {
+  public:
+    virtual ~Tracker() = default;
+    /// "leap", "openxr", "desktop", "playback".
+    virtual std::string kind() const = 0;
+    virtual void start() = 0;
+    virtual void stop() = 0;
+    virtual TrackerStatus status() const = 0;
+    /// Every frame received since the last call, oldest first (timestamps increase).
+    virtual std::vector<HandFrame> takeFrames() = 0;
+    /// The latest hands; a hand that vanished less than the hold time ago keeps its last pose,
+    /// after that it is absent. Nothing before the first frame.
+    virtual std::optional<HandFrame> latest() const = 0;
+    /// Controller poses and buttons (OpenXR wands); empty for hand-only trackers.
+    virtual ControllerFrame latestControllers() const { return {}; }
+    /// What a recording of this tracker says about itself in its header.
+    virtual RecordingHeader recordingHeader() const = 0;
+};
+
+/// Keeps a hand that vanished from the frames for less than `holdSeconds` (tracker time), so a
+/// held part is not dropped when the tracker loses the hand for a moment.
+class DropoutHold {
+  public:
+    explicit DropoutHold(double holdSeconds = 0.15) : hold_(holdSeconds) {}
+    /// `frame` with every missing hand that was seen within the hold time filled in.
+    HandFrame apply(const HandFrame& frame);
+    /// The latest held frame as of tracker time `now` (frames may have stopped coming).
+    std::optional<HandFrame> at(double now) const;
+    void reset();
+    double holdSeconds() const { return hold_; }
+
+  private:
+    double hold_;
+    std::optional<HandFrame> last_;
+    std::array<std::optional<TrackedHand>, 2> lastHand_{};
+    std::array<double, 2> lastSeen_{};
+};
+
+/// What every tracker shares: the frame queue, the hold, state and statistics, a mutex.
+/// Subclasses call deliver(), reject() and setState().
+class TrackerBase : public Tracker {
+  public:
+    /// Seconds on a monotonic clock; replaceable for tests.
+    using Clock = std::function<double()>;
+    static double steadySeconds();
+
+    explicit TrackerBase(double holdSeconds = 0.15, Clock clock = steadySeconds);
+    TrackerStatus status() const override;
+    std::vector<HandFrame> takeFrames() override;
+    std::optional<HandFrame> latest() const override;
+
+    /// At most this many frames wait for takeFrames(); older ones are dropped and counted.
+    static constexpr std::size_t kMaxQueuedFrames = 4096;
+
+  protected:
+    /// Queues a frame (tracker time in its timestamp). A frame not newer than the previous is
+    /// rejected as "out_of_order". Returns whether it was accepted.
+    bool deliver(const HandFrame& frame);
+    void reject(const std::string& reason);
+    void setState(TrackerState state, const std::string& detail = "");
+    void setDevice(const std::string& device);
+    void countReconnect();
+    /// Forgets the previous frame's time (a new stream whose clock starts again).
+    void resetTimeline();
+    double now() const { return clock_(); }
+    /// Tracker time of the last accepted frame (0 before any).
+    double lastFrameTime() const;
+
+  private:
+    mutable std::mutex mutex_;
+    Clock clock_;
+    DropoutHold hold_;
+    TrackerStatus status_;
+    std::deque<HandFrame> queue_;
+    std::optional<double> lastTimestamp_;
+    double lastFrameWall_ = 0.0;           ///< clock time of the latest accepted frame
+    double lastHandWall_ = 0.0;            ///< clock time of the latest frame with a hand
+    std::deque<double> recentFrameTimes_;  ///< tracker times of the last second's frames
+};
+
+}  // namespace handson

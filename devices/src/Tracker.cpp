@@ -1,0 +1,161 @@
+#include <handson/devices/Tracker.h>
+
+#include <array>
+
+namespace handson {
+
+std::string_view trackerStateName(TrackerState s) {
+    constexpr std::array<std::string_view, 7> names = {
+        "stopped", "connecting", "searching", "streaming", "hands lost", "disconnected", "error"};
+    return names[static_cast<std::size_t>(s)];
+}
+
+HandFrame DropoutHold::apply(const HandFrame& frame) {
+    HandFrame out = frame;
+    for (Side s : kSides) {
+        const int i = sideIndex(s);
+        if (frame.hand(s)) {
+            lastHand_[i] = frame.hand(s);
+            lastSeen_[i] = frame.timestamp;
+        } else if (lastHand_[i] && frame.timestamp - lastSeen_[i] < hold_) {
+            out.hand(s) = lastHand_[i];
+        } else {
+            lastHand_[i].reset();
+        }
+    }
+    last_ = out;
+    return out;
+}
+
+std::optional<HandFrame> DropoutHold::at(double now) const {
+    if (!last_) return std::nullopt;
+    HandFrame out = *last_;
+    for (Side s : kSides) {
+        if (out.hand(s) && now - lastSeen_[sideIndex(s)] >= hold_) out.hand(s).reset();
+    }
+    return out;
+}
+
+void DropoutHold::reset() {
+    last_.reset();
+    lastHand_ = {};
+    lastSeen_ = {};
+}
+
+double TrackerBase::steadySeconds() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+TrackerBase::TrackerBase(double holdSeconds, Clock clock)
+    : clock_(std::move(clock)), hold_(holdSeconds) {}
+
+TrackerStatus TrackerBase::status() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    TrackerStatus s = status_;
+    // frames may simply have stopped: the hands are lost once the hold is over
+    if (s.state == TrackerState::Streaming && clock_() - lastHandWall_ >= hold_.holdSeconds()) {
+        s.state = TrackerState::HandsLost;
+        s.confidence = 0.0;
+    }
+    if (clock_() - lastFrameWall_ > 1.0) s.frameRate = 0.0;
+    return s;
+}
+
+std::vector<HandFrame> TrackerBase::takeFrames() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<HandFrame> out(std::make_move_iterator(queue_.begin()),
+                               std::make_move_iterator(queue_.end()));
+    queue_.clear();
+    return out;
+}
+
+std::optional<HandFrame> TrackerBase::latest() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!lastTimestamp_) return std::nullopt;
+    // tracker time now: the last frame's time plus the wall time since it came
+    return hold_.at(*lastTimestamp_ + (clock_() - lastFrameWall_));
+}
+
+bool TrackerBase::deliver(const HandFrame& frame) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (lastTimestamp_ && !(frame.timestamp > *lastTimestamp_)) {
+        ++status_.messagesRejected;
+        ++status_.rejectedByReason["out_of_order"];
+        return false;
+    }
+    const double wall = clock_();
+    lastTimestamp_ = frame.timestamp;
+    lastFrameWall_ = wall;
+    hold_.apply(frame);
+    queue_.push_back(frame);
+    if (queue_.size() > kMaxQueuedFrames) {
+        queue_.pop_front();
+        ++status_.rejectedByReason["queue_overflow"];
+    }
+    ++status_.framesReceived;
+    recentFrameTimes_.push_back(frame.timestamp);
+    while (recentFrameTimes_.size() > 1 && frame.timestamp - recentFrameTimes_.front() > 1.0) {
+        recentFrameTimes_.pop_front();
+    }
+    if (recentFrameTimes_.size() > 1) {
+        const double span = recentFrameTimes_.back() - recentFrameTimes_.front();
+        status_.frameRate = static_cast<double>(recentFrameTimes_.size() - 1) / span;
+    }
+    double confidence = 0.0;
+    for (Side s : kSides) {
+        if (frame.hand(s)) confidence += frame.hand(s)->confidence;
+    }
+    if (frame.handCount() > 0) {
+        status_.confidence = confidence / frame.handCount();
+        lastHandWall_ = wall;
+        status_.state = TrackerState::Streaming;
+        status_.detail.clear();
+    } else if (wall - lastHandWall_ >= hold_.holdSeconds() &&
+               status_.state != TrackerState::Searching) {
+        status_.state = TrackerState::HandsLost;
+        status_.confidence = 0.0;
+    }
+    return true;
+}
+
+void TrackerBase::reject(const std::string& reason) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++status_.messagesRejected;
+    ++status_.rejectedByReason[reason];
+}
+
+void TrackerBase::setState(TrackerState state, const std::string& detail) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_.state = state;
+    status_.detail = detail;
+    if (state == TrackerState::Stopped || state == TrackerState::Disconnected ||
+        state == TrackerState::Error) {
+        status_.frameRate = 0.0;
+        status_.confidence = 0.0;
+    }
+}
+
+void TrackerBase::setDevice(const std::string& device) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_.device = device;
+}
+
+void TrackerBase::countReconnect() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++status_.reconnects;
+}
+
+void TrackerBase::resetTimeline() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    lastTimestamp_.reset();
+    recentFrameTimes_.clear();
+    hold_.reset();
+}
+
+double TrackerBase::lastFrameTime() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return lastTimestamp_.value_or(0.0);
+}
+
+}  // namespace handson
