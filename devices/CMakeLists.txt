@@ -13,10 +13,12 @@ add_library(handson_devices
   src/Recording.cpp
   src/Replay.cpp
   src/Tracker.cpp
+  src/UsbDiscovery.cpp
 )
 add_library(handson::devices ALIAS handson_devices)
 target_include_directories(handson_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(handson_devices
   PUBLIC handson::core
-  PRIVATE nlohmann_json::nlohmann_json Qt5::Core Qt5::Network Qt5::WebSockets)
+  PRIVATE nlohmann_json::nlohmann_json Qt5::Core Qt5::Network Qt5::WebSockets
+          PkgConfig::LIBUSB)
 handson_target_defaults(handson_devices)

@@ -35,6 +35,7 @@ handson_add_test(devices_tests
     devices/LeapRecordingTest.cpp
     devices/RealRecordingsTest.cpp
     devices/RecordingFormatsTest.cpp
+    devices/UsbDiscoveryTest.cpp
   LIBS handson::devices nlohmann_json::nlohmann_json)
 
 handson_add_test(app_tests
