@@ -3,6 +3,7 @@
 # hand, the built-in demo motion, USB discovery. Qt, libusb and OpenXR stay out of its headers.
 add_library(handson_devices
   src/DemoMotion.cpp
+  src/DesktopHand.cpp
   src/FrameSource.cpp
   src/HandScript.cpp
   src/LeapJson.cpp

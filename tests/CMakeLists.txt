@@ -30,6 +30,7 @@ handson_add_test(core_tests
 handson_add_test(devices_tests
   SOURCES
     devices/DemoMotionTest.cpp
+    devices/DesktopHandTest.cpp
     devices/HandScriptTest.cpp
     devices/LeapJsonTest.cpp
     devices/LeapRecordingTest.cpp
