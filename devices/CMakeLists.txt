@@ -11,6 +11,8 @@ add_library(handson_devices
   src/LeapPlayback.cpp
   src/LeapRecording.cpp
   src/LzString.cpp
+  src/OpenXrTracker.cpp
+  src/PlaybackTracker.cpp
   src/Recording.cpp
   src/Replay.cpp
   src/Tracker.cpp
@@ -21,5 +23,8 @@ target_include_directories(handson_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(handson_devices
   PUBLIC handson::core
   PRIVATE nlohmann_json::nlohmann_json Qt5::Core Qt5::Network Qt5::WebSockets
-          PkgConfig::LIBUSB)
+          PkgConfig::LIBUSB PkgConfig::OPENXR)
 handson_target_defaults(handson_devices)
+# OpenXR structs are initialised the way its spec shows, `XrFoo foo{XR_TYPE_FOO};`
+set_source_files_properties(src/OpenXrTracker.cpp PROPERTIES
+  COMPILE_OPTIONS -Wno-missing-field-initializers)

@@ -34,6 +34,8 @@ handson_add_test(devices_tests
     devices/HandScriptTest.cpp
     devices/LeapJsonTest.cpp
     devices/LeapRecordingTest.cpp
+    devices/OpenXrTrackerTest.cpp
+    devices/PlaybackTrackerTest.cpp
     devices/RealRecordingsTest.cpp
     devices/RecordingFormatsTest.cpp
     devices/UsbDiscoveryTest.cpp

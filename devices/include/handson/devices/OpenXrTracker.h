@@ -1,0 +1,53 @@
+#pragma once
+// OpenXR as a Tracker: hand tracking through XR_EXT_hand_tracking (26 joints per hand, mapped by
+// core's mapOpenXrHand) and the Vive controllers' grip pose, trigger and grip button through
+// OpenXR actions (for the controller interaction method), using the system's OpenXR loader.
+//
+// On a machine without an OpenXR runtime, or with a runtime but no headset, start() leaves the
+// tracker in the Error state with a message that names what is missing; nothing crashes.
+// The session runs headless (XR_MND_headless): runtimes that insist on a graphics binding are
+// reported as such (the GUI's OpenXR rendering is not part of this source).
+
+#include <handson/devices/Tracker.h>
+
+#include <atomic>
+#include <memory>
+#include <thread>
+
+namespace handson {
+
+struct OpenXrOptions {
+    MountTransform mount = MountTransform::openXr();
+    double holdSeconds = 0.15;
+    bool handTracking = true;  ///< locate hand joints (when the runtime offers it)
+    bool controllers = true;   ///< read the controllers' pose, trigger and grip
+};
+
+class OpenXrTracker : public TrackerBase {
+  public:
+    explicit OpenXrTracker(OpenXrOptions options = {});
+    ~OpenXrTracker() override;
+    OpenXrTracker(const OpenXrTracker&) = delete;
+    OpenXrTracker& operator=(const OpenXrTracker&) = delete;
+
+    std::string kind() const override { return "openxr"; }
+    void start() override;
+    void stop() override;
+    RecordingHeader recordingHeader() const override;
+    ControllerFrame latestControllers() const override;
+
+    /// Whether an OpenXR runtime answers at all, and if not why (for `handson-cli devices`).
+    static std::string runtimeAvailability(bool* available);
+
+  private:
+    struct Session;
+    void run();
+    OpenXrOptions options_;
+    std::unique_ptr<Session> session_;
+    std::atomic<bool> stop_{false};
+    std::thread thread_;
+    mutable std::mutex controllerMutex_;
+    ControllerFrame controllers_;
+};
+
+}  // namespace handson
