@@ -69,6 +69,8 @@ add_executable(tracker_tests
 target_link_libraries(tracker_tests PRIVATE handson::devices nlohmann_json::nlohmann_json
                       Qt5::Core Qt5::Network Qt5::WebSockets GTest::gtest)
 target_compile_definitions(tracker_tests PRIVATE
-  HANDSON_LEAP_RECORDINGS_DIR="${HANDSON_LEAP_RECORDINGS_DIR}")
+  HANDSON_LEAP_RECORDINGS_DIR="${HANDSON_LEAP_RECORDINGS_DIR}"
+  HANDSON_CLI="$<TARGET_FILE:handson-cli>")
+add_dependencies(tracker_tests handson-cli)
 handson_target_defaults(tracker_tests)
 gtest_discover_tests(tracker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

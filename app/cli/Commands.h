@@ -12,5 +12,7 @@ constexpr int kExitInputError = 1;
 constexpr int kExitUsage = 2;
 
 int replayCommand(const std::vector<std::string>& args);
+int devicesCommand(const std::vector<std::string>& args);
+int recordCommand(const std::vector<std::string>& args);
 
 }  // namespace handson::cli

@@ -15,6 +15,8 @@ constexpr const char* kUsage =
     "commands:\n"
     "  replay    drive the virtual hands through a recording (or the built-in demo motion)\n"
     "            and report frames, rejections, particle offsets and frame time\n"
+    "  devices   list the trackers found on USB and whether each source can be used\n"
+    "  record    record a live source (Leap Motion, OpenXR, the desktop hand) to a file\n"
     "\n"
     "Run 'handson-cli <command> --help' for a command's options.\n";
 
@@ -38,6 +40,8 @@ int main(int argc, char** argv) {
             return handson::cli::kExitOk;
         }
         if (command == "replay") return handson::cli::replayCommand(args);
+        if (command == "devices") return handson::cli::devicesCommand(args);
+        if (command == "record") return handson::cli::recordCommand(args);
         std::fprintf(stderr, "handson-cli: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return handson::cli::kExitUsage;
     } catch (const std::exception& e) {

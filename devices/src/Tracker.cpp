@@ -54,7 +54,8 @@ TrackerStatus TrackerBase::status() const {
     std::lock_guard<std::mutex> lock(mutex_);
     TrackerStatus s = status_;
     // frames may simply have stopped: the hands are lost once the hold is over
-    if (s.state == TrackerState::Streaming && clock_() - lastHandWall_ >= hold_.holdSeconds()) {
+    if (s.state == TrackerState::Streaming && s.framesReceived > 0 &&
+        clock_() - lastHandWall_ >= hold_.holdSeconds()) {
         s.state = TrackerState::HandsLost;
         s.confidence = 0.0;
     }

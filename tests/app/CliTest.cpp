@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -125,6 +126,90 @@ TEST(Cli, UsageErrorsAndHelp) {
     r = cli("--help", dir);
     EXPECT_EQ(r.status, 0);
     EXPECT_NE(r.out.find("replay"), std::string::npos);
+}
+
+TEST(CliReplay, ReadsLeapjsPlaybackFilesDirectly) {
+    test::TempDir dir;
+    const auto lz = test::recordingsDir() / "raw" / "pinch-57fps.json.lz";
+    const CliRun r = cli("replay --json --input " + lz.string(), dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["frames_read"].get<long>(), 133);
+    EXPECT_EQ(j["frames_used"].get<long>(), 133);
+}
+
+TEST(CliDevices, ListsEverySourceAndSuggestsOne) {
+    test::TempDir dir;
+    CliRun r = cli("devices --json --url ws://127.0.0.1:9/v6.json", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const char* s : {"leap", "openxr", "desktop", "playback"}) {
+        ASSERT_TRUE(j["sources"].contains(s)) << s;
+        EXPECT_FALSE(j["sources"][s]["detail"].get<std::string>().empty()) << s;
+    }
+    EXPECT_FALSE(j["sources"]["leap"]["available"].get<bool>()) << "nothing listens on port 9";
+    EXPECT_TRUE(j["sources"]["desktop"]["available"].get<bool>());
+    ASSERT_TRUE(j["usb"].contains("available"));
+    if (!j["usb"]["available"].get<bool>()) {
+        EXPECT_NE(j["usb"]["reason"].get<std::string>().find("USB unavailable"), std::string::npos);
+    }
+    EXPECT_FALSE(j["suggested_source"].get<std::string>().empty());
+    r = cli("devices --url ws://127.0.0.1:9/v6.json", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("sources:"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("suggested source: "), std::string::npos) << r.out;
+}
+
+TEST(CliRecord, TheDesktopHandRecordsWhatTheKeysSayAndReplays) {
+    test::TempDir dir;
+    const auto keys = dir.file("keys.txt", {"dddd"});  // four taps of "move right"
+    const auto out = dir.path() / "desk.jsonl";
+    const CliRun r = cli(
+        "record --source desktop --seconds 1 --out " + out.string() + " < " + keys.string(), dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("recorded "), std::string::npos) << r.out;
+    std::ifstream in(out);
+    std::string header, line, first, last;
+    std::getline(in, header);
+    EXPECT_NE(header.find("\"source\":\"desktop\""), std::string::npos) << header;
+    long frames = 0;
+    while (std::getline(in, line)) {
+        if (first.empty()) first = line;
+        last = line;
+        ++frames;
+    }
+    EXPECT_NEAR(static_cast<double>(frames), 60.0, 6.0);
+    const double x0 = nlohmann::json::parse(first)["right"]["palm"][0].get<double>();
+    const double x1 = nlohmann::json::parse(last)["right"]["palm"][0].get<double>();
+    EXPECT_NEAR(x1 - x0, 0.1, 0.01) << "4 taps x 0.1 s x 0.25 m/s to the right";
+    const CliRun replayed = cli("replay --json --input " + out.string(), dir);
+    ASSERT_EQ(replayed.status, 0) << replayed.err;
+    EXPECT_EQ(nlohmann::json::parse(replayed.out)["frames_used"].get<long>(), frames);
+}
+
+TEST(CliRecord, ASourceThatCannotWorkIsAClearErrorAndLeavesNoFile) {
+    test::TempDir dir;
+    const auto out = dir.path() / "xr.jsonl";
+    CliRun r = cli("record --source openxr --out " + out.string(), dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("openxr: no OpenXR runtime"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    r = cli(
+        "record --source leap --url ws://127.0.0.1:9/v6.json --seconds 0.5 --out " + out.string(),
+        dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("no frame was recorded"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("no Leap service at ws://127.0.0.1:9/v6.json"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    for (const char* bad : {"record", "record --source kinect --out x.jsonl",
+                            "record --source desktop", "record --source leap --out x --seconds -1",
+                            "record --source leap --out x --mount ceiling"}) {
+        EXPECT_EQ(cli(bad, dir).status, 2) << bad;
+    }
+    r = cli("record --source desktop --out /nonexistent-dir/x.jsonl --seconds 0.1", dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("/nonexistent-dir/x.jsonl: cannot create"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -6,8 +6,12 @@
 #include <handson/devices/Recording.h>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <QProcess>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 
 #include "../support/FrameCompare.h"
@@ -293,6 +297,42 @@ TEST(LeapServiceTracker, StartingStoppingAndSwitchingManyTimesWhileStreamingIsSa
     }
     EXPECT_EQ(server.connections, 30 + 6);
     EXPECT_GT(delivered, 0);
+}
+
+// `handson-cli record --source leap` against the same server, then the recording read back:
+// every frame the service sent, identical to what the tracker maps from the file.
+TEST(LeapServiceTracker, TheCliRecordsALiveStreamThatPlaysBackIdentically) {
+    const RecordingData d = load("grab.jsonl");
+    test::LeapServer server;
+    const std::string out = (std::filesystem::temp_directory_path() /
+                             ("handson-record-" + std::to_string(::getpid()) + ".jsonl"))
+                                .string();
+    QProcess cli;
+    cli.start(HANDSON_CLI,
+              {"record", "--source", "leap", "--url", QString::fromStdString(server.url()), "--out",
+               QString::fromStdString(out), "--seconds", "6"});
+    ASSERT_TRUE(cli.waitForStarted(5000));
+    ASSERT_TRUE(test::spinUntil([&] { return server.hasClient(); }, 5000));
+    server.send(R"({"serviceVersion":"2.0.0+15368","version":6})");
+    test::spin(100);
+    streamAtRecordedRate(server, d, 0, d.lines.size());
+    ASSERT_TRUE(test::spinUntil([&] { return cli.state() == QProcess::NotRunning; }, 10000));
+    const std::string stdoutText = cli.readAllStandardOutput().toStdString();
+    ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
+    EXPECT_NE(stdoutText.find("recorded " + std::to_string(d.lines.size()) + " frames"),
+              std::string::npos)
+        << stdoutText;
+    auto source = openRecording(out);
+    auto* own = dynamic_cast<HandsOnRecording*>(source.get());
+    ASSERT_NE(own, nullptr);
+    EXPECT_EQ(own->header().source, "leap");
+    EXPECT_EQ(own->header().mount, "leap-on-desk");
+    const std::vector<HandFrame> back = readAllFrames(*source);
+    ASSERT_EQ(back.size(), d.frames.size());
+    for (std::size_t i = 0; i < back.size(); ++i) {
+        ASSERT_EQ(test::frameDifference(back[i], d.frames[i]), "") << "frame " << i;
+    }
+    std::filesystem::remove(out);
 }
 
 }  // namespace
