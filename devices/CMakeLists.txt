@@ -15,6 +15,7 @@ add_library(handson_devices
   src/PlaybackTracker.cpp
   src/Recording.cpp
   src/Replay.cpp
+  src/Sources.cpp
   src/Tracker.cpp
   src/UsbDiscovery.cpp
 )

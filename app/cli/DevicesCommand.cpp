@@ -9,8 +9,15 @@
 #include <QTimer>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <mutex>
+#include <thread>
 
 #include "Commands.h"
 
@@ -18,7 +25,7 @@ namespace handson::cli {
 namespace {
 
 constexpr const char* kDevicesUsage =
-    "usage: handson-cli devices [--url URL] [--json]\n"
+    "usage: handson-cli devices [--url URL] [--json] [--watch [--seconds N]]\n"
     "\n"
     "Lists the USB devices that are hand trackers HandsOn knows (Leap Motion, Ultraleap, HTC Vive\n"
     "and Vive Pro, Lighthouse receivers, Valve/Vive dongles, Vive trackers and wands), whether "
@@ -27,6 +34,8 @@ constexpr const char* kDevicesUsage =
     "\n"
     "  --url URL   the Leap Motion service to try (default ws://127.0.0.1:6437/v6.json)\n"
     "  --json      print exactly one JSON object\n"
+    "  --watch     then keep watching USB and print every tracker plugged in or out, until\n"
+    "              Ctrl-C (or N seconds)\n"
     "  --help      this text\n";
 
 struct SourceAvailability {
@@ -68,10 +77,64 @@ SourceAvailability probeLeap(const std::string& url) {
     return a;
 }
 
+std::atomic<bool> gStop{false};
+extern "C" void onStop(int) {
+    gStop = true;
+}
+
+// Prints each change of the attached trackers until Ctrl-C or `seconds`.
+void watchUsb(double seconds) {
+    std::signal(SIGINT, onStop);
+    std::mutex m;
+    std::vector<std::string> previous;
+    bool first = true;
+    UsbWatcher watcher([&](const UsbScan& scan) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!scan.available) {
+            if (first) std::printf("watching: %s\n", scan.unavailableReason.c_str());
+            first = false;
+            std::fflush(stdout);
+            return;
+        }
+        std::vector<std::string> now;
+        for (const RecognisedTracker& t : scan.trackers) {
+            now.push_back(usbId(t.device.vendorId, t.device.productId) + " " + t.name + " (bus " +
+                          std::to_string(t.device.bus) + ", address " +
+                          std::to_string(t.device.address) + ")");
+        }
+        if (first) std::printf("watching USB (Ctrl-C stops)\n");
+        for (const auto& t : now) {
+            if (std::find(previous.begin(), previous.end(), t) == previous.end() && !first) {
+                std::printf("plugged in: %s\n", t.c_str());
+            }
+        }
+        for (const auto& t : previous) {
+            if (std::find(now.begin(), now.end(), t) == now.end()) {
+                std::printf("unplugged: %s\n", t.c_str());
+            }
+        }
+        if (!first) std::printf("suggested source: %s\n", scan.suggestedSource.c_str());
+        first = false;
+        previous = now;
+        std::fflush(stdout);
+    });
+    const auto start = std::chrono::steady_clock::now();
+    while (!gStop) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (seconds > 0.0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
+                seconds) {
+            break;
+        }
+    }
+}
+
 }  // namespace
 
 int devicesCommand(const std::vector<std::string>& args) {
     bool json = false;
+    bool watch = false;
+    double watchSeconds = 0.0;
     std::string url = LeapServiceOptions{}.url;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -80,6 +143,10 @@ int devicesCommand(const std::vector<std::string>& args) {
             return kExitOk;
         } else if (a == "--json") {
             json = true;
+        } else if (a == "--watch") {
+            watch = true;
+        } else if (a == "--seconds" && i + 1 < args.size()) {
+            watchSeconds = std::atof(args[++i].c_str());
         } else if (a == "--url" && i + 1 < args.size()) {
             url = args[++i];
         } else {
@@ -145,6 +212,8 @@ int devicesCommand(const std::vector<std::string>& args) {
                     s.detail.c_str());
     }
     std::printf("suggested source: %s\n", suggested.c_str());
+    std::fflush(stdout);
+    if (watch) watchUsb(watchSeconds);
     return kExitOk;
 }
 

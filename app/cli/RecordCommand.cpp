@@ -2,8 +2,8 @@
 
 #include <handson/devices/DesktopHand.h>
 #include <handson/devices/LeapServiceTracker.h>
-#include <handson/devices/OpenXrTracker.h>
 #include <handson/devices/Recording.h>
+#include <handson/devices/Sources.h>
 
 #include <fcntl.h>
 #include <termios.h>
@@ -203,22 +203,14 @@ int recordCommand(const std::vector<std::string>& args) {
     std::unique_ptr<Tracker> tracker;
     DesktopHandTracker* desktop = nullptr;
     std::unique_ptr<TerminalKeys> keys;
-    if (source == "leap") {
-        app = std::make_unique<QCoreApplication>(argc, argv);
-        LeapServiceOptions o;
-        o.url = url;
-        if (mount == "headset") {
-            o.mount = MountTransform::leapOnHeadset(Transform(Eigen::Translation3d(0, 0.4, 0.3)));
-            o.mountName = "leap-on-headset";
-            o.optimizeHmd = true;
-        }
-        tracker = std::make_unique<LeapServiceTracker>(o);
-    } else if (source == "openxr") {
-        tracker = std::make_unique<OpenXrTracker>();
-    } else {
-        auto d = std::make_unique<DesktopHandTracker>();
-        desktop = d.get();
-        tracker = std::move(d);
+    if (source == "leap") app = std::make_unique<QCoreApplication>(argc, argv);
+    SourceChoice choice;
+    choice.kind = source;
+    choice.url = url;
+    choice.mount = mount;
+    tracker = makeTracker(choice);
+    if (source == "desktop") {
+        desktop = dynamic_cast<DesktopHandTracker*>(tracker.get());
         keys = std::make_unique<TerminalKeys>();
     }
 

@@ -4,6 +4,7 @@
 
 #include <handson/devices/LeapServiceTracker.h>
 #include <handson/devices/Recording.h>
+#include <handson/devices/Sources.h>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,6 +14,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "../support/FrameCompare.h"
 #include "../support/LeapServer.h"
@@ -297,6 +299,45 @@ TEST(LeapServiceTracker, StartingStoppingAndSwitchingManyTimesWhileStreamingIsSa
     }
     EXPECT_EQ(server.connections, 30 + 6);
     EXPECT_GT(delivered, 0);
+}
+
+// What the GUI's input panel does: switch between every kind of source, many times, some
+// stopped first and some destroyed while running.
+TEST(Sources, SwitchingBetweenEverySourceManyTimesIsSafe) {
+    const RecordingData d = load("wave.jsonl");
+    test::LeapServer server;
+    std::map<std::string, long> frames;
+    std::unique_ptr<Tracker> current;
+    for (int round = 0; round < 40; ++round) {
+        SourceChoice choice;
+        choice.kind = sourceKinds()[static_cast<std::size_t>(round) % sourceKinds().size()];
+        choice.url = server.url();
+        choice.recording = (test::recordingsDir() / "wave.jsonl").string();
+        if (round % 3 == 0 && current) current->stop();
+        current = makeTracker(choice);  // the previous one goes, running or not
+        EXPECT_EQ(current->kind(), choice.kind);
+        current->start();
+        for (int i = 0; i < 5; ++i) {
+            if (choice.kind == "leap" && server.hasClient())
+                server.send(d.lines[static_cast<std::size_t>(i)]);
+            test::spin(4);
+            for (const HandFrame& f : current->takeFrames()) {
+                ++frames[choice.kind];
+                EXPECT_TRUE(f.left || f.right || choice.kind == "leap");
+            }
+        }
+        const TrackerStatus s = current->status();
+        if (choice.kind == "openxr") {
+            EXPECT_EQ(s.state, TrackerState::Error) << "no runtime here: " << s.detail;
+        }
+    }
+    current.reset();
+    EXPECT_GT(frames["desktop"], 0);
+    EXPECT_GT(frames["playback"], 0);
+    EXPECT_THROW(makeTracker(SourceChoice{"kinect", "", "desk", ""}), std::invalid_argument);
+    EXPECT_THROW(makeTracker(SourceChoice{"leap", "", "ceiling", ""}), std::invalid_argument);
+    EXPECT_THROW(makeTracker(SourceChoice{"playback", "", "desk", "/nonexistent.jsonl"}),
+                 RecordingError);
 }
 
 // `handson-cli record --source leap` against the same server, then the recording read back:
