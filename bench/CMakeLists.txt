@@ -9,10 +9,19 @@ target_link_libraries(step_bench PRIVATE handson::devices PkgConfig::BULLET benc
                                          benchmark::benchmark_main)
 handson_target_defaults(step_bench)
 
+# trackers: a Leap message parsed and mapped, a recording line, a .json.lz import
+add_executable(devices_bench DevicesBenchmark.cpp)
+target_link_libraries(devices_bench PRIVATE handson::devices benchmark::benchmark
+                                            benchmark::benchmark_main)
+target_compile_definitions(devices_bench PRIVATE
+  HANDSON_LEAP_RECORDINGS_DIR="${HANDSON_LEAP_RECORDINGS_DIR}")
+handson_target_defaults(devices_bench)
+
 # a smoke run with the tests: the suites still build and run (no timing is asserted)
 if(HANDSON_BUILD_TESTS)
   add_test(NAME bench_smoke
            COMMAND hand_bench --benchmark_min_time=0.01 --benchmark_filter=OneHand|ParticlesOnly)
   add_test(NAME step_bench_smoke
            COMMAND step_bench --benchmark_min_time=0.01 --benchmark_filter=WholeStep/particles:1088/parts:10/)
+  add_test(NAME devices_bench_smoke COMMAND devices_bench --benchmark_min_time=0.01)
 endif()
