@@ -42,6 +42,7 @@ pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
 
 add_subdirectory(core)
 add_subdirectory(devices)
+add_subdirectory(scenes)
 add_subdirectory(app)
 
 if(HANDSON_BUILD_TESTS)

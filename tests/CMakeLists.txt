@@ -74,3 +74,9 @@ target_compile_definitions(tracker_tests PRIVATE
 add_dependencies(tracker_tests handson-cli)
 handson_target_defaults(tracker_tests)
 gtest_discover_tests(tracker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+handson_add_test(scenes_tests
+  SOURCES
+    scenes/PartLibraryTest.cpp
+    scenes/SceneFileTest.cpp
+  LIBS handson::scenes)

@@ -1,0 +1,45 @@
+#pragma once
+// What a trainer asks of a trainee: targets where parts must go, and tasks made of steps (move
+// this part to that target, or take it off), some of which must come before others, within a
+// time limit. Scene files (scenes/) fill these; the task runner evaluates them every frame.
+
+#include <handson/core/Math.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace handson {
+
+struct Target {
+    std::string id;
+    Pose pose;                             ///< where the part's frame must be
+    double positionTolerance = 0.01;       ///< m, > 0
+    std::optional<double> angleTolerance;  ///< rad, > 0; empty: any orientation
+    std::optional<Vec3> insertionAxis;     ///< unit, world: the last approach is along it
+    bool snap = false;                     ///< released within tolerance: slides in and locks
+};
+
+enum class StepAction {
+    Place,   ///< the part at its target, released, at rest
+    Remove,  ///< the part taken off: moved farther than removeDistance from where it started
+};
+
+struct TaskStep {
+    std::string id;
+    std::string instruction;  ///< what the trainee reads
+    std::string part;         ///< the part's id
+    StepAction action = StepAction::Place;
+    std::string target;              ///< the target's id, for Place
+    double removeDistance = 0.10;    ///< m, for Remove
+    std::vector<std::string> after;  ///< ids of the steps that must be done first
+};
+
+struct Task {
+    std::string id;
+    std::string title;
+    double timeLimit = 300.0;  ///< s, > 0
+    std::vector<TaskStep> steps;
+};
+
+}  // namespace handson

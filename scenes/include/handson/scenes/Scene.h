@@ -1,0 +1,70 @@
+#pragma once
+// Scene and task files (docs/scene-format.md): a versioned JSON format with parts (a primitive
+// from the part library or a mesh file; mass or density; friction; pose; colour), static
+// fixtures, targets and tasks. The loader checks everything and reports the first problem with
+// the file, line, column, field and what was expected; a file with any problem is refused whole.
+
+#include <handson/core/Task.h>
+#include <handson/scenes/Json.h>
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace handson {
+
+constexpr int kSceneFormatVersion = 1;
+constexpr const char* kSceneFormatName = "handson-scene";
+
+/// What a part is made of: a library shape and its parameters (metres), or a mesh file.
+struct PartGeometry {
+    std::string type;                      ///< "box", "hex_bolt", ..., or "mesh"
+    std::map<std::string, double> params;  ///< every parameter of the type, defaults filled in
+    std::string meshFile;                  ///< for "mesh": absolute, or resolved against the scene
+    double meshUnit = 1.0;                 ///< for "mesh": file unit to metres (mm: 0.001)
+};
+
+struct SceneObject {
+    std::string id;
+    std::string name;  ///< what the trainee reads; the id when not given
+    PartGeometry geometry;
+    std::optional<double> mass;     ///< kg
+    std::optional<double> density;  ///< kg/m^3 (one of mass and density)
+    double friction = 0.6;
+    Pose pose;
+    std::array<double, 3> colour{0.7, 0.7, 0.72};  ///< linear RGB, 0..1
+    bool fixture = false;                          ///< static: the bench's furniture
+    int line = 0;                                  ///< where it is defined
+};
+
+struct CameraPreset {
+    Vec3 eye{0.0, 0.55, 0.75};
+    Vec3 target{0.0, 0.05, 0.0};
+};
+
+struct SceneDescription {
+    std::string file;   ///< where it was read from
+    std::string name;   ///< id, e.g. "workbench"
+    std::string title;  ///< what the trainee reads
+    std::string description;
+    CameraPreset camera;
+    bool bench = true;
+    Vec3 benchSize{1.6, 0.04, 0.9};  ///< m, the bench's box; its top is y = 0
+    std::vector<SceneObject> parts;
+    std::vector<SceneObject> fixtures;
+    std::vector<Target> targets;
+    std::vector<Task> tasks;
+
+    const SceneObject* part(const std::string& id) const;
+    const Target* target(const std::string& id) const;
+    const Task* task(const std::string& id) const;
+};
+
+/// Reads and checks a scene file. Throws SceneError with the location of the first problem.
+SceneDescription loadScene(const std::string& path);
+/// The same from text (`file` names it in messages; mesh paths resolve against its folder).
+SceneDescription parseScene(const std::string& text, const std::string& file);
+
+}  // namespace handson

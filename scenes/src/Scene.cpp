@@ -1,0 +1,513 @@
+#include <handson/scenes/PartLibrary.h>
+#include <handson/scenes/Scene.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+namespace handson {
+namespace {
+
+// Reads typed values out of the located JSON, failing at the value's own line and column.
+class Reader {
+  public:
+    explicit Reader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const JsonValue& at, const std::string& field,
+                           const std::string& what) const {
+        throw SceneError(file_, at.line, at.column, field, what);
+    }
+
+    const JsonValue& require(const JsonValue& object, const char* key,
+                             const std::string& field) const {
+        const JsonValue* v = object.find(key);
+        if (!v) fail(object, join(field, key), "missing (required)");
+        return *v;
+    }
+
+    void onlyKeys(const JsonValue& object, const std::string& field,
+                  std::initializer_list<const char*> allowed) const {
+        for (const auto& [key, value] : object.object) {
+            if (std::find_if(allowed.begin(), allowed.end(),
+                             [&](const char* a) { return key == a; }) == allowed.end()) {
+                std::string list;
+                for (const char* a : allowed)
+                    list += std::string(list.empty() ? "" : ", ") + a;
+                fail(value, join(field, key), "unknown field; expected one of: " + list);
+            }
+        }
+    }
+
+    const JsonValue& object(const JsonValue& v, const std::string& field) const {
+        if (!v.isObject()) fail(v, field, "expected an object, got " + v.typeName());
+        return v;
+    }
+
+    double number(const JsonValue& v, const std::string& field, const std::string& expected) const {
+        if (!v.isNumber()) fail(v, field, "expected " + expected + ", got " + v.typeName());
+        return v.number;
+    }
+
+    double positive(const JsonValue& v, const std::string& field, const std::string& unit) const {
+        const double d = number(v, field, "a positive number (" + unit + ")");
+        if (!(d > 0.0)) {
+            fail(v, field, "expected a positive number (" + unit + "), got " + text(d));
+        }
+        return d;
+    }
+
+    std::string string(const JsonValue& v, const std::string& field) const {
+        if (!v.isString()) fail(v, field, "expected a string, got " + v.typeName());
+        return v.string;
+    }
+
+    std::string id(const JsonValue& v, const std::string& field) const {
+        const std::string s = string(v, field);
+        const bool ok = !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+        });
+        if (!ok) {
+            fail(v, field,
+                 "expected an id (1 to 64 letters, digits, '-', '_' or '.'), got \"" + s + "\"");
+        }
+        return s;
+    }
+
+    bool boolean(const JsonValue& v, const std::string& field) const {
+        if (!v.isBool()) fail(v, field, "expected true or false, got " + v.typeName());
+        return v.boolean;
+    }
+
+    Vec3 vec3(const JsonValue& v, const std::string& field, const std::string& unit) const {
+        if (!v.isArray() || v.array.size() != 3) {
+            fail(v, field, "expected a list of 3 numbers (" + unit + ")");
+        }
+        Vec3 out;
+        for (int i = 0; i < 3; ++i) {
+            out[i] = number(v.array[static_cast<std::size_t>(i)],
+                            field + "[" + std::to_string(i) + "]", "a number (" + unit + ")");
+        }
+        return out;
+    }
+
+    Pose pose(const JsonValue& v, const std::string& field) const {
+        object(v, field);
+        onlyKeys(v, field, {"position", "rotation_deg"});
+        Pose p;
+        if (const JsonValue* pos = v.find("position"))
+            p.position = vec3(*pos, field + ".position", "m");
+        if (const JsonValue* rot = v.find("rotation_deg")) {
+            const Vec3 r = vec3(*rot, field + ".rotation_deg", "degrees about x, y, z");
+            // applied in the order x, then y, then z (about the world axes)
+            p.rotation = (Eigen::AngleAxisd(degToRad(r.z()), Vec3::UnitZ()) *
+                          Eigen::AngleAxisd(degToRad(r.y()), Vec3::UnitY()) *
+                          Eigen::AngleAxisd(degToRad(r.x()), Vec3::UnitX()))
+                             .normalized();
+        }
+        return p;
+    }
+
+    std::array<double, 3> colour(const JsonValue& v, const std::string& field) const {
+        if (v.isString()) {
+            const std::string& s = v.string;
+            const bool hex =
+                s.size() == 7 && s[0] == '#' && std::all_of(s.begin() + 1, s.end(), [](char c) {
+                    return std::isxdigit(static_cast<unsigned char>(c));
+                });
+            if (!hex) fail(v, field, "expected a colour \"#rrggbb\" or [r, g, b] in 0..1");
+            std::array<double, 3> c{};
+            for (int i = 0; i < 3; ++i) {
+                c[static_cast<std::size_t>(i)] =
+                    std::stoi(s.substr(static_cast<std::size_t>(1 + 2 * i), 2), nullptr, 16) /
+                    255.0;
+            }
+            return c;
+        }
+        if (v.isArray() && v.array.size() == 3) {
+            std::array<double, 3> c{};
+            for (std::size_t i = 0; i < 3; ++i) {
+                c[i] = number(v.array[i], field, "a colour component in 0..1");
+                if (c[i] < 0.0 || c[i] > 1.0)
+                    fail(v.array[i], field, "a colour component is in 0..1");
+            }
+            return c;
+        }
+        fail(v, field, "expected a colour \"#rrggbb\" or [r, g, b] in 0..1");
+    }
+
+    static std::string join(const std::string& field, const std::string& key) {
+        return field.empty() ? key : field + "." + key;
+    }
+    static std::string text(double d) {
+        std::ostringstream s;
+        s << d;
+        return s.str();
+    }
+    const std::string& file() const { return file_; }
+
+  private:
+    std::string file_;
+};
+
+double unitToMetres(const Reader& r, const JsonValue& v, const std::string& field) {
+    if (v.isNumber()) return r.positive(v, field, "metres per file unit");
+    const std::string u = r.string(v, field);
+    if (u == "m") return 1.0;
+    if (u == "cm") return 0.01;
+    if (u == "mm") return 0.001;
+    if (u == "in") return 0.0254;
+    r.fail(v, field,
+           "expected a unit: \"m\", \"cm\", \"mm\", \"in\" or metres per unit, got \"" + u + "\"");
+}
+
+PartGeometry geometry(const Reader& r, const JsonValue& v, const std::string& field,
+                      const std::filesystem::path& sceneDir) {
+    r.object(v, field);
+    const JsonValue& typeValue = r.require(v, "type", field);
+    PartGeometry g;
+    g.type = r.string(typeValue, field + ".type");
+    if (g.type == "mesh") {
+        r.onlyKeys(v, field, {"type", "file", "unit"});
+        const JsonValue& fileValue = r.require(v, "file", field);
+        std::filesystem::path p = r.string(fileValue, field + ".file");
+        if (p.is_relative()) p = sceneDir / p;
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(p, ec)) {
+            r.fail(fileValue, field + ".file", "no such mesh file: " + p.string());
+        }
+        g.meshFile = p.string();
+        if (const JsonValue* unit = v.find("unit"))
+            g.meshUnit = unitToMetres(r, *unit, field + ".unit");
+        return g;
+    }
+    const ShapeType* type = findShapeType(g.type);
+    if (!type) {
+        std::string known;
+        for (const ShapeType& t : partLibrary())
+            known += (known.empty() ? "" : ", ") + t.name;
+        r.fail(typeValue, field + ".type",
+               "unknown shape \"" + g.type + "\"; known: " + known + ", mesh");
+    }
+    for (const ShapeParam& p : type->params)
+        g.params[p.name] = p.defaultValue;
+    for (const auto& [key, value] : v.object) {
+        if (key == "type") continue;
+        const auto it = std::find_if(type->params.begin(), type->params.end(),
+                                     [&](const ShapeParam& p) { return p.name == key; });
+        if (it == type->params.end()) {
+            std::string list;
+            for (const ShapeParam& p : type->params)
+                list += (list.empty() ? "" : ", ") + p.name;
+            r.fail(value, field + "." + key,
+                   "not a parameter of " + g.type + "; it has: " + (list.empty() ? "none" : list));
+        }
+        const double d = r.positive(value, field + "." + key, it->meaning);
+        if (it->integer && std::floor(d) != d) {
+            r.fail(value, field + "." + key, "expected a whole number (" + it->meaning + ")");
+        }
+        g.params[key] = d;
+    }
+    if (const auto problem = checkGeometry(g)) {
+        const JsonValue* at = v.find(problem->first);
+        r.fail(at ? *at : v, field + "." + problem->first, problem->second);
+    }
+    return g;
+}
+
+SceneObject sceneObject(const Reader& r, const JsonValue& v, const std::string& field, bool fixture,
+                        const std::filesystem::path& sceneDir) {
+    r.object(v, field);
+    r.onlyKeys(v, field, {"id", "name", "shape", "mass", "density", "friction", "pose", "colour"});
+    SceneObject o;
+    o.fixture = fixture;
+    o.line = v.line;
+    o.id = r.id(r.require(v, "id", field), field + ".id");
+    o.name = o.id;
+    if (const JsonValue* n = v.find("name")) o.name = r.string(*n, field + ".name");
+    o.geometry = geometry(r, r.require(v, "shape", field), field + ".shape", sceneDir);
+    const JsonValue* mass = v.find("mass");
+    const JsonValue* density = v.find("density");
+    if (mass && density) r.fail(*density, field + ".density", "give mass or density, not both");
+    if (mass) o.mass = r.positive(*mass, field + ".mass", "kg");
+    if (density) o.density = r.positive(*density, field + ".density", "kg/m^3");
+    if (!fixture && !mass && !density) {
+        r.fail(v, field + ".mass", "missing: a part needs a mass (kg) or a density (kg/m^3)");
+    }
+    if (const JsonValue* f = v.find("friction")) {
+        o.friction = r.number(*f, field + ".friction", "a friction coefficient (0 to 2)");
+        if (o.friction < 0.0 || o.friction > 2.0) {
+            r.fail(*f, field + ".friction",
+                   "expected a friction coefficient from 0 to 2, got " + Reader::text(o.friction));
+        }
+    }
+    if (const JsonValue* p = v.find("pose")) o.pose = r.pose(*p, field + ".pose");
+    if (const JsonValue* c = v.find("colour")) o.colour = r.colour(*c, field + ".colour");
+    return o;
+}
+
+Target target(const Reader& r, const JsonValue& v, const std::string& field) {
+    r.object(v, field);
+    r.onlyKeys(v, field,
+               {"id", "pose", "tolerance_mm", "angle_tolerance_deg", "insertion_axis", "snap"});
+    Target t;
+    t.id = r.id(r.require(v, "id", field), field + ".id");
+    t.pose = r.pose(r.require(v, "pose", field), field + ".pose");
+    t.positionTolerance =
+        r.positive(r.require(v, "tolerance_mm", field), field + ".tolerance_mm", "mm") * 1e-3;
+    if (const JsonValue* a = v.find("angle_tolerance_deg")) {
+        t.angleTolerance = degToRad(r.positive(*a, field + ".angle_tolerance_deg", "degrees"));
+    }
+    if (const JsonValue* axis = v.find("insertion_axis")) {
+        const Vec3 a = r.vec3(*axis, field + ".insertion_axis", "a direction");
+        if (a.norm() < 1e-9)
+            r.fail(*axis, field + ".insertion_axis", "expected a non-zero direction");
+        t.insertionAxis = a.normalized();
+    }
+    if (const JsonValue* s = v.find("snap")) t.snap = r.boolean(*s, field + ".snap");
+    return t;
+}
+
+Task task(const Reader& r, const JsonValue& v, const std::string& field,
+          const SceneDescription& scene) {
+    r.object(v, field);
+    r.onlyKeys(v, field, {"id", "title", "time_limit_s", "steps"});
+    Task t;
+    t.id = r.id(r.require(v, "id", field), field + ".id");
+    t.title = t.id;
+    if (const JsonValue* title = v.find("title")) t.title = r.string(*title, field + ".title");
+    t.timeLimit = r.positive(r.require(v, "time_limit_s", field), field + ".time_limit_s", "s");
+    const JsonValue& steps = r.require(v, "steps", field);
+    if (!steps.isArray() || steps.array.empty()) {
+        r.fail(steps, field + ".steps", "expected a non-empty list of steps");
+    }
+    std::vector<const JsonValue*> afterValues;
+    for (std::size_t i = 0; i < steps.array.size(); ++i) {
+        const JsonValue& s = steps.array[i];
+        const std::string sf = field + ".steps[" + std::to_string(i) + "]";
+        r.object(s, sf);
+        r.onlyKeys(
+            s, sf,
+            {"id", "instruction", "part", "target", "action", "remove_distance_mm", "after"});
+        TaskStep step;
+        const JsonValue& idValue = r.require(s, "id", sf);
+        step.id = r.id(idValue, sf + ".id");
+        for (const TaskStep& other : t.steps) {
+            if (other.id == step.id)
+                r.fail(idValue, sf + ".id", "duplicate step id \"" + step.id + "\"");
+        }
+        step.instruction = r.string(r.require(s, "instruction", sf), sf + ".instruction");
+        if (step.instruction.empty())
+            r.fail(s, sf + ".instruction", "expected an instruction text");
+        const JsonValue& partValue = r.require(s, "part", sf);
+        step.part = r.id(partValue, sf + ".part");
+        if (!scene.part(step.part)) {
+            const bool isFixture =
+                std::any_of(scene.fixtures.begin(), scene.fixtures.end(),
+                            [&](const SceneObject& f) { return f.id == step.part; });
+            r.fail(partValue, sf + ".part",
+                   isFixture ? "\"" + step.part + "\" is a fixture, which does not move"
+                             : "no part with id \"" + step.part + "\" in this scene");
+        }
+        const JsonValue* targetValue = s.find("target");
+        const JsonValue* actionValue = s.find("action");
+        if (targetValue && actionValue) {
+            r.fail(*actionValue, sf + ".action", "give a target or an action, not both");
+        }
+        if (targetValue) {
+            step.target = r.id(*targetValue, sf + ".target");
+            if (!scene.target(step.target)) {
+                r.fail(*targetValue, sf + ".target", "no target with id \"" + step.target + "\"");
+            }
+        } else if (actionValue) {
+            const std::string a = r.string(*actionValue, sf + ".action");
+            if (a != "remove")
+                r.fail(*actionValue, sf + ".action", "expected \"remove\", got \"" + a + "\"");
+            step.action = StepAction::Remove;
+            if (const JsonValue* d = s.find("remove_distance_mm")) {
+                step.removeDistance = r.positive(*d, sf + ".remove_distance_mm", "mm") * 1e-3;
+            }
+        } else {
+            r.fail(s, sf + ".target", "missing: a step needs a target or an action");
+        }
+        const JsonValue* after = s.find("after");
+        afterValues.push_back(after);
+        if (after) {
+            if (!after->isArray()) r.fail(*after, sf + ".after", "expected a list of step ids");
+            for (const JsonValue& a : after->array)
+                step.after.push_back(r.id(a, sf + ".after"));
+        }
+        t.steps.push_back(std::move(step));
+    }
+    // every "after" names a step of this task, and the order has no cycle
+    for (std::size_t i = 0; i < t.steps.size(); ++i) {
+        for (std::size_t k = 0; k < t.steps[i].after.size(); ++k) {
+            const std::string& a = t.steps[i].after[k];
+            const std::string sf = field + ".steps[" + std::to_string(i) + "].after";
+            if (std::none_of(t.steps.begin(), t.steps.end(),
+                             [&](const TaskStep& s) { return s.id == a; })) {
+                r.fail(afterValues[i]->array[k], sf, "no step with id \"" + a + "\" in this task");
+            }
+            if (a == t.steps[i].id)
+                r.fail(afterValues[i]->array[k], sf, "a step cannot come after itself");
+        }
+    }
+    std::map<std::string, int> state;  // 0 unvisited, 1 on the path, 2 done
+    std::vector<std::string> path;
+    std::function<void(std::size_t)> visit = [&](std::size_t i) {
+        const TaskStep& s = t.steps[i];
+        state[s.id] = 1;
+        path.push_back(s.id);
+        for (std::size_t k = 0; k < s.after.size(); ++k) {
+            const auto j = static_cast<std::size_t>(
+                std::find_if(t.steps.begin(), t.steps.end(),
+                             [&](const TaskStep& o) { return o.id == s.after[k]; }) -
+                t.steps.begin());
+            if (state[s.after[k]] == 1) {
+                std::string cycle;
+                const auto from = std::find(path.begin(), path.end(), s.after[k]);
+                for (auto it = from; it != path.end(); ++it)
+                    cycle += *it + " -> ";
+                cycle += s.after[k];
+                r.fail(afterValues[i]->array[k], field + ".steps[" + std::to_string(i) + "].after",
+                       "the step order has a cycle: " + cycle);
+            }
+            if (state[s.after[k]] == 0) visit(j);
+        }
+        path.pop_back();
+        state[s.id] = 2;
+    };
+    for (std::size_t i = 0; i < t.steps.size(); ++i)
+        if (state[t.steps[i].id] == 0) visit(i);
+    return t;
+}
+
+}  // namespace
+
+const SceneObject* SceneDescription::part(const std::string& id) const {
+    for (const SceneObject& p : parts)
+        if (p.id == id) return &p;
+    return nullptr;
+}
+const Target* SceneDescription::target(const std::string& id) const {
+    for (const Target& t : targets)
+        if (t.id == id) return &t;
+    return nullptr;
+}
+const Task* SceneDescription::task(const std::string& id) const {
+    for (const Task& t : tasks)
+        if (t.id == id) return &t;
+    return nullptr;
+}
+
+SceneDescription parseScene(const std::string& text, const std::string& file) {
+    const JsonValue root = parseJson(text, file);
+    const Reader r(file);
+    r.object(root, "");
+    r.onlyKeys(root, "",
+               {"format", "version", "name", "title", "description", "camera", "bench", "parts",
+                "fixtures", "targets", "tasks"});
+    const JsonValue& format = r.require(root, "format", "");
+    if (r.string(format, "format") != kSceneFormatName) {
+        r.fail(format, "format", std::string("expected \"") + kSceneFormatName + "\"");
+    }
+    const JsonValue& version = r.require(root, "version", "");
+    const double ver = r.number(version, "version", "the format version (1)");
+    if (ver != kSceneFormatVersion) {
+        r.fail(version, "version",
+               "unsupported format version " + Reader::text(ver) + "; this HandsOn reads version " +
+                   std::to_string(kSceneFormatVersion));
+    }
+    SceneDescription scene;
+    scene.file = file;
+    scene.name = r.id(r.require(root, "name", ""), "name");
+    scene.title = scene.name;
+    if (const JsonValue* t = root.find("title")) scene.title = r.string(*t, "title");
+    if (const JsonValue* d = root.find("description"))
+        scene.description = r.string(*d, "description");
+    if (const JsonValue* c = root.find("camera")) {
+        r.object(*c, "camera");
+        r.onlyKeys(*c, "camera", {"eye", "target"});
+        if (const JsonValue* e = c->find("eye")) scene.camera.eye = r.vec3(*e, "camera.eye", "m");
+        if (const JsonValue* t = c->find("target"))
+            scene.camera.target = r.vec3(*t, "camera.target", "m");
+    }
+    if (const JsonValue* b = root.find("bench")) {
+        if (b->isBool()) {
+            scene.bench = b->boolean;
+        } else {
+            r.object(*b, "bench");
+            r.onlyKeys(*b, "bench", {"size"});
+            if (const JsonValue* s = b->find("size")) {
+                scene.benchSize = r.vec3(*s, "bench.size", "m");
+                for (int i = 0; i < 3; ++i) {
+                    if (!(scene.benchSize[i] > 0.0))
+                        r.fail(*s, "bench.size", "expected positive sizes (m)");
+                }
+            }
+        }
+    }
+    const std::filesystem::path dir = std::filesystem::path(file).parent_path();
+    std::set<std::string> objectIds;
+    auto objects = [&](const char* key, bool fixture, std::vector<SceneObject>& out) {
+        const JsonValue* list = root.find(key);
+        if (!list) return;
+        if (!list->isArray()) r.fail(*list, key, "expected a list");
+        for (std::size_t i = 0; i < list->array.size(); ++i) {
+            const std::string f = std::string(key) + "[" + std::to_string(i) + "]";
+            SceneObject o = sceneObject(r, list->array[i], f, fixture, dir);
+            if (!objectIds.insert(o.id).second) {
+                r.fail(*list->array[i].find("id"), f + ".id",
+                       "duplicate id \"" + o.id + "\" (part and fixture ids are one namespace)");
+            }
+            out.push_back(std::move(o));
+        }
+    };
+    objects("parts", false, scene.parts);
+    objects("fixtures", true, scene.fixtures);
+    if (const JsonValue* list = root.find("targets")) {
+        if (!list->isArray()) r.fail(*list, "targets", "expected a list");
+        std::set<std::string> ids;
+        for (std::size_t i = 0; i < list->array.size(); ++i) {
+            const std::string f = "targets[" + std::to_string(i) + "]";
+            Target t = target(r, list->array[i], f);
+            if (!ids.insert(t.id).second) {
+                r.fail(*list->array[i].find("id"), f + ".id",
+                       "duplicate target id \"" + t.id + "\"");
+            }
+            scene.targets.push_back(std::move(t));
+        }
+    }
+    if (const JsonValue* list = root.find("tasks")) {
+        if (!list->isArray()) r.fail(*list, "tasks", "expected a list");
+        std::set<std::string> ids;
+        for (std::size_t i = 0; i < list->array.size(); ++i) {
+            const std::string f = "tasks[" + std::to_string(i) + "]";
+            Task t = task(r, list->array[i], f, scene);
+            if (!ids.insert(t.id).second) {
+                r.fail(*list->array[i].find("id"), f + ".id", "duplicate task id \"" + t.id + "\"");
+            }
+            scene.tasks.push_back(std::move(t));
+        }
+    }
+    return scene;
+}
+
+SceneDescription loadScene(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw SceneError(path, 0, 0, "", "no such file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SceneError(path, 0, 0, "", "cannot open");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+        throw SceneError(path, 0, 0, "", "the file is empty");
+    }
+    return parseScene(text, path);
+}
+
+}  // namespace handson
