@@ -39,6 +39,8 @@ pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Network WebSockets)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
+# scenes: CAD and scan import
+find_package(PCL 1.13 REQUIRED COMPONENTS common io filters features search surface kdtree)
 
 add_subdirectory(core)
 add_subdirectory(devices)

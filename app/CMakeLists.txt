@@ -4,7 +4,8 @@ add_executable(handson-cli
   cli/DevicesCommand.cpp
   cli/RecordCommand.cpp
   cli/ReplayCommand.cpp
+  cli/ValidateCommand.cpp
 )
-target_link_libraries(handson-cli PRIVATE handson::devices nlohmann_json::nlohmann_json Qt5::Core)
+target_link_libraries(handson-cli PRIVATE handson::devices handson::scenes nlohmann_json::nlohmann_json Qt5::Core)
 handson_target_defaults(handson-cli)
 install(TARGETS handson-cli RUNTIME DESTINATION bin)

@@ -20,6 +20,7 @@ add_library(handson_core
   src/SkinParticles.cpp
   src/Skinning.cpp
   src/SurfaceIndex.cpp
+  src/TaskRunner.cpp
 )
 add_library(handson::core ALIAS handson_core)
 target_include_directories(handson_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

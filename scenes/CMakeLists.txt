@@ -2,10 +2,18 @@
 # scenes. Depends on core; no Qt, no VTK.
 add_library(handson_scenes
   src/Json.cpp
+  src/MeshImport.cpp
   src/PartLibrary.cpp
   src/Scene.cpp
+  src/SceneInstance.cpp
 )
 add_library(handson::scenes ALIAS handson_scenes)
 target_include_directories(handson_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(handson_scenes PUBLIC handson::core)
+# PCL only where it is used (MeshImport.cpp), and only the components it needs
+target_include_directories(handson_scenes SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(handson_scenes PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES}
+                      ${PCL_FILTERS_LIBRARIES} ${PCL_FEATURES_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
+                      ${PCL_SURFACE_LIBRARIES} ${PCL_KDTREE_LIBRARIES})
+target_compile_definitions(handson_scenes PRIVATE ${PCL_DEFINITIONS})
 handson_target_defaults(handson_scenes)

@@ -11,6 +11,8 @@ packages=(
   libeigen3-dev libbullet-dev libflann-dev liblz4-dev nlohmann-json3-dev
   # devices: Qt Core/Network/WebSockets (Leap service client), USB discovery, OpenXR loader
   qtbase5-dev libqt5websockets5-dev libusb-1.0-0-dev libopenxr-dev
+  # scenes: CAD and scan import (PCL; its CMake config needs hdf5's headers through FLANN)
+  libpcl-dev libhdf5-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the formatting check that runs with the tests

@@ -77,6 +77,7 @@ gtest_discover_tests(tracker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 handson_add_test(scenes_tests
   SOURCES
+    scenes/MeshImportTest.cpp
     scenes/PartLibraryTest.cpp
     scenes/SceneFileTest.cpp
   LIBS handson::scenes)

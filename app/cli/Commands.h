@@ -14,5 +14,6 @@ constexpr int kExitUsage = 2;
 int replayCommand(const std::vector<std::string>& args);
 int devicesCommand(const std::vector<std::string>& args);
 int recordCommand(const std::vector<std::string>& args);
+int validateCommand(const std::vector<std::string>& args);
 
 }  // namespace handson::cli

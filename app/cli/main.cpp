@@ -17,6 +17,7 @@ constexpr const char* kUsage =
     "            and report frames, rejections, particle offsets and frame time\n"
     "  devices   list the trackers found on USB and whether each source can be used\n"
     "  record    record a live source (Leap Motion, OpenXR, the desktop hand) to a file\n"
+    "  validate  check scene and task files, naming the line and field of any mistake\n"
     "\n"
     "Run 'handson-cli <command> --help' for a command's options.\n";
 
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
         if (command == "replay") return handson::cli::replayCommand(args);
         if (command == "devices") return handson::cli::devicesCommand(args);
         if (command == "record") return handson::cli::recordCommand(args);
+        if (command == "validate") return handson::cli::validateCommand(args);
         std::fprintf(stderr, "handson-cli: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return handson::cli::kExitUsage;
     } catch (const std::exception& e) {

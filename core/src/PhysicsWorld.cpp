@@ -262,7 +262,7 @@ double PhysicsWorld::mass(PartId id) const {
     return impl_->at(id).description.mass;
 }
 bool PhysicsWorld::isStatic(PartId id) const {
-    return impl_->at(id).description.mass == 0.0;
+    return impl_->at(id).description.mass == 0.0 || impl_->at(id).body->getInvMass() == 0.0;
 }
 bool PhysicsWorld::isAsleep(PartId id) const {
     return impl_->at(id).body->getActivationState() == ISLAND_SLEEPING;
@@ -303,6 +303,18 @@ void PhysicsWorld::setPose(PartId id, const Pose& pose) {
     p.body->setAngularVelocity(btVector3(0, 0, 0));
     p.body->clearForces();
     p.body->activate(true);
+}
+
+void PhysicsWorld::lock(PartId id, const Pose& pose) {
+    setPose(id, pose);
+    Impl::Part& p = impl_->at(id);
+    btRigidBody& b = *p.body;
+    if (b.getInvMass() == 0.0) return;
+    impl_->world.removeRigidBody(&b);
+    b.setMassProps(0.0, btVector3(0, 0, 0));
+    b.setCollisionFlags(b.getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    b.updateInertiaTensor();
+    impl_->world.addRigidBody(&b);
 }
 
 void PhysicsWorld::setGravityEnabled(PartId id, bool enabled) {

@@ -62,6 +62,8 @@ class PhysicsWorld {
     void setVelocity(PartId id, const Vec3& linear, const Vec3& angular);
     /// Moves a part (and stops it); for tests, resets and snapping.
     void setPose(PartId id, const Pose& pose);
+    /// Puts the part at `pose` and makes it static from now on (a target that snaps and locks).
+    void lock(PartId id, const Pose& pose);
     /// Whether the world's gravity acts on the part (off while a hand holds it).
     void setGravityEnabled(PartId id, bool enabled);
 

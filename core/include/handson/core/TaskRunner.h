@@ -1,0 +1,94 @@
+#pragma once
+// Runs one task over a simulation: every frame it evaluates each step (the part within
+// tolerance of its target, released, at rest; or taken off), tracks the current step, per-step
+// times, wrong-order attempts, drops and the outcome, snaps parts into targets that say so, and
+// emits events (step done, grasp, release, snap, drop, wrong order, success, failure) for the GUI
+// and the records.
+
+#include <handson/core/Simulation.h>
+#include <handson/core/Task.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace handson {
+
+struct TaskEvent {
+    enum class Kind { StepDone, Grasp, Release, Snap, Drop, WrongOrder, Succeeded, Failed };
+    Kind kind;
+    double time = 0.0;  ///< s, from the start of the trial
+    std::string step;   ///< the step concerned, when one is
+    std::string part;   ///< the part concerned, when one is
+    std::string detail;
+};
+std::string_view taskEventName(TaskEvent::Kind k);
+
+enum class TaskOutcome { Running, Succeeded, Failed };
+
+struct StepProgress {
+    bool done = false;
+    double doneAt = 0.0;        ///< s from the start
+    double availableAt = -1.0;  ///< s, when its prerequisites were all done (-1: not yet)
+    int wrongOrder = 0;         ///< times its part reached its goal before its turn
+};
+
+struct TaskSettings {
+    double restSpeed = 0.03;        ///< m/s: a part slower than this is at rest
+    double restAngularSpeed = 0.5;  ///< rad/s
+    double restSeconds = 0.1;       ///< at rest (and in place, released) this long
+};
+
+class TaskRunner {
+  public:
+    /// `parts` maps part ids to the simulation's parts; every step's part and target must be
+    /// there (throws std::invalid_argument otherwise).
+    TaskRunner(Task task, const std::vector<Target>& targets, std::map<std::string, PartId> parts,
+               const Simulation& sim, TaskSettings settings = {});
+
+    /// Evaluates the task after the simulation reached `time` (s, the simulation's clock).
+    void update(Simulation& sim);
+
+    TaskOutcome outcome() const { return outcome_; }
+    /// The first step not yet done whose prerequisites are done (-1 when none is left).
+    int currentStep() const;
+    const Task& task() const { return task_; }
+    const std::vector<StepProgress>& progress() const { return progress_; }
+    int stepsDone() const;
+    int wrongOrderAttempts() const { return wrongOrder_; }
+    long drops() const { return drops_; }
+    double elapsed() const { return elapsed_; }           ///< s since the start
+    double completionTime() const { return completed_; }  ///< s, when it succeeded
+    /// Events since the last call.
+    std::vector<TaskEvent> takeEvents();
+    const std::vector<TaskEvent>& allEvents() const { return all_; }
+
+    /// Whether `part` is within tolerance of `target` now.
+    static bool inTolerance(const Pose& part, const Target& target);
+
+  private:
+    bool available(std::size_t step) const;
+    void emit(TaskEvent e);
+
+    Task task_;
+    std::map<std::string, Target> targets_;
+    std::map<std::string, PartId> parts_;
+    TaskSettings settings_;
+    std::vector<StepProgress> progress_;
+    std::vector<double> goalSince_;        ///< when the goal condition began to hold (-1: not)
+    std::vector<bool> wrongOrderLatched_;  ///< counted once per arrival
+    std::map<PartId, Vec3> start_;         ///< where each part began
+    std::map<PartId, GraspState> lastState_;
+    std::map<PartId, bool> locked_;
+    double startTime_ = 0.0;
+    double elapsed_ = 0.0;
+    double completed_ = 0.0;
+    long startDrops_ = 0;
+    long drops_ = 0;
+    int wrongOrder_ = 0;
+    TaskOutcome outcome_ = TaskOutcome::Running;
+    std::vector<TaskEvent> pending_;
+    std::vector<TaskEvent> all_;
+};
+
+}  // namespace handson

@@ -1,0 +1,175 @@
+#include <handson/core/TaskRunner.h>
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+
+namespace handson {
+
+std::string_view taskEventName(TaskEvent::Kind k) {
+    constexpr std::array<std::string_view, 8> names = {
+        "step_done", "grasp", "release", "snap", "drop", "wrong_order", "succeeded", "failed"};
+    return names[static_cast<std::size_t>(k)];
+}
+
+TaskRunner::TaskRunner(Task task, const std::vector<Target>& targets,
+                       std::map<std::string, PartId> parts, const Simulation& sim,
+                       TaskSettings settings)
+    : task_(std::move(task)), parts_(std::move(parts)), settings_(settings) {
+    for (const Target& t : targets)
+        targets_[t.id] = t;
+    for (const TaskStep& s : task_.steps) {
+        if (!parts_.count(s.part)) {
+            throw std::invalid_argument("task " + task_.id + ": step " + s.id + " names part '" +
+                                        s.part + "', which the scene does not have");
+        }
+        if (s.action == StepAction::Place && !targets_.count(s.target)) {
+            throw std::invalid_argument("task " + task_.id + ": step " + s.id + " names target '" +
+                                        s.target + "', which the scene does not have");
+        }
+    }
+    progress_.resize(task_.steps.size());
+    goalSince_.assign(task_.steps.size(), -1.0);
+    wrongOrderLatched_.assign(task_.steps.size(), false);
+    for (const auto& [name, id] : parts_) {
+        start_[id] = sim.physics().pose(id).position;
+        lastState_[id] = sim.status(id).state;
+    }
+    startTime_ = sim.time();
+    startDrops_ = sim.metrics().drops;
+    for (std::size_t i = 0; i < task_.steps.size(); ++i)
+        progress_[i].availableAt = available(i) ? 0.0 : -1.0;
+}
+
+bool TaskRunner::inTolerance(const Pose& part, const Target& target) {
+    if ((part.position - target.pose.position).norm() > target.positionTolerance) return false;
+    if (target.angleTolerance) {
+        double angle = 0.0;
+        if (target.insertionAxis) {
+            // along an insertion axis only the axis matters (a bolt may turn in its hole)
+            const Vec3 a = part.rotation * Vec3::UnitY();
+            const Vec3 b = target.pose.rotation * Vec3::UnitY();
+            angle = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+        } else {
+            angle = part.rotation.angularDistance(target.pose.rotation);
+        }
+        if (angle > *target.angleTolerance) return false;
+    }
+    return true;
+}
+
+bool TaskRunner::available(std::size_t step) const {
+    for (const std::string& before : task_.steps[step].after) {
+        for (std::size_t j = 0; j < task_.steps.size(); ++j) {
+            if (task_.steps[j].id == before && !progress_[j].done) return false;
+        }
+    }
+    return true;
+}
+
+int TaskRunner::currentStep() const {
+    for (std::size_t i = 0; i < task_.steps.size(); ++i) {
+        if (!progress_[i].done && available(i)) return static_cast<int>(i);
+    }
+    return -1;
+}
+
+int TaskRunner::stepsDone() const {
+    return static_cast<int>(std::count_if(progress_.begin(), progress_.end(),
+                                          [](const StepProgress& p) { return p.done; }));
+}
+
+void TaskRunner::emit(TaskEvent e) {
+    pending_.push_back(e);
+    all_.push_back(std::move(e));
+}
+
+std::vector<TaskEvent> TaskRunner::takeEvents() {
+    std::vector<TaskEvent> out;
+    out.swap(pending_);
+    return out;
+}
+
+void TaskRunner::update(Simulation& sim) {
+    if (outcome_ != TaskOutcome::Running) return;
+    elapsed_ = sim.time() - startTime_;
+    const double t = elapsed_;
+
+    // grasp, release and drop events of the task's parts
+    for (const auto& [name, id] : parts_) {
+        const GraspState now = sim.status(id).state;
+        const GraspState before = lastState_[id];
+        const bool heldNow = now == GraspState::Grasped || now == GraspState::Bound;
+        const bool heldBefore = before == GraspState::Grasped || before == GraspState::Bound;
+        if (heldNow && !heldBefore) emit({TaskEvent::Kind::Grasp, t, "", name, ""});
+        if (!heldNow && heldBefore) emit({TaskEvent::Kind::Release, t, "", name, ""});
+        lastState_[id] = now;
+    }
+    const long drops = sim.metrics().drops - startDrops_;
+    for (; drops_ < drops; ++drops_)
+        emit({TaskEvent::Kind::Drop, t, "", "", "a held part fell"});
+
+    for (std::size_t i = 0; i < task_.steps.size(); ++i) {
+        if (progress_[i].done) continue;
+        const TaskStep& step = task_.steps[i];
+        const PartId id = parts_.at(step.part);
+        const Pose pose = sim.physics().pose(id);
+        const GraspState state = sim.status(id).state;
+        const bool released = state != GraspState::Grasped && state != GraspState::Bound;
+        bool goal = false;
+        if (step.action == StepAction::Remove) {
+            goal = (pose.position - start_[id]).norm() > step.removeDistance;
+        } else {
+            const Target& target = targets_.at(step.target);
+            const bool atRest =
+                sim.physics().linearVelocity(id).norm() < settings_.restSpeed &&
+                sim.physics().angularVelocity(id).norm() < settings_.restAngularSpeed;
+            const bool in = inTolerance(pose, target);
+            if (in && released && target.snap && !locked_[id] && available(i)) {
+                sim.physics().lock(id, target.pose);  // slides into the exact pose and stays
+                locked_[id] = true;
+                emit({TaskEvent::Kind::Snap, t, step.id, step.part, "into " + target.id});
+            }
+            goal = (in || locked_[id]) && released && (atRest || locked_[id]);
+        }
+        if (!goal) {
+            goalSince_[i] = -1.0;
+            wrongOrderLatched_[i] = false;
+            continue;
+        }
+        if (!available(i)) {
+            if (!wrongOrderLatched_[i]) {
+                wrongOrderLatched_[i] = true;
+                ++progress_[i].wrongOrder;
+                ++wrongOrder_;
+                emit({TaskEvent::Kind::WrongOrder, t, step.id, step.part,
+                      "done before the steps it comes after"});
+            }
+            continue;
+        }
+        if (goalSince_[i] < 0.0) goalSince_[i] = t;
+        const double hold = step.action == StepAction::Remove ? 0.0 : settings_.restSeconds;
+        if (t - goalSince_[i] + 1e-9 < hold) continue;
+        progress_[i].done = true;
+        progress_[i].doneAt = t;
+        emit({TaskEvent::Kind::StepDone, t, step.id, step.part, step.instruction});
+        for (std::size_t j = 0; j < task_.steps.size(); ++j) {
+            if (!progress_[j].done && available(j) && progress_[j].availableAt < 0.0) {
+                progress_[j].availableAt = t;
+            }
+        }
+    }
+    if (stepsDone() == static_cast<int>(task_.steps.size())) {
+        outcome_ = TaskOutcome::Succeeded;
+        completed_ = t;
+        emit({TaskEvent::Kind::Succeeded, t, "", "", task_.title});
+    } else if (t > task_.timeLimit) {
+        outcome_ = TaskOutcome::Failed;
+        emit({TaskEvent::Kind::Failed, t, "", "",
+              "the time limit of " + std::to_string(static_cast<int>(task_.timeLimit)) +
+                  " s ran out with " + std::to_string(stepsDone()) + " of " +
+                  std::to_string(task_.steps.size()) + " steps done"});
+    }
+}
+
+}  // namespace handson

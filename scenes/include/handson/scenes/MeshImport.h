@@ -1,0 +1,24 @@
+#pragma once
+// The user's own parts: STL (binary or ASCII), OBJ and PLY meshes, PCD and PLY point clouds
+// (downsampled, normals estimated, a display mesh reconstructed; PCL does the cloud work).
+// Coordinates are multiplied by `unit` (CAD is often in mm: 0.001). The part is centred on its
+// bounds; its collision shape is the convex hull of its points.
+
+#include <handson/scenes/PartLibrary.h>
+
+#include <string>
+
+namespace handson {
+
+struct MeshImportInfo {
+    std::string format;  ///< "stl", "obj", "ply mesh", "ply cloud", "pcd cloud"
+    std::size_t inputPoints = 0;
+    std::size_t inputTriangles = 0;
+    bool closed = false;  ///< a closed, consistently wound mesh (its volume is exact)
+};
+
+/// Throws SceneError naming the file: missing or unreadable, an unknown extension, no
+/// geometry, non-manifold edges, or an absurd size (bounds under 1 mm or over 20 m).
+PartModel importMesh(const std::string& path, double unit = 1.0, MeshImportInfo* info = nullptr);
+
+}  // namespace handson

@@ -1,0 +1,99 @@
+#include <handson/scenes/MeshImport.h>
+#include <handson/scenes/SceneInstance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+namespace handson {
+namespace {
+
+std::string cacheKey(const PartGeometry& g) {
+    std::ostringstream k;
+    k.precision(17);
+    k << g.type << '|' << g.meshFile << '|' << g.meshUnit;
+    for (const auto& [name, value] : g.params)
+        k << '|' << name << '=' << value;
+    return k.str();
+}
+
+double area(const RenderMesh& m) {
+    double a = 0.0;
+    for (const auto& t : m.triangles) {
+        const Vec3& p = m.vertices[static_cast<std::size_t>(t[0])];
+        a += 0.5 * (m.vertices[static_cast<std::size_t>(t[1])] - p)
+                       .cross(m.vertices[static_cast<std::size_t>(t[2])] - p)
+                       .norm();
+    }
+    return a;
+}
+
+}  // namespace
+
+std::shared_ptr<const PartModel> partModel(const PartGeometry& geometry) {
+    static std::mutex mutex;
+    static std::map<std::string, std::weak_ptr<const PartModel>> cache;
+    const std::string key = cacheKey(geometry);
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (auto hit = cache[key].lock()) return hit;
+    }
+    std::shared_ptr<const PartModel> model =
+        geometry.type == "mesh"
+            ? std::make_shared<const PartModel>(importMesh(geometry.meshFile, geometry.meshUnit))
+            : std::make_shared<const PartModel>(buildLibraryPart(geometry));
+    std::lock_guard<std::mutex> lock(mutex);
+    cache[key] = model;
+    return model;
+}
+
+SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& settings)
+    : scene_(scene) {
+    PhysicsSettings physics;
+    physics.bench = scene.bench;
+    physics.benchHalfExtents = scene.benchSize / 2.0;
+    simulation_ = std::make_unique<Simulation>(settings, physics);
+    auto add = [&](const SceneObject& o) {
+        ScenePart p;
+        p.id = o.id;
+        p.name = o.name;
+        p.model = partModel(o.geometry);
+        p.colour = o.colour;
+        p.fixture = o.fixture;
+        p.mass = o.fixture ? 0.0 : (o.mass ? *o.mass : *o.density * p.model->volume);
+        PartDescription d;
+        d.name = o.id;
+        d.shape = p.model->collision;
+        d.mass = p.mass;
+        d.friction = o.friction;
+        d.pose = o.pose;
+        // samples no farther apart than a particle's radius on parts the hand handles; fixtures
+        // may be large (an engine), so theirs are coarser
+        const double maxSpacing = o.fixture ? 0.012 : 0.004;
+        const double spacing = std::clamp(std::sqrt(area(p.model->mesh) / 60000.0),
+                                          settings.sampleSpacing, maxSpacing);
+        p.simId = simulation_->addPart(d, spacing);
+        parts_.push_back(std::move(p));
+    };
+    for (const SceneObject& o : scene.parts)
+        add(o);
+    for (const SceneObject& o : scene.fixtures)
+        add(o);
+}
+
+std::map<std::string, PartId> SceneInstance::movableParts() const {
+    std::map<std::string, PartId> out;
+    for (const ScenePart& p : parts_)
+        if (!p.fixture) out[p.id] = p.simId;
+    return out;
+}
+
+const ScenePart& SceneInstance::part(const std::string& id) const {
+    for (const ScenePart& p : parts_)
+        if (p.id == id) return p;
+    throw std::out_of_range("no part '" + id + "' in scene " + scene_.name);
+}
+
+}  // namespace handson
