@@ -25,6 +25,7 @@ handson_add_test(core_tests
     core/SkinParticlesTest.cpp
     core/SkinningTest.cpp
     core/SurfaceIndexTest.cpp
+    core/TaskRunnerTest.cpp
   LIBS handson::core)
 
 handson_add_test(devices_tests
