@@ -4,6 +4,7 @@ add_executable(handson-cli
   cli/DevicesCommand.cpp
   cli/RecordCommand.cpp
   cli/ReplayCommand.cpp
+  cli/RunCommand.cpp
   cli/ValidateCommand.cpp
 )
 target_link_libraries(handson-cli PRIVATE handson::devices handson::scenes nlohmann_json::nlohmann_json Qt5::Core)

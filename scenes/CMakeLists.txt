@@ -4,12 +4,15 @@ add_library(handson_scenes
   src/Json.cpp
   src/MeshImport.cpp
   src/PartLibrary.cpp
+  src/Resources.cpp
   src/Scene.cpp
   src/SceneInstance.cpp
+  src/TaskScript.cpp
+  src/Trial.cpp
 )
 add_library(handson::scenes ALIAS handson_scenes)
 target_include_directories(handson_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(handson_scenes PUBLIC handson::core)
+target_link_libraries(handson_scenes PUBLIC handson::core handson::devices)
 # PCL only where it is used (MeshImport.cpp), and only the components it needs
 target_include_directories(handson_scenes SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(handson_scenes PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES}
@@ -17,3 +20,7 @@ target_link_libraries(handson_scenes PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LI
                       ${PCL_SURFACE_LIBRARIES} ${PCL_KDTREE_LIBRARIES})
 target_compile_definitions(handson_scenes PRIVATE ${PCL_DEFINITIONS})
 handson_target_defaults(handson_scenes)
+target_compile_definitions(handson_scenes PRIVATE
+  HANDSON_SOURCE_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/ DESTINATION share/handson
+        FILES_MATCHING PATTERN "*.json")

@@ -15,5 +15,7 @@ int replayCommand(const std::vector<std::string>& args);
 int devicesCommand(const std::vector<std::string>& args);
 int recordCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);
+int runCommand(const std::vector<std::string>& args);
+int scenesCommand(const std::vector<std::string>& args);
 
 }  // namespace handson::cli

@@ -18,6 +18,8 @@ constexpr const char* kUsage =
     "  devices   list the trackers found on USB and whether each source can be used\n"
     "  record    record a live source (Leap Motion, OpenXR, the desktop hand) to a file\n"
     "  validate  check scene and task files, naming the line and field of any mistake\n"
+    "  scenes    list the built-in scenes and their tasks\n"
+    "  run       run one trial of a task headless, from a hand script or a recording\n"
     "\n"
     "Run 'handson-cli <command> --help' for a command's options.\n";
 
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
         if (command == "devices") return handson::cli::devicesCommand(args);
         if (command == "record") return handson::cli::recordCommand(args);
         if (command == "validate") return handson::cli::validateCommand(args);
+        if (command == "scenes") return handson::cli::scenesCommand(args);
+        if (command == "run") return handson::cli::runCommand(args);
         std::fprintf(stderr, "handson-cli: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return handson::cli::kExitUsage;
     } catch (const std::exception& e) {

@@ -8,7 +8,6 @@
 namespace handson {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using Vec2 = Eigen::Vector2d;  // (radius, height) in profiles, (x, z) in plan polygons
 
 // --- meshes ------------------------------------------------------------------------------------

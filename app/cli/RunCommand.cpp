@@ -1,0 +1,233 @@
+// handson-cli run: one trial of a scene's task, headless; handson-cli scenes: what is built in.
+
+#include <handson/devices/Recording.h>
+#include <handson/scenes/Resources.h>
+#include <handson/scenes/TaskScript.h>
+#include <handson/scenes/Trial.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "Commands.h"
+
+namespace handson::cli {
+namespace {
+
+constexpr const char* kRunUsage =
+    "usage: handson-cli run --scene NAME|FILE --task ID --input FILE\n"
+    "                       [--method ours|physics|gesture|controller] [--trainee-seed N] "
+    "[--json]\n"
+    "\n"
+    "Runs one trial headless and reports: success, completion time, steps done and total, drops,\n"
+    "flings, wrong-order attempts, largest penetration (mm), the simulation's time per frame\n"
+    "(median and 99th percentile, ms) and frames.\n"
+    "\n"
+    "  --scene      a built-in scene ('handson-cli scenes' lists them) or a scene file\n"
+    "  --task       the task's id\n"
+    "  --input      a hand script (.json, e.g. resources/scripts/SCENE-TASK.json) or a recording\n"
+    "               (HandsOn .jsonl, Leap v6 .jsonl, leapjs-playback .json.lz); 'reference' takes\n"
+    "               the task's own reference script\n"
+    "  --method     how the hand takes hold of parts (default ours)\n"
+    "  --trainee-seed N  a synthetic trainee: the script slower or faster, wandering, with tremor\n"
+    "  --json       print exactly one JSON object\n"
+    "\n"
+    "exit status: 0 the trial ran (whatever its outcome), 1 bad scene, task or input, 2 bad "
+    "options\n";
+
+constexpr const char* kScenesUsage =
+    "usage: handson-cli scenes [--json]\n\nLists the built-in scenes and their tasks with ids.\n";
+
+bool isScript(const std::string& path) {
+    const auto ends = [&](const char* s) {
+        const std::string suffix(s);
+        return path.size() >= suffix.size() &&
+               path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    return ends(".json") && !ends(".meta.json");
+}
+
+}  // namespace
+
+int scenesCommand(const std::vector<std::string>& args) {
+    bool json = false;
+    for (const std::string& a : args) {
+        if (a == "--help" || a == "-h") {
+            std::fputs(kScenesUsage, stdout);
+            return kExitOk;
+        }
+        if (a == "--json") {
+            json = true;
+        } else {
+            std::fprintf(stderr, "handson-cli scenes: unknown option '%s'\n", a.c_str());
+            return kExitUsage;
+        }
+    }
+    nlohmann::json out = nlohmann::json::array();
+    for (const std::string& name : builtInScenes()) {
+        SceneDescription s;
+        try {
+            s = findScene(name);
+        } catch (const SceneError& e) {
+            std::fprintf(stderr, "handson-cli scenes: %s\n", e.what());
+            return kExitInputError;
+        }
+        nlohmann::json tasks = nlohmann::json::array();
+        if (!json)
+            std::printf("%s  %s (%zu parts)\n", s.name.c_str(), s.title.c_str(), s.parts.size());
+        for (const Task& t : s.tasks) {
+            tasks.push_back({{"id", t.id},
+                             {"title", t.title},
+                             {"steps", t.steps.size()},
+                             {"time_limit_s", t.timeLimit},
+                             {"reference_script", referenceScript(s.name, t.id)}});
+            if (!json) {
+                std::printf("  task %-22s %s (%zu steps, %.0f s)\n", t.id.c_str(), t.title.c_str(),
+                            t.steps.size(), t.timeLimit);
+            }
+        }
+        out.push_back({{"name", s.name}, {"title", s.title}, {"file", s.file}, {"tasks", tasks}});
+    }
+    if (json) std::cout << out.dump(2) << std::endl;
+    return kExitOk;
+}
+
+int runCommand(const std::vector<std::string>& args) {
+    std::string sceneName, taskId, input, methodText = "ours";
+    std::optional<unsigned> seed;
+    bool json = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        const bool value = i + 1 < args.size();
+        if (a == "--help" || a == "-h") {
+            std::fputs(kRunUsage, stdout);
+            return kExitOk;
+        } else if (a == "--json") {
+            json = true;
+        } else if (a == "--scene" && value) {
+            sceneName = args[++i];
+        } else if (a == "--task" && value) {
+            taskId = args[++i];
+        } else if (a == "--input" && value) {
+            input = args[++i];
+        } else if (a == "--method" && value) {
+            methodText = args[++i];
+        } else if (a == "--trainee-seed" && value) {
+            char* end = nullptr;
+            const long n = std::strtol(args[i + 1].c_str(), &end, 10);
+            if (*end != '\0' || n < 0) {
+                std::fprintf(stderr, "handson-cli run: --trainee-seed needs a whole number >= 0\n");
+                return kExitUsage;
+            }
+            seed = static_cast<unsigned>(n);
+            ++i;
+        } else {
+            std::fprintf(stderr, "handson-cli run: unknown option or missing value '%s'\n\n%s",
+                         a.c_str(), kRunUsage);
+            return kExitUsage;
+        }
+    }
+    if (sceneName.empty() || taskId.empty() || input.empty()) {
+        std::fprintf(stderr, "handson-cli run: --scene, --task and --input are required\n\n%s",
+                     kRunUsage);
+        return kExitUsage;
+    }
+    InteractionMethod method;
+    try {
+        method = methodFromName(methodText);
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "handson-cli run: %s\n", e.what());
+        return kExitUsage;
+    }
+    try {
+        const SceneDescription scene = findScene(sceneName);
+        if (!scene.task(taskId)) {
+            std::string known;
+            for (const Task& t : scene.tasks)
+                known += (known.empty() ? "" : ", ") + t.id;
+            std::fprintf(stderr, "handson-cli run: scene %s has no task '%s' (it has: %s)\n",
+                         scene.name.c_str(), taskId.c_str(), known.c_str());
+            return kExitInputError;
+        }
+        if (input == "reference") {
+            input = referenceScript(scene.name, taskId);
+            if (input.empty()) {
+                std::fprintf(stderr, "handson-cli run: task %s has no reference script\n",
+                             taskId.c_str());
+                return kExitInputError;
+            }
+        }
+        TrialInput trial;
+        if (isScript(input)) {
+            const TaskScriptFile script = loadTaskScript(input);
+            CompiledScript compiled = compileTaskScript(script, scene, method);
+            if (seed) compiled = syntheticTrainee(compiled, *seed);
+            trial.frames = scriptMotionFrames(compiled);
+            trial.controllers = scriptControllerFrames(compiled, trial.frames);
+            trial.description =
+                "hand script " + input + (seed ? ", trainee " + std::to_string(*seed) : "");
+        } else {
+            auto source = openRecording(input);
+            trial.frames = readAllFrames(*source);
+            trial.description = source->description();
+            if (seed) {
+                std::fprintf(
+                    stderr,
+                    "handson-cli run: --trainee-seed varies hand scripts, not recordings\n");
+                return kExitUsage;
+            }
+        }
+        const TrialReport r = runTrial(scene, taskId, trial, method);
+        if (json) {
+            const nlohmann::json out{
+                {"success", r.success},
+                {"completion_time_s",
+                 r.success ? nlohmann::json(r.completionTime) : nlohmann::json(nullptr)},
+                {"steps_completed", r.stepsCompleted},
+                {"steps_total", r.stepsTotal},
+                {"drops", r.drops},
+                {"flings", r.flings},
+                {"wrong_order", r.wrongOrder},
+                {"max_penetration_mm", r.maxPenetrationMm},
+                {"sim_step_ms_p50", r.stepMsP50},
+                {"sim_step_ms_p99", r.stepMsP99},
+                {"frames", r.frames}};
+            std::cout << out.dump(2) << std::endl;
+        } else {
+            std::printf("trial: scene %s, task %s, method %s\n  input: %s\n", r.scene.c_str(),
+                        r.task.c_str(), r.method.c_str(), r.input.c_str());
+            std::printf("  outcome          %s\n",
+                        r.success
+                            ? "success"
+                            : (r.outcome == TaskOutcome::Failed ? "failed: time limit"
+                                                                : "not finished: the input ended"));
+            if (r.success) std::printf("  completion time  %.2f s\n", r.completionTime);
+            std::printf("  steps            %d of %d\n", r.stepsCompleted, r.stepsTotal);
+            std::printf("  drops, flings    %ld, %ld\n", r.drops, r.flings);
+            std::printf("  wrong order      %d\n", r.wrongOrder);
+            std::printf("  max penetration  %.1f mm\n", r.maxPenetrationMm);
+            std::printf("  sim step         %.2f ms median, %.2f ms 99th percentile per frame\n",
+                        r.stepMsP50, r.stepMsP99);
+            std::printf("  frames           %ld\n", r.frames);
+            for (const TaskEvent& e : r.events) {
+                if (e.kind == TaskEvent::Kind::Grasp || e.kind == TaskEvent::Kind::Release)
+                    continue;
+                std::printf("  %7.2f s  %-11s %s%s%s\n", e.time,
+                            std::string(taskEventName(e.kind)).c_str(), e.step.c_str(),
+                            e.step.empty() ? "" : ": ", e.detail.c_str());
+            }
+        }
+        return kExitOk;
+    } catch (const SceneError& e) {
+        std::fprintf(stderr, "handson-cli run: %s\n", e.what());
+    } catch (const RecordingError& e) {
+        std::fprintf(stderr, "handson-cli run: %s\n", e.what());
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "handson-cli run: %s\n", e.what());
+    }
+    return kExitInputError;
+}
+
+}  // namespace handson::cli

@@ -1,0 +1,92 @@
+#pragma once
+// Hand scripts for tasks (docs/scene-format.md): keyframes (palm pose, grip, pinch) and
+// object-relative actions (reach a part, grasp it, carry it to a target, turn it, release, wait)
+// compiled against a scene into the motion of one hand. Every built-in task ships a reference
+// script that completes it. A synthetic trainee turns a script into a seeded, human-like
+// variation: slower or faster, a path that wanders, and tremor with the amplitude and spectrum
+// measured from the real Leap recordings.
+
+#include <handson/core/HandSettings.h>
+#include <handson/core/Simulation.h>
+#include <handson/scenes/Scene.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace handson {
+
+struct ScriptAction {
+    enum class Kind { Wait, Reach, Grasp, Carry, Turn, Release, Pose };
+    Kind kind = Kind::Wait;
+    std::string part;    ///< Reach
+    std::string target;  ///< Carry
+    std::optional<double> seconds;
+    double degrees = 0.0;            ///< Turn, about the vertical
+    Pose palm;                       ///< Pose
+    double grip = 0.0, pinch = 0.0;  ///< Pose
+    int line = 0;
+};
+
+struct TaskScriptFile {
+    std::string file;
+    std::string scene;  ///< the scene it is written for
+    std::string task;   ///< the task it completes (may be empty)
+    Side side = Side::Right;
+    double rate = 90.0;  ///< Hz of the frames it gives
+    Vec3 start{0.0, 0.22, 0.18};
+    std::vector<ScriptAction> actions;
+};
+
+/// Reads and checks a hand script. Throws SceneError with file, line, column and field.
+TaskScriptFile loadTaskScript(const std::string& path);
+TaskScriptFile parseTaskScript(const std::string& text, const std::string& file);
+
+/// One key of the compiled motion.
+struct MotionKey {
+    double time = 0.0;
+    Pose palm;
+    double grip = 0.0, pinch = 0.0;
+    bool holding = false;  ///< a part is held from this key to the next (the trigger, for wands)
+    bool travel = false;   ///< the segment to this key is a free move (it may wander)
+};
+
+struct CompiledScript {
+    Side side = Side::Right;
+    double rate = 90.0;
+    std::vector<MotionKey> keys;
+    double tremorScale = 0.0;  ///< 0: none; 1: the measured tremor
+    unsigned seed = 0;
+    double duration() const { return keys.empty() ? 0.0 : keys.back().time; }
+};
+
+/// Compiles the actions against `scene` (part poses, targets, part shapes). Gesture binding
+/// closes the pinch fully where the others pinch to the part's width. Throws SceneError at the
+/// action that cannot be done (an unknown part, a part too wide to pinch, carry without grasp).
+CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescription& scene,
+                                 InteractionMethod method = InteractionMethod::Ours);
+
+/// Tremor measured from the real recordings: per-axis RMS of the palm's high-passed motion (m)
+/// and its spectral centroid (Hz). See docs/scene-format.md for the figures.
+struct TremorProfile {
+    Vec3 rms = Vec3::Zero();
+    double centroidHz = 0.0;
+};
+/// The profile of a stream of frames (one side), resampled at 100 Hz and high-passed (the
+/// residual from a 0.25 s moving average).
+TremorProfile measureTremor(const std::vector<HandFrame>& frames, Side side);
+/// What the synthetic trainee uses: the steadiest real recording (pinch-57fps).
+TremorProfile defaultTremor();
+
+/// A synthetic trainee of `seed`: the same script slower or faster (a personal pace and a
+/// per-move jitter), with wandering free moves and tremor. Deterministic for a seed.
+CompiledScript syntheticTrainee(const CompiledScript& reference, unsigned seed);
+
+/// The frames of a compiled script (with its tremor), and the wand states that go with them
+/// (a controller held in the hand, its trigger pulled while a part is held).
+std::vector<HandFrame> scriptMotionFrames(
+    const CompiledScript& script, const HandDimensions& dims = HandDimensions::defaultAdult());
+std::vector<ControllerFrame> scriptControllerFrames(const CompiledScript& script,
+                                                    const std::vector<HandFrame>& frames);
+
+}  // namespace handson
