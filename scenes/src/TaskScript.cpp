@@ -101,6 +101,16 @@ Pose palmDown(const Vec3& at, double yaw = 0.0) {
     return p;
 }
 
+// Thumb and index tips together: where the grip point is when the pinch is closed.
+PinchGrip fullPinch(const HandDimensions& dims, Side side) {
+    const TrackedHand h = poseHand(dims, side, HandPose::fromGrip(Pose{}, 0.0, 1.0));
+    PinchGrip g;
+    g.pinch = 1.0;
+    g.centre = 0.5 * (h.joint(0, kTip) + h.joint(1, kTip));
+    g.axis = (h.joint(1, kTip) - h.joint(0, kTip)).normalized();
+    return g;
+}
+
 double travelTime(const Vec3& a, const Vec3& b, const std::optional<double>& given) {
     if (given) return *given;
     return std::max(0.6, 1.5 * (b - a).norm() / kTravelSpeed);  // eased: the peak is 1.5x the mean
@@ -216,8 +226,14 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 Vec3 centre = b.center();
                 centre.y() =
                     std::max(b.max().y() - std::min(0.02, 0.5 * size.y()), b.min().y() + 0.003);
+                if (method == InteractionMethod::Gesture) {
+                    // the gesture grab: the pinch closes just over the part, within the grab's
+                    // reach, never squeezing it (a squeezing pinch pushes it away before it binds)
+                    closed = fullPinch(dims, script.side);
+                    open.pinch = 0.0;
+                    centre = Vec3(b.center().x(), b.max().y() + 0.015, b.center().z());
+                }
                 graspPalm = palmForGrip(closed, centre, acrossX ? Vec3::UnitX() : Vec3::UnitZ());
-                if (method == InteractionMethod::Gesture) closed.pinch = 1.0;
                 Pose above = graspPalm;
                 above.position.y() += kHover;
                 key(travelTime(now.palm.position, above.position, a.seconds), above, 0.0,
@@ -274,12 +290,13 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             }
             case ScriptAction::Kind::Release: {
                 if (held.empty()) fail(a, "release: the hand holds nothing");
-                key(a.seconds.value_or(0.4), now.palm, 0.0, open.pinch);
+                key(a.seconds.value_or(0.4), now.palm, 0.0,
+                    (method == InteractionMethod::Gesture ? 0.0 : open.pinch));
                 now.holding = false;
                 out.keys.back().holding = false;
                 Pose up = now.palm;
                 up.position.y() += 0.12;
-                key(0.6, up, 0.0, open.pinch);
+                key(0.6, up, 0.0, (method == InteractionMethod::Gesture ? 0.0 : open.pinch));
                 key(0.3, up, 0.0, 0.0);
                 held.clear();
                 reached.clear();
@@ -437,6 +454,7 @@ std::vector<ControllerFrame> scriptControllerFrames(const CompiledScript& script
                                                     const std::vector<HandFrame>& frames) {
     std::vector<ControllerFrame> out;
     out.reserve(frames.size());
+    const Vec3 wandTip = pinchGripFor(HandDimensions::defaultAdult(), script.side, 0.04).centre;
     std::size_t k = 0;
     for (const HandFrame& f : frames) {
         while (k + 1 < script.keys.size() && script.keys[k + 1].time <= f.timestamp)
@@ -444,8 +462,9 @@ std::vector<ControllerFrame> scriptControllerFrames(const CompiledScript& script
         ControllerFrame c;
         if (const auto& hand = f.hand(script.side)) {
             ControllerState s;
-            // the wand's tip between thumb and index, pointing where the fingers point
-            s.pose.position = 0.5 * (hand->joint(0, kTip) + hand->joint(1, kTip));
+            // the wand held in the hand: its tip a fixed point under the palm (where a pinch of
+            // a few centimetres would be), pointing where the fingers point
+            s.pose.position = hand->palm.position + hand->palm.rotation * wandTip;
             s.pose.rotation = hand->palm.rotation * Quat(Eigen::AngleAxisd(kPi, Vec3::UnitY()));
             s.trigger = script.keys[k].holding ? 1.0 : 0.0;
             c.controllers[static_cast<std::size_t>(sideIndex(script.side))] = s;
