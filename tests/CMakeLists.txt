@@ -81,4 +81,9 @@ handson_add_test(scenes_tests
     scenes/MeshImportTest.cpp
     scenes/PartLibraryTest.cpp
     scenes/SceneFileTest.cpp
+    scenes/TaskScriptTest.cpp
+  LIBS handson::scenes)
+
+handson_add_test(builtin_scenes_tests
+  SOURCES scenes/BuiltInScenesTest.cpp
   LIBS handson::scenes)

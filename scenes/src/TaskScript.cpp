@@ -24,6 +24,7 @@ ScriptAction action(const Reader& r, const JsonValue& v, const std::string& fiel
     const std::string kind = r.string(r.require(v, "do", field), field + ".do");
     ScriptAction a;
     a.line = v.line;
+    a.column = v.column;
     auto seconds = [&]() {
         if (const JsonValue* s = v.find("seconds"))
             a.seconds = r.positive(*s, field + ".seconds", "s");
@@ -147,6 +148,7 @@ TaskScriptFile parseTaskScript(const std::string& text, const std::string& file)
         r.fail(actions, "actions", "expected a non-empty list");
     for (std::size_t i = 0; i < actions.array.size(); ++i) {
         s.actions.push_back(action(r, actions.array[i], "actions[" + std::to_string(i) + "]"));
+        s.actions.back().index = static_cast<int>(i);
     }
     return s;
 }
@@ -167,7 +169,8 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
     const HandDimensions dims = HandDimensions::defaultAdult();
     const double mirror = script.side == Side::Left ? -1.0 : 1.0;
     auto fail = [&](const ScriptAction& a, const std::string& what) {
-        throw SceneError(script.file, a.line, 1, "", what);
+        throw SceneError(script.file, a.line, a.column, "actions[" + std::to_string(a.index) + "]",
+                         what);
     };
     // what the script believes: where each part is
     std::map<std::string, Pose> parts;

@@ -26,6 +26,8 @@ struct ScriptAction {
     Pose palm;                       ///< Pose
     double grip = 0.0, pinch = 0.0;  ///< Pose
     int line = 0;
+    int column = 0;
+    int index = 0;  ///< its place in the list, for messages
 };
 
 struct TaskScriptFile {

@@ -1,0 +1,133 @@
+// The built-in scenes and their reference scripts: everything loads, every task completes with
+// `ours`, and synthetic trainees succeed in at least 90% of their trials.
+
+#include <handson/scenes/Resources.h>
+#include <handson/scenes/SceneInstance.h>
+#include <handson/scenes/TaskScript.h>
+#include <handson/scenes/Trial.h>
+
+#include <gtest/gtest.h>
+
+namespace handson {
+namespace {
+
+struct TaskRef {
+    std::string scene, task;
+};
+
+std::vector<TaskRef> builtInTasks() {
+    std::vector<TaskRef> out;
+    for (const std::string& name : builtInScenes()) {
+        const SceneDescription s = findScene(name);
+        for (const Task& t : s.tasks)
+            out.push_back({name, t.id});
+    }
+    return out;
+}
+
+TrialReport trial(const TaskRef& ref, InteractionMethod method, std::optional<unsigned> seed = {}) {
+    const SceneDescription scene = findScene(ref.scene);
+    const std::string path = referenceScript(ref.scene, ref.task);
+    if (path.empty()) ADD_FAILURE() << ref.scene << "/" << ref.task << " has no reference script";
+    CompiledScript c = compileTaskScript(loadTaskScript(path), scene, method);
+    if (seed) c = syntheticTrainee(c, *seed);
+    TrialInput input;
+    input.frames = scriptMotionFrames(c);
+    input.controllers = scriptControllerFrames(c, input.frames);
+    return runTrial(scene, ref.task, input, method);
+}
+
+TEST(BuiltInScenes, ThereAreTheThreeScenesAndEveryOneLoadsAndBuilds) {
+    const auto names = builtInScenes();
+    for (const char* expected : {"workbench", "a320-engine", "race-car"}) {
+        EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+    }
+    for (const std::string& name : names) {
+        SCOPED_TRACE(name);
+        const SceneDescription s = findScene(name);
+        EXPECT_FALSE(s.tasks.empty());
+        SceneInstance instance(s);
+        EXPECT_EQ(instance.parts().size(), s.parts.size() + s.fixtures.size());
+        for (const ScenePart& p : instance.parts()) {
+            if (!p.fixture) {
+                EXPECT_GT(p.mass, 0.0) << p.id;
+            }
+        }
+        for (const Task& t : s.tasks) {
+            const std::string script = referenceScript(name, t.id);
+            ASSERT_FALSE(script.empty()) << t.id << " has no reference script";
+            const TaskScriptFile f = loadTaskScript(script);
+            EXPECT_EQ(f.scene, name);
+            EXPECT_EQ(f.task, t.id);
+            EXPECT_NO_THROW(compileTaskScript(f, s));
+        }
+    }
+}
+
+class EveryTask : public ::testing::TestWithParam<TaskRef> {};
+
+TEST_P(EveryTask, TheReferenceScriptCompletesItWithOursWithoutADropOrAFling) {
+    const TrialReport r = trial(GetParam(), InteractionMethod::Ours);
+    EXPECT_TRUE(r.success) << r.stepsCompleted << " of " << r.stepsTotal << " steps";
+    EXPECT_EQ(r.drops, 0);
+    EXPECT_EQ(r.flings, 0);
+    EXPECT_EQ(r.wrongOrder, 0);
+    EXPECT_LT(r.maxPenetrationMm, 15.0);
+}
+
+TEST_P(EveryTask, TwentySyntheticTraineesSucceedAtLeastNineTimesInTen) {
+    int successes = 0;
+    std::string failed;
+    for (unsigned seed = 0; seed < 20; ++seed) {
+        const TrialReport r = trial(GetParam(), InteractionMethod::Ours, seed);
+        if (r.success) {
+            ++successes;
+        } else {
+            failed += " " + std::to_string(seed);
+        }
+    }
+    EXPECT_GE(successes, 18) << "failed seeds:" << failed;
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltInScenes, EveryTask, ::testing::ValuesIn(builtInTasks()),
+                         [](const auto& p) {
+                             std::string n = p.param.scene + "_" + p.param.task;
+                             for (char& c : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return n;
+                         });
+
+TEST(BuiltInScenes, GestureAndControllerCompleteTheWorkbenchTaskToo) {
+    for (InteractionMethod m : {InteractionMethod::Gesture, InteractionMethod::Controller}) {
+        SCOPED_TRACE(std::string(methodName(m)));
+        const TrialReport r = trial({"workbench", "place-all"}, m);
+        EXPECT_TRUE(r.success) << r.stepsCompleted << " of " << r.stepsTotal;
+    }
+}
+
+TEST(BuiltInScenes, TheTraineesDifferFromOneAnotherAndRepeatExactly) {
+    const SceneDescription scene = findScene("workbench");
+    const CompiledScript ref =
+        compileTaskScript(loadTaskScript(referenceScript("workbench", "place-all")), scene);
+    const CompiledScript a = syntheticTrainee(ref, 1), b = syntheticTrainee(ref, 2);
+    EXPECT_NE(a.duration(), b.duration());
+    EXPECT_NE(a.duration(), ref.duration());
+    const auto fa = scriptMotionFrames(a), fa2 = scriptMotionFrames(syntheticTrainee(ref, 1));
+    ASSERT_EQ(fa.size(), fa2.size());
+    EXPECT_EQ(fa.back().right->palm.position, fa2.back().right->palm.position) << "bit for bit";
+    // the tremor that was added is the measured one
+    CompiledScript still = ref;
+    still.keys.resize(2);  // the hand holds still at its start
+    still.keys[1].time = 3.0;
+    still.keys[1].palm = still.keys[0].palm;
+    still.tremorScale = 1.0;
+    const TremorProfile measured = measureTremor(scriptMotionFrames(still), Side::Right);
+    const TremorProfile expected = defaultTremor();
+    for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_NEAR(measured.rms[axis], expected.rms[axis], 0.35 * expected.rms[axis]) << axis;
+    }
+    EXPECT_NEAR(measured.centroidHz, expected.centroidHz, 2.0);
+}
+
+}  // namespace
+}  // namespace handson
