@@ -30,6 +30,7 @@ TaskRunner::TaskRunner(Task task, const std::vector<Target>& targets,
     }
     progress_.resize(task_.steps.size());
     goalSince_.assign(task_.steps.size(), -1.0);
+    goalPose_.assign(task_.steps.size(), Pose{});
     wrongOrderLatched_.assign(task_.steps.size(), false);
     for (const auto& [name, id] : parts_) {
         start_[id] = sim.physics().pose(id).position;
@@ -37,8 +38,16 @@ TaskRunner::TaskRunner(Task task, const std::vector<Target>& targets,
     }
     startTime_ = sim.time();
     startDrops_ = sim.metrics().drops;
-    for (std::size_t i = 0; i < task_.steps.size(); ++i)
+    for (std::size_t i = 0; i < task_.steps.size(); ++i) {
         progress_[i].availableAt = available(i) ? 0.0 : -1.0;
+        // a part that starts where a later step wants it (a bolt still in its hole) has made no
+        // wrong-order attempt: only arriving there does
+        const TaskStep& s = task_.steps[i];
+        if (s.action == StepAction::Place) {
+            wrongOrderLatched_[i] =
+                inTolerance(sim.physics().pose(parts_.at(s.part)), targets_.at(s.target));
+        }
+    }
 }
 
 bool TaskRunner::inTolerance(const Pose& part, const Target& target) {
@@ -117,14 +126,17 @@ void TaskRunner::update(Simulation& sim) {
         const GraspState state = sim.status(id).state;
         const bool released = state != GraspState::Grasped && state != GraspState::Bound;
         bool goal = false;
+        bool there = false;  // at the goal, held or not, moving or not
         if (step.action == StepAction::Remove) {
             goal = (pose.position - start_[id]).norm() > step.removeDistance;
+            there = goal;
         } else {
             const Target& target = targets_.at(step.target);
-            const bool atRest =
-                sim.physics().linearVelocity(id).norm() < settings_.restSpeed &&
-                sim.physics().angularVelocity(id).norm() < settings_.restAngularSpeed;
+            // at rest: slow, and (below) staying put for restSeconds; a part that only trembles
+            // in place (contact jitter) is at rest too
+            const bool atRest = sim.physics().linearVelocity(id).norm() < settings_.restSpeed;
             const bool in = inTolerance(pose, target);
+            there = in || locked_[id];
             if (in && released && target.snap && !locked_[id] && available(i)) {
                 sim.physics().lock(id, target.pose);  // slides into the exact pose and stays
                 locked_[id] = true;
@@ -132,9 +144,9 @@ void TaskRunner::update(Simulation& sim) {
             }
             goal = (in || locked_[id]) && released && (atRest || locked_[id]);
         }
+        if (!there) wrongOrderLatched_[i] = false;  // it left: arriving again is a new attempt
         if (!goal) {
             goalSince_[i] = -1.0;
-            wrongOrderLatched_[i] = false;
             continue;
         }
         if (!available(i)) {
@@ -147,7 +159,15 @@ void TaskRunner::update(Simulation& sim) {
             }
             continue;
         }
-        if (goalSince_[i] < 0.0) goalSince_[i] = t;
+        if (goalSince_[i] >= 0.0 &&
+            ((pose.position - goalPose_[i].position).norm() > settings_.restDrift ||
+             pose.rotation.angularDistance(goalPose_[i].rotation) > settings_.restTurn)) {
+            goalSince_[i] = -1.0;  // it moved on: wait again
+        }
+        if (goalSince_[i] < 0.0) {
+            goalSince_[i] = t;
+            goalPose_[i] = pose;
+        }
         const double hold = step.action == StepAction::Remove ? 0.0 : settings_.restSeconds;
         if (t - goalSince_[i] + 1e-9 < hold) continue;
         progress_[i].done = true;

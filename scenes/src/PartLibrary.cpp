@@ -439,7 +439,46 @@ PartModel build(const PartGeometry& g) {
             {0, 0},           {r * 0.6, 0},    {r * 0.6, 0.05 * l}, {r, 0.05 * l}, {r, 0.45 * l},
             {hexR, 0.45 * l}, {hexR, 0.6 * l}, {r * 0.9, 0.6 * l},  {r * 0.8, l},  {0, l}};
         RenderMesh m = revolve(loop, 24);
-        return centred(m, hullOf(m.vertices));
+        // the thread as a cylinder (it goes into a port)
+        CompoundShape c;
+        Pose thread;
+        thread.position = Vec3(0, 0.225 * l, 0);
+        c.children.emplace_back(thread, shapeOf(PartShape{CylinderShape{r, 0.225 * l}}));
+        // the hex and the ceramic top as hulls of their own (one hull would be a cone)
+        std::vector<Vec3> hexPart, top;
+        for (const Vec3& v : m.vertices) {
+            if (v.y() >= 0.45 * l - 1e-9 && v.y() <= 0.6 * l + 1e-9) hexPart.push_back(v);
+            if (v.y() >= 0.6 * l - 1e-9) top.push_back(v);
+        }
+        c.children.emplace_back(Pose{}, hullOf(hexPart));
+        c.children.emplace_back(Pose{}, hullOf(top));
+        return centred(m, shapeOf(PartShape{std::move(c)}));
+    }
+    if (t == "lug_plate") {
+        // a plate with a row of square holes along x (bolts stand in them)
+        const double l = param(g, "length"), w = param(g, "width"), th = param(g, "thickness");
+        const int holes = static_cast<int>(param(g, "holes"));
+        const double hole = 2 * param(g, "hole_radius");
+        RenderMesh m;
+        CompoundShape c;
+        auto add = [&](const Vec3& half, const Vec3& at) {
+            m.append(boxMesh(half), Transform(Eigen::Translation3d(at)));
+            Pose p;
+            p.position = at;
+            c.children.emplace_back(p, shapeOf(PartShape{BoxShape{half}}));
+        };
+        const double strip = (w - hole) / 2;
+        add(Vec3(l / 2, th / 2, strip / 2), Vec3(0, 0, -(hole + strip) / 2));
+        add(Vec3(l / 2, th / 2, strip / 2), Vec3(0, 0, (hole + strip) / 2));
+        const double pitch = l / holes;
+        for (int k = 0; k <= holes; ++k) {
+            // the bars between the holes (and at both ends)
+            const double x0 = k == 0 ? -l / 2 : -l / 2 + (k - 0.5) * pitch + hole / 2;
+            const double x1 = k == holes ? l / 2 : -l / 2 + (k + 0.5) * pitch - hole / 2;
+            if (x1 - x0 > 1e-6)
+                add(Vec3((x1 - x0) / 2, th / 2, hole / 2), Vec3((x0 + x1) / 2, 0, 0));
+        }
+        return centred(m, shapeOf(PartShape{std::move(c)}));
     }
     if (t == "steering_wheel") {
         const double R = param(g, "radius"), gr = param(g, "grip_radius");
@@ -582,6 +621,13 @@ const std::vector<ShapeType>& partLibrary() {
          {{"length", 0.12, "m"},
           {"radius", 0.007, "m, of the thread"},
           {"hex_width", 0.022, "m, across flats"}}},
+        {"lug_plate",
+         "a plate with a row of square holes for bolts (holes along x, centred)",
+         {{"length", 0.12, "m, along x"},
+          {"width", 0.04, "m"},
+          {"thickness", 0.02, "m"},
+          {"holes", 2, "count", true},
+          {"hole_radius", 0.005, "m, half the hole's side"}}},
         {"steering_wheel",
          "a steering wheel with three spokes",
          {{"radius", 0.14, "m, to the rim's centre"},
@@ -663,6 +709,15 @@ std::optional<std::pair<std::string, std::string>> checkGeometry(const PartGeome
     if (t == "igniter_plug" && p("radius") * 2 >= p("hex_width")) {
         return std::make_pair(std::string("radius"),
                               std::string("must be less than half the hex width"));
+    }
+    if (t == "lug_plate") {
+        if (p("hole_radius") * 2 >= p("width")) {
+            return std::make_pair(std::string("hole_radius"),
+                                  std::string("leaves no plate beside the holes"));
+        }
+        if (p("hole_radius") * 2 * p("holes") >= p("length")) {
+            return std::make_pair(std::string("holes"), std::string("do not fit along the length"));
+        }
     }
     if (t == "steering_wheel") {
         if (p("hub_radius") + p("grip_radius") >= p("radius")) {

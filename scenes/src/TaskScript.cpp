@@ -34,10 +34,25 @@ ScriptAction action(const Reader& r, const JsonValue& v, const std::string& fiel
         a.kind = ScriptAction::Kind::Wait;
         a.seconds = r.positive(r.require(v, "seconds", field), field + ".seconds", "s");
     } else if (kind == "reach") {
-        r.onlyKeys(v, field, {"do", "part", "seconds"});
+        r.onlyKeys(v, field, {"do", "part", "seconds", "depth_mm", "grip"});
         a.kind = ScriptAction::Kind::Reach;
         a.part = r.id(r.require(v, "part", field), field + ".part");
         seconds();
+        if (const JsonValue* d = v.find("depth_mm"))
+            a.depth = r.positive(*d, field + ".depth_mm", "mm") * 1e-3;
+        if (const JsonValue* g = v.find("grip")) {
+            const std::string gf = field + ".grip";
+            r.object(*g, gf);
+            r.onlyKeys(*g, gf, {"at", "width_mm", "across"});
+            a.gripAt = r.vec3(r.require(*g, "at", gf), gf + ".at", "m, in the part's frame");
+            a.gripWidth = r.positive(r.require(*g, "width_mm", gf), gf + ".width_mm", "mm") * 1e-3;
+            if (const JsonValue* x = g->find("across")) {
+                const std::string axis = r.string(*x, gf + ".across");
+                if (axis != "x" && axis != "z")
+                    r.fail(*x, gf + ".across", "expected \"x\" or \"z\"");
+                a.across = axis[0];
+            }
+        }
     } else if (kind == "grasp") {
         r.onlyKeys(v, field, {"do", "seconds"});
         a.kind = ScriptAction::Kind::Grasp;
@@ -214,9 +229,9 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 const auto model = partModel(part->geometry);
                 const Eigen::AlignedBox3d b = worldBounds(*model->collision, parts[a.part]);
                 const Vec3 size = b.sizes();
-                // pinch across the narrower horizontal extent
-                const bool acrossX = size.x() <= size.z();
-                const double width = acrossX ? size.x() : size.z();
+                // pinch across the narrower horizontal extent, unless the script says where
+                bool acrossX = a.across ? *a.across == 'x' : size.x() <= size.z();
+                const double width = a.gripWidth ? *a.gripWidth : (acrossX ? size.x() : size.z());
                 closed = pinchGripFor(dims, script.side, width, 0.002);
                 open = pinchGripFor(dims, script.side, width + 0.03, 0.0);
                 if (!closed.fits) {
@@ -225,10 +240,11 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                       << " mm across, wider than the hand's pinch";
                     fail(a, s.str());
                 }
-                if (!open.fits) open = pinchGripFor(dims, script.side, width + 0.005, 0.0);
+                if (!open.fits) open.pinch = 0.0;  // as wide as the hand opens
                 Vec3 centre = b.center();
-                centre.y() =
-                    std::max(b.max().y() - std::min(0.02, 0.5 * size.y()), b.min().y() + 0.003);
+                const double depth = a.depth ? *a.depth : std::min(0.02, 0.5 * size.y());
+                centre.y() = std::max(b.max().y() - depth, b.min().y() + 0.003);
+                if (a.gripAt) centre = parts[a.part].position + parts[a.part].rotation * *a.gripAt;
                 if (method == InteractionMethod::Gesture) {
                     // the gesture grab: the pinch closes just over the part, within the grab's
                     // reach, never squeezing it (a squeezing pinch pushes it away before it binds)

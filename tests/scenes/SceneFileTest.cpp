@@ -109,7 +109,7 @@ TEST(SceneFile, EveryKindOfMistakeHasItsOwnMessageAndLocation) {
          "scene.json:10:38: parts[1].shape.type: unknown shape \"hex_screw\"; known: box, "
          "sphere, cylinder, capsule, cone, torus, tube, hex_bolt, hex_nut, washer, gear, "
          "l_bracket, wheel, brake_disc, fan_disc, cowl_panel, piston, brake_caliper, "
-         "oil_filter_cover, igniter_plug, steering_wheel, rear_wing, mesh"},
+         "oil_filter_cover, igniter_plug, lug_plate, steering_wheel, rear_wing, mesh"},
         {"negative mass", replaced(s, "\"mass\": 0.1", "\"mass\": -0.1"),
          "scene.json:9:14: parts[0].mass: expected a positive number (kg), got -0.1"},
         {"zero mass", replaced(s, "\"mass\": 0.1", "\"mass\": 0"),

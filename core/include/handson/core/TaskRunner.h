@@ -34,9 +34,10 @@ struct StepProgress {
 };
 
 struct TaskSettings {
-    double restSpeed = 0.03;        ///< m/s: a part slower than this is at rest
-    double restAngularSpeed = 0.5;  ///< rad/s
-    double restSeconds = 0.1;       ///< at rest (and in place, released) this long
+    double restSpeed = 0.05;   ///< m/s: a part slower than this may be at rest
+    double restDrift = 0.003;  ///< m: ... and moving less than this over restSeconds
+    double restTurn = 0.09;    ///< rad (5 degrees): ... and turning less than this
+    double restSeconds = 0.2;  ///< in place, released and at rest this long
 };
 
 class TaskRunner {
@@ -75,6 +76,7 @@ class TaskRunner {
     std::map<std::string, PartId> parts_;
     TaskSettings settings_;
     std::vector<StepProgress> progress_;
+    std::vector<Pose> goalPose_;           ///< where the part was when its goal began to hold
     std::vector<double> goalSince_;        ///< when the goal condition began to hold (-1: not)
     std::vector<bool> wrongOrderLatched_;  ///< counted once per arrival
     std::map<PartId, Vec3> start_;         ///< where each part began

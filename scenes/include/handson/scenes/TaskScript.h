@@ -19,8 +19,12 @@ namespace handson {
 struct ScriptAction {
     enum class Kind { Wait, Reach, Grasp, Carry, Turn, Release, Pose };
     Kind kind = Kind::Wait;
-    std::string part;    ///< Reach
-    std::string target;  ///< Carry
+    std::string part;                 ///< Reach
+    std::optional<double> depth;      ///< Reach: the pinch this far below the part's top (m)
+    std::optional<Vec3> gripAt;       ///< Reach: the pinch centre in the part's frame (m)
+    std::optional<double> gripWidth;  ///< Reach: what the fingers close on (m)
+    std::optional<char> across;       ///< Reach: 'x' or 'z', the world axis thumb to index
+    std::string target;               ///< Carry
     std::optional<double> seconds;
     double degrees = 0.0;            ///< Turn, about the vertical
     Pose palm;                       ///< Pose
