@@ -45,7 +45,8 @@ handson_add_test(devices_tests
 handson_add_test(app_tests
   SOURCES app/CliTest.cpp
   LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(app_tests PRIVATE HANDSON_CLI="$<TARGET_FILE:handson-cli>")
+target_compile_definitions(app_tests PRIVATE HANDSON_CLI="$<TARGET_FILE:handson-cli>"
+                                            HANDSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_tests handson-cli)
 
 # the code follows .clang-format

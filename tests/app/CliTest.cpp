@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "../support/Recordings.h"
@@ -210,6 +211,89 @@ TEST(CliRecord, ASourceThatCannotWorkIsAClearErrorAndLeavesNoFile) {
     r = cli("record --source desktop --out /nonexistent-dir/x.jsonl --seconds 0.1", dir);
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("/nonexistent-dir/x.jsonl: cannot create"), std::string::npos) << r.err;
+}
+
+TEST(CliScenes, ListsTheBuiltInScenesAndTheirTasks) {
+    test::TempDir dir;
+    const CliRun r = cli("scenes --json", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    std::set<std::string> names;
+    for (const auto& s : j) {
+        names.insert(s["name"].get<std::string>());
+        EXPECT_FALSE(s["tasks"].empty());
+        for (const auto& t : s["tasks"]) {
+            EXPECT_FALSE(t["reference_script"].get<std::string>().empty()) << t["id"];
+        }
+    }
+    EXPECT_EQ(names, (std::set<std::string>{"a320-engine", "race-car", "workbench"}));
+    const CliRun text = cli("scenes", dir);
+    EXPECT_NE(text.out.find("task place-all"), std::string::npos) << text.out;
+}
+
+TEST(CliValidate, GoodFilesPassAndTheFirstBadOneStopsWithItsLocation) {
+    test::TempDir dir;
+    const std::string scenes = std::string(HANDSON_SOURCE_DIR) + "/resources/scenes/";
+    CliRun r = cli("validate " + scenes + "workbench.json " + scenes + "a320-engine.json", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("a320-engine.json: ok: scene \"a320-engine\""), std::string::npos)
+        << r.out;
+    const auto bad = dir.file(
+        "bad.json",
+        {"{", "  \"format\": \"handson-scene\",", "  \"version\": 1,", "  \"name\": \"x\",",
+         "  \"parts\": [{\"id\": \"a\", \"shape\": {\"type\": \"box\"}, \"mass\": -2}]", "}"});
+    r = cli("validate " + scenes + "workbench.json " + bad.string(), dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err,
+              bad.string() + ":5:59: parts[0].mass: expected a positive number (kg), got -2\n");
+    EXPECT_EQ(cli("validate", dir).status, 2);
+}
+
+TEST(CliRun, AReferenceTrialPrintsExactlyTheKeysOfTheContract) {
+    test::TempDir dir;
+    const CliRun r = cli("run --scene workbench --task place-all --input reference --json", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    std::set<std::string> keys;
+    for (const auto& [k, v] : j.items())
+        keys.insert(k);
+    EXPECT_EQ(keys, (std::set<std::string>{"success", "completion_time_s", "steps_completed",
+                                           "steps_total", "drops", "flings", "wrong_order",
+                                           "max_penetration_mm", "sim_step_ms_p50",
+                                           "sim_step_ms_p99", "frames"}));
+    EXPECT_TRUE(j["success"].get<bool>());
+    EXPECT_EQ(j["steps_completed"], j["steps_total"]);
+    EXPECT_EQ(j["drops"].get<long>(), 0);
+    EXPECT_GT(j["completion_time_s"].get<double>(), 10.0);
+    EXPECT_GE(j["sim_step_ms_p99"].get<double>(), j["sim_step_ms_p50"].get<double>());
+    // the same run twice: the same trial (timings aside)
+    const auto again = nlohmann::json::parse(
+        cli("run --scene workbench --task place-all --input reference --json", dir).out);
+    EXPECT_EQ(again["completion_time_s"], j["completion_time_s"]);
+    EXPECT_EQ(again["max_penetration_mm"], j["max_penetration_mm"]);
+}
+
+TEST(CliRun, RecordingsRunAndMistakesExitWithTheirReason) {
+    test::TempDir dir;
+    // a real recording drives the hand (it does no task, but the trial runs to its end)
+    const auto rec = test::recordingsDir() / "grab.jsonl";
+    CliRun r = cli("run --scene workbench --task place-all --json --input " + rec.string(), dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j["success"].get<bool>());
+    EXPECT_TRUE(j["completion_time_s"].is_null());
+    EXPECT_GT(j["frames"].get<long>(), 300);
+    r = cli("run --scene workbench --task nope --input reference", dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("has no task 'nope' (it has: place-all)"), std::string::npos) << r.err;
+    r = cli("run --scene nowhere --task x --input reference", dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("no built-in scene of that name"), std::string::npos) << r.err;
+    EXPECT_EQ(
+        cli("run --scene workbench --task place-all --input reference --method telekinesis", dir)
+            .status,
+        2);
+    EXPECT_EQ(cli("run --scene workbench", dir).status, 2);
 }
 
 }  // namespace
