@@ -69,9 +69,31 @@ void sampleDisc(double r, double y, double up, double spacing, SurfaceSamples& o
 // A triangle with a barycentric grid fine enough for `spacing`.
 void sampleTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double spacing,
                     SurfaceSamples& out) {
-    const Vec3 n = (b - a).cross(c - a).normalized();
+    const Vec3 cross = (b - a).cross(c - a);
+    const Vec3 n = cross.normalized();
     const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
     const int k = cellsAlong(longest, spacing);
+    // a long sliver (the fans of a large revolved hull) would get k^2 samples for almost no area:
+    // sample it by its area instead, with a low-discrepancy (R2) sequence, still deterministic.
+    // Small triangles keep their dense pattern (small parts need it for opposing contacts).
+    const double area = 0.5 * cross.norm();
+    const double wanted = area / (spacing * spacing);
+    if (k > 16 && static_cast<double>(k) * k > 4.0 * wanted + 4.0) {
+        const long count = std::max(1L, std::lround(1.15 * wanted));
+        constexpr double g = 1.32471795724474602596;  // the plastic number
+        const double a1 = 1.0 / g, a2 = 1.0 / (g * g);
+        for (long i = 0; i < count; ++i) {
+            double u = std::fmod(0.5 + a1 * static_cast<double>(i + 1), 1.0);
+            double v = std::fmod(0.5 + a2 * static_cast<double>(i + 1), 1.0);
+            if (u + v > 1.0) {  // fold the square onto the triangle
+                u = 1.0 - u;
+                v = 1.0 - v;
+            }
+            out.points.push_back(a + u * (b - a) + v * (c - a));
+            out.normals.push_back(n);
+        }
+        return;
+    }
     // centroids of the k^2 sub-triangles
     for (int i = 0; i < k; ++i) {
         for (int j = 0; j + i < k; ++j) {

@@ -643,9 +643,17 @@ void Simulation::follow(Part& part, double dt) {
     const Pose current = physics_.pose(part.id);
     const bool rigid = part.status.state == GraspState::Bound;
     const double gain = rigid ? 1.0 : settings_.followGain;
-    const Vec3 v = targetVelocity + gain * (previous.position - current.position) / dt;
-    const Vec3 w = targetSpin + gain * rotationBetween(current.rotation, previous.rotation) / dt;
-    physics_.setVelocity(part.id, v, w);
+    Vec3 dv = gain * (previous.position - current.position) / dt;
+    Vec3 dw = gain * rotationBetween(current.rotation, previous.rotation) / dt;
+    if (!rigid) {
+        // a part pressed against something that does not give (a bolt into a tight hole) must
+        // not be driven ever harder: the correction is bounded, so the contact wins calmly
+        const double maxDv = settings_.maxFollowCorrection;
+        const double maxDw = settings_.maxFollowCorrection / 0.02;  // as at 2 cm from the centre
+        if (dv.norm() > maxDv) dv *= maxDv / dv.norm();
+        if (dw.norm() > maxDw) dw *= maxDw / dw.norm();
+    }
+    physics_.setVelocity(part.id, targetVelocity + dv, targetSpin + dw);
 }
 
 void Simulation::afterStep(Part& part, double dt) {
@@ -661,7 +669,16 @@ void Simulation::afterStep(Part& part, double dt) {
         // the offset follows what the fingers did to the part (rolled, turned it): it is not
         // simply parented to the hand
         if (!rigid && settings_.method == InteractionMethod::Ours) {
-            part.offset[i] = interpolate(part.offset[i], relative, settings_.offsetAdaptRate * dt);
+            Pose adapted = interpolate(part.offset[i], relative, settings_.offsetAdaptRate * dt);
+            // the grip may turn a part, but slowly: an offset that followed any spin would let
+            // contact torques spin a small part up without limit
+            const double turned = part.offset[i].rotation.angularDistance(adapted.rotation);
+            const double allowed = settings_.maxOffsetTurnRate * dt;
+            if (turned > allowed) {
+                adapted.rotation =
+                    part.offset[i].rotation.slerp(allowed / turned, adapted.rotation);
+            }
+            part.offset[i] = adapted;
         }
     }
 }

@@ -283,6 +283,12 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 place.position.y() += 0.002;
                 const Vec3 approach =
                     target->insertionAxis ? Vec3(-*target->insertionAxis) : Vec3(Vec3::UnitY());
+                // into a snapping hole: let go just over it (what a trainee does with a bolt
+                // over its hole) and let the snap seat it; pushing a part held a few
+                // millimetres off the axis into a tight hole only jams it
+                if (target->snap && target->insertionAxis && target->positionTolerance >= 0.025) {
+                    place.position += 0.5 * target->positionTolerance * approach;
+                }
                 Pose above = place;
                 above.position += kHover * approach;
                 key(travelTime(now.palm.position, above.position, a.seconds), above, 0.0,

@@ -72,8 +72,12 @@ struct HandSettings {
     double openGrab = 0.25;        ///< grab strength falling this much opens the grip
     double followGain = 0.5;       ///< eq. 4 alpha: share of the pose error closed each substep
     double offsetAdaptRate = 1.0;  ///< 1/s; how fast the grasp offset follows finger rolling
-    double bindSpeed = 1.0;        ///< m/s; gamma: above it a grasped part binds rigidly
-    double unbindSpeed = 0.7;      ///< m/s; below it a bound part is grasped again
+    double maxOffsetTurnRate =
+        1.0;  ///< rad/s; the fastest the grasp offset may turn (fingers turning a part)
+    double maxFollowCorrection =
+        0.5;                   ///< m/s; the most eq. 4 corrects a grasped part's velocity by
+    double bindSpeed = 1.0;    ///< m/s; gamma: above it a grasped part binds rigidly
+    double unbindSpeed = 0.7;  ///< m/s; below it a bound part is grasped again
     double touchReleaseSeconds = 0.05;  ///< no contact this long: a touched part is free again
 
     // --- the comparison methods ---
