@@ -190,6 +190,14 @@ std::shared_ptr<const PartShape> sectorHulls(const RenderMesh& mesh, int sectors
     return shapeOf(PartShape{std::move(compound)});
 }
 
+// A box at `at` in both the render mesh and the compound: parts built of boxes.
+void addBox(RenderMesh& mesh, CompoundShape& compound, const Vec3& half, const Vec3& at) {
+    mesh.append(boxMesh(half), Transform(Eigen::Translation3d(at)));
+    Pose p;
+    p.position = at;
+    compound.children.emplace_back(p, shapeOf(PartShape{BoxShape{half}}));
+}
+
 double param(const PartGeometry& g, const char* name) {
     const auto it = g.params.find(name);
     if (it == g.params.end()) throw std::invalid_argument(g.type + ": no parameter " + name);
@@ -411,12 +419,7 @@ PartModel build(const PartGeometry& g) {
         // two pad housings either side of the disc gap, joined by a bridge over the top
         RenderMesh m;
         CompoundShape c;
-        auto add = [&](const Vec3& half, const Vec3& at) {
-            m.append(boxMesh(half), Transform(Eigen::Translation3d(at)));
-            Pose p;
-            p.position = at;
-            c.children.emplace_back(p, shapeOf(PartShape{BoxShape{half}}));
-        };
+        auto add = [&](const Vec3& half, const Vec3& at) { addBox(m, c, half, at); };
         add(Vec3(w / 2, (h - bridge) / 2, side / 2), Vec3(0, (h - bridge) / 2, -(gap + side) / 2));
         add(Vec3(w / 2, (h - bridge) / 2, side / 2), Vec3(0, (h - bridge) / 2, (gap + side) / 2));
         add(Vec3(w / 2, bridge / 2, d / 2), Vec3(0, h - bridge / 2, 0));
@@ -461,12 +464,7 @@ PartModel build(const PartGeometry& g) {
         const double hole = 2 * param(g, "hole_radius");
         RenderMesh m;
         CompoundShape c;
-        auto add = [&](const Vec3& half, const Vec3& at) {
-            m.append(boxMesh(half), Transform(Eigen::Translation3d(at)));
-            Pose p;
-            p.position = at;
-            c.children.emplace_back(p, shapeOf(PartShape{BoxShape{half}}));
-        };
+        auto add = [&](const Vec3& half, const Vec3& at) { addBox(m, c, half, at); };
         const double strip = (w - hole) / 2;
         add(Vec3(l / 2, th / 2, strip / 2), Vec3(0, 0, -(hole + strip) / 2));
         add(Vec3(l / 2, th / 2, strip / 2), Vec3(0, 0, (hole + strip) / 2));
@@ -517,12 +515,7 @@ PartModel build(const PartGeometry& g) {
         const double th = param(g, "thickness"), plate = param(g, "plate_height");
         RenderMesh m;
         CompoundShape c;
-        auto add = [&](const Vec3& half, const Vec3& at) {
-            m.append(boxMesh(half), Transform(Eigen::Translation3d(at)));
-            Pose p;
-            p.position = at;
-            c.children.emplace_back(p, shapeOf(PartShape{BoxShape{half}}));
-        };
+        auto add = [&](const Vec3& half, const Vec3& at) { addBox(m, c, half, at); };
         const double pt = std::max(0.004, th / 2);
         add(Vec3(span / 2 - pt, th / 2, chord / 2), Vec3(0, plate * 0.6, 0));  // the wing
         add(Vec3(pt / 2, plate / 2, chord * 0.6), Vec3(-span / 2 + pt / 2, plate / 2, 0));
