@@ -688,16 +688,17 @@ void Simulation::measure(Part& part, double time) {
     // held: bound or grasped, or gripped by two fingers (or a finger and the palm) of one hand
     // and moving with it
     int gripping = -1;
+    const Vec3 partVelocity = st.contacts > 0 ? physics_.linearVelocity(part.id) : Vec3::Zero();
     for (int s = 0; s < 2 && st.contacts > 0; ++s) {
         std::array<bool, kFingerCount + 1> fingers{};
         for (int b = 0; b < kBoneCount; ++b) {
             if (part.bones[s][b].weight > 0.0) fingers[boneFinger(b) + 1] = true;
         }
         // and carried: moving with the hand (two fingers brushing a resting part hold nothing)
-        const Vec3 v = physics_.linearVelocity(part.id);
         const bool carried =
-            v.norm() > 0.05 &&
-            (v - hands_.hand(kSides[static_cast<std::size_t>(s)]).palmVelocity).norm() < 0.15;
+            partVelocity.norm() > 0.05 &&
+            (partVelocity - hands_.hand(kSides[static_cast<std::size_t>(s)]).palmVelocity).norm() <
+                0.15;
         if (carried && std::count(fingers.begin(), fingers.end(), true) >= 2) gripping = s;
     }
     if (st.heldBy[0]) gripping = 0;

@@ -760,6 +760,17 @@ double RenderMesh::volume() const {
     return v / 6.0;
 }
 
+double RenderMesh::area() const {
+    double a = 0.0;
+    for (const auto& t : triangles) {
+        const Vec3& p = vertices[static_cast<std::size_t>(t[0])];
+        a += 0.5 * (vertices[static_cast<std::size_t>(t[1])] - p)
+                       .cross(vertices[static_cast<std::size_t>(t[2])] - p)
+                       .norm();
+    }
+    return a;
+}
+
 Eigen::AlignedBox3d RenderMesh::bounds() const {
     Eigen::AlignedBox3d b;
     for (const Vec3& v : vertices)

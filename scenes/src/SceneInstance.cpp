@@ -19,17 +19,6 @@ std::string cacheKey(const PartGeometry& g) {
     return k.str();
 }
 
-double area(const RenderMesh& m) {
-    double a = 0.0;
-    for (const auto& t : m.triangles) {
-        const Vec3& p = m.vertices[static_cast<std::size_t>(t[0])];
-        a += 0.5 * (m.vertices[static_cast<std::size_t>(t[1])] - p)
-                       .cross(m.vertices[static_cast<std::size_t>(t[2])] - p)
-                       .norm();
-    }
-    return a;
-}
-
 }  // namespace
 
 std::shared_ptr<const PartModel> partModel(const PartGeometry& geometry) {
@@ -72,7 +61,7 @@ SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& 
         // samples no farther apart than a particle's radius on parts the hand handles; fixtures
         // may be large (an engine), so theirs are coarser
         const double maxSpacing = o.fixture ? 0.012 : 0.004;
-        const double spacing = std::clamp(std::sqrt(area(p.model->mesh) / 60000.0),
+        const double spacing = std::clamp(std::sqrt(p.model->mesh.area() / 60000.0),
                                           settings.sampleSpacing, maxSpacing);
         p.simId = simulation_->addPart(d, spacing);
         parts_.push_back(std::move(p));

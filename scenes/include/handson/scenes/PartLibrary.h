@@ -41,6 +41,8 @@ struct RenderMesh {
     void append(const RenderMesh& other, const Transform& where = Transform::Identity());
     /// Enclosed volume (m^3) by the divergence theorem.
     double volume() const;
+    /// Surface area (m^2).
+    double area() const;
     Eigen::AlignedBox3d bounds() const;
     /// One unit normal per vertex (area-weighted).
     std::vector<Vec3> vertexNormals() const;
