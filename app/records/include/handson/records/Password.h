@@ -1,0 +1,14 @@
+#pragma once
+// Trainer passwords: PBKDF2-HMAC-SHA256 with a random 16-byte salt, stored as
+// "pbkdf2-sha256$ITERATIONS$SALT$HASH" (base64). The password itself is never stored or logged.
+
+#include <string>
+
+namespace handson::records {
+
+std::string hashPassword(const std::string& password, int iterations = 200000);
+/// Whether `password` matches `stored` (compared in constant time). A malformed `stored` is
+/// simply no match.
+bool verifyPassword(const std::string& password, const std::string& stored);
+
+}  // namespace handson::records
