@@ -41,6 +41,8 @@ pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
 # scenes: CAD and scan import
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters features search surface kdtree)
+# app/records: trainee records through Qt SQL (SQLite and PostgreSQL drivers are plugins)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Sql)
 
 add_subdirectory(core)
 add_subdirectory(devices)

@@ -1,4 +1,22 @@
-# handson-cli: the command-line tool. (The Qt + VTK GUI and the records database: later issues.)
+# handson_records: trainee records (Qt SQL: SQLite or PostgreSQL), export and the experiment
+add_library(handson_records
+  records/src/Database.cpp
+  records/src/Experiment.cpp
+  records/src/Export.cpp
+  records/src/Password.cpp
+  records/src/Records.cpp
+  records/src/Schema.cpp
+  records/src/TrialData.cpp
+)
+add_library(handson::records ALIAS handson_records)
+target_include_directories(handson_records PUBLIC records/include)
+target_link_libraries(handson_records
+  PUBLIC handson::scenes handson::devices
+  PRIVATE nlohmann_json::nlohmann_json Qt5::Core Qt5::Network Qt5::Sql)
+target_compile_definitions(handson_records PRIVATE HANDSON_VERSION="${PROJECT_VERSION}")
+handson_target_defaults(handson_records)
+
+# handson-cli: the command-line tool. (The Qt + VTK GUI: a later issue.)
 add_executable(handson-cli
   cli/main.cpp
   cli/DevicesCommand.cpp

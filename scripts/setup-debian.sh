@@ -13,6 +13,9 @@ packages=(
   qtbase5-dev libqt5websockets5-dev libusb-1.0-0-dev libopenxr-dev
   # scenes: CAD and scan import (PCL; its CMake config needs hdf5's headers through FLANN)
   libpcl-dev libhdf5-dev
+  # records: Qt SQL with its SQLite and PostgreSQL drivers; the tests start a real PostgreSQL
+  # server; the report's charts are VTK's, drawn offscreen under Xvfb
+  libqt5sql5-sqlite libqt5sql5-psql postgresql-15 libvtk9-dev libvtk9-qt-dev xvfb xauth
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the formatting check that runs with the tests

@@ -56,6 +56,9 @@ TrialReport runTrial(
     r.method = std::string(methodName(method));
     r.input = input.description;
     r.stepsTotal = static_cast<int>(task->steps.size());
+    for (const TaskStep& step : task->steps)
+        r.stepIds.push_back(step.id);
+    double firstTime = 0.0;
     std::vector<double> stepMs;
     stepMs.reserve(input.frames.size());
     for (std::size_t i = 0; i < input.frames.size(); ++i) {
@@ -74,6 +77,7 @@ TrialReport runTrial(
         }
         const auto start = std::chrono::steady_clock::now();
         sim.push(f, controllers);
+        if (r.frames == 0) firstTime = sim.time();
         runner.update(sim);
         stepMs.push_back(
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -82,6 +86,8 @@ TrialReport runTrial(
         if (afterFrame) afterFrame(instance, runner);
         if (runner.outcome() != TaskOutcome::Running) break;
     }
+    if (r.frames > 1 && sim.time() > firstTime)
+        r.inputRateHz = static_cast<double>(r.frames - 1) / (sim.time() - firstTime);
     r.outcome = runner.outcome();
     r.success = runner.outcome() == TaskOutcome::Succeeded;
     r.completionTime = runner.completionTime();
@@ -103,6 +109,10 @@ TrialReport runTrial(
                                  std::floor(p * static_cast<double>(stepMs.size()))));
             return stepMs[k];
         };
+        double sum = 0.0;
+        for (double ms : stepMs)
+            sum += ms;
+        r.stepMsMean = sum / static_cast<double>(stepMs.size());
         r.stepMsP50 = pct(0.5);
         r.stepMsP99 = pct(0.99);
     }

@@ -4,12 +4,17 @@
 
 #include <handson/records/Database.h>
 
+#include <QDir>
+#include <QFileInfo>
 #include <QSqlDatabase>
+#include <QSqlError>
 #include <QSqlQuery>
 #include <QString>
 #include <QVariant>
 
 #include <string>
+
+#include "QtSupport.h"
 
 namespace handson::records {
 
@@ -143,6 +148,5 @@ class Connection {
     DatabaseUrl url_;
     QString name_;
 };
-
 
 }  // namespace handson::records

@@ -38,9 +38,6 @@ std::string utcNow() {
 
 namespace {
 
-QString q(const std::string& s) { return QString::fromStdString(s); }
-std::string s(const QVariant& v) { return v.toString().toStdString(); }
-
 QVariant optionalDouble(const std::optional<double>& v) {
     return v ? QVariant(*v) : QVariant(QVariant::Double);
 }

@@ -33,11 +33,14 @@ struct TrialReport {
     int wrongOrder = 0;
     double maxPenetrationMm = 0.0;  ///< the deeper of particle and bone penetration
     double maxSlipMm = 0.0;
-    double stepMsP50 = 0.0;  ///< wall time of one frame's simulation (all its substeps)
+    double stepMsMean = 0.0;  ///< wall time of one frame's simulation (all its substeps)
+    double stepMsP50 = 0.0;
     double stepMsP99 = 0.0;
+    double inputRateHz = 0.0;  ///< frames a second the input gave (over the frames simulated)
     long frames = 0;
     long framesRejected = 0;
     std::vector<StepProgress> steps;
+    std::vector<std::string> stepIds;  ///< the task's steps, in the order of `steps`
     std::vector<TaskEvent> events;
 };
 

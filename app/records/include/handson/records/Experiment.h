@@ -1,0 +1,59 @@
+#pragma once
+// The paper's comparison, repeated: N synthetic trainees x K trials x tasks x methods, every
+// trial written to the records. A synthetic trainee is a task's reference hand script varied by a
+// seed (pace, wandering, measured tremor: scenes/TaskScript.h); one trainee's trial k uses the
+// same motion for every method, as a subject repeats the same task with each method.
+
+#include <handson/records/Records.h>
+#include <handson/scenes/Scene.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace handson::records {
+
+struct ExperimentTask {
+    SceneDescription scene;
+    std::string task;
+    std::string scriptFile, scriptText;  ///< the task's reference script
+};
+
+/// The tasks a list names: "all", a scene ("workbench": its tasks), a task id ("place-all") or
+/// "SCENE/TASK". Throws std::invalid_argument naming what is unknown and what there is.
+std::vector<ExperimentTask> resolveTasks(const std::vector<std::string>& names);
+
+struct ExperimentPlan {
+    int trainees = 2;
+    int trials = 1;
+    std::vector<ExperimentTask> tasks;
+    std::vector<InteractionMethod> methods;
+    unsigned seed = 1;
+    std::string workstation;  ///< empty: this machine's name
+};
+
+/// The synthetic trainee seed of trainee `trainee` (0-based) in trial `trial` of experiment
+/// `seed`: the input of that trial, for every task and method.
+unsigned traineeSeed(unsigned seed, int trainee, int trial);
+/// "synthetic 03 (seed 7)": names are unique in the records, one per trainee and seed.
+std::string syntheticTraineeName(unsigned seed, int trainee);
+
+struct ExperimentProgress {
+    int done = 0, total = 0;
+    double elapsedS = 0.0;
+    double remainingS = 0.0;  ///< estimated from the trials done so far
+    std::string current;      ///< "synthetic 01 (seed 7) · workbench/place-all · ours · trial 1"
+};
+
+struct ExperimentResult {
+    std::vector<std::string> trialIds;  ///< in the order run
+    int queued = 0;                     ///< trials that went to the outbox
+    double elapsedS = 0.0;
+};
+
+/// Runs the plan, saving each trial as it finishes. `progress` is called before each trial and
+/// once at the end. Throws std::invalid_argument for an empty plan.
+ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
+                               const std::function<void(const ExperimentProgress&)>& progress = {});
+
+}  // namespace handson::records

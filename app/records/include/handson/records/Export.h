@@ -1,0 +1,91 @@
+#pragma once
+// What a trainer takes out of the records: trials, steps and events as tables (CSV or JSON),
+// the summary per task and method (the paper's Table 1 and Figure 5 from our own data), and a
+// pseudonymised form for sharing outside the company (trainee ids replaced by salted hashes,
+// names, comments and workstation names left out).
+
+#include <handson/records/Records.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace handson::records {
+
+/// Mean and sample standard deviation (n - 1) of what was measured; sd is empty below 2 values
+/// and mean below 1.
+struct Stat {
+    int n = 0;
+    std::optional<double> mean, sd;
+};
+Stat statOf(const std::vector<double>& values);
+
+constexpr std::array<const char*, 4> kQuestionnaireItems = {"comprehensibility", "complexity",
+                                                            "stability", "similarity"};
+
+struct SummaryRow {
+    std::string scene, task, method;
+    int n = 0;          ///< trials
+    int successes = 0;  ///< of them
+    Stat success;       ///< of 1 (success) and 0: its mean is the success rate
+    Stat completionTime;  ///< s, of the successful trials
+    Stat frameRate;       ///< Hz
+    Stat drops, flings, wrongOrder;  ///< per trial
+    Stat maxSlip, maxPenetration;    ///< mm
+    std::array<Stat, 4> questionnaire;  ///< kQuestionnaireItems, of the trials answered
+};
+
+/// One row per scene, task and method, in the order scene, task, then ours, physics, gesture,
+/// controller (other methods after, by name).
+std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials);
+
+/// A table as exported: named columns (units in the names), cells empty, text or numbers.
+struct Table {
+    using Cell = std::variant<std::monostate, std::string, double, long long>;
+    std::string name;  ///< the file's stem: trials, steps, events, summary
+    std::vector<std::string> columns;
+    std::vector<std::vector<Cell>> rows;
+};
+
+struct ExportOptions {
+    bool pseudonymise = false;
+    std::string salt;  ///< the database's pseudonym salt (Records::pseudonymSalt)
+};
+
+/// The trainee's pseudonym: "p-" and 16 hex digits of HMAC-SHA256(salt, trainee id). The same
+/// trainee gets the same pseudonym in every export of one database.
+std::string pseudonym(const std::string& salt, const std::string& traineeId);
+
+/// The trials, steps, events and summary tables of `trials`. `names` maps trainee id to name
+/// (left out when pseudonymising).
+std::vector<Table> exportTables(const std::vector<TrialRecord>& trials,
+                                const std::vector<Trainee>& trainees,
+                                const ExportOptions& options);
+Table summaryTable(const std::vector<SummaryRow>& rows);
+
+/// RFC 4180: fields with commas, quotes, line breaks or edge spaces quoted, quotes doubled,
+/// CRLF between records; numbers written so that they read back to the same doubles.
+std::string toCsv(const Table& table);
+/// An array of objects, one per row, keys the column names.
+std::string toJson(const Table& table);
+/// Parses RFC 4180 CSV (the inverse of toCsv, as text). Throws std::runtime_error naming the
+/// line of an unterminated quote or a stray character after a closing quote.
+std::vector<std::vector<std::string>> parseCsv(const std::string& text);
+
+enum class ExportFormat { Csv, Json };
+ExportFormat exportFormatFromName(const std::string& name);  ///< "csv" or "json"
+
+struct ExportResult {
+    std::vector<std::string> files;
+    int trials = 0;
+    int trainees = 0;
+};
+
+/// Writes trials, steps, events, summary (and export.json saying what, when, from where) into
+/// `dir`, each file replaced whole or not at all. Trainer only: AccessDenied otherwise.
+ExportResult exportRecords(Records& records, const Viewer& viewer, const std::string& dir,
+                           ExportFormat format, bool pseudonymise);
+
+}  // namespace handson::records

@@ -1,0 +1,139 @@
+#include <handson/records/TrialData.h>
+
+#include <handson/devices/Recording.h>
+#include <handson/scenes/TaskScript.h>
+
+#include <QByteArray>
+#include <QHostInfo>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <sstream>
+
+namespace handson::records {
+namespace {
+
+constexpr const char* kScriptFormat = "hand-script";
+constexpr const char* kFramesFormat = "frames";
+
+}  // namespace
+
+TrialInput scriptTrialInput(const std::string& scriptText, const std::string& file,
+                            const SceneDescription& scene, InteractionMethod method,
+                            std::optional<unsigned> seed) {
+    const TaskScriptFile script = parseTaskScript(scriptText, file);
+    CompiledScript compiled = compileTaskScript(script, scene, method);
+    if (seed) compiled = syntheticTrainee(compiled, *seed);
+    TrialInput input;
+    input.frames = scriptMotionFrames(compiled);
+    input.controllers = scriptControllerFrames(compiled, input.frames);
+    input.description = "hand script " + file + (seed ? ", trainee " + std::to_string(*seed) : "");
+    return input;
+}
+
+StoredInput storeScript(const std::string& scriptText, const std::string& file,
+                        std::optional<unsigned> seed, const std::string& description) {
+    nlohmann::json j{{"script", scriptText}, {"file", file}};
+    j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json(nullptr);
+    return StoredInput{kScriptFormat, description, j.dump()};
+}
+
+StoredInput storeFrames(const TrialInput& input) {
+    // the controller method's wand states are not kept: a recording has none
+    std::string lines;
+    for (const HandFrame& f : input.frames) {
+        lines += handFrameToJson(f);
+        lines += '\n';
+    }
+    const QByteArray packed = qCompress(QByteArray::fromStdString(lines), 9);
+    return StoredInput{kFramesFormat, input.description, packed.toStdString()};
+}
+
+TrialInput restoreInput(const StoredInput& stored, const SceneDescription& scene,
+                        InteractionMethod method) {
+    const std::string where = "the stored input (" + stored.description + ")";
+    if (stored.format == kScriptFormat) {
+        nlohmann::json j;
+        try {
+            j = nlohmann::json::parse(stored.data);
+        } catch (const nlohmann::json::exception& e) {
+            throw RecordingError(where + ": not JSON: " + e.what());
+        }
+        if (!j.is_object() || !j.contains("script") || !j["script"].is_string() ||
+            !j.contains("file") || !j["file"].is_string())
+            throw RecordingError(where + ": expected {script, file, seed}");
+        std::optional<unsigned> seed;
+        if (j.contains("seed") && !j["seed"].is_null()) seed = j["seed"].get<unsigned>();
+        TrialInput input = scriptTrialInput(j["script"].get<std::string>(),
+                                            j["file"].get<std::string>(), scene, method, seed);
+        input.description = stored.description;
+        return input;
+    }
+    if (stored.format == kFramesFormat) {
+        const QByteArray raw = qUncompress(QByteArray::fromStdString(stored.data));
+        if (raw.isEmpty() && !stored.data.empty())
+            throw RecordingError(where + ": the compressed frames are damaged");
+        TrialInput input;
+        input.description = stored.description;
+        std::istringstream in(raw.toStdString());
+        std::string line;
+        for (int n = 1; std::getline(in, line); ++n) {
+            if (line.empty()) continue;
+            input.frames.push_back(handFrameFromJson(line, where + ":" + std::to_string(n)));
+        }
+        return input;
+    }
+    throw RecordingError(where + ": unknown input format '" + stored.format +
+                         "' (hand-script or frames)");
+}
+
+double achievedFrameRate(const TrialReport& report) {
+    if (report.stepMsMean <= 0.0) return report.inputRateHz;
+    return std::min(report.inputRateHz, 1000.0 / report.stepMsMean);
+}
+
+TrialRecord recordFromReport(const TrialReport& report, const std::string& traineeId,
+                             const std::string& sessionId, StoredInput input) {
+    TrialRecord t;
+    t.traineeId = traineeId;
+    t.sessionId = sessionId;
+    t.scene = report.scene;
+    t.task = report.task;
+    t.method = report.method;
+    if (report.success) t.completionTime = report.completionTime;
+    t.success = report.success;
+    t.stepsCompleted = report.stepsCompleted;
+    t.stepsTotal = report.stepsTotal;
+    t.frameRateHz = achievedFrameRate(report);
+    t.frameMsMean = report.stepMsMean;
+    t.frameMsP50 = report.stepMsP50;
+    t.frameMsP99 = report.stepMsP99;
+    t.frames = report.frames;
+    t.drops = report.drops;
+    t.flings = report.flings;
+    t.wrongOrder = report.wrongOrder;
+    t.maxPenetrationMm = report.maxPenetrationMm;
+    t.maxSlipMm = report.maxSlipMm;
+    t.appVersion = appVersion();
+    t.workstation = workstationName();
+    t.input = std::move(input);
+    for (std::size_t i = 0; i < report.steps.size(); ++i) {
+        const StepProgress& p = report.steps[i];
+        t.steps.push_back(StepRecord{static_cast<int>(i),
+                                     i < report.stepIds.size() ? report.stepIds[i] : "",
+                                     p.done, p.availableAt, p.doneAt, p.wrongOrder});
+    }
+    int seq = 0;
+    for (const TaskEvent& e : report.events) {
+        t.events.push_back(EventRecord{seq++, e.time, std::string(taskEventName(e.kind)), e.step,
+                                       e.part, e.detail});
+    }
+    return t;
+}
+
+std::string appVersion() { return HANDSON_VERSION; }
+
+std::string workstationName() { return QHostInfo::localHostName().toStdString(); }
+
+}  // namespace handson::records
