@@ -17,5 +17,8 @@ int recordCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);
 int runCommand(const std::vector<std::string>& args);
 int scenesCommand(const std::vector<std::string>& args);
+int experimentCommand(const std::vector<std::string>& args);
+int exportCommand(const std::vector<std::string>& args);
+int trainerCommand(const std::vector<std::string>& args);
 
 }  // namespace handson::cli

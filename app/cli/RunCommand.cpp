@@ -1,6 +1,8 @@
 // handson-cli run: one trial of a scene's task, headless; handson-cli scenes: what is built in.
 
 #include <handson/devices/Recording.h>
+#include <handson/records/Records.h>
+#include <handson/records/TrialData.h>
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/TaskScript.h>
 #include <handson/scenes/Trial.h>
@@ -9,7 +11,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "Commands.h"
 
@@ -20,6 +24,7 @@ constexpr const char* kRunUsage =
     "usage: handson-cli run --scene NAME|FILE --task ID --input FILE\n"
     "                       [--method ours|physics|gesture|controller] [--trainee-seed N] "
     "[--json]\n"
+    "                       [--trainee NAME [--db URL]]\n"
     "\n"
     "Runs one trial headless and reports: success, completion time, steps done and total, drops,\n"
     "flings, wrong-order attempts, largest penetration (mm), the simulation's time per frame\n"
@@ -33,6 +38,8 @@ constexpr const char* kRunUsage =
     "  --method     how the hand takes hold of parts (default ours)\n"
     "  --trainee-seed N  a synthetic trainee: the script slower or faster, wandering, with tremor\n"
     "  --json       print exactly one JSON object\n"
+    "  --trainee    save the trial, with its input, to this trainee's records (created if new)\n"
+    "  --db URL     the records (default $HANDSON_DB, else the user's SQLite file)\n"
     "\n"
     "exit status: 0 the trial ran (whatever its outcome), 1 bad scene, task or input, 2 bad "
     "options\n";
@@ -95,7 +102,7 @@ int scenesCommand(const std::vector<std::string>& args) {
 }
 
 int runCommand(const std::vector<std::string>& args) {
-    std::string sceneName, taskId, input, methodText = "ours";
+    std::string sceneName, taskId, input, methodText = "ours", trainee, dbUrl;
     std::optional<unsigned> seed;
     bool json = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -114,6 +121,10 @@ int runCommand(const std::vector<std::string>& args) {
             input = args[++i];
         } else if (a == "--method" && value) {
             methodText = args[++i];
+        } else if (a == "--trainee" && value) {
+            trainee = args[++i];
+        } else if (a == "--db" && value) {
+            dbUrl = args[++i];
         } else if (a == "--trainee-seed" && value) {
             char* end = nullptr;
             const long n = std::strtol(args[i + 1].c_str(), &end, 10);
@@ -160,14 +171,14 @@ int runCommand(const std::vector<std::string>& args) {
             }
         }
         TrialInput trial;
+        records::StoredInput stored;
         if (isScript(input)) {
-            const TaskScriptFile script = loadTaskScript(input);
-            CompiledScript compiled = compileTaskScript(script, scene, method);
-            if (seed) compiled = syntheticTrainee(compiled, *seed);
-            trial.frames = scriptMotionFrames(compiled);
-            trial.controllers = scriptControllerFrames(compiled, trial.frames);
-            trial.description =
-                "hand script " + input + (seed ? ", trainee " + std::to_string(*seed) : "");
+            std::ifstream in(input, std::ios::binary);
+            if (!in) throw SceneError(input, 0, 0, "", "no such file, or it cannot be read");
+            std::ostringstream text;
+            text << in.rdbuf();
+            trial = records::scriptTrialInput(text.str(), input, scene, method, seed);
+            stored = records::storeScript(text.str(), input, seed, trial.description);
         } else {
             auto source = openRecording(input);
             trial.frames = readAllFrames(*source);
@@ -179,7 +190,22 @@ int runCommand(const std::vector<std::string>& args) {
                 return kExitUsage;
             }
         }
+        if (!trainee.empty() && stored.format.empty()) stored = records::storeFrames(trial);
+        const std::string startedAt = records::utcNow();
         const TrialReport r = runTrial(scene, taskId, trial, method);
+        std::string savedAs;
+        if (!trainee.empty()) {
+            auto db = records::Records::open(dbUrl.empty() ? records::defaultDatabaseUrl() : dbUrl);
+            const records::Trainee who = db->ensureTrainee(trainee);
+            const records::Session session = db->startSession(who.id, records::workstationName());
+            records::TrialRecord record =
+                records::recordFromReport(r, who.id, session.id, std::move(stored));
+            record.startedAt = startedAt;
+            const records::SaveResult saved = db->saveTrial(std::move(record));
+            savedAs = saved.trialId + (saved.where == records::SaveResult::Where::Queued
+                                           ? " (queued: " + saved.reason + ")"
+                                           : " in " + db->url().redacted());
+        }
         if (json) {
             const nlohmann::json out{
                 {"success", r.success},
@@ -194,7 +220,9 @@ int runCommand(const std::vector<std::string>& args) {
                 {"sim_step_ms_p50", r.stepMsP50},
                 {"sim_step_ms_p99", r.stepMsP99},
                 {"frames", r.frames}};
-            std::cout << out.dump(2) << std::endl;
+            nlohmann::json o = out;
+            if (!savedAs.empty()) o["saved"] = savedAs;
+            std::cout << o.dump(2) << std::endl;
         } else {
             std::printf("trial: scene %s, task %s, method %s\n  input: %s\n", r.scene.c_str(),
                         r.task.c_str(), r.method.c_str(), r.input.c_str());
@@ -211,6 +239,7 @@ int runCommand(const std::vector<std::string>& args) {
             std::printf("  sim step         %.2f ms median, %.2f ms 99th percentile per frame\n",
                         r.stepMsP50, r.stepMsP99);
             std::printf("  frames           %ld\n", r.frames);
+            if (!savedAs.empty()) std::printf("  saved            trial %s\n", savedAs.c_str());
             for (const TaskEvent& e : r.events) {
                 if (e.kind == TaskEvent::Kind::Grasp || e.kind == TaskEvent::Kind::Release)
                     continue;

@@ -1,3 +1,7 @@
+#include <handson/records/TrialData.h>
+
+#include <QCoreApplication>
+
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -20,12 +24,18 @@ constexpr const char* kUsage =
     "  validate  check scene and task files, naming the line and field of any mistake\n"
     "  scenes    list the built-in scenes and their tasks\n"
     "  run       run one trial of a task headless, from a hand script or a recording\n"
+    "  experiment  the comparison of methods with synthetic trainees, into the records, with\n"
+    "            a report (HTML, charts, summary)\n"
+    "  export    export the records (CSV or JSON, pseudonymised if asked): trainers only\n"
+    "  trainer   add a trainer account to the records\n"
     "\n"
     "Run 'handson-cli <command> --help' for a command's options.\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Qt SQL's drivers and the Leap client need an application object, before anything else
+    QCoreApplication app(argc, argv);
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty()) {
         std::fputs(kUsage, stderr);
@@ -39,7 +49,7 @@ int main(int argc, char** argv) {
             return handson::cli::kExitOk;
         }
         if (command == "--version") {
-            std::puts("handson-cli 0.1.0");
+            std::printf("handson-cli %s\n", handson::records::appVersion().c_str());
             return handson::cli::kExitOk;
         }
         if (command == "replay") return handson::cli::replayCommand(args);
@@ -48,6 +58,9 @@ int main(int argc, char** argv) {
         if (command == "validate") return handson::cli::validateCommand(args);
         if (command == "scenes") return handson::cli::scenesCommand(args);
         if (command == "run") return handson::cli::runCommand(args);
+        if (command == "experiment") return handson::cli::experimentCommand(args);
+        if (command == "export") return handson::cli::exportCommand(args);
+        if (command == "trainer") return handson::cli::trainerCommand(args);
         std::fprintf(stderr, "handson-cli: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return handson::cli::kExitUsage;
     } catch (const std::exception& e) {

@@ -46,10 +46,10 @@ class Connection {
         if (!db.isValid()) {
             const char* driver = sqlite() ? "QSQLITE" : "QPSQL";
             if (!QSqlDatabase::isDriverAvailable(driver)) {
-                throw DatabaseError(
-                    std::string("records database ") + url_.redacted() + ": the Qt SQL driver " +
-                    driver + " is not installed (Debian: " +
-                    (sqlite() ? "libqt5sql5-sqlite" : "libqt5sql5-psql") + ")");
+                throw DatabaseError(std::string("records database ") + url_.redacted() +
+                                    ": the Qt SQL driver " + driver +
+                                    " is not installed (Debian: " +
+                                    (sqlite() ? "libqt5sql5-sqlite" : "libqt5sql5-psql") + ")");
             }
             db = QSqlDatabase::addDatabase(driver, name_);
             if (sqlite()) {
@@ -79,8 +79,8 @@ class Connection {
         if (!db.open()) {
             const std::string why = scrub(db.lastError().text().toStdString());
             if (sqlite())
-                throw DatabaseError("records database " + url_.redacted() + ": cannot open: " +
-                                    why);
+                throw DatabaseError("records database " + url_.redacted() +
+                                    ": cannot open: " + why);
             if (error) *error = why;
             return false;
         }
@@ -141,8 +141,8 @@ class Connection {
         QString head = sql.simplified();
         if (head.size() > 60) head = head.left(57) + "...";
         throw DatabaseError("records database " + url_.redacted() + ": " +
-                            scrub(query.lastError().text().toStdString()) + " (in: " +
-                            head.toStdString() + ")");
+                            scrub(query.lastError().text().toStdString()) +
+                            " (in: " + head.toStdString() + ")");
     }
 
     DatabaseUrl url_;

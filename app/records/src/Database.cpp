@@ -31,8 +31,9 @@ DatabaseUrl parseDatabaseUrl(const std::string& text) {
         const QUrl url(QString::fromStdString(text), QUrl::StrictMode);
         if (!url.isValid()) {
             // QUrl's message may quote the whole URL, password and all: say only where
-            throw DatabaseError("database URL postgresql://...: not a valid URL (expected "
-                                "postgresql://USER[:PASSWORD]@HOST[:PORT]/DATABASE)");
+            throw DatabaseError(
+                "database URL postgresql://...: not a valid URL (expected "
+                "postgresql://USER[:PASSWORD]@HOST[:PORT]/DATABASE)");
         }
         u.kind = DatabaseUrl::Kind::Postgres;
         u.user = url.userName(QUrl::FullyDecoded).toStdString();
@@ -44,7 +45,8 @@ DatabaseUrl parseDatabaseUrl(const std::string& text) {
         u.database = db.toStdString();
         if (u.host.empty()) u.host = "127.0.0.1";
         if (u.database.empty())
-            throw DatabaseError("database URL " + u.redacted() + ": no database name after the "
+            throw DatabaseError("database URL " + u.redacted() +
+                                ": no database name after the "
                                 "host (postgresql://USER@HOST:PORT/DATABASE)");
         const QUrlQuery query(url);
         for (const auto& item : query.queryItems(QUrl::FullyDecoded)) {

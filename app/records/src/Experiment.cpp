@@ -71,8 +71,8 @@ std::vector<ExperimentTask> resolveTasks(const std::vector<std::string>& names) 
                 for (const Task& t : s.tasks)
                     known += (known.empty() ? "" : ", ") + s.name + "/" + t.id;
             }
-            throw std::invalid_argument("no built-in task or scene '" + name + "' (there are: " +
-                                        known + "; or a scene's name, or all)");
+            throw std::invalid_argument("no built-in task or scene '" + name +
+                                        "' (there are: " + known + "; or a scene's name, or all)");
         }
     }
     return out;
@@ -93,8 +93,9 @@ std::string syntheticTraineeName(unsigned seed, int trainee) {
 ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
                                const std::function<void(const ExperimentProgress&)>& progress) {
     if (plan.trainees < 1 || plan.trials < 1 || plan.tasks.empty() || plan.methods.empty())
-        throw std::invalid_argument("an experiment needs at least one trainee, trial, task and "
-                                    "method");
+        throw std::invalid_argument(
+            "an experiment needs at least one trainee, trial, task and "
+            "method");
     const auto start = std::chrono::steady_clock::now();
     const auto seconds = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -103,8 +104,7 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
     ExperimentProgress p;
     p.total = plan.trainees * plan.trials * static_cast<int>(plan.tasks.size()) *
               static_cast<int>(plan.methods.size());
-    const std::string workstation =
-        plan.workstation.empty() ? workstationName() : plan.workstation;
+    const std::string workstation = plan.workstation.empty() ? workstationName() : plan.workstation;
     for (int i = 0; i < plan.trainees; ++i) {
         const Trainee trainee = records.ensureTrainee(syntheticTraineeName(plan.seed, i));
         const Session session = records.startSession(trainee.id, workstation);

@@ -24,10 +24,18 @@ namespace {
 
 using Cell = Table::Cell;
 
-Cell text(const std::string& v) { return Cell(v); }
-Cell number(double v) { return Cell(v); }
-Cell integer(long long v) { return Cell(v); }
-Cell optional(const std::optional<double>& v) { return v ? Cell(*v) : Cell(); }
+Cell text(const std::string& v) {
+    return Cell(v);
+}
+Cell number(double v) {
+    return Cell(v);
+}
+Cell integer(long long v) {
+    return Cell(v);
+}
+Cell optional(const std::optional<double>& v) {
+    return v ? Cell(*v) : Cell();
+}
 
 int methodRank(const std::string& m) {
     static const char* order[] = {"ours", "physics", "gesture", "controller"};
@@ -221,11 +229,12 @@ std::vector<Table> exportTables(const std::vector<TrialRecord>& trials,
     tr.name = "trials";
     tr.columns = {"trial_id", "trainee_id"};
     if (!pseudo) tr.columns.push_back("trainee_name");
-    for (const char* c : {"session_id", "scene", "task", "method", "trial_number", "started_at",
-                          "ended_at", "completion_time_s", "success", "steps_completed",
-                          "steps_total", "frame_rate_hz", "frame_ms_mean", "frame_ms_p50",
-                          "frame_ms_p99", "frames", "drops", "flings", "wrong_order",
-                          "max_penetration_mm", "max_slip_mm"})
+    for (const char* c : {"session_id",    "scene",           "task",         "method",
+                          "trial_number",  "started_at",      "ended_at",     "completion_time_s",
+                          "success",       "steps_completed", "steps_total",  "frame_rate_hz",
+                          "frame_ms_mean", "frame_ms_p50",    "frame_ms_p99", "frames",
+                          "drops",         "flings",          "wrong_order",  "max_penetration_mm",
+                          "max_slip_mm"})
         tr.columns.push_back(c);
     for (const char* item : kQuestionnaireItems)
         tr.columns.push_back(std::string("q_") + item + "_0_10");
@@ -235,8 +244,8 @@ std::vector<Table> exportTables(const std::vector<TrialRecord>& trials,
 
     Table st;
     st.name = "steps";
-    st.columns = {"trial_id", "step_index", "step",  "done", "available_at_s",
-                  "done_at_s", "wrong_order"};
+    st.columns = {"trial_id",       "step_index", "step",       "done",
+                  "available_at_s", "done_at_s",  "wrong_order"};
     Table ev;
     ev.name = "events";
     ev.columns = {"trial_id", "seq", "time_s", "kind", "step", "part", "detail"};
@@ -247,17 +256,30 @@ std::vector<Table> exportTables(const std::vector<TrialRecord>& trials,
             const auto it = names.find(t.traineeId);
             row.push_back(text(it == names.end() ? "" : it->second));
         }
-        row.insert(row.end(), {text(t.sessionId), text(t.scene), text(t.task), text(t.method),
-                               integer(t.trialNumber), text(t.startedAt), text(t.endedAt),
-                               optional(t.completionTime), integer(t.success ? 1 : 0),
-                               integer(t.stepsCompleted), integer(t.stepsTotal),
-                               number(t.frameRateHz), number(t.frameMsMean), number(t.frameMsP50),
-                               number(t.frameMsP99), integer(t.frames), integer(t.drops),
-                               integer(t.flings), integer(t.wrongOrder),
-                               number(t.maxPenetrationMm), number(t.maxSlipMm)});
+        row.insert(row.end(), {text(t.sessionId),
+                               text(t.scene),
+                               text(t.task),
+                               text(t.method),
+                               integer(t.trialNumber),
+                               text(t.startedAt),
+                               text(t.endedAt),
+                               optional(t.completionTime),
+                               integer(t.success ? 1 : 0),
+                               integer(t.stepsCompleted),
+                               integer(t.stepsTotal),
+                               number(t.frameRateHz),
+                               number(t.frameMsMean),
+                               number(t.frameMsP50),
+                               number(t.frameMsP99),
+                               integer(t.frames),
+                               integer(t.drops),
+                               integer(t.flings),
+                               integer(t.wrongOrder),
+                               number(t.maxPenetrationMm),
+                               number(t.maxSlipMm)});
         const Questionnaire* a = t.questionnaire ? &*t.questionnaire : nullptr;
-        for (int v : {a ? a->comprehensibility : -1, a ? a->complexity : -1,
-                      a ? a->stability : -1, a ? a->similarity : -1})
+        for (int v : {a ? a->comprehensibility : -1, a ? a->complexity : -1, a ? a->stability : -1,
+                      a ? a->similarity : -1})
             row.push_back(a ? integer(v) : Cell());
         if (!pseudo) {
             row.push_back(a ? text(a->comment) : Cell());
@@ -400,8 +422,7 @@ ExportResult exportRecords(Records& records, const Viewer& viewer, const std::st
     if (pseudonymise) options.salt = records.pseudonymSalt(viewer);
     const std::vector<Table> tables = exportTables(trials, trainees, options);
 
-    if (!QDir().mkpath(q(dir)))
-        throw std::runtime_error("export: cannot create the folder " + dir);
+    if (!QDir().mkpath(q(dir))) throw std::runtime_error("export: cannot create the folder " + dir);
     const QDir out(q(dir));
     ExportResult result;
     result.trials = static_cast<int>(trials.size());

@@ -14,9 +14,9 @@ constexpr int kSaltBytes = 16;
 constexpr int kKeyBytes = 32;
 
 QByteArray derive(const std::string& password, const QByteArray& salt, int iterations) {
-    return QPasswordDigestor::deriveKeyPbkdf2(
-        QCryptographicHash::Sha256, QByteArray::fromStdString(password), salt, iterations,
-        kKeyBytes);
+    return QPasswordDigestor::deriveKeyPbkdf2(QCryptographicHash::Sha256,
+                                              QByteArray::fromStdString(password), salt, iterations,
+                                              kKeyBytes);
 }
 
 }  // namespace

@@ -10,8 +10,12 @@
 
 namespace handson::records {
 
-inline QString q(const std::string& text) { return QString::fromStdString(text); }
-inline std::string s(const QVariant& v) { return v.toString().toStdString(); }
+inline QString q(const std::string& text) {
+    return QString::fromStdString(text);
+}
+inline std::string s(const QVariant& v) {
+    return v.toString().toStdString();
+}
 
 /// Qt SQL loads its drivers as plugins, which needs an application object. Programs make their
 /// own (handson-cli and the GUI do, first thing); a program that has none gets one here.

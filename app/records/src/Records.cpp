@@ -46,8 +46,8 @@ std::string outboxDefaultPath(const DatabaseUrl& url) {
     if (url.kind == DatabaseUrl::Kind::Sqlite) return url.path + ".outbox";
     const QString base = QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation);
     const QByteArray key = QCryptographicHash::hash(
-        QByteArray::fromStdString(url.host + ":" + std::to_string(url.port) + "/" +
-                                  url.database + "/" + url.user),
+        QByteArray::fromStdString(url.host + ":" + std::to_string(url.port) + "/" + url.database +
+                                  "/" + url.user),
         QCryptographicHash::Sha256);
     return QDir(base)
         .filePath("HandsOn/outbox-" + QString::fromLatin1(key.toHex().left(12)) + ".sqlite")
@@ -95,8 +95,8 @@ nlohmann::json toJson(const TrialRecord& t, const std::string& traineeName,
         {"events", events}};
     if (t.questionnaire) {
         const Questionnaire& a = *t.questionnaire;
-        j["questionnaire"] = {a.comprehensibility, a.complexity, a.stability, a.similarity,
-                              a.comment, a.answeredAt};
+        j["questionnaire"] = {a.comprehensibility, a.complexity, a.stability,
+                              a.similarity,        a.comment,    a.answeredAt};
     }
     return j;
 }
@@ -142,9 +142,8 @@ Queued fromJson(const nlohmann::json& j) {
     const auto& in = j.at("input");
     t.input.format = in.at(0);
     t.input.description = in.at(1);
-    t.input.data =
-        QByteArray::fromBase64(QByteArray::fromStdString(in.at(2).get<std::string>()))
-            .toStdString();
+    t.input.data = QByteArray::fromBase64(QByteArray::fromStdString(in.at(2).get<std::string>()))
+                       .toStdString();
     for (const auto& st : j.at("steps"))
         t.steps.push_back(StepRecord{st.at(0), st.at(1), st.at(2), st.at(3), st.at(4), st.at(5)});
     for (const auto& e : j.at("events"))
@@ -181,7 +180,7 @@ struct Records::Impl {
     int version = 0;
     std::string lastError;
     std::chrono::steady_clock::time_point lastAttempt{};
-    std::map<std::string, Session> sessions;  ///< started by this process
+    std::map<std::string, Session> sessions;          ///< started by this process
     std::map<std::string, std::string> traineeNames;  ///< id -> name, as seen
 
     Impl(const DatabaseUrl& url, const OpenOptions& o) : options(o), main(url, "records") {
@@ -287,17 +286,19 @@ struct Records::Impl {
     bool insertTrial(TrialRecord& t, const std::string& traineeName, const Session& session) {
         // the trainee by name: a trainee made offline on this workstation may exist on the
         // server under another id
-        main.exec("INSERT INTO trainees (id, name, created_at) VALUES (?, ?, ?) "
-                  "ON CONFLICT DO NOTHING",
-                  {q(t.traineeId), q(traineeName), q(utcNow())});
+        main.exec(
+            "INSERT INTO trainees (id, name, created_at) VALUES (?, ?, ?) "
+            "ON CONFLICT DO NOTHING",
+            {q(t.traineeId), q(traineeName), q(utcNow())});
         QSqlQuery who = main.exec("SELECT id FROM trainees WHERE name = ?", {q(traineeName)});
         if (!who.next())
             throw DatabaseError("records database " + main.url().redacted() + ": trainee '" +
                                 traineeName + "' could not be stored");
         t.traineeId = s(who.value(0));
-        main.exec("INSERT INTO sessions (id, trainee_id, started_at, workstation) "
-                  "VALUES (?, ?, ?, ?) ON CONFLICT DO NOTHING",
-                  {q(session.id), q(t.traineeId), q(session.startedAt), q(session.workstation)});
+        main.exec(
+            "INSERT INTO sessions (id, trainee_id, started_at, workstation) "
+            "VALUES (?, ?, ?, ?) ON CONFLICT DO NOTHING",
+            {q(session.id), q(t.traineeId), q(session.startedAt), q(session.workstation)});
         if (t.trialNumber <= 0) {
             QSqlQuery n = main.exec(
                 "SELECT COALESCE(MAX(trial_number), 0) + 1 FROM trials WHERE trainee_id = ? AND "
@@ -342,15 +343,17 @@ struct Records::Impl {
              QByteArray::fromStdString(t.input.data)});
         if (ins.numRowsAffected() == 0) return false;  // sent before: nothing twice
         for (const StepRecord& st : t.steps) {
-            main.exec("INSERT INTO trial_steps (trial_id, step_index, step, done, available_at_s, "
-                      "done_at_s, wrong_order) VALUES (?, ?, ?, ?, ?, ?, ?)",
-                      {q(t.id), st.index, q(st.step), st.done ? 1 : 0, st.availableAt, st.doneAt,
-                       st.wrongOrder});
+            main.exec(
+                "INSERT INTO trial_steps (trial_id, step_index, step, done, available_at_s, "
+                "done_at_s, wrong_order) VALUES (?, ?, ?, ?, ?, ?, ?)",
+                {q(t.id), st.index, q(st.step), st.done ? 1 : 0, st.availableAt, st.doneAt,
+                 st.wrongOrder});
         }
         for (const EventRecord& e : t.events) {
-            main.exec("INSERT INTO trial_events (trial_id, seq, time_s, kind, step, part, detail) "
-                      "VALUES (?, ?, ?, ?, ?, ?, ?)",
-                      {q(t.id), e.seq, e.time, q(e.kind), q(e.step), q(e.part), q(e.detail)});
+            main.exec(
+                "INSERT INTO trial_events (trial_id, seq, time_s, kind, step, part, detail) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?)",
+                {q(t.id), e.seq, e.time, q(e.kind), q(e.step), q(e.part), q(e.detail)});
         }
         if (t.questionnaire) insertQuestionnaire(t.id, *t.questionnaire);
         return true;
@@ -358,10 +361,11 @@ struct Records::Impl {
 
     void insertQuestionnaire(const std::string& trialId, const Questionnaire& a) {
         main.exec("DELETE FROM questionnaires WHERE trial_id = ?", {q(trialId)});
-        main.exec("INSERT INTO questionnaires (trial_id, comprehensibility, complexity, "
-                  "stability, similarity, comment, answered_at) VALUES (?, ?, ?, ?, ?, ?, ?)",
-                  {q(trialId), a.comprehensibility, a.complexity, a.stability, a.similarity,
-                   q(a.comment), q(a.answeredAt.empty() ? utcNow() : a.answeredAt)});
+        main.exec(
+            "INSERT INTO questionnaires (trial_id, comprehensibility, complexity, "
+            "stability, similarity, comment, answered_at) VALUES (?, ?, ?, ?, ?, ?, ?)",
+            {q(trialId), a.comprehensibility, a.complexity, a.stability, a.similarity, q(a.comment),
+             q(a.answeredAt.empty() ? utcNow() : a.answeredAt)});
     }
 
     /// One trial in its own transaction; throws DatabaseError (rolled back) on failure.
@@ -380,9 +384,10 @@ struct Records::Impl {
     void enqueue(const TrialRecord& t, const std::string& name, const Session& session,
                  const std::string& why) {
         Connection& b = box();
-        b.exec("INSERT OR REPLACE INTO outbox (trial_id, payload, queued_at, attempts, "
-               "last_error) VALUES (?, ?, ?, 0, ?)",
-               {q(t.id), q(toJson(t, name, session).dump()), q(utcNow()), q(why)});
+        b.exec(
+            "INSERT OR REPLACE INTO outbox (trial_id, payload, queued_at, attempts, "
+            "last_error) VALUES (?, ?, ?, 0, ?)",
+            {q(t.id), q(toJson(t, name, session).dump()), q(utcNow()), q(why)});
     }
 };
 
@@ -398,9 +403,15 @@ std::unique_ptr<Records> Records::open(const std::string& url, const OpenOptions
     return records;
 }
 
-const DatabaseUrl& Records::url() const { return impl_->main.url(); }
-bool Records::connected() const { return impl_->connected; }
-int Records::schemaVersion() const { return impl_->connected ? impl_->version : 0; }
+const DatabaseUrl& Records::url() const {
+    return impl_->main.url();
+}
+bool Records::connected() const {
+    return impl_->connected;
+}
+int Records::schemaVersion() const {
+    return impl_->connected ? impl_->version : 0;
+}
 
 Trainee Records::ensureTrainee(const std::string& rawName) {
     std::string name = rawName;
@@ -476,8 +487,8 @@ SaveResult Records::saveTrial(TrialRecord t) {
     if (auto it = impl_->sessions.find(t.sessionId); it != impl_->sessions.end()) {
         session = it->second;
     } else {
-        session = Session{t.sessionId.empty() ? newUuid() : t.sessionId, t.traineeId,
-                          t.startedAt, t.workstation};
+        session = Session{t.sessionId.empty() ? newUuid() : t.sessionId, t.traineeId, t.startedAt,
+                          t.workstation};
         impl_->sessions[session.id] = session;
     }
     t.sessionId = session.id;
@@ -569,8 +580,7 @@ Viewer Records::asTrainee(const std::string& traineeId) const {
 
 Viewer Records::asTrainer(const std::string& name, const std::string& password) {
     impl_->requireConnected();
-    QSqlQuery r =
-        impl_->main.exec("SELECT password_hash FROM trainers WHERE name = ?", {q(name)});
+    QSqlQuery r = impl_->main.exec("SELECT password_hash FROM trainers WHERE name = ?", {q(name)});
     const bool known = r.next();
     const std::string stored = known ? s(r.value(0)) : hashPassword("", 1000);
     // an unknown name costs the same check as a wrong password
@@ -592,9 +602,9 @@ void Records::addTrainer(const std::string& name, const std::string& password, c
     impl_->requireConnected();
     if (hasTrainers() && !(by && by->isTrainer()))
         throw AccessDenied("only a trainer may add another trainer");
-    impl_->main.exec("INSERT INTO trainers (name, password_hash, created_at) VALUES (?, ?, ?)",
-                     {q(name), q(hashPassword(password, impl_->options.passwordIterations)),
-                      q(utcNow())});
+    impl_->main.exec(
+        "INSERT INTO trainers (name, password_hash, created_at) VALUES (?, ?, ?)",
+        {q(name), q(hashPassword(password, impl_->options.passwordIterations)), q(utcNow())});
 }
 
 void Records::setTrainerPassword(const Viewer& trainer, const std::string& password) {
@@ -602,9 +612,9 @@ void Records::setTrainerPassword(const Viewer& trainer, const std::string& passw
     if (password.size() < 8)
         throw std::invalid_argument("a trainer's password needs at least 8 characters");
     impl_->requireConnected();
-    impl_->main.exec("UPDATE trainers SET password_hash = ? WHERE name = ?",
-                     {q(hashPassword(password, impl_->options.passwordIterations)),
-                      q(trainer.trainerName())});
+    impl_->main.exec(
+        "UPDATE trainers SET password_hash = ? WHERE name = ?",
+        {q(hashPassword(password, impl_->options.passwordIterations)), q(trainer.trainerName())});
 }
 
 std::vector<TrialRecord> Records::trials(const Viewer& viewer, const TrialFilter& filter,
@@ -686,9 +696,9 @@ std::vector<TrialRecord> Records::trials(const Viewer& viewer, const TrialFilter
         while (r.next()) {
             auto it = index.find(s(r.value(0)));
             if (it == index.end()) continue;
-            out[it->second].steps.push_back(StepRecord{
-                r.value(1).toInt(), s(r.value(2)), r.value(3).toInt() != 0,
-                r.value(4).toDouble(), r.value(5).toDouble(), r.value(6).toInt()});
+            out[it->second].steps.push_back(
+                StepRecord{r.value(1).toInt(), s(r.value(2)), r.value(3).toInt() != 0,
+                           r.value(4).toDouble(), r.value(5).toDouble(), r.value(6).toInt()});
         }
     }
     {
@@ -762,8 +772,7 @@ std::vector<Trainee> Records::allTrainees(const Viewer& viewer) {
 std::string Records::pseudonymSalt(const Viewer& viewer) {
     if (!viewer.isTrainer()) throw AccessDenied("only a trainer may export");
     impl_->requireConnected();
-    QSqlQuery r =
-        impl_->main.exec("SELECT value FROM settings WHERE key = ?", {"pseudonym_salt"});
+    QSqlQuery r = impl_->main.exec("SELECT value FROM settings WHERE key = ?", {"pseudonym_salt"});
     if (!r.next())
         throw DatabaseError("records database " + impl_->main.url().redacted() +
                             ": no pseudonym salt (schema older than version 2?)");

@@ -70,21 +70,22 @@ int currentVersion(Connection& db) {
 }
 
 bool hasTable(Connection& db, const char* table) {
-    QSqlQuery r = db.sqlite()
-                      ? db.exec("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND "
-                                "name = ?",
-                                {QString(table)})
-                      : db.exec("SELECT COUNT(*) FROM information_schema.tables WHERE "
-                                "table_schema = current_schema() AND table_name = ?",
-                                {QString(table)});
+    QSqlQuery r = db.sqlite() ? db.exec(
+                                    "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND "
+                                    "name = ?",
+                                    {QString(table)})
+                              : db.exec(
+                                    "SELECT COUNT(*) FROM information_schema.tables WHERE "
+                                    "table_schema = current_schema() AND table_name = ?",
+                                    {QString(table)});
     return r.next() && r.value(0).toInt() > 0;
 }
 
 int tableCount(Connection& db) {
-    QSqlQuery r = db.sqlite()
-                      ? db.exec("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'")
-                      : db.exec("SELECT COUNT(*) FROM information_schema.tables WHERE "
-                                "table_schema = current_schema()");
+    QSqlQuery r = db.sqlite() ? db.exec("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'")
+                              : db.exec(
+                                    "SELECT COUNT(*) FROM information_schema.tables WHERE "
+                                    "table_schema = current_schema()");
     return r.next() ? r.value(0).toInt() : 0;
 }
 
@@ -92,8 +93,7 @@ int tableCount(Connection& db) {
 
 int migrate(Connection& db, int target) {
     if (target < 1 || target > kSchemaVersion)
-        throw DatabaseError("records: cannot migrate to schema version " +
-                            std::to_string(target));
+        throw DatabaseError("records: cannot migrate to schema version " + std::to_string(target));
     const auto fail = [&](const std::string& what) {
         throw DatabaseError("records database " + db.url().redacted() + ": " + what);
     };
@@ -108,13 +108,14 @@ int migrate(Connection& db, int target) {
             } else if (tableCount(db) > 0) {
                 fail("holds tables but is not a HandsOn records database (no schema_version)");
             } else {
-                db.exec("CREATE TABLE schema_version (version INTEGER NOT NULL, applied_at TEXT "
-                        "NOT NULL)");
+                db.exec(
+                    "CREATE TABLE schema_version (version INTEGER NOT NULL, applied_at TEXT "
+                    "NOT NULL)");
             }
             if (version > kSchemaVersion) {
-                fail("was written by a newer HandsOn (schema version " +
-                     std::to_string(version) + "; this program knows up to " +
-                     std::to_string(kSchemaVersion) + "); it is left untouched");
+                fail("was written by a newer HandsOn (schema version " + std::to_string(version) +
+                     "; this program knows up to " + std::to_string(kSchemaVersion) +
+                     "); it is left untouched");
             }
             if (version >= target) {
                 db.commit();

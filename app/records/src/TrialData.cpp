@@ -121,8 +121,8 @@ TrialRecord recordFromReport(const TrialReport& report, const std::string& train
     for (std::size_t i = 0; i < report.steps.size(); ++i) {
         const StepProgress& p = report.steps[i];
         t.steps.push_back(StepRecord{static_cast<int>(i),
-                                     i < report.stepIds.size() ? report.stepIds[i] : "",
-                                     p.done, p.availableAt, p.doneAt, p.wrongOrder});
+                                     i < report.stepIds.size() ? report.stepIds[i] : "", p.done,
+                                     p.availableAt, p.doneAt, p.wrongOrder});
     }
     int seq = 0;
     for (const TaskEvent& e : report.events) {
@@ -132,8 +132,12 @@ TrialRecord recordFromReport(const TrialReport& report, const std::string& train
     return t;
 }
 
-std::string appVersion() { return HANDSON_VERSION; }
+std::string appVersion() {
+    return HANDSON_VERSION;
+}
 
-std::string workstationName() { return QHostInfo::localHostName().toStdString(); }
+std::string workstationName() {
+    return QHostInfo::localHostName().toStdString();
+}
 
 }  // namespace handson::records

@@ -4,6 +4,7 @@
 // seed (pace, wandering, measured tremor: scenes/TaskScript.h); one trainee's trial k uses the
 // same motion for every method, as a subject repeats the same task with each method.
 
+#include <handson/core/HandSettings.h>
 #include <handson/records/Records.h>
 #include <handson/scenes/Scene.h>
 

@@ -27,13 +27,13 @@ constexpr std::array<const char*, 4> kQuestionnaireItems = {"comprehensibility",
 
 struct SummaryRow {
     std::string scene, task, method;
-    int n = 0;          ///< trials
-    int successes = 0;  ///< of them
-    Stat success;       ///< of 1 (success) and 0: its mean is the success rate
-    Stat completionTime;  ///< s, of the successful trials
-    Stat frameRate;       ///< Hz
-    Stat drops, flings, wrongOrder;  ///< per trial
-    Stat maxSlip, maxPenetration;    ///< mm
+    int n = 0;                          ///< trials
+    int successes = 0;                  ///< of them
+    Stat success;                       ///< of 1 (success) and 0: its mean is the success rate
+    Stat completionTime;                ///< s, of the successful trials
+    Stat frameRate;                     ///< Hz
+    Stat drops, flings, wrongOrder;     ///< per trial
+    Stat maxSlip, maxPenetration;       ///< mm
     std::array<Stat, 4> questionnaire;  ///< kQuestionnaireItems, of the trials answered
 };
 
@@ -61,8 +61,7 @@ std::string pseudonym(const std::string& salt, const std::string& traineeId);
 /// The trials, steps, events and summary tables of `trials`. `names` maps trainee id to name
 /// (left out when pseudonymising).
 std::vector<Table> exportTables(const std::vector<TrialRecord>& trials,
-                                const std::vector<Trainee>& trainees,
-                                const ExportOptions& options);
+                                const std::vector<Trainee>& trainees, const ExportOptions& options);
 Table summaryTable(const std::vector<SummaryRow>& rows);
 
 /// RFC 4180: fields with commas, quotes, line breaks or edge spaces quoted, quotes doubled,

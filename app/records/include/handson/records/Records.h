@@ -69,12 +69,12 @@ struct TrialRecord {
     std::string traineeId, sessionId;
     std::string scene, task, method;
     int trialNumber = 0;  ///< 1, 2, ... per trainee, task and method; 0: saveTrial numbers it
-    std::string startedAt, endedAt;          ///< ISO 8601 UTC
-    std::optional<double> completionTime;    ///< s, when it succeeded
+    std::string startedAt, endedAt;        ///< ISO 8601 UTC
+    std::optional<double> completionTime;  ///< s, when it succeeded
     bool success = false;
     int stepsCompleted = 0, stepsTotal = 0;
-    double frameRateHz = 0.0;   ///< frames a second the trial ran at
-    double frameMsMean = 0.0;   ///< simulation time per frame
+    double frameRateHz = 0.0;  ///< frames a second the trial ran at
+    double frameMsMean = 0.0;  ///< simulation time per frame
     double frameMsP50 = 0.0;
     double frameMsP99 = 0.0;
     long frames = 0;

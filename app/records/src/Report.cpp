@@ -1,0 +1,276 @@
+#include <handson/records/Report.h>
+
+#include <handson/records/Export.h>
+
+#include <QDir>
+#include <QSaveFile>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <stdexcept>
+
+#include "Charts.h"
+#include "QtSupport.h"
+
+namespace handson::records {
+namespace {
+
+struct Metric {
+    const char* name;
+    const char* title;
+    const char* unit;
+    const char* axis;
+    std::function<const Stat&(const SummaryRow&)> stat;
+    double scale = 1.0;  ///< shown = stored * scale (success rate in %)
+};
+
+const std::vector<Metric>& metrics() {
+    static const std::vector<Metric> m = {
+        {"completion_time", "Completion time (successful trials)", "s", "completion time",
+         [](const SummaryRow& r) -> const Stat& { return r.completionTime; }},
+        {"success_rate", "Success rate", "%", "success rate",
+         [](const SummaryRow& r) -> const Stat& { return r.success; }, 100.0},
+        {"frame_rate", "Frame rate", "Hz", "frame rate",
+         [](const SummaryRow& r) -> const Stat& { return r.frameRate; }},
+        {"drops", "Drops per trial", "count", "drops per trial",
+         [](const SummaryRow& r) -> const Stat& { return r.drops; }},
+        {"slip", "Largest slip of a held part relative to the hand", "mm", "slip",
+         [](const SummaryRow& r) -> const Stat& { return r.maxSlip; }},
+        {"penetration", "Largest penetration of the hand into parts", "mm", "penetration",
+         [](const SummaryRow& r) -> const Stat& { return r.maxPenetration; }},
+    };
+    return m;
+}
+
+int colourOf(const std::string& method) {
+    static const char* order[] = {"ours", "physics", "gesture", "controller"};
+    for (int i = 0; i < 4; ++i) {
+        if (method == order[i]) return i;
+    }
+    return 4;
+}
+
+std::string html(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        switch (c) {
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
+        }
+    }
+    return out;
+}
+
+std::string fixed(double v, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
+
+/// "12.34 ± 1.20", "12.34" (one value), or "—" (none).
+std::string meanSd(const Stat& s, int digits, double scale = 1.0) {
+    if (!s.mean) return "—";
+    std::string out = fixed(*s.mean * scale, digits);
+    if (s.sd) out += " ± " + fixed(*s.sd * scale, digits);
+    return out;
+}
+
+nlohmann::json statJson(const Stat& s) {
+    return {{"n", s.n},
+            {"mean", s.mean ? nlohmann::json(*s.mean) : nlohmann::json(nullptr)},
+            {"sd", s.sd ? nlohmann::json(*s.sd) : nlohmann::json(nullptr)}};
+}
+
+void writeWhole(const QString& path, const std::string& content) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(content.data(), static_cast<qint64>(content.size())) !=
+            static_cast<qint64>(content.size()) ||
+        !file.commit()) {
+        throw std::runtime_error("report: cannot write " + path.toStdString() + ": " +
+                                 file.errorString().toStdString());
+    }
+}
+
+}  // namespace
+
+std::vector<std::string> reportChartNames() {
+    std::vector<std::string> out;
+    for (const Metric& m : metrics())
+        out.push_back(m.name);
+    return out;
+}
+
+ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>& trials,
+                         const ReportInfo& info) {
+    if (!QDir().mkpath(q(dir + "/charts")))
+        throw std::runtime_error("report: cannot create the folder " + dir);
+    const QDir out(q(dir));
+    const std::string generatedAt = info.generatedAt.empty() ? utcNow() : info.generatedAt;
+    const std::vector<SummaryRow> rows = summarise(trials);
+    ReportResult result;
+
+    // --- the numbers -------------------------------------------------------------------
+    nlohmann::json summary = nlohmann::json::array();
+    for (const SummaryRow& r : rows) {
+        nlohmann::json q = nlohmann::json::object();
+        for (std::size_t i = 0; i < kQuestionnaireItems.size(); ++i)
+            q[kQuestionnaireItems[i]] = statJson(r.questionnaire[i]);
+        summary.push_back({{"scene", r.scene},
+                           {"task", r.task},
+                           {"method", r.method},
+                           {"n", r.n},
+                           {"successes", r.successes},
+                           {"success_rate", statJson(r.success)},
+                           {"completion_time_s", statJson(r.completionTime)},
+                           {"frame_rate_hz", statJson(r.frameRate)},
+                           {"drops_per_trial", statJson(r.drops)},
+                           {"flings_per_trial", statJson(r.flings)},
+                           {"wrong_order_per_trial", statJson(r.wrongOrder)},
+                           {"max_slip_mm", statJson(r.maxSlip)},
+                           {"max_penetration_mm", statJson(r.maxPenetration)},
+                           {"questionnaire", q}});
+    }
+    const nlohmann::json doc{{"generated_at", generatedAt}, {"command", info.command},
+                             {"seed", info.seed},           {"plan", info.plan},
+                             {"database", info.database},   {"version", info.version},
+                             {"trials", trials.size()},     {"summary", summary}};
+    writeWhole(out.filePath("summary.json"), doc.dump(2) + "\n");
+    result.files.push_back(out.filePath("summary.json").toStdString());
+    writeWhole(out.filePath("summary.csv"), toCsv(summaryTable(rows)));
+    result.files.push_back(out.filePath("summary.csv").toStdString());
+    ExportOptions pseudo;
+    pseudo.pseudonymise = false;
+    const std::vector<Table> tables = exportTables(trials, {}, pseudo);
+    writeWhole(out.filePath("trials.csv"), toCsv(tables.front()));
+    result.files.push_back(out.filePath("trials.csv").toStdString());
+
+    // --- the charts ----------------------------------------------------------------------
+    std::vector<std::pair<ChartSpec, std::string>> charts;
+    for (const Metric& m : metrics()) {
+        ChartSpec spec;
+        spec.title = m.title;
+        spec.yTitle = std::string(m.axis) + " (" + m.unit + ")";
+        std::string group;
+        for (const SummaryRow& r : rows) {
+            const std::string g = r.scene + "/" + r.task;
+            if (g != group) {
+                spec.groupStarts.push_back(static_cast<int>(spec.bars.size()));
+                group = g;
+            }
+            const Stat& s = m.stat(r);
+            ChartBar b;
+            b.label = r.task + " · " + r.method;
+            b.colour = colourOf(r.method);
+            b.missing = !s.mean;
+            b.value = s.mean ? *s.mean * m.scale : 0.0;
+            b.error = s.sd ? *s.sd * m.scale : 0.0;
+            spec.bars.push_back(b);
+        }
+        charts.emplace_back(
+            spec, out.filePath(q("charts/" + std::string(m.name) + ".png")).toStdString());
+    }
+    std::string why;
+    if (rows.empty()) {
+        result.chartsNote = "no trials, no charts";
+    } else if (ensureDisplay(&why)) {
+        renderCharts(charts);
+        result.charts = true;
+        for (const auto& c : charts)
+            result.files.push_back(c.second);
+    } else {
+        result.chartsNote = why;
+    }
+
+    // --- the page --------------------------------------------------------------------------
+    std::string page =
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+        "<title>HandsOn experiment report</title>\n<style>\n"
+        "body{font-family:sans-serif;margin:2em;max-width:1200px;color:#222}\n"
+        "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:4px "
+        "8px;text-align:right}th{background:#eee}td.l,th.l{text-align:left}\n"
+        ".note{background:#f6f6e8;border-left:4px solid #cc6;padding:0.5em 1em}\n"
+        "code{background:#f2f2f2;padding:1px 4px}img{max-width:100%;border:1px solid #ddd}\n"
+        ".sw{display:inline-block;width:1em;height:1em;vertical-align:middle;margin:0 4px}\n"
+        "</style></head><body>\n<h1>HandsOn experiment report</h1>\n";
+    page += "<p>Produced by <code>" + html(info.command) + "</code> (HandsOn " +
+            html(info.version) + ", seed " + std::to_string(info.seed) + ") at " +
+            html(generatedAt) + ".<br>Plan: " + html(info.plan) + ".<br>Records: <code>" +
+            html(info.database) + "</code>, " + std::to_string(trials.size()) + " trials.</p>\n";
+    page +=
+        "<p class=\"note\">The trainees of this experiment are synthetic: each is a task's "
+        "reference hand script varied by a seed (pace, wandering, the tremor measured in real Leap "
+        "Motion recordings); trial <i>k</i> of a trainee uses the same motion with every method. "
+        "The questionnaire columns come only from real trainees who answered after a trial; "
+        "synthetic trainees do not answer, so they are empty (—) here unless real trials are "
+        "included. Frame rate is the rate the headless trial ran at: the input's, or less when "
+        "the simulation could not keep up (it depends on this machine). Completion time is of "
+        "the successful trials; ± is one sample standard deviation, as are the error "
+        "bars.</p>\n";
+    page += "<p>Methods: ";
+    static const char* swatch[] = {"#0072b2", "#e69f00", "#009e73", "#cc79a7", "#808080"};
+    for (const char* m : {"ours", "physics", "gesture", "controller"})
+        page += std::string("<span class=\"sw\" style=\"background:") + swatch[colourOf(m)] +
+                "\"></span>" + m + " ";
+    page +=
+        "</p>\n<h2>Summary per task and method</h2>\n<table>\n<tr><th class=\"l\">scene / "
+        "task</th><th class=\"l\">method</th><th>n</th><th>success rate (%)</th>"
+        "<th>completion time (s)</th><th>frame rate (Hz)</th><th>drops / trial</th>"
+        "<th>flings / trial</th><th>wrong order / trial</th><th>max slip (mm)</th>"
+        "<th>max penetration (mm)</th></tr>\n";
+    for (const SummaryRow& r : rows) {
+        page += "<tr><td class=\"l\">" + html(r.scene + " / " + r.task) + "</td><td class=\"l\">" +
+                html(r.method) + "</td><td>" + std::to_string(r.n) + "</td><td>" +
+                meanSd(r.success, 1, 100.0) + "</td><td>" + meanSd(r.completionTime, 2) +
+                " <small>(" + std::to_string(r.completionTime.n) + ")</small></td><td>" +
+                meanSd(r.frameRate, 1) + "</td><td>" + meanSd(r.drops, 2) + "</td><td>" +
+                meanSd(r.flings, 2) + "</td><td>" + meanSd(r.wrongOrder, 2) + "</td><td>" +
+                meanSd(r.maxSlip, 2) + "</td><td>" + meanSd(r.maxPenetration, 2) + "</td></tr>\n";
+    }
+    page +=
+        "</table>\n<h2>Questionnaire (0–10, real trainees only)</h2>\n<table>\n<tr><th "
+        "class=\"l\">scene / task</th><th class=\"l\">method</th><th>answers</th>";
+    for (const char* item : kQuestionnaireItems)
+        page += std::string("<th>") + item + "</th>";
+    page += "</tr>\n";
+    for (const SummaryRow& r : rows) {
+        page += "<tr><td class=\"l\">" + html(r.scene + " / " + r.task) + "</td><td class=\"l\">" +
+                html(r.method) + "</td><td>" + std::to_string(r.questionnaire[0].n) + "</td>";
+        for (const Stat& s : r.questionnaire)
+            page += "<td>" + meanSd(s, 1) + "</td>";
+        page += "</tr>\n";
+    }
+    page += "</table>\n<h2>Charts</h2>\n";
+    if (result.charts) {
+        for (const Metric& m : metrics()) {
+            page += std::string("<h3>") + m.title + "</h3>\n<img src=\"charts/" + m.name +
+                    ".png\" alt=\"" + m.title + " per task and method\">\n";
+        }
+    } else {
+        page += "<p class=\"note\">No charts: " + html(result.chartsNote) + ".</p>\n";
+    }
+    page +=
+        "<h2>Files</h2>\n<p><a href=\"summary.json\">summary.json</a> (the exact numbers), "
+        "<a href=\"summary.csv\">summary.csv</a>, <a href=\"trials.csv\">trials.csv</a> (one "
+        "row a trial).</p>\n</body></html>\n";
+    writeWhole(out.filePath("index.html"), page);
+    result.files.insert(result.files.begin(), out.filePath("index.html").toStdString());
+    return result;
+}
+
+}  // namespace handson::records
