@@ -88,3 +88,15 @@ handson_add_test(scenes_tests
 handson_add_test(builtin_scenes_tests
   SOURCES scenes/BuiltInScenesTest.cpp
   LIBS handson::scenes)
+
+# the records: every suite against a real SQLite file and a real PostgreSQL server that the
+# tests start themselves (tests/support/PostgresServer.h)
+function(handson_add_records_test name)
+  add_executable(${name} records/RecordsTestMain.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE handson::records nlohmann_json::nlohmann_json
+                        Qt5::Core Qt5::Sql Qt5::Gui GTest::gtest)
+  target_compile_definitions(${name} PRIVATE HANDSON_CLI="$<TARGET_FILE:handson-cli>")
+  handson_target_defaults(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+handson_add_records_test(records_tests records/RecordsTest.cpp)

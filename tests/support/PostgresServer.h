@@ -17,6 +17,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -69,11 +70,13 @@ class PostgresServer {
     PostgresServer(const PostgresServer&) = delete;
     PostgresServer& operator=(const PostgresServer&) = delete;
 
-    /// The server's process for the rest of this test binary's run.
+    /// One server for the rest of this test process, started on first use; main() calls
+    /// shutdownShared() before the application object goes.
     static PostgresServer& shared() {
-        static std::unique_ptr<PostgresServer> server = std::make_unique<PostgresServer>();
-        return *server;
+        if (!sharedServer()) sharedServer() = std::make_unique<PostgresServer>();
+        return *sharedServer();
     }
+    static void shutdownShared() { sharedServer().reset(); }
 
     int port() const { return port_; }
     std::string url(const std::string& database) const {
@@ -105,11 +108,22 @@ class PostgresServer {
         running_ = false;
     }
     std::string log() const {
-        std::ifstream in(root_ + "/log");
-        return std::string(std::istreambuf_iterator<char>(in), {});
+        std::string text;
+        if (FILE* f = std::fopen((root_ + "/log").c_str(), "rb")) {
+            char buf[4096];
+            std::size_t n;
+            while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
+                text.append(buf, n);
+            std::fclose(f);
+        }
+        return text;
     }
 
   private:
+    static std::unique_ptr<PostgresServer>& sharedServer() {
+        static std::unique_ptr<PostgresServer> server;
+        return server;
+    }
     static std::string findBin() {
         if (const char* env = std::getenv("HANDSON_PG_BIN")) return env;
         for (const char* v : {"17", "16", "15", "14", "13"}) {

@@ -109,6 +109,11 @@ class Connection {
         QSqlDatabase d = db();
         QSqlQuery query(d);
         query.setForwardOnly(true);
+        if (binds.isEmpty()) {
+            // unprepared: PostgreSQL cannot PREPARE SET, BEGIN or COMMIT
+            if (!query.exec(sql)) fail(query, sql);
+            return query;
+        }
         if (!query.prepare(sql)) fail(query, sql);
         for (const QVariant& v : binds)
             query.addBindValue(v);
