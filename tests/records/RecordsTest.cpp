@@ -325,8 +325,9 @@ TEST(DatabaseUrl, ParsesEveryFormAndNeverShowsThePassword) {
     EXPECT_EQ(records::parseDatabaseUrl("rel/a.sqlite").path, "rel/a.sqlite");
     EXPECT_EQ(records::parseDatabaseUrl("postgresql://u:pw@h/db?connect_timeout=5").options,
               "connect_timeout=5");
-    for (const char* bad : {"", "sqlite:", "mysql://u:topsecret@h/db",
-                            "postgresql://u:topsecret@h/", "postgresql://u:topsecret@h/db?evil=1"}) {
+    for (const char* bad :
+         {"", "sqlite:", "mysql://u:topsecret@h/db", "postgresql://u:topsecret@h/",
+          "postgresql://u:topsecret@h/db?evil=1"}) {
         try {
             records::parseDatabaseUrl(bad);
             ADD_FAILURE() << "accepted " << bad;

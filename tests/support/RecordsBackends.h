@@ -39,7 +39,9 @@ class BackendTest : public ::testing::TestWithParam<Backend> {
         o.passwordIterations = 2000;  // the default's 200,000 would make the suite slow
         return o;
     }
-    std::unique_ptr<records::Records> open() const { return records::Records::open(url_, options()); }
+    std::unique_ptr<records::Records> open() const {
+        return records::Records::open(url_, options());
+    }
     const TempDir& dir() const { return dir_; }
 
   private:

@@ -277,24 +277,33 @@ struct Records::Impl {
             } catch (const DatabaseError&) {
             }
         }
+        if (connected) throw std::invalid_argument("no trainee with id " + id);
+        // offline, and this workstation has not seen the name: the trial goes by the id alone
+        // (a trainee made online before), checked when it is sent
         QSqlQuery r = box().exec("SELECT name FROM known_trainees WHERE id = ?", {q(id)});
-        if (r.next()) return traineeNames[id] = s(r.value(0));
-        throw std::invalid_argument("no trainee with id " + id);
+        return r.next() ? traineeNames[id] = s(r.value(0)) : std::string();
     }
 
     /// Writes one trial in the open transaction. False when it was already there.
     bool insertTrial(TrialRecord& t, const std::string& traineeName, const Session& session) {
         // the trainee by name: a trainee made offline on this workstation may exist on the
         // server under another id
-        main.exec(
-            "INSERT INTO trainees (id, name, created_at) VALUES (?, ?, ?) "
-            "ON CONFLICT DO NOTHING",
-            {q(t.traineeId), q(traineeName), q(utcNow())});
-        QSqlQuery who = main.exec("SELECT id FROM trainees WHERE name = ?", {q(traineeName)});
-        if (!who.next())
-            throw DatabaseError("records database " + main.url().redacted() + ": trainee '" +
-                                traineeName + "' could not be stored");
-        t.traineeId = s(who.value(0));
+        if (traineeName.empty()) {
+            QSqlQuery who = main.exec("SELECT id FROM trainees WHERE id = ?", {q(t.traineeId)});
+            if (!who.next())
+                throw DatabaseError("records database " + main.url().redacted() +
+                                    ": no trainee with id " + t.traineeId);
+        } else {
+            main.exec(
+                "INSERT INTO trainees (id, name, created_at) VALUES (?, ?, ?) "
+                "ON CONFLICT DO NOTHING",
+                {q(t.traineeId), q(traineeName), q(utcNow())});
+            QSqlQuery who = main.exec("SELECT id FROM trainees WHERE name = ?", {q(traineeName)});
+            if (!who.next())
+                throw DatabaseError("records database " + main.url().redacted() + ": trainee '" +
+                                    traineeName + "' could not be stored");
+            t.traineeId = s(who.value(0));
+        }
         main.exec(
             "INSERT INTO sessions (id, trainee_id, started_at, workstation) "
             "VALUES (?, ?, ?, ?) ON CONFLICT DO NOTHING",
