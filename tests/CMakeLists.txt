@@ -95,7 +95,8 @@ function(handson_add_records_test name)
   add_executable(${name} records/RecordsTestMain.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE handson::records nlohmann_json::nlohmann_json
                         Qt5::Core Qt5::Sql Qt5::Gui GTest::gtest)
-  target_compile_definitions(${name} PRIVATE HANDSON_CLI="$<TARGET_FILE:handson-cli>")
+  target_compile_definitions(${name} PRIVATE HANDSON_CLI="$<TARGET_FILE:handson-cli>"
+                             HANDSON_LEAP_RECORDINGS_DIR="${HANDSON_LEAP_RECORDINGS_DIR}")
   handson_target_defaults(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
@@ -107,3 +108,6 @@ handson_add_records_test(records_durability_tests records/DurabilityTest.cpp)
 target_compile_definitions(records_durability_tests PRIVATE
                            RECORDS_WRITER="$<TARGET_FILE:records_writer>")
 add_dependencies(records_durability_tests records_writer)
+handson_add_records_test(records_export_tests records/ExportTest.cpp)
+handson_add_records_test(records_experiment_tests records/ExperimentTest.cpp)
+add_dependencies(records_experiment_tests handson-cli)

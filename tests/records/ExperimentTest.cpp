@@ -1,0 +1,238 @@
+// The comparison experiment as a trainer runs it: handson-cli experiment, a real process, into a
+// real database; the report's numbers against those computed from the database directly, its
+// charts, and a stored trial replayed from its stored input to the same result.
+
+#include <gtest/gtest.h>
+#include <handson/records/Records.h>
+#include <handson/records/TrialData.h>
+#include <handson/scenes/Resources.h>
+#include <handson/scenes/Trial.h>
+
+#include <QColor>
+#include <QImage>
+
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include <handson/devices/Recording.h>
+
+#include "../support/Recordings.h"
+#include "../support/RecordsBackends.h"
+
+namespace handson {
+namespace {
+
+using test::Backend;
+using test::rawQuery;
+
+class Experiment : public test::BackendTest {};
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+int runCli(const std::string& args, std::string* out, const std::filesystem::path& errFile) {
+    const std::string command = std::string(HANDSON_CLI) + " " + args + " 2>" + errFile.string();
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return -1;
+    char buffer[4096];
+    std::size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0)
+        out->append(buffer, n);
+    const int raw = pclose(pipe);
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+struct Column {
+    double mean = 0.0, sd = 0.0;
+    std::size_t n = 0;
+};
+Column columnOf(const std::vector<std::vector<std::string>>& rows, std::size_t c) {
+    std::vector<double> v;
+    for (const auto& r : rows) {
+        if (!r[c].empty()) v.push_back(std::stod(r[c]));
+    }
+    Column out;
+    out.n = v.size();
+    if (v.empty()) return out;
+    out.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+    double ss = 0.0;
+    for (double x : v)
+        ss += (x - out.mean) * (x - out.mean);
+    if (v.size() > 1) out.sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+    return out;
+}
+
+void expectNear(const nlohmann::json& stat, const Column& db, const std::string& what) {
+    EXPECT_EQ(stat.at("n").get<std::size_t>(), db.n) << what;
+    if (db.n == 0) {
+        EXPECT_TRUE(stat.at("mean").is_null()) << what;
+        return;
+    }
+    EXPECT_NEAR(stat.at("mean").get<double>(), db.mean, 1e-9 * (1.0 + std::abs(db.mean))) << what;
+    if (db.n > 1) {
+        EXPECT_NEAR(stat.at("sd").get<double>(), db.sd, 1e-9 * (1.0 + db.sd)) << what;
+    }
+}
+
+TEST_P(Experiment, TheReportSaysWhatTheDatabaseHolds) {
+    const auto report = dir().path() / "report";
+    std::string out;
+    const int status = runCli(
+        "experiment --trainees 2 --trials 1 --tasks workbench --methods "
+        "ours,physics,gesture,controller --seed 7 --quiet --db '" +
+            url() + "' --report " + report.string(),
+        &out, dir().path() / "err.txt");
+    ASSERT_EQ(status, 0) << out << slurp(dir().path() / "err.txt");
+    EXPECT_EQ(slurp(dir().path() / "err.txt").find(test::PostgresServer::kPassword),
+              std::string::npos);
+    EXPECT_EQ(out.find(test::PostgresServer::kPassword), std::string::npos);
+
+    // 2 trainees x 1 trial x 1 task x 4 methods
+    EXPECT_EQ(rawQuery(url(), "SELECT COUNT(*) FROM trials").at(0).at(0), "8");
+    EXPECT_EQ(rawQuery(url(), "SELECT COUNT(DISTINCT trainee_id) FROM trials").at(0).at(0), "2");
+
+    const auto summary = nlohmann::json::parse(slurp(report / "summary.json"));
+    EXPECT_EQ(summary.at("seed"), 7);
+    EXPECT_EQ(summary.at("trials"), 8);
+    EXPECT_NE(summary.at("command").get<std::string>().find("--seed 7"), std::string::npos);
+    ASSERT_EQ(summary.at("summary").size(), 4u);
+    const std::string html = slurp(report / "index.html");
+    for (const auto& row : summary.at("summary")) {
+        const std::string method = row.at("method");
+        const std::string where = " WHERE method = '" + method + "'";
+        const auto all = rawQuery(url(),
+                                  "SELECT success, frame_rate_hz, drops, flings, "
+                                  "max_slip_mm, max_penetration_mm, wrong_order FROM "
+                                  "trials" +
+                                      where);
+        const auto done =
+            rawQuery(url(), "SELECT completion_time_s FROM trials" + where + " AND success = 1");
+        ASSERT_EQ(row.at("n").get<std::size_t>(), all.size()) << method;
+        EXPECT_EQ(row.at("successes").get<std::size_t>(), done.size()) << method;
+        expectNear(row.at("success_rate"), columnOf(all, 0), method + " success rate");
+        expectNear(row.at("frame_rate_hz"), columnOf(all, 1), method + " frame rate");
+        expectNear(row.at("drops_per_trial"), columnOf(all, 2), method + " drops");
+        expectNear(row.at("flings_per_trial"), columnOf(all, 3), method + " flings");
+        expectNear(row.at("max_slip_mm"), columnOf(all, 4), method + " slip");
+        expectNear(row.at("max_penetration_mm"), columnOf(all, 5), method + " penetration");
+        expectNear(row.at("wrong_order_per_trial"), columnOf(all, 6), method + " wrong order");
+        const Column time = columnOf(done, 0);
+        expectNear(row.at("completion_time_s"), time, method + " completion time");
+        // the page shows the same numbers
+        if (time.n > 0) {
+            char shown[32];
+            std::snprintf(shown, sizeof shown, "%.2f", time.mean);
+            EXPECT_NE(html.find(shown), std::string::npos) << method << " " << shown;
+        }
+        // synthetic trainees answer no questionnaire
+        EXPECT_EQ(row.at("questionnaire").at("stability").at("n"), 0);
+    }
+    EXPECT_NE(html.find("seed 7"), std::string::npos);
+    EXPECT_NE(html.find("come only from real trainees"), std::string::npos);
+    EXPECT_EQ(html.find(test::PostgresServer::kPassword), std::string::npos);
+
+    // the charts: real images with the methods' colours in them
+    for (const char* chart :
+         {"completion_time", "success_rate", "frame_rate", "drops", "slip", "penetration"}) {
+        const auto png = report / "charts" / (std::string(chart) + ".png");
+        ASSERT_TRUE(std::filesystem::exists(png)) << png;
+        EXPECT_NE(html.find(std::string("charts/") + chart + ".png"), std::string::npos);
+        QImage image(QString::fromStdString(png.string()));
+        ASSERT_FALSE(image.isNull()) << png;
+        EXPECT_EQ(image.width(), 1100);
+        EXPECT_EQ(image.height(), 620);
+        std::set<QRgb> colours;
+        for (int y = 0; y < image.height(); y += 3) {
+            for (int x = 0; x < image.width(); x += 3)
+                colours.insert(image.pixel(x, y));
+        }
+        EXPECT_GT(colours.size(), 8u) << png << " looks blank";
+    }
+    QImage success(QString::fromStdString((report / "charts" / "success_rate.png").string()));
+    bool oursBlue = false;
+    for (int y = 0; y < success.height() && !oursBlue; ++y) {
+        for (int x = 0; x < success.width() && !oursBlue; ++x) {
+            const QColor c = success.pixelColor(x, y);
+            oursBlue = std::abs(c.red() - 0) < 8 && std::abs(c.green() - 114) < 8 &&
+                       std::abs(c.blue() - 178) < 8;
+        }
+    }
+    EXPECT_TRUE(oursBlue) << "no bar in ours' colour in the success-rate chart";
+
+    // a stored trial replays from its stored input to the same result, bit for bit
+    auto db = open();
+    const auto traineeId = rawQuery(url(),
+                                    "SELECT trainee_id FROM trials WHERE method = 'ours' "
+                                    "ORDER BY started_at LIMIT 1")
+                               .at(0)
+                               .at(0);
+    const auto trials = db->trials(db->asTrainee(traineeId), {}, true);
+    ASSERT_EQ(trials.size(), 4u);
+    for (const records::TrialRecord& stored : trials) {
+        const SceneDescription scene = findScene(stored.scene);
+        const InteractionMethod method = methodFromName(stored.method);
+        const TrialInput input = records::restoreInput(stored.input, scene, method);
+        const TrialReport again = runTrial(scene, stored.task, input, method);
+        EXPECT_EQ(again.success, stored.success) << stored.method;
+        if (stored.completionTime) {
+            EXPECT_EQ(again.completionTime, *stored.completionTime);
+        }
+        EXPECT_EQ(again.frames, stored.frames);
+        EXPECT_EQ(again.drops, stored.drops);
+        EXPECT_EQ(again.flings, stored.flings);
+        EXPECT_EQ(again.stepsCompleted, stored.stepsCompleted);
+        EXPECT_EQ(again.maxPenetrationMm, stored.maxPenetrationMm);
+        EXPECT_EQ(again.maxSlipMm, stored.maxSlipMm);
+        EXPECT_EQ(again.events.size(), stored.events.size());
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, Experiment,
+                         ::testing::Values(Backend::Sqlite, Backend::Postgres), test::backendName);
+
+TEST(StoredInput, ARealRecordingIsKeptFrameForFrameAndReplaysTheSame) {
+    const auto files = test::recordingFiles();
+    ASSERT_FALSE(files.empty());
+    auto source = openRecording(files.front().string());
+    TrialInput input;
+    input.frames = readAllFrames(*source);
+    input.description = source->description();
+    ASSERT_GT(input.frames.size(), 100u);
+    const records::StoredInput stored = records::storeFrames(input);
+    EXPECT_EQ(stored.format, "frames");
+    EXPECT_EQ(stored.description, input.description);
+    const SceneDescription scene = findScene("workbench");
+    const TrialInput back = records::restoreInput(stored, scene, InteractionMethod::Ours);
+    ASSERT_EQ(back.frames.size(), input.frames.size());
+    for (std::size_t i = 0; i < back.frames.size(); ++i)
+        ASSERT_EQ(handFrameToJson(back.frames[i]), handFrameToJson(input.frames[i])) << i;
+    const TrialReport a = runTrial(scene, "place-all", input, InteractionMethod::Ours);
+    const TrialReport b = runTrial(scene, "place-all", back, InteractionMethod::Ours);
+    EXPECT_EQ(a.frames, b.frames);
+    EXPECT_EQ(a.maxPenetrationMm, b.maxPenetrationMm);
+    EXPECT_EQ(a.events.size(), b.events.size());
+
+    records::StoredInput damaged = stored;
+    damaged.data = damaged.data.substr(0, damaged.data.size() / 2);
+    EXPECT_THROW(records::restoreInput(damaged, scene, InteractionMethod::Ours),
+                 std::runtime_error);
+    records::StoredInput unknown = stored;
+    unknown.format = "mp4";
+    EXPECT_THROW(records::restoreInput(unknown, scene, InteractionMethod::Ours),
+                 std::runtime_error);
+}
+
+}  // namespace
+}  // namespace handson
