@@ -23,9 +23,10 @@ struct CliRun {
     std::string err;
 };
 
-CliRun cli(const std::string& args, const test::TempDir& dir) {
+CliRun cli(const std::string& args, const test::TempDir& dir, const std::string& env = "") {
     const auto errFile = dir.path() / "stderr.txt";
-    const std::string command = std::string(HANDSON_CLI) + " " + args + " 2>" + errFile.string();
+    const std::string command = (env.empty() ? "" : "env " + env + " ") +
+                                std::string(HANDSON_CLI) + " " + args + " 2>" + errFile.string();
     CliRun r;
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return r;
@@ -294,6 +295,72 @@ TEST(CliRun, RecordingsRunAndMistakesExitWithTheirReason) {
             .status,
         2);
     EXPECT_EQ(cli("run --scene workbench", dir).status, 2);
+}
+
+TEST(CliRecords, ATrialIsSavedAndOnlyATrainerWithThePasswordExportsIt) {
+    test::TempDir dir;
+    const std::string db = "--db sqlite:" + (dir.path() / "records.sqlite").string();
+    const CliRun run = cli("run --scene workbench --task place-all --input reference --trainee "
+                           "'Ada, \"the first\"' --json " + db,
+                           dir);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto j = nlohmann::json::parse(run.out);
+    ASSERT_TRUE(j.contains("saved")) << run.out;
+    EXPECT_TRUE(j["success"].get<bool>());
+
+    // the first trainer, by anyone; the password from the environment, never echoed
+    const std::string pw = "HANDSON_NEW_PASSWORD='long enough secret'";
+    const CliRun added = cli("trainer add 'Ms Li' " + db, dir, pw);
+    ASSERT_EQ(added.status, 0) << added.err;
+    EXPECT_EQ((added.out + added.err).find("long enough secret"), std::string::npos);
+    const CliRun second = cli("trainer add 'Mr Wu' " + db, dir, pw);
+    EXPECT_EQ(second.status, 2) << second.err;
+    EXPECT_NE(second.err.find("--as"), std::string::npos) << second.err;
+
+    const auto out = dir.path() / "export";
+    const CliRun wrong = cli("export --trainer 'Ms Li' --out " + out.string() + " " + db, dir,
+                             "HANDSON_TRAINER_PASSWORD='not it at all'");
+    EXPECT_EQ(wrong.status, 1);
+    EXPECT_NE(wrong.err.find("wrong password"), std::string::npos) << wrong.err;
+    EXPECT_FALSE(std::filesystem::exists(out / "trials.csv"));
+
+    const CliRun ok = cli("export --trainer 'Ms Li' --format csv --out " + out.string() + " " + db,
+                          dir, "HANDSON_TRAINER_PASSWORD='long enough secret'");
+    ASSERT_EQ(ok.status, 0) << ok.err;
+    std::ifstream in(out / "trials.csv");
+    std::stringstream csv;
+    csv << in.rdbuf();
+    EXPECT_NE(csv.str().find("\"Ada, \"\"the first\"\"\""), std::string::npos) << csv.str();
+    EXPECT_NE(csv.str().find("completion_time_s"), std::string::npos);
+
+    // the password may also come on stdin; a pseudonymised export names nobody
+    const auto pseudo = dir.path() / "pseudo";
+    const CliRun p = cli("export --trainer 'Ms Li' --pseudonymise --format json --out " +
+                             pseudo.string() + " " + db + " < " +
+                             dir.file("pw.txt", {"long enough secret"}).string(),
+                         dir);
+    ASSERT_EQ(p.status, 0) << p.err;
+    std::ifstream pj(pseudo / "trials.json");
+    std::stringstream pjs;
+    pjs << pj.rdbuf();
+    EXPECT_EQ(pjs.str().find("Ada"), std::string::npos);
+    EXPECT_NE(pjs.str().find("\"p-"), std::string::npos);
+}
+
+TEST(CliRecords, ExperimentOptionsAreChecked) {
+    test::TempDir dir;
+    EXPECT_EQ(cli("experiment --trainees 2", dir).status, 2);  // no --report
+    const CliRun task = cli("experiment --tasks no-such-task --report " + dir.path().string(), dir);
+    EXPECT_EQ(task.status, 2);
+    EXPECT_NE(task.err.find("workbench/place-all"), std::string::npos) << task.err;
+    const CliRun method =
+        cli("experiment --methods ours,telepathy --report " + dir.path().string(), dir);
+    EXPECT_EQ(method.status, 2);
+    EXPECT_NE(method.err.find("telepathy"), std::string::npos) << method.err;
+    const CliRun db = cli("experiment --db mysql://u:hunter2@h/x --report " + dir.path().string(),
+                          dir);
+    EXPECT_EQ(db.status, 1);
+    EXPECT_EQ(db.err.find("hunter2"), std::string::npos) << db.err;
 }
 
 }  // namespace
