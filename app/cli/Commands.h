@@ -20,5 +20,6 @@ int scenesCommand(const std::vector<std::string>& args);
 int experimentCommand(const std::vector<std::string>& args);
 int exportCommand(const std::vector<std::string>& args);
 int trainerCommand(const std::vector<std::string>& args);
+int renderCommand(const std::vector<std::string>& args);
 
 }  // namespace handson::cli

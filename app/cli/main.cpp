@@ -28,6 +28,7 @@ constexpr const char* kUsage =
     "            a report (HTML, charts, summary)\n"
     "  export    export the records (CSV or JSON, pseudonymised if asked): trainers only\n"
     "  trainer   add a trainer account to the records\n"
+    "  render    draw a scene (its task's targets, the hand, overlays) offscreen into a PNG\n"
     "\n"
     "Run 'handson-cli <command> --help' for a command's options.\n";
 
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
         if (command == "experiment") return handson::cli::experimentCommand(args);
         if (command == "export") return handson::cli::exportCommand(args);
         if (command == "trainer") return handson::cli::trainerCommand(args);
+        if (command == "render") return handson::cli::renderCommand(args);
         std::fprintf(stderr, "handson-cli: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return handson::cli::kExitUsage;
     } catch (const std::exception& e) {

@@ -386,6 +386,8 @@ void Simulation::updateGrasp(Part& part, double time) {
     // palm, or two hands) whose normals oppose along the line between them
     part.opposing = false;
     part.opposingHands = {};
+    st.opposition.reset();
+    double bestOpposition = -1.0;
     if (settings_.method == InteractionMethod::Ours && contact) {
         struct Entry {
             int side, finger;
@@ -417,6 +419,12 @@ void Simulation::updateGrasp(Part& part, double time) {
                 if (a.normal.dot(u) < -cosPhi && b.normal.dot(-u) < -cosPhi) {
                     part.opposing = true;
                     part.opposingHands[a.side] = part.opposingHands[b.side] = true;
+                    const double how = std::min(-a.normal.dot(u), -b.normal.dot(-u));
+                    if (how > bestOpposition) {
+                        bestOpposition = how;
+                        st.opposition =
+                            PartStatus::Opposition{a.point, a.normal, b.point, b.normal};
+                    }
                 }
             }
         }

@@ -25,8 +25,8 @@ struct CliRun {
 
 CliRun cli(const std::string& args, const test::TempDir& dir, const std::string& env = "") {
     const auto errFile = dir.path() / "stderr.txt";
-    const std::string command = (env.empty() ? "" : "env " + env + " ") +
-                                std::string(HANDSON_CLI) + " " + args + " 2>" + errFile.string();
+    const std::string command = (env.empty() ? "" : "env " + env + " ") + std::string(HANDSON_CLI) +
+                                " " + args + " 2>" + errFile.string();
     CliRun r;
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return r;
@@ -300,9 +300,11 @@ TEST(CliRun, RecordingsRunAndMistakesExitWithTheirReason) {
 TEST(CliRecords, ATrialIsSavedAndOnlyATrainerWithThePasswordExportsIt) {
     test::TempDir dir;
     const std::string db = "--db sqlite:" + (dir.path() / "records.sqlite").string();
-    const CliRun run = cli("run --scene workbench --task place-all --input reference --trainee "
-                           "'Ada, \"the first\"' --json " + db,
-                           dir);
+    const CliRun run =
+        cli("run --scene workbench --task place-all --input reference --trainee "
+            "'Ada, \"the first\"' --json " +
+                db,
+            dir);
     ASSERT_EQ(run.status, 0) << run.err;
     const auto j = nlohmann::json::parse(run.out);
     ASSERT_TRUE(j.contains("saved")) << run.out;
@@ -335,10 +337,10 @@ TEST(CliRecords, ATrialIsSavedAndOnlyATrainerWithThePasswordExportsIt) {
 
     // the password may also come on stdin; a pseudonymised export names nobody
     const auto pseudo = dir.path() / "pseudo";
-    const CliRun p = cli("export --trainer 'Ms Li' --pseudonymise --format json --out " +
-                             pseudo.string() + " " + db + " < " +
-                             dir.file("pw.txt", {"long enough secret"}).string(),
-                         dir);
+    const CliRun p =
+        cli("export --trainer 'Ms Li' --pseudonymise --format json --out " + pseudo.string() + " " +
+                db + " < " + dir.file("pw.txt", {"long enough secret"}).string(),
+            dir);
     ASSERT_EQ(p.status, 0) << p.err;
     std::ifstream pj(pseudo / "trials.json");
     std::stringstream pjs;
@@ -357,8 +359,8 @@ TEST(CliRecords, ExperimentOptionsAreChecked) {
         cli("experiment --methods ours,telepathy --report " + dir.path().string(), dir);
     EXPECT_EQ(method.status, 2);
     EXPECT_NE(method.err.find("telepathy"), std::string::npos) << method.err;
-    const CliRun db = cli("experiment --db mysql://u:hunter2@h/x --report " + dir.path().string(),
-                          dir);
+    const CliRun db =
+        cli("experiment --db mysql://u:hunter2@h/x --report " + dir.path().string(), dir);
     EXPECT_EQ(db.status, 1);
     EXPECT_EQ(db.err.find("hunter2"), std::string::npos) << db.err;
 }

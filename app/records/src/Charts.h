@@ -23,10 +23,6 @@ struct ChartSpec {
     int width = 1100, height = 620;
 };
 
-/// Makes sure VTK has an X display: $DISPLAY, or an Xvfb started for this process (stopped at
-/// exit). False, with the reason, when there is neither.
-bool ensureDisplay(std::string* why);
-
 /// Renders the charts (one render window for all: DESIGN.md §5). Throws std::runtime_error when
 /// a PNG cannot be written.
 void renderCharts(const std::vector<std::pair<ChartSpec, std::string>>& charts);

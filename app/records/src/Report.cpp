@@ -1,5 +1,6 @@
 #include <handson/records/Report.h>
 
+#include <handson/display/Display.h>
 #include <handson/records/Export.h>
 
 #include <QDir>

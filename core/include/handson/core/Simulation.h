@@ -65,6 +65,13 @@ struct PartStatus {
     GraspState state = GraspState::Free;
     std::array<bool, 2> heldBy{};  ///< hands (or controllers) holding it: left, right
     int contacts = 0;              ///< particle and bone contacts in the last substep
+    /// The pair of contacts (summed per bone) that opposes best (eq. 3, method ours), in the
+    /// last substep: what makes or keeps the grasp, for the overlays. Empty when none opposes.
+    struct Opposition {
+        Vec3 pointA = Vec3::Zero(), normalA = Vec3::Zero();
+        Vec3 pointB = Vec3::Zero(), normalB = Vec3::Zero();
+    };
+    std::optional<Opposition> opposition;
 };
 
 class Simulation {

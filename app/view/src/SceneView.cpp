@@ -1,0 +1,511 @@
+#include <handson/view/SceneView.h>
+
+#include <handson/core/HandModel.h>
+#include <handson/core/Simulation.h>
+#include <handson/core/TaskRunner.h>
+#include <handson/scenes/SceneInstance.h>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCubeSource.h>
+#include <vtkLightKit.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace handson::view {
+namespace {
+
+template <class T>
+using Ptr = vtkSmartPointer<T>;
+
+constexpr std::array<double, 3> kGhost{0.55, 0.72, 1.0};
+constexpr std::array<double, 3> kGhostDone{0.2, 0.85, 0.35};
+constexpr std::array<double, 3> kSkin{0.93, 0.75, 0.64};
+constexpr std::array<double, 3> kBench{0.55, 0.43, 0.32};
+
+Ptr<vtkMatrix4x4> matrixOf(const Pose& pose) {
+    const Transform t = pose.toTransform();
+    auto m = Ptr<vtkMatrix4x4>::New();
+    for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c)
+            m->SetElement(r, c, t.matrix()(r, c));
+    }
+    return m;
+}
+
+Ptr<vtkPolyData> polyOf(const RenderMesh& mesh) {
+    auto points = Ptr<vtkPoints>::New();
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.vertices.size()));
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const Vec3& v = mesh.vertices[i];
+        points->SetPoint(static_cast<vtkIdType>(i), v.x(), v.y(), v.z());
+    }
+    auto cells = Ptr<vtkCellArray>::New();
+    for (const auto& tri : mesh.triangles) {
+        const vtkIdType ids[3] = {tri[0], tri[1], tri[2]};
+        cells->InsertNextCell(3, ids);
+    }
+    auto poly = Ptr<vtkPolyData>::New();
+    poly->SetPoints(points);
+    poly->SetPolys(cells);
+    return poly;
+}
+
+/// A shaded actor of a closed mesh: normals split at sharp edges (30 degrees) unless `smooth`.
+Ptr<vtkActor> meshActor(const Ptr<vtkPolyData>& poly, const std::array<double, 3>& colour,
+                        bool smooth = false) {
+    auto normals = Ptr<vtkPolyDataNormals>::New();
+    normals->SetInputData(poly);
+    normals->SetFeatureAngle(30.0);
+    normals->SetSplitting(!smooth);
+    normals->ConsistencyOff();
+    normals->AutoOrientNormalsOff();
+    auto mapper = Ptr<vtkPolyDataMapper>::New();
+    mapper->SetInputConnection(normals->GetOutputPort());
+    auto actor = Ptr<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+    actor->GetProperty()->SetSpecular(0.25);
+    actor->GetProperty()->SetSpecularPower(30.0);
+    actor->GetProperty()->SetDiffuse(0.85);
+    actor->GetProperty()->SetAmbient(0.12);
+    return actor;
+}
+
+/// Points and lines drawn over the scene (overlays), rebuilt every update.
+struct Lines {
+    Ptr<vtkPoints> points = Ptr<vtkPoints>::New();
+    Ptr<vtkCellArray> verts = Ptr<vtkCellArray>::New();
+    Ptr<vtkCellArray> lines = Ptr<vtkCellArray>::New();
+    Ptr<vtkUnsignedCharArray> colours = Ptr<vtkUnsignedCharArray>::New();
+    Ptr<vtkPolyData> poly = Ptr<vtkPolyData>::New();
+    Ptr<vtkActor> actor = Ptr<vtkActor>::New();
+
+    Lines(double pointSize, double lineWidth) {
+        colours->SetNumberOfComponents(3);
+        colours->SetName("colour");
+        poly->SetPoints(points);
+        poly->SetVerts(verts);
+        poly->SetLines(lines);
+        poly->GetPointData()->SetScalars(colours);
+        auto mapper = Ptr<vtkPolyDataMapper>::New();
+        mapper->SetInputData(poly);
+        mapper->SetScalarModeToUsePointData();
+        mapper->SetColorModeToDirectScalars();
+        actor->SetMapper(mapper);
+        actor->GetProperty()->SetPointSize(static_cast<float>(pointSize));
+        actor->GetProperty()->SetLineWidth(static_cast<float>(lineWidth));
+        actor->GetProperty()->SetRenderPointsAsSpheres(true);
+        actor->GetProperty()->SetRenderLinesAsTubes(true);
+        actor->GetProperty()->LightingOff();
+        actor->PickableOff();
+    }
+    void clear() {
+        points->Reset();
+        verts->Reset();
+        lines->Reset();
+        colours->Reset();
+    }
+    vtkIdType add(const Vec3& p, const std::array<unsigned char, 3>& c) {
+        colours->InsertNextTypedTuple(c.data());
+        return points->InsertNextPoint(p.x(), p.y(), p.z());
+    }
+    void point(const Vec3& p, const std::array<unsigned char, 3>& c) {
+        const vtkIdType id = add(p, c);
+        verts->InsertNextCell(1, &id);
+    }
+    void line(const Vec3& a, const Vec3& b, const std::array<unsigned char, 3>& c) {
+        const vtkIdType ids[2] = {add(a, c), add(b, c)};
+        lines->InsertNextCell(2, ids);
+    }
+    void done() {
+        points->Modified();
+        verts->Modified();
+        lines->Modified();
+        colours->Modified();
+        poly->Modified();
+    }
+};
+
+struct PartActor {
+    PartId sim = -1;
+    std::string id;
+    Ptr<vtkActor> actor;
+    std::array<double, 3> colour{};
+    bool fixture = false;
+};
+
+struct Ghost {
+    std::size_t step = 0;
+    Ptr<vtkActor> actor;
+};
+
+struct HandActor {
+    const HandModel* model = nullptr;
+    Ptr<vtkPoints> points;
+    Ptr<vtkPolyData> poly;
+    Ptr<vtkActor> actor;
+};
+
+}  // namespace
+
+std::array<double, 3> graspStateColour(int state) {
+    switch (static_cast<GraspState>(state)) {
+        case GraspState::Free:
+            return {0.62, 0.62, 0.65};
+        case GraspState::Touched:
+            return {0.98, 0.80, 0.18};
+        case GraspState::Grasped:
+            return {0.15, 0.75, 0.30};
+        case GraspState::Bound:
+            return {0.20, 0.45, 0.95};
+        case GraspState::Released:
+            return {0.90, 0.45, 0.15};
+    }
+    return {1.0, 0.0, 1.0};
+}
+
+Overlays Overlays::parse(const std::string& list) {
+    Overlays o;
+    std::stringstream in(list);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        if (item.empty() || item == "none") continue;
+        if (item == "all") {
+            o.particles = o.bones = o.contacts = o.graspState = o.graspPair = true;
+        } else if (item == "particles") {
+            o.particles = true;
+        } else if (item == "bones") {
+            o.bones = true;
+        } else if (item == "contacts") {
+            o.contacts = true;
+        } else if (item == "grasp") {
+            o.graspState = true;
+        } else if (item == "pair") {
+            o.graspPair = true;
+        } else {
+            throw std::invalid_argument("unknown overlay '" + item +
+                                        "' (particles, bones, contacts, grasp, pair, all, none)");
+        }
+    }
+    return o;
+}
+
+std::string Overlays::names() const {
+    std::string out;
+    const auto add = [&](bool on, const char* name) {
+        if (on) out += (out.empty() ? "" : ",") + std::string(name);
+    };
+    add(particles, "particles");
+    add(bones, "bones");
+    add(contacts, "contacts");
+    add(graspState, "grasp");
+    add(graspPair, "pair");
+    return out.empty() ? "none" : out;
+}
+
+CameraPreset cameraPresetFromName(const std::string& name) {
+    if (name == "trainee") return CameraPreset::Trainee;
+    if (name == "overview") return CameraPreset::Overview;
+    if (name == "closeup" || name == "close-up") return CameraPreset::CloseUp;
+    throw std::invalid_argument("unknown camera '" + name + "' (trainee, overview, closeup)");
+}
+
+struct SceneView::Impl {
+    Ptr<vtkRenderer> renderer = Ptr<vtkRenderer>::New();
+    Ptr<vtkRenderWindow> offscreen;
+    std::vector<PartActor> parts;
+    std::vector<Ghost> ghosts;
+    std::array<HandActor, 2> hands{};
+    Ptr<vtkActor> bench;
+    Lines particles{4.0, 1.0}, bones{1.0, 7.0}, contacts{6.0, 2.5}, pair{12.0, 3.5};
+    Overlays overlays;
+
+    Impl() {
+        renderer->GradientBackgroundOn();
+        renderer->SetBackground(0.16, 0.18, 0.21);
+        renderer->SetBackground2(0.42, 0.46, 0.52);
+        vtkNew<vtkLightKit> lights;
+        lights->SetKeyLightIntensity(0.9);
+        lights->AddLightsToRenderer(renderer);
+        renderer->SetTwoSidedLighting(true);
+        renderer->UseFXAAOff();
+    }
+
+    void clear() {
+        renderer->RemoveAllViewProps();
+        parts.clear();
+        ghosts.clear();
+        hands = {};
+        bench = nullptr;
+        for (Lines* l : {&particles, &bones, &contacts, &pair}) {
+            l->clear();
+            l->done();
+        }
+    }
+};
+
+SceneView::SceneView() : impl_(std::make_unique<Impl>()) {}
+SceneView::~SceneView() = default;
+
+vtkRenderer* SceneView::renderer() {
+    return impl_->renderer;
+}
+const Overlays& SceneView::overlays() const {
+    return impl_->overlays;
+}
+
+void SceneView::setScene(const SceneInstance& instance, const Task* task) {
+    Impl& v = *impl_;
+    v.clear();
+    const SceneDescription& scene = instance.description();
+    if (scene.bench) {
+        vtkNew<vtkCubeSource> cube;
+        cube->SetBounds(-scene.benchSize.x() / 2, scene.benchSize.x() / 2, -scene.benchSize.y(),
+                        0.0, -scene.benchSize.z() / 2, scene.benchSize.z() / 2);
+        auto mapper = Ptr<vtkPolyDataMapper>::New();
+        mapper->SetInputConnection(cube->GetOutputPort());
+        v.bench = Ptr<vtkActor>::New();
+        v.bench->SetMapper(mapper);
+        v.bench->GetProperty()->SetColor(kBench[0], kBench[1], kBench[2]);
+        v.bench->GetProperty()->SetAmbient(0.2);
+        v.renderer->AddActor(v.bench);
+    }
+    std::map<const PartModel*, Ptr<vtkPolyData>> polys;  // shared geometries, one poly each
+    const auto polyFor = [&](const PartModel& model) {
+        auto& p = polys[&model];
+        if (!p) p = polyOf(model.mesh);
+        return p;
+    };
+    for (const ScenePart& part : instance.parts()) {
+        PartActor a;
+        a.sim = part.simId;
+        a.id = part.id;
+        a.colour = part.colour;
+        a.fixture = part.fixture;
+        a.actor = meshActor(polyFor(*part.model), part.colour);
+        a.actor->SetUserMatrix(matrixOf(instance.simulation().physics().pose(part.simId)));
+        v.renderer->AddActor(a.actor);
+        v.parts.push_back(a);
+    }
+    if (task) {
+        for (std::size_t i = 0; i < task->steps.size(); ++i) {
+            const TaskStep& step = task->steps[i];
+            if (step.action != StepAction::Place) continue;
+            const Target* target = scene.target(step.target);
+            if (!target) continue;
+            const ScenePart* part = nullptr;
+            for (const ScenePart& p : instance.parts()) {
+                if (p.id == step.part) part = &p;
+            }
+            if (!part) continue;
+            Ghost g;
+            g.step = i;
+            g.actor = meshActor(polyFor(*part->model), kGhost);
+            g.actor->GetProperty()->SetOpacity(0.32);
+            g.actor->GetProperty()->SetSpecular(0.0);
+            g.actor->SetUserMatrix(matrixOf(target->pose));
+            g.actor->PickableOff();
+            v.renderer->AddActor(g.actor);
+            v.ghosts.push_back(g);
+        }
+    }
+    for (Lines* l : {&v.particles, &v.bones, &v.contacts, &v.pair}) {
+        l->actor->SetVisibility(false);
+        v.renderer->AddActor(l->actor);
+    }
+    setCamera(CameraPreset::Trainee, instance, nullptr);
+    update(instance, nullptr);
+}
+
+void SceneView::setOverlays(const Overlays& overlays) {
+    impl_->overlays = overlays;
+}
+
+void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) {
+    Impl& v = *impl_;
+    const Simulation& sim = instance.simulation();
+    const Overlays& o = v.overlays;
+    for (PartActor& a : v.parts) {
+        a.actor->SetUserMatrix(matrixOf(sim.physics().pose(a.sim)));
+        std::array<double, 3> c = a.colour;
+        if (o.graspState && !a.fixture)
+            c = graspStateColour(static_cast<int>(sim.status(a.sim).state));
+        a.actor->GetProperty()->SetColor(c[0], c[1], c[2]);
+    }
+    for (Ghost& g : v.ghosts) {
+        const bool done =
+            runner && g.step < runner->progress().size() && runner->progress()[g.step].done;
+        const auto& c = done ? kGhostDone : kGhost;
+        g.actor->GetProperty()->SetColor(c[0], c[1], c[2]);
+        g.actor->GetProperty()->SetOpacity(done ? 0.45 : 0.32);
+    }
+
+    // the hands' skin
+    for (Side side : kSides) {
+        const HandState& h = sim.hands().hand(side);
+        HandActor& a = v.hands[static_cast<std::size_t>(side)];
+        const bool show = h.active && h.model && !h.skin.empty();
+        if (show && a.model != h.model.get()) {
+            if (a.actor) v.renderer->RemoveActor(a.actor);
+            RenderMesh rest;
+            rest.vertices = h.model->skin.restVertices;
+            rest.triangles = h.model->skin.triangles;
+            a.model = h.model.get();
+            a.poly = polyOf(rest);
+            a.points = a.poly->GetPoints();
+            a.actor = meshActor(a.poly, kSkin, true);
+            a.actor->GetProperty()->SetSpecular(0.1);
+            a.actor->PickableOff();
+            v.renderer->AddActor(a.actor);
+        }
+        if (!a.actor) continue;
+        a.actor->SetVisibility(show);
+        if (!show) continue;
+        // see-through skin when what is under it is shown
+        a.actor->GetProperty()->SetOpacity(
+            o.particles || o.bones || o.contacts || o.graspPair ? 0.35 : 1.0);
+        const auto n = static_cast<vtkIdType>(std::min<std::size_t>(
+            h.skin.size(), static_cast<std::size_t>(a.points->GetNumberOfPoints())));
+        for (vtkIdType i = 0; i < n; ++i) {
+            const Vec3& p = h.skin[static_cast<std::size_t>(i)];
+            a.points->SetPoint(i, p.x(), p.y(), p.z());
+        }
+        a.points->Modified();
+        a.poly->Modified();
+    }
+
+    // overlays
+    v.particles.clear();
+    v.bones.clear();
+    v.contacts.clear();
+    v.pair.clear();
+    for (Side side : kSides) {
+        const HandState& h = sim.hands().hand(side);
+        if (!h.active || !h.model) continue;
+        if (o.particles) {
+            for (const Vec3& p : h.particles.position)
+                v.particles.point(p, {40, 200, 255});
+        }
+        if (o.bones) {
+            for (int b = 0; b < kBoneCount; ++b) {
+                if (!isCapsuleBone(b)) continue;
+                const Pose& pose = h.pose.bones[static_cast<std::size_t>(b)];
+                const double len = h.model->boneShapes[static_cast<std::size_t>(b)].length;
+                const Vec3 end = pose.position + pose.rotation * Vec3(0.0, 0.0, len);
+                v.bones.line(pose.position, end, {255, 255, 255});
+            }
+        }
+    }
+    if (o.contacts) {
+        for (const Contact& c : sim.contacts()) {
+            v.contacts.point(c.point, {255, 60, 40});
+            v.contacts.line(c.point, c.point + 0.008 * c.normal, {255, 150, 40});
+        }
+    }
+    if (o.graspPair) {
+        for (const PartActor& a : v.parts) {
+            const auto& opp = sim.status(a.sim).opposition;
+            if (!opp) continue;
+            v.pair.point(opp->pointA, {255, 0, 220});
+            v.pair.point(opp->pointB, {255, 0, 220});
+            v.pair.line(opp->pointA, opp->pointB, {255, 120, 240});
+            v.pair.line(opp->pointA, opp->pointA + 0.015 * opp->normalA, {255, 255, 0});
+            v.pair.line(opp->pointB, opp->pointB + 0.015 * opp->normalB, {255, 255, 0});
+        }
+    }
+    v.particles.actor->SetVisibility(o.particles);
+    v.bones.actor->SetVisibility(o.bones);
+    v.contacts.actor->SetVisibility(o.contacts);
+    v.pair.actor->SetVisibility(o.graspPair);
+    for (Lines* l : {&v.particles, &v.bones, &v.contacts, &v.pair})
+        l->done();
+}
+
+void SceneView::setCamera(CameraPreset preset, const SceneInstance& instance,
+                          const TaskRunner* runner) {
+    const SceneDescription& scene = instance.description();
+    Vec3 eye = scene.camera.eye, target = scene.camera.target;
+    const Vec3 back = (eye - target).normalized();
+    if (preset == CameraPreset::Overview) {
+        eye = target + 1.9 * (eye - target) + Vec3(0.0, 0.35, 0.0);
+    } else if (preset == CameraPreset::CloseUp) {
+        Vec3 focus = target;
+        if (runner && runner->currentStep() >= 0) {
+            const TaskStep& step =
+                runner->task().steps[static_cast<std::size_t>(runner->currentStep())];
+            for (const ScenePart& p : instance.parts()) {
+                if (p.id == step.part)
+                    focus = instance.simulation().physics().pose(p.simId).position;
+            }
+        }
+        target = focus;
+        eye = focus + 0.28 * back;
+    }
+    vtkCamera* camera = impl_->renderer->GetActiveCamera();
+    camera->SetPosition(eye.x(), eye.y(), eye.z());
+    camera->SetFocalPoint(target.x(), target.y(), target.z());
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    camera->SetViewAngle(40.0);
+    impl_->renderer->ResetCameraClippingRange();
+}
+
+void SceneView::renderOffscreen(int width, int height) {
+    Impl& v = *impl_;
+    if (!v.offscreen) {
+        v.offscreen = Ptr<vtkRenderWindow>::New();
+        v.offscreen->SetOffScreenRendering(1);
+        v.offscreen->SetMultiSamples(0);
+        v.offscreen->AddRenderer(v.renderer);
+    }
+    v.offscreen->SetSize(width, height);
+    v.renderer->ResetCameraClippingRange();
+    v.offscreen->Render();
+}
+
+void SceneView::renderToPng(const std::string& file, int width, int height) {
+    renderOffscreen(width, height);
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(impl_->offscreen);
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkNew<vtkPNGWriter> png;
+    png->SetFileName(file.c_str());
+    png->SetInputConnection(grab->GetOutputPort());
+    png->Write();
+    if (png->GetErrorCode() != 0 || !std::filesystem::exists(file))
+        throw std::runtime_error("render: cannot write " + file);
+}
+
+int SceneView::visibleActors() const {
+    int n = 0;
+    vtkActorCollection* actors = impl_->renderer->GetActors();
+    actors->InitTraversal();
+    while (vtkActor* a = actors->GetNextActor()) {
+        if (a->GetVisibility()) ++n;
+    }
+    return n;
+}
+
+}  // namespace handson::view
