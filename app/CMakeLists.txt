@@ -31,7 +31,7 @@ target_compile_definitions(handson_records PRIVATE HANDSON_VERSION="${PROJECT_VE
 handson_target_defaults(handson_records)
 
 # handson_view: the 3-D view of a scene (VTK), for the GUI and handson-cli render
-add_library(handson_view view/src/SceneView.cpp)
+add_library(handson_view view/src/RenderScene.cpp view/src/SceneView.cpp)
 add_library(handson::view ALIAS handson_view)
 target_include_directories(handson_view PUBLIC view/include)
 target_link_libraries(handson_view

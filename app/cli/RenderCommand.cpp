@@ -1,16 +1,11 @@
 // handson-cli render: the GUI's scene view drawn offscreen into a PNG.
 
 #include <handson/display/Display.h>
-#include <handson/records/TrialData.h>
-#include <handson/scenes/Resources.h>
-#include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/Trial.h>
-#include <handson/view/SceneView.h>
+#include <handson/view/RenderScene.h>
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "Commands.h"
 
@@ -96,62 +91,25 @@ int renderCommand(const std::vector<std::string>& args) {
         std::fprintf(stderr, "handson-cli render: %s\n", why.c_str());
         return kExitInputError;
     }
-    const SceneDescription scene = findScene(sceneName);
-    const Task* task = nullptr;
-    if (!taskId.empty()) {
-        task = scene.task(taskId);
-        if (!task) {
-            std::fprintf(stderr, "handson-cli render: scene %s has no task '%s'\n",
-                         scene.name.c_str(), taskId.c_str());
-            return kExitInputError;
-        }
-    }
-    HandSettings settings;
-    settings.method = method;
-    SceneInstance instance(scene, settings);
+    view::RenderRequest request;
+    request.scene = sceneName;
+    request.task = taskId;
+    request.overlays = overlays;
+    request.camera = camera;
+    request.at = atSeconds;
+    request.method = method;
+    request.width = width;
+    request.height = height;
     view::SceneView sceneView;
-    sceneView.setOverlays(overlays);
-    sceneView.setScene(instance, task);
-    std::unique_ptr<TaskRunner> runner;
-    double shownAt = 0.0;
-    if (task) {
-        runner = std::make_unique<TaskRunner>(*task, scene.targets, instance.movableParts(),
-                                              instance.simulation());
-        const std::string file = referenceScript(scene.name, task->id);
-        if (!file.empty()) {
-            std::ifstream in(file, std::ios::binary);
-            std::ostringstream text;
-            text << in.rdbuf();
-            const TrialInput input =
-                records::scriptTrialInput(text.str(), file, scene, method, std::nullopt);
-            Simulation& sim = instance.simulation();
-            double graspAt = -1.0;
-            for (std::size_t i = 0; i < input.frames.size(); ++i) {
-                HandFrame f = input.frames[i];
-                if (i > 0 && f.timestamp <= sim.time()) continue;
-                const ControllerFrame c =
-                    i < input.controllers.size() ? input.controllers[i] : ControllerFrame{};
-                if (method == InteractionMethod::Controller) f.left = f.right = std::nullopt;
-                sim.push(f, c);
-                runner->update(sim);
-                shownAt = sim.time();
-                if (graspAt < 0.0) {
-                    for (const ScenePart& p : instance.parts()) {
-                        const GraspState s = sim.status(p.simId).state;
-                        if (s == GraspState::Grasped || s == GraspState::Bound) graspAt = shownAt;
-                    }
-                }
-                const double stop =
-                    atSeconds >= 0.0 ? atSeconds : (graspAt >= 0.0 ? graspAt + 0.3 : 1e9);
-                if (sim.time() >= stop || runner->outcome() != TaskOutcome::Running) break;
-            }
-        }
+    view::RenderResult r;
+    try {
+        r = view::renderScene(sceneView, request, out);
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "handson-cli render: %s\n", e.what());
+        return kExitInputError;
     }
-    sceneView.update(instance, runner.get());
-    sceneView.setCamera(camera, instance, runner.get());
-    sceneView.renderToPng(out, width, height);
     std::printf("rendered %s%s%s at %.2f s, %dx%d, overlays %s, camera %s: %s\n",
-                scene.name.c_str(), task ? "/" : "", task ? task->id.c_str() : "", shownAt, width,
+                r.scene.c_str(), r.task.empty() ? "" : "/", r.task.c_str(), r.shownAt, width,
                 height, overlays.names().c_str(), cameraText.c_str(), out.c_str());
     return kExitOk;
 }

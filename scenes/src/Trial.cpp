@@ -1,5 +1,6 @@
 #include <handson/core/FrameGate.h>
 #include <handson/scenes/SceneInstance.h>
+#include <handson/scenes/TaskScript.h>
 #include <handson/scenes/Trial.h>
 
 #include <algorithm>
@@ -31,63 +32,96 @@ InteractionMethod methodFromName(const std::string& name) {
                                 "' (ours, physics, gesture or controller)");
 }
 
-TrialReport runTrial(
-    const SceneDescription& scene, const std::string& taskId, const TrialInput& input,
-    InteractionMethod method,
-    const std::function<void(const SceneInstance&, const TaskRunner&)>& afterFrame) {
-    const Task* task = scene.task(taskId);
-    if (!task) {
+struct TrialRun::Impl {
+    SceneDescription scene;
+    const Task* task = nullptr;
+    InteractionMethod method;
+    std::unique_ptr<SceneInstance> instance;
+    std::unique_ptr<TaskRunner> runner;
+    std::unique_ptr<FrameGate> gate;
+    TrialReport report;
+    double firstTime = 0.0;
+    std::vector<double> stepMs;
+};
+
+TrialRun::TrialRun(const SceneDescription& scene, const std::string& taskId,
+                   InteractionMethod method, const std::string& inputDescription)
+    : impl_(std::make_unique<Impl>()) {
+    Impl& m = *impl_;
+    m.scene = scene;
+    m.task = m.scene.task(taskId);
+    if (!m.task) {
         std::string known;
         for (const Task& t : scene.tasks)
             known += (known.empty() ? "" : ", ") + t.id;
         throw std::invalid_argument("scene " + scene.name + " has no task '" + taskId +
                                     "' (it has: " + (known.empty() ? "none" : known) + ")");
     }
+    m.method = method;
     HandSettings settings;
     settings.method = method;
-    SceneInstance instance(scene, settings);
-    Simulation& sim = instance.simulation();
-    TaskRunner runner(*task, scene.targets, instance.movableParts(), sim);
-    FrameGate gate(settings);
-
-    TrialReport r;
-    r.scene = scene.name;
+    m.instance = std::make_unique<SceneInstance>(m.scene, settings);
+    Simulation& sim = m.instance->simulation();
+    m.runner = std::make_unique<TaskRunner>(*m.task, m.scene.targets,
+                                            m.instance->movableParts(), sim);
+    m.gate = std::make_unique<FrameGate>(settings);
+    TrialReport& r = m.report;
+    r.scene = m.scene.name;
     r.task = taskId;
     r.method = std::string(methodName(method));
-    r.input = input.description;
-    r.stepsTotal = static_cast<int>(task->steps.size());
-    for (const TaskStep& step : task->steps)
+    r.input = inputDescription;
+    r.stepsTotal = static_cast<int>(m.task->steps.size());
+    for (const TaskStep& step : m.task->steps)
         r.stepIds.push_back(step.id);
-    double firstTime = 0.0;
-    std::vector<double> stepMs;
-    stepMs.reserve(input.frames.size());
-    for (std::size_t i = 0; i < input.frames.size(); ++i) {
-        HandFrame f = input.frames[i];
-        const auto rejected = gate.admit(f);
-        if (!rejected.empty() && f.handCount() == 0 && input.frames[i].handCount() > 0)
-            ++r.framesRejected;
-        if (f.timestamp <= sim.time()) continue;  // out of order: the gate dropped its hands
-        const ControllerFrame controllers =
-            (method == InteractionMethod::Controller && i < input.controllers.size())
-                ? input.controllers[i]
-                : ControllerFrame{};
-        if (method == InteractionMethod::Controller) {
-            f.left.reset();  // a wand in the hand: no virtual hand
-            f.right.reset();
-        }
-        const auto start = std::chrono::steady_clock::now();
-        sim.push(f, controllers);
-        if (r.frames == 0) firstTime = sim.time();
-        runner.update(sim);
-        stepMs.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count());
-        ++r.frames;
-        if (afterFrame) afterFrame(instance, runner);
-        if (runner.outcome() != TaskOutcome::Running) break;
+}
+
+TrialRun::~TrialRun() = default;
+
+SceneInstance& TrialRun::instance() { return *impl_->instance; }
+const SceneInstance& TrialRun::instance() const { return *impl_->instance; }
+const TaskRunner& TrialRun::runner() const { return *impl_->runner; }
+bool TrialRun::finished() const { return impl_->runner->outcome() != TaskOutcome::Running; }
+double TrialRun::time() const { return impl_->instance->simulation().time(); }
+
+bool TrialRun::push(const HandFrame& input, const ControllerFrame& controllers) {
+    Impl& m = *impl_;
+    if (finished()) return false;
+    Simulation& sim = m.instance->simulation();
+    HandFrame f = input;
+    const auto rejected = m.gate->admit(f);
+    if (!rejected.empty() && f.handCount() == 0 && input.handCount() > 0)
+        ++m.report.framesRejected;
+    if (f.timestamp <= sim.time()) return true;  // out of order: the gate dropped its hands
+    const ControllerFrame wands =
+        m.method == InteractionMethod::Controller ? controllers : ControllerFrame{};
+    if (m.method == InteractionMethod::Controller) {
+        f.left.reset();  // a wand in the hand: no virtual hand
+        f.right.reset();
     }
-    if (r.frames > 1 && sim.time() > firstTime)
-        r.inputRateHz = static_cast<double>(r.frames - 1) / (sim.time() - firstTime);
+    const auto start = std::chrono::steady_clock::now();
+    sim.push(f, wands);
+    if (m.report.frames == 0) m.firstTime = sim.time();
+    m.runner->update(sim);
+    m.stepMs.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
+    ++m.report.frames;
+    return !finished();
+}
+
+long TrialRun::frames() const { return impl_->report.frames; }
+
+double TrialRun::lastStepMs() const {
+    return impl_->stepMs.empty() ? 0.0 : impl_->stepMs.back();
+}
+
+TrialReport TrialRun::report() const {
+    const Impl& m = *impl_;
+    const Simulation& sim = m.instance->simulation();
+    const TaskRunner& runner = *m.runner;
+    TrialReport r = m.report;
+    if (r.frames > 1 && sim.time() > m.firstTime)
+        r.inputRateHz = static_cast<double>(r.frames - 1) / (sim.time() - m.firstTime);
     r.outcome = runner.outcome();
     r.success = runner.outcome() == TaskOutcome::Succeeded;
     r.completionTime = runner.completionTime();
@@ -101,22 +135,52 @@ TrialReport runTrial(
     r.maxSlipMm = 1e3 * sim.metrics().maxSlip;
     r.steps = runner.progress();
     r.events = runner.allEvents();
-    if (!stepMs.empty()) {
-        std::sort(stepMs.begin(), stepMs.end());
+    if (!m.stepMs.empty()) {
+        std::vector<double> sorted = m.stepMs;
+        std::sort(sorted.begin(), sorted.end());
         auto pct = [&](double p) {
             const auto k = static_cast<std::size_t>(
-                std::min<double>(static_cast<double>(stepMs.size()) - 1.0,
-                                 std::floor(p * static_cast<double>(stepMs.size()))));
-            return stepMs[k];
+                std::min<double>(static_cast<double>(sorted.size()) - 1.0,
+                                 std::floor(p * static_cast<double>(sorted.size()))));
+            return sorted[k];
         };
         double sum = 0.0;
-        for (double ms : stepMs)
+        for (double ms : sorted)
             sum += ms;
-        r.stepMsMean = sum / static_cast<double>(stepMs.size());
+        r.stepMsMean = sum / static_cast<double>(sorted.size());
         r.stepMsP50 = pct(0.5);
         r.stepMsP99 = pct(0.99);
     }
     return r;
+}
+
+TrialReport runTrial(
+    const SceneDescription& scene, const std::string& taskId, const TrialInput& input,
+    InteractionMethod method,
+    const std::function<void(const SceneInstance&, const TaskRunner&)>& afterFrame) {
+    TrialRun run(scene, taskId, method, input.description);
+    for (std::size_t i = 0; i < input.frames.size(); ++i) {
+        const ControllerFrame controllers =
+            i < input.controllers.size() ? input.controllers[i] : ControllerFrame{};
+        const long before = run.frames();
+        const bool more = run.push(input.frames[i], controllers);
+        if (afterFrame && run.frames() > before) afterFrame(run.instance(), run.runner());
+        if (!more) break;
+    }
+    return run.report();
+}
+
+TrialInput scriptTrialInput(const std::string& scriptText, const std::string& file,
+                            const SceneDescription& scene, InteractionMethod method,
+                            std::optional<unsigned> seed) {
+    const TaskScriptFile script = parseTaskScript(scriptText, file);
+    CompiledScript compiled = compileTaskScript(script, scene, method);
+    if (seed) compiled = syntheticTrainee(compiled, *seed);
+    TrialInput input;
+    input.frames = scriptMotionFrames(compiled);
+    input.controllers = scriptControllerFrames(compiled, input.frames);
+    input.description = "hand script " + file + (seed ? ", trainee " + std::to_string(*seed) : "");
+    return input;
 }
 
 }  // namespace handson

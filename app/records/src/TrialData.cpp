@@ -19,19 +19,6 @@ constexpr const char* kFramesFormat = "frames";
 
 }  // namespace
 
-TrialInput scriptTrialInput(const std::string& scriptText, const std::string& file,
-                            const SceneDescription& scene, InteractionMethod method,
-                            std::optional<unsigned> seed) {
-    const TaskScriptFile script = parseTaskScript(scriptText, file);
-    CompiledScript compiled = compileTaskScript(script, scene, method);
-    if (seed) compiled = syntheticTrainee(compiled, *seed);
-    TrialInput input;
-    input.frames = scriptMotionFrames(compiled);
-    input.controllers = scriptControllerFrames(compiled, input.frames);
-    input.description = "hand script " + file + (seed ? ", trainee " + std::to_string(*seed) : "");
-    return input;
-}
-
 StoredInput storeScript(const std::string& scriptText, const std::string& file,
                         std::optional<unsigned> seed, const std::string& description) {
     nlohmann::json j{{"script", scriptText}, {"file", file}};

@@ -7,6 +7,8 @@
 #include <handson/scenes/Scene.h>
 
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,9 +46,45 @@ struct TrialReport {
     std::vector<TaskEvent> events;
 };
 
+/// One trial in progress, frame by frame: what runTrial() loops over, and what the GUI drives
+/// from a live tracker. Frames go through a FrameGate; the controller method takes the wands
+/// and no virtual hand.
+class TrialRun {
+  public:
+    /// Throws std::invalid_argument for an unknown task.
+    TrialRun(const SceneDescription& scene, const std::string& taskId, InteractionMethod method,
+             const std::string& inputDescription);
+    ~TrialRun();
+    TrialRun(const TrialRun&) = delete;
+    TrialRun& operator=(const TrialRun&) = delete;
+
+    /// Simulates up to the frame's time and evaluates the task. False once the task has ended
+    /// (the frame is then ignored).
+    bool push(const HandFrame& frame, const ControllerFrame& controllers = {});
+    bool finished() const;
+    double time() const;  ///< s, the simulation's
+    long frames() const;  ///< frames simulated
+    double lastStepMs() const;  ///< wall time of the last frame's simulation
+    SceneInstance& instance();
+    const SceneInstance& instance() const;
+    const TaskRunner& runner() const;
+    /// The report so far (complete once finished()).
+    TrialReport report() const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
 std::string_view methodName(InteractionMethod m);
 /// "ours", "physics", "gesture", "controller"; throws std::invalid_argument otherwise.
 InteractionMethod methodFromName(const std::string& name);
+
+/// A hand script's frames (and, for the controller method, its wand states) for `scene`:
+/// compiled, and varied as synthetic trainee `seed` when given. Throws SceneError.
+TrialInput scriptTrialInput(const std::string& scriptText, const std::string& file,
+                            const SceneDescription& scene, InteractionMethod method,
+                            std::optional<unsigned> seed);
 
 /// Runs `taskId` of `scene`. `afterFrame`, when given, sees the instance after every frame.
 /// Throws std::invalid_argument for an unknown task.

@@ -12,12 +12,6 @@
 
 namespace handson::records {
 
-/// A hand script's frames (and, for the controller method, its wand states) for `scene`:
-/// compiled, and varied as synthetic trainee `seed` when given. Throws SceneError.
-TrialInput scriptTrialInput(const std::string& scriptText, const std::string& file,
-                            const SceneDescription& scene, InteractionMethod method,
-                            std::optional<unsigned> seed);
-
 StoredInput storeScript(const std::string& scriptText, const std::string& file,
                         std::optional<unsigned> seed, const std::string& description);
 StoredInput storeFrames(const TrialInput& input);

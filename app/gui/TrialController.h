@@ -1,0 +1,115 @@
+#pragma once
+// The simulation behind the window: a scene's task run frame by frame (scenes' TrialRun) from
+// the chosen input — the desktop hand, the task's hand script, a recording, a stored trial being
+// replayed, the Leap Motion service or OpenXR — at its fixed step, decoupled from rendering.
+// A QTimer ticks every few milliseconds and pushes the frames that are due; the window renders
+// on its own timer. Between trials the scene is live (the hand can touch parts); Start begins a
+// fresh trial at time zero.
+
+#include <handson/devices/DesktopHand.h>
+#include <handson/devices/Tracker.h>
+#include <handson/records/Records.h>
+#include <handson/scenes/Trial.h>
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <memory>
+#include <optional>
+
+namespace handson::gui {
+
+enum class InputKind { Desktop, Script, Recording, Replay, Leap, OpenXr };
+
+class TrialController : public QObject {
+    Q_OBJECT
+  public:
+    explicit TrialController(QObject* parent = nullptr);
+    ~TrialController() override;
+
+    /// Shows `scene` with `taskId` (the first task when empty). Throws std::invalid_argument.
+    void setScene(const SceneDescription& scene, const std::string& taskId);
+    void setTask(const std::string& taskId);
+    void setMethod(InteractionMethod method);
+    /// Chooses the input. Script: the task's reference script (varied as trainee `seed` when
+    /// given). Recording: `file`. Replay: `stored` (a trial from the records). Throws
+    /// std::runtime_error with a message for an input that cannot be used (a broken file, no
+    /// runtime); the previous input stays.
+    void setInput(InputKind kind, const QString& file = {}, std::optional<unsigned> seed = {},
+                  const records::StoredInput* stored = nullptr);
+    /// Playback speed of scripts, recordings and replays: 1 real time, 0 as fast as possible.
+    void setSpeed(double speed);
+    void setPaused(bool paused);
+    /// Replays and scripts: jump to `seconds` (re-simulated from the start: deterministic).
+    void seek(double seconds);
+
+    /// A fresh trial from time zero, counting toward the task.
+    void startTrial();
+    /// Ends the current trial without a result (it is not saved).
+    void abortTrial();
+
+    bool trialRunning() const { return counting_; }
+    bool paused() const { return paused_; }
+    InputKind input() const { return input_; }
+    InteractionMethod method() const { return method_; }
+    const SceneDescription& scene() const { return scene_; }
+    const std::string& task() const { return task_; }
+    const TrialRun* run() const { return run_.get(); }
+    /// Seconds of the input (scripts, recordings, replays; 0 for live sources).
+    double inputDuration() const;
+    double playhead() const { return playhead_; }
+    /// Frames a second simulated over the last second, and the last frame's simulation time.
+    double simulationRate() const { return simRate_; }
+    double lastStepMs() const;
+    std::optional<TrackerStatus> trackerStatus() const;
+    DesktopHandTracker* desktopHand() { return desktop_; }
+    QString inputDescription() const;
+
+  signals:
+    /// Frames were simulated (the view should follow).
+    void advanced();
+    /// A counted trial ended (succeeded, failed on time, or its input ran out), with what drove
+    /// it, ready for the records.
+    void trialFinished(const handson::TrialReport& report,
+                       const handson::records::StoredInput& input);
+    void trialStarted();
+    /// Something the trainee should read (a tracker that went away, an input that ended).
+    void notice(const QString& text);
+
+  private:
+    void tick();
+    void resetRun();
+    void finish();
+    void pushFrame(const HandFrame& frame, const ControllerFrame& controllers);
+
+    SceneDescription scene_;
+    std::string task_;
+    InteractionMethod method_ = InteractionMethod::Ours;
+    InputKind input_ = InputKind::Desktop;
+    std::unique_ptr<TrialRun> run_;
+    bool counting_ = false;
+    bool paused_ = false;
+    double speed_ = 1.0;
+    // scripted inputs: frames from t = 0, played by the playhead
+    TrialInput frames_;
+    records::StoredInput stored_;
+    std::size_t next_ = 0;
+    double playhead_ = 0.0;
+    // live inputs: a tracker, its frames rebased to the run's start
+    std::unique_ptr<Tracker> tracker_;
+    DesktopHandTracker* desktop_ = nullptr;  ///< tracker_, when it is the desktop hand
+    std::optional<double> liveOrigin_;
+    std::vector<HandFrame> liveFrames_;  ///< a counted trial's frames, kept for the records
+    TrackerState lastState_ = TrackerState::Stopped;
+
+    QTimer timer_;
+    QElapsedTimer clock_;
+    double lastTick_ = 0.0;
+    double rateWindowStart_ = 0.0;
+    long rateFrames_ = 0;
+    double simRate_ = 0.0;
+};
+
+}  // namespace handson::gui
