@@ -42,7 +42,7 @@ pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
 # scenes: CAD and scan import
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters features search surface kdtree)
 # app/records: trainee records through Qt SQL (SQLite and PostgreSQL drivers are plugins)
-find_package(Qt5 5.15 REQUIRED COMPONENTS Sql)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Sql Widgets Concurrent Test LinguistTools)
 # the experiment report's charts and the scene view (VTK's headers stay in their .cpp files)
 find_package(VTK 9.1 REQUIRED COMPONENTS ChartsCore ViewsContext2D RenderingContextOpenGL2
              RenderingOpenGL2 RenderingFreeType IOImage InteractionStyle FiltersCore

@@ -58,3 +58,33 @@ target_link_libraries(handson-cli PRIVATE handson::devices handson::scenes hands
                       nlohmann_json::nlohmann_json Qt5::Core)
 handson_target_defaults(handson-cli)
 install(TARGETS handson-cli RUNTIME DESTINATION bin)
+
+# handson: the trainer workstation (Qt Widgets + VTK), English and Simplified Chinese
+set(CMAKE_AUTOMOC ON)
+qt5_add_translation(HANDSON_QM gui/translations/handson_zh_CN.ts)
+set(HANDSON_I18N_QRC ${CMAKE_CURRENT_BINARY_DIR}/handson_i18n.qrc)
+file(WRITE ${HANDSON_I18N_QRC}
+     "<RCC><qresource prefix=\"/i18n\"><file alias=\"handson_zh_CN.qm\">${CMAKE_CURRENT_BINARY_DIR}/handson_zh_CN.qm</file></qresource></RCC>\n")
+set_source_files_properties(${HANDSON_I18N_QRC} PROPERTIES OBJECT_DEPENDS "${HANDSON_QM}")
+qt5_add_resources(HANDSON_I18N_SRC ${HANDSON_I18N_QRC})
+add_library(handson_gui STATIC
+  gui/Dialogs.cpp
+  gui/MainWindow.cpp
+  gui/TrialController.cpp
+  ${HANDSON_I18N_SRC}
+)
+add_library(handson::gui ALIAS handson_gui)
+target_include_directories(handson_gui PUBLIC gui)
+target_link_libraries(handson_gui
+  PUBLIC handson::records handson::view handson::devices Qt5::Widgets
+  PRIVATE handson::display Qt5::Concurrent VTK::GUISupportQt VTK::RenderingOpenGL2
+          VTK::CommonCore)
+vtk_module_autoinit(TARGETS handson_gui MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt)
+handson_target_defaults(handson_gui)
+add_executable(handson gui/main.cpp)
+target_link_libraries(handson PRIVATE handson::gui VTK::GUISupportQt)
+vtk_module_autoinit(TARGETS handson MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt)
+handson_target_defaults(handson)
+add_dependencies(handson handson-cli)
+install(TARGETS handson RUNTIME DESTINATION bin)
+

@@ -16,6 +16,8 @@ packages=(
   # records: Qt SQL with its SQLite and PostgreSQL drivers; the tests start a real PostgreSQL
   # server; the report's charts are VTK's, drawn offscreen under Xvfb
   libqt5sql5-sqlite libqt5sql5-psql postgresql-15 libvtk9-dev libvtk9-qt-dev xvfb xauth
+  # the workstation: Qt Widgets with VTK's Qt widget; Qt Linguist for the Chinese translation
+  qttools5-dev qttools5-dev-tools
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the formatting check that runs with the tests

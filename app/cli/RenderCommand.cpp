@@ -108,9 +108,9 @@ int renderCommand(const std::vector<std::string>& args) {
         std::fprintf(stderr, "handson-cli render: %s\n", e.what());
         return kExitInputError;
     }
-    std::printf("rendered %s%s%s at %.2f s, %dx%d, overlays %s, camera %s: %s\n",
-                r.scene.c_str(), r.task.empty() ? "" : "/", r.task.c_str(), r.shownAt, width,
-                height, overlays.names().c_str(), cameraText.c_str(), out.c_str());
+    std::printf("rendered %s%s%s at %.2f s, %dx%d, overlays %s, camera %s: %s\n", r.scene.c_str(),
+                r.task.empty() ? "" : "/", r.task.c_str(), r.shownAt, width, height,
+                overlays.names().c_str(), cameraText.c_str(), out.c_str());
     return kExitOk;
 }
 

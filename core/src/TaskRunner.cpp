@@ -88,7 +88,7 @@ int TaskRunner::stepsDone() const {
                                           [](const StepProgress& p) { return p.done; }));
 }
 
-void TaskRunner::emit(TaskEvent e) {
+void TaskRunner::record(TaskEvent e) {
     pending_.push_back(e);
     all_.push_back(std::move(e));
 }
@@ -110,13 +110,13 @@ void TaskRunner::update(Simulation& sim) {
         const GraspState before = lastState_[id];
         const bool heldNow = now == GraspState::Grasped || now == GraspState::Bound;
         const bool heldBefore = before == GraspState::Grasped || before == GraspState::Bound;
-        if (heldNow && !heldBefore) emit({TaskEvent::Kind::Grasp, t, "", name, ""});
-        if (!heldNow && heldBefore) emit({TaskEvent::Kind::Release, t, "", name, ""});
+        if (heldNow && !heldBefore) record({TaskEvent::Kind::Grasp, t, "", name, ""});
+        if (!heldNow && heldBefore) record({TaskEvent::Kind::Release, t, "", name, ""});
         lastState_[id] = now;
     }
     const long drops = sim.metrics().drops - startDrops_;
     for (; drops_ < drops; ++drops_)
-        emit({TaskEvent::Kind::Drop, t, "", "", "a held part fell"});
+        record({TaskEvent::Kind::Drop, t, "", "", "a held part fell"});
 
     for (std::size_t i = 0; i < task_.steps.size(); ++i) {
         if (progress_[i].done) continue;
@@ -140,7 +140,7 @@ void TaskRunner::update(Simulation& sim) {
             if (in && released && target.snap && !locked_[id] && available(i)) {
                 sim.physics().lock(id, target.pose);  // slides into the exact pose and stays
                 locked_[id] = true;
-                emit({TaskEvent::Kind::Snap, t, step.id, step.part, "into " + target.id});
+                record({TaskEvent::Kind::Snap, t, step.id, step.part, "into " + target.id});
             }
             goal = (in || locked_[id]) && released && (atRest || locked_[id]);
         }
@@ -154,8 +154,8 @@ void TaskRunner::update(Simulation& sim) {
                 wrongOrderLatched_[i] = true;
                 ++progress_[i].wrongOrder;
                 ++wrongOrder_;
-                emit({TaskEvent::Kind::WrongOrder, t, step.id, step.part,
-                      "done before the steps it comes after"});
+                record({TaskEvent::Kind::WrongOrder, t, step.id, step.part,
+                        "done before the steps it comes after"});
             }
             continue;
         }
@@ -172,7 +172,7 @@ void TaskRunner::update(Simulation& sim) {
         if (t - goalSince_[i] + 1e-9 < hold) continue;
         progress_[i].done = true;
         progress_[i].doneAt = t;
-        emit({TaskEvent::Kind::StepDone, t, step.id, step.part, step.instruction});
+        record({TaskEvent::Kind::StepDone, t, step.id, step.part, step.instruction});
         for (std::size_t j = 0; j < task_.steps.size(); ++j) {
             if (!progress_[j].done && available(j) && progress_[j].availableAt < 0.0) {
                 progress_[j].availableAt = t;
@@ -182,13 +182,13 @@ void TaskRunner::update(Simulation& sim) {
     if (stepsDone() == static_cast<int>(task_.steps.size())) {
         outcome_ = TaskOutcome::Succeeded;
         completed_ = t;
-        emit({TaskEvent::Kind::Succeeded, t, "", "", task_.title});
+        record({TaskEvent::Kind::Succeeded, t, "", "", task_.title});
     } else if (t > task_.timeLimit) {
         outcome_ = TaskOutcome::Failed;
-        emit({TaskEvent::Kind::Failed, t, "", "",
-              "the time limit of " + std::to_string(static_cast<int>(task_.timeLimit)) +
-                  " s ran out with " + std::to_string(stepsDone()) + " of " +
-                  std::to_string(task_.steps.size()) + " steps done"});
+        record({TaskEvent::Kind::Failed, t, "", "",
+                "the time limit of " + std::to_string(static_cast<int>(task_.timeLimit)) +
+                    " s ran out with " + std::to_string(stepsDone()) + " of " +
+                    std::to_string(task_.steps.size()) + " steps done"});
     }
 }
 

@@ -62,8 +62,8 @@ TrialRun::TrialRun(const SceneDescription& scene, const std::string& taskId,
     settings.method = method;
     m.instance = std::make_unique<SceneInstance>(m.scene, settings);
     Simulation& sim = m.instance->simulation();
-    m.runner = std::make_unique<TaskRunner>(*m.task, m.scene.targets,
-                                            m.instance->movableParts(), sim);
+    m.runner =
+        std::make_unique<TaskRunner>(*m.task, m.scene.targets, m.instance->movableParts(), sim);
     m.gate = std::make_unique<FrameGate>(settings);
     TrialReport& r = m.report;
     r.scene = m.scene.name;
@@ -77,11 +77,21 @@ TrialRun::TrialRun(const SceneDescription& scene, const std::string& taskId,
 
 TrialRun::~TrialRun() = default;
 
-SceneInstance& TrialRun::instance() { return *impl_->instance; }
-const SceneInstance& TrialRun::instance() const { return *impl_->instance; }
-const TaskRunner& TrialRun::runner() const { return *impl_->runner; }
-bool TrialRun::finished() const { return impl_->runner->outcome() != TaskOutcome::Running; }
-double TrialRun::time() const { return impl_->instance->simulation().time(); }
+SceneInstance& TrialRun::instance() {
+    return *impl_->instance;
+}
+const SceneInstance& TrialRun::instance() const {
+    return *impl_->instance;
+}
+const TaskRunner& TrialRun::runner() const {
+    return *impl_->runner;
+}
+bool TrialRun::finished() const {
+    return impl_->runner->outcome() != TaskOutcome::Running;
+}
+double TrialRun::time() const {
+    return impl_->instance->simulation().time();
+}
 
 bool TrialRun::push(const HandFrame& input, const ControllerFrame& controllers) {
     Impl& m = *impl_;
@@ -89,8 +99,7 @@ bool TrialRun::push(const HandFrame& input, const ControllerFrame& controllers) 
     Simulation& sim = m.instance->simulation();
     HandFrame f = input;
     const auto rejected = m.gate->admit(f);
-    if (!rejected.empty() && f.handCount() == 0 && input.handCount() > 0)
-        ++m.report.framesRejected;
+    if (!rejected.empty() && f.handCount() == 0 && input.handCount() > 0) ++m.report.framesRejected;
     if (f.timestamp <= sim.time()) return true;  // out of order: the gate dropped its hands
     const ControllerFrame wands =
         m.method == InteractionMethod::Controller ? controllers : ControllerFrame{};
@@ -109,7 +118,9 @@ bool TrialRun::push(const HandFrame& input, const ControllerFrame& controllers) 
     return !finished();
 }
 
-long TrialRun::frames() const { return impl_->report.frames; }
+long TrialRun::frames() const {
+    return impl_->report.frames;
+}
 
 double TrialRun::lastStepMs() const {
     return impl_->stepMs.empty() ? 0.0 : impl_->stepMs.back();

@@ -39,9 +39,9 @@ RenderResult renderScene(SceneView& view, const RenderRequest& request, const st
         const Simulation& sim = run.instance().simulation();
         double graspAt = -1.0;
         for (std::size_t i = 0; i < input.frames.size(); ++i) {
-            const bool more = run.push(input.frames[i], i < input.controllers.size()
-                                                            ? input.controllers[i]
-                                                            : ControllerFrame{});
+            const bool more =
+                run.push(input.frames[i],
+                         i < input.controllers.size() ? input.controllers[i] : ControllerFrame{});
             if (graspAt < 0.0) {
                 for (const ScenePart& p : run.instance().parts()) {
                     const GraspState s = sim.status(p.simId).state;

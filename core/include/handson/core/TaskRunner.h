@@ -69,7 +69,7 @@ class TaskRunner {
 
   private:
     bool available(std::size_t step) const;
-    void emit(TaskEvent e);
+    void record(TaskEvent e);
 
     Task task_;
     std::map<std::string, Target> targets_;

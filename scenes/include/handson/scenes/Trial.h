@@ -62,8 +62,8 @@ class TrialRun {
     /// (the frame is then ignored).
     bool push(const HandFrame& frame, const ControllerFrame& controllers = {});
     bool finished() const;
-    double time() const;  ///< s, the simulation's
-    long frames() const;  ///< frames simulated
+    double time() const;        ///< s, the simulation's
+    long frames() const;        ///< frames simulated
     double lastStepMs() const;  ///< wall time of the last frame's simulation
     SceneInstance& instance();
     const SceneInstance& instance() const;

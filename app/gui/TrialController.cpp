@@ -1,0 +1,273 @@
+#include "TrialController.h"
+
+#include <handson/devices/Recording.h>
+#include <handson/devices/Sources.h>
+#include <handson/records/TrialData.h>
+#include <handson/scenes/Resources.h>
+
+#include <QCoreApplication>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace handson::gui {
+namespace {
+
+constexpr int kTickMs = 4;
+constexpr double kFastBudgetSeconds = 0.012;  ///< simulation per tick at "as fast as possible"
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error(path + ": cannot be read");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+}  // namespace
+
+TrialController::TrialController(QObject* parent) : QObject(parent) {
+    timer_.setTimerType(Qt::PreciseTimer);
+    connect(&timer_, &QTimer::timeout, this, &TrialController::tick);
+    clock_.start();
+    timer_.start(kTickMs);
+}
+
+TrialController::~TrialController() {
+    if (tracker_) tracker_->stop();
+}
+
+void TrialController::setScene(const SceneDescription& scene, const std::string& taskId) {
+    if (scene.tasks.empty())
+        throw std::invalid_argument("scene " + scene.name + " has no task to run");
+    const std::string task = taskId.empty() ? scene.tasks.front().id : taskId;
+    if (!scene.task(task))
+        throw std::invalid_argument("scene " + scene.name + " has no task '" + task + "'");
+    scene_ = scene;
+    task_ = task;
+    counting_ = false;
+    resetRun();
+}
+
+void TrialController::setTask(const std::string& taskId) {
+    if (!scene_.task(taskId)) throw std::invalid_argument("no task '" + taskId + "'");
+    task_ = taskId;
+    counting_ = false;
+    if (input_ == InputKind::Script) setInput(InputKind::Script);
+    resetRun();
+}
+
+void TrialController::setMethod(InteractionMethod method) {
+    method_ = method;
+    counting_ = false;
+    // a hand script pinches differently with gesture binding: compile it again
+    if (input_ == InputKind::Script) setInput(InputKind::Script);
+    resetRun();
+}
+
+void TrialController::setInput(InputKind kind, const QString& file, std::optional<unsigned> seed,
+                               const records::StoredInput* stored) {
+    TrialInput frames;
+    records::StoredInput keep;
+    std::unique_ptr<Tracker> tracker;
+    switch (kind) {
+        case InputKind::Script: {
+            const std::string path = referenceScript(scene_.name, task_);
+            if (path.empty())
+                throw std::runtime_error("task " + task_ + " has no reference hand script");
+            const std::string text = readText(path);
+            frames = scriptTrialInput(text, path, scene_, method_, seed);
+            keep = records::storeScript(text, path, seed, frames.description);
+            break;
+        }
+        case InputKind::Recording: {
+            auto source = openRecording(file.toStdString());
+            frames.frames = readAllFrames(*source);
+            frames.description = source->description();
+            if (frames.frames.empty()) throw std::runtime_error(file.toStdString() + ": no frames");
+            const double t0 = frames.frames.front().timestamp;
+            for (HandFrame& f : frames.frames)
+                f.timestamp -= t0;
+            keep = records::storeFrames(frames);
+            break;
+        }
+        case InputKind::Replay: {
+            if (!stored) throw std::runtime_error("no stored trial to replay");
+            frames = records::restoreInput(*stored, scene_, method_);
+            keep = *stored;
+            break;
+        }
+        case InputKind::Desktop: {
+            tracker = std::make_unique<DesktopHandTracker>(DesktopHandSettings{}, 90.0);
+            break;
+        }
+        case InputKind::Leap:
+        case InputKind::OpenXr: {
+            SourceChoice choice;
+            choice.kind = kind == InputKind::Leap ? "leap" : "openxr";
+            tracker = makeTracker(choice);
+            break;
+        }
+    }
+    if (tracker_) tracker_->stop();
+    tracker_ = std::move(tracker);
+    desktop_ = dynamic_cast<DesktopHandTracker*>(tracker_.get());
+    if (tracker_) tracker_->start();
+    lastState_ = TrackerState::Stopped;
+    frames_ = std::move(frames);
+    stored_ = std::move(keep);
+    input_ = kind;
+    counting_ = false;
+    resetRun();
+}
+
+void TrialController::setSpeed(double speed) {
+    speed_ = speed < 0.0 ? 0.0 : speed;
+}
+
+void TrialController::setPaused(bool paused) {
+    paused_ = paused;
+}
+
+double TrialController::inputDuration() const {
+    return frames_.frames.empty() ? 0.0 : frames_.frames.back().timestamp;
+}
+
+double TrialController::lastStepMs() const {
+    return run_ ? run_->lastStepMs() : 0.0;
+}
+
+std::optional<TrackerStatus> TrialController::trackerStatus() const {
+    if (!tracker_) return std::nullopt;
+    return tracker_->status();
+}
+
+QString TrialController::inputDescription() const {
+    if (tracker_) return QString::fromStdString(tracker_->kind());
+    return QString::fromStdString(frames_.description);
+}
+
+void TrialController::resetRun() {
+    if (scene_.name.empty()) return;
+    // the new run before the old one goes: the part models stay cached between them
+    auto fresh =
+        std::make_unique<TrialRun>(scene_, task_, method_, inputDescription().toStdString());
+    run_ = std::move(fresh);
+    next_ = 0;
+    playhead_ = 0.0;
+    liveOrigin_.reset();
+    liveFrames_.clear();
+    emit advanced();
+}
+
+void TrialController::startTrial() {
+    if (scene_.name.empty()) throw std::runtime_error("no scene is loaded");
+    resetRun();
+    counting_ = true;
+    paused_ = false;
+    emit trialStarted();
+}
+
+void TrialController::abortTrial() {
+    counting_ = false;
+    resetRun();
+}
+
+void TrialController::seek(double seconds) {
+    if (tracker_) return;  // live sources cannot seek
+    const bool wasCounting = counting_;
+    resetRun();
+    counting_ = wasCounting;
+    while (next_ < frames_.frames.size() && frames_.frames[next_].timestamp <= seconds) {
+        const ControllerFrame c =
+            next_ < frames_.controllers.size() ? frames_.controllers[next_] : ControllerFrame{};
+        run_->push(frames_.frames[next_], c);
+        ++next_;
+        if (run_->finished()) break;
+    }
+    playhead_ = seconds;
+    emit advanced();
+}
+
+void TrialController::pushFrame(const HandFrame& frame, const ControllerFrame& controllers) {
+    if (!run_) return;
+    if (run_->finished()) {
+        if (counting_) return;
+        resetRun();  // free play reached the goal: start over
+    }
+    run_->push(frame, controllers);
+    ++rateFrames_;
+    if (counting_ && tracker_) liveFrames_.push_back(frame);
+    if (counting_ && run_->finished()) finish();
+}
+
+void TrialController::finish() {
+    counting_ = false;
+    if (!run_) return;
+    const TrialReport report = run_->report();
+    if (input_ == InputKind::Replay) {
+        emit notice(tr("Replay ended at %1 s.").arg(run_->time(), 0, 'f', 1));
+        return;
+    }
+    records::StoredInput input = stored_;
+    if (tracker_) {
+        TrialInput live;
+        live.frames = liveFrames_;
+        live.description = tracker_->kind() + " (" + tracker_->status().device + ")";
+        input = records::storeFrames(live);
+    }
+    emit trialFinished(report, input);
+}
+
+void TrialController::tick() {
+    const double now = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
+    const double dt = now - lastTick_;
+    lastTick_ = now;
+    if (now - rateWindowStart_ >= 1.0) {
+        simRate_ = static_cast<double>(rateFrames_) / (now - rateWindowStart_);
+        rateWindowStart_ = now;
+        rateFrames_ = 0;
+    }
+    if (!run_) return;
+    const long before = run_->frames();
+    if (tracker_) {
+        if (desktop_) desktop_->update();
+        const TrackerStatus status = tracker_->status();
+        if (status.state != lastState_) {
+            if (status.state == TrackerState::Disconnected || status.state == TrackerState::Error ||
+                (status.state == TrackerState::HandsLost && counting_)) {
+                emit notice(
+                    tr("%1: %2 %3")
+                        .arg(QString::fromStdString(tracker_->kind()),
+                             QString::fromStdString(std::string(trackerStateName(status.state))),
+                             QString::fromStdString(status.detail)));
+            }
+            lastState_ = status.state;
+        }
+        for (HandFrame f : tracker_->takeFrames()) {
+            if (!liveOrigin_) liveOrigin_ = f.timestamp - 1.0 / 90.0;
+            f.timestamp -= *liveOrigin_;
+            pushFrame(f, tracker_->latestControllers());
+        }
+    } else if (!paused_ && counting_) {
+        const bool fast = speed_ <= 0.0;
+        if (!fast) playhead_ += dt * speed_;
+        const double budgetEnd = now + kFastBudgetSeconds;
+        while (next_ < frames_.frames.size()) {
+            const HandFrame& f = frames_.frames[next_];
+            if (!fast && f.timestamp > playhead_) break;
+            if (fast && static_cast<double>(clock_.nsecsElapsed()) * 1e-9 > budgetEnd) break;
+            const ControllerFrame c =
+                next_ < frames_.controllers.size() ? frames_.controllers[next_] : ControllerFrame{};
+            ++next_;
+            pushFrame(f, c);
+            if (fast) playhead_ = f.timestamp;
+            if (!counting_) break;  // the trial just ended
+        }
+        if (next_ >= frames_.frames.size() && counting_) finish();  // the input ran out first
+    }
+    if (run_ && run_->frames() != before) emit advanced();
+}
+
+}  // namespace handson::gui

@@ -1,0 +1,775 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../Dialogs.cpp" line="96" />
+        <source>The desktop hand</source>
+        <translation>桌面手</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="97" />
+        <source>Without a tracker, the mouse and keyboard drive the virtual hand. Click into the view first. Hold Alt (or use the middle button) to turn the camera with the mouse instead.</source>
+        <translation>没有跟踪器时，由鼠标和键盘驱动虚拟手。请先点击视图。按住 Alt（或使用中键）可改用鼠标旋转相机。</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="106" />
+        <source>Overlays</source>
+        <translation>叠加显示</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="107" />
+        <source>Particles</source>
+        <translation>粒子</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="108" />
+        <source>the physical particles on the skin that touch, push and rub parts</source>
+        <translation>皮肤上接触、推动和摩擦零件的物理粒子</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="110" />
+        <source>Bones</source>
+        <translation>骨骼</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="111" />
+        <source>the rigid capsule skeleton the tracker drives</source>
+        <translation>由跟踪器驱动的刚性胶囊骨架</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="112" />
+        <source>Contacts</source>
+        <translation>接触</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="113" />
+        <source>where skin or bone touches a part, with the surface normal</source>
+        <translation>皮肤或骨骼接触零件的位置，以及表面法线</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="114" />
+        <source>Grasp state</source>
+        <translation>抓取状态</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="115" />
+        <source>parts coloured grey (free), yellow (touched), green (grasped), blue (bound: held rigidly), orange (just released)</source>
+        <translation>零件颜色：灰色（自由）、黄色（接触）、绿色（抓取）、蓝色（绑定：刚性握持）、橙色（刚释放）</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="118" />
+        <source>Opposing pair</source>
+        <translation>对向接触对</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="119" />
+        <source>the two contacts whose normals oppose and so hold the part (magenta line), with their normals (yellow): why a part is held</source>
+        <translation>法线相对、从而握住零件的两个接触点（品红色连线）及其法线（黄色）：零件为何被握住</translation>
+    </message>
+</context>
+<context>
+    <name>handson::gui::MainWindow</name>
+    <message>
+        <location filename="../MainWindow.cpp" line="139" />
+        <source>USB: cannot be read (%1)</source>
+        <translation>USB：无法读取（%1）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="141" />
+        <source>USB: no hand tracker attached (%1 devices)</source>
+        <translation>USB：未连接手部跟踪器（%1 个设备）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="146" />
+        <source>USB: %1 (suggested input: %2)</source>
+        <translation>USB：%1（建议输入：%2）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="439" />
+        <source>HandsOn — assembly training</source>
+        <translation>HandsOn — 装配培训</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="440" />
+        <source>Trial</source>
+        <translation>试验</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="441" />
+        <location filename="../MainWindow.cpp" line="445" />
+        <location filename="../MainWindow.cpp" line="475" />
+        <location filename="../MainWindow.cpp" line="477" />
+        <source>Task</source>
+        <translation>任务</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="442" />
+        <source>Live</source>
+        <translation>实时</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="443" />
+        <source>Results</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="445" />
+        <source>Scene</source>
+        <translation>场景</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="445" />
+        <location filename="../MainWindow.cpp" line="475" />
+        <source>Trainee</source>
+        <translation>学员</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="446" />
+        <location filename="../MainWindow.cpp" line="475" />
+        <location filename="../MainWindow.cpp" line="477" />
+        <source>Method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="446" />
+        <source>Input</source>
+        <translation>输入</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="446" />
+        <source>Trainee seed</source>
+        <translation>学员种子</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="446" />
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="452" />
+        <source>the trainee's name</source>
+        <translation>学员姓名</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="453" />
+        <source>Ours: particles and assisted grasp</source>
+        <translation>本方法：粒子与辅助抓取</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="453" />
+        <source>Physics only</source>
+        <translation>仅物理</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="454" />
+        <source>Gesture binding</source>
+        <translation>手势绑定</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="454" />
+        <source>Controller grab</source>
+        <translation>手柄抓取</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="457" />
+        <source>Desktop hand (mouse and keys)</source>
+        <translation>桌面手（鼠标和键盘）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="457" />
+        <source>Hand script (reference)</source>
+        <translation>手部脚本（参考）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="458" />
+        <source>Recording…</source>
+        <translation>录制文件…</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="458" />
+        <source>Leap Motion</source>
+        <translation>Leap Motion</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="458" />
+        <source>OpenXR (Vive)</source>
+        <translation>OpenXR（Vive）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="461" />
+        <source>real time</source>
+        <translation>实时</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="461" />
+        <source>2×</source>
+        <translation>2×</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="461" />
+        <source>4×</source>
+        <translation>4×</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="461" />
+        <source>8×</source>
+        <translation>8×</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="462" />
+        <source>as fast as possible</source>
+        <translation>尽可能快</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="465" />
+        <source>A synthetic trainee: the script varied by this seed (— : none)</source>
+        <translation>合成学员：按此种子变化的脚本（—：无）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="466" />
+        <source>Start trial</source>
+        <translation>开始试验</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="467" />
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="468" />
+        <source>Replay</source>
+        <translation>回放</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="469" />
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="470" />
+        <source>Signed in: %1</source>
+        <translation>已登录：%1</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="471" />
+        <source>Trainer sign-in…</source>
+        <translation>培训师登录…</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="472" />
+        <source>Export…</source>
+        <translation>导出…</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="473" />
+        <source>Trials</source>
+        <translation>试验</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="474" />
+        <source>Summary</source>
+        <translation>汇总</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="475" />
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="476" />
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="476" />
+        <location filename="../MainWindow.cpp" line="478" />
+        <source>Time (s)</source>
+        <translation>时间（秒）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="476" />
+        <source>Started</source>
+        <translation>开始时间</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="477" />
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="478" />
+        <source>Success (%)</source>
+        <translation>成功率（%）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="479" />
+        <source>Frame rate (Hz)</source>
+        <translation>帧率（Hz）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="479" />
+        <source>Drops / trial</source>
+        <translation>每次掉落</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="480" />
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="481" />
+        <source>&amp;Open scene file…</source>
+        <translation>打开场景文件(&amp;O)…</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="482" />
+        <source>&amp;Export records…</source>
+        <translation>导出记录(&amp;E)…</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="483" />
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="484" />
+        <source>&amp;Scene</source>
+        <translation>场景(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="485" />
+        <source>&amp;Trial</source>
+        <translation>试验(&amp;T)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="486" />
+        <source>&amp;Start</source>
+        <translation>开始(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="487" />
+        <source>S&amp;top</source>
+        <translation>停止(&amp;T)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="488" />
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="489" />
+        <source>Trainee's view</source>
+        <translation>学员视角</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="490" />
+        <source>Overview</source>
+        <translation>总览</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="491" />
+        <source>Close-up on the current step</source>
+        <translation>当前步骤特写</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="492" />
+        <source>Overlays</source>
+        <translation>叠加显示</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="493" />
+        <source>Skin particles</source>
+        <translation>皮肤粒子</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="493" />
+        <source>Bone capsules</source>
+        <translation>骨骼胶囊</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="494" />
+        <source>Contacts and normals</source>
+        <translation>接触点与法线</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="494" />
+        <source>Grasp state of each part</source>
+        <translation>各零件的抓取状态</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="495" />
+        <source>Opposing contact pair</source>
+        <translation>对向接触对</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="498" />
+        <source>&amp;Language</source>
+        <translation>语言(&amp;L)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="499" />
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="500" />
+        <source>Desktop hand and overlays</source>
+        <translation>桌面手与叠加显示</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="501" />
+        <source>&amp;About HandsOn</source>
+        <translation>关于 HandsOn(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="502" />
+        <source>Desktop hand: mouse or WASD/arrows move, wheel or PageUp/PageDown depth, Space grips, Shift pinches, Q/E R/F Z/C turn, G locks the grip, H switches hands, Backspace resets; Alt+drag turns the camera. (F1: help)</source>
+        <translation>桌面手：鼠标或 WASD/方向键移动，滚轮或 PageUp/PageDown 调整深度，空格握拳，Shift 捏合，Q/E R/F Z/C 转动，G 锁定握持，H 切换左右手，Backspace 复位；Alt+拖动旋转相机。（F1：帮助）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="597" />
+        <source>A trial is running</source>
+        <translation>试验进行中</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="598" />
+        <source>Quit and drop the trial that is running? It will not be saved.</source>
+        <translation>退出并放弃正在进行的试验？它不会被保存。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="616" />
+        <source>The records server %1 cannot be reached: trials are kept on this workstation and sent when it is back.</source>
+        <translation>无法连接记录服务器 %1：试验保存在本工作站，服务器恢复后发送。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="624" />
+        <source>The records cannot be opened, so trials will not be saved: %1</source>
+        <translation>无法打开记录，试验将不会被保存：%1</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="656" />
+        <source>A scene is still loading.</source>
+        <translation>场景仍在加载。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="661" />
+        <source>Loading %1…</source>
+        <translation>正在加载 %1…</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="692" />
+        <source>The scene cannot be loaded: %1</source>
+        <translation>无法加载场景：%1</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="698" />
+        <source>The scene cannot be shown: %1</source>
+        <translation>无法显示场景：%1</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="716" />
+        <source>%1 loaded</source>
+        <translation>%1 已加载</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="727" />
+        <source>Open a scene file</source>
+        <translation>打开场景文件</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="728" />
+        <source>HandsOn scenes (*.json)</source>
+        <translation>HandsOn 场景 (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="769" />
+        <source>Play a recording</source>
+        <translation>播放录制文件</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="770" />
+        <source>Hand recordings (*.jsonl *.json.lz *.lz);;All files (*)</source>
+        <translation>手部录制 (*.jsonl *.json.lz *.lz);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="780" />
+        <source>This input cannot be used: %1</source>
+        <translation>无法使用此输入：%1</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="808" />
+        <source>next: trial %1 of this task with this method</source>
+        <translation>下一次：此任务此方法的第 %1 次试验</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="821" />
+        <source>Type or choose the trainee's name first.</source>
+        <translation>请先输入或选择学员姓名。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="847" />
+        <source>The trial was stopped; it is not saved.</source>
+        <translation>试验已停止，未保存。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="865" />
+        <source>Success: all %1 steps in %2 s.</source>
+        <translation>成功：%1 个步骤全部完成，用时 %2 秒。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="869" />
+        <source>Failed: the time limit ran out with %1 of %2 steps done.</source>
+        <translation>失败：时间已到，完成了 %1/%2 个步骤。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="873" />
+        <source>Not finished: the input ended with %1 of %2 steps done.</source>
+        <translation>未完成：输入结束时完成了 %1/%2 个步骤。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="877" />
+        <source>Drops: %1.</source>
+        <translation>掉落：%1 次。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="882" />
+        <source>(Not saved: the records are not available.)</source>
+        <translation>（未保存：记录不可用。）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="892" />
+        <source>Saved on this workstation; it is sent when the records server is back.</source>
+        <translation>已保存在本工作站；记录服务器恢复后发送。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="895" />
+        <source>The trial could not be saved: %1</source>
+        <translation>无法保存试验：%1</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="911" />
+        <source>The answers cannot be saved while the trial waits to be sent.</source>
+        <translation>试验等待发送期间无法保存答卷。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="916" />
+        <source>Thank you: the answers are saved.</source>
+        <translation>谢谢：答卷已保存。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="918" />
+        <source>The answers could not be saved: %1</source>
+        <translation>无法保存答卷：%1</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="942" />
+        <source>The results cannot be read: %1</source>
+        <translation>无法读取结果：%1</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="949" />
+        <source>success</source>
+        <translation>成功</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="949" />
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="966" />
+        <source>Sign in as a trainer to see everyone's summary and charts.</source>
+        <translation>以培训师身份登录以查看所有人的汇总和图表。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1022" />
+        <source>Trainer account %1 created: the first of these records.</source>
+        <translation>已创建培训师账户 %1：这些记录的第一个账户。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1038" />
+        <source>Only a signed-in trainer may export.</source>
+        <translation>只有已登录的培训师可以导出。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1041" />
+        <source>Export the records into</source>
+        <translation>将记录导出到</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1044" />
+        <source>Pseudonymise?</source>
+        <translation>匿名化？</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1045" />
+        <source>Replace trainee names by pseudonyms (for sharing outside the company)?</source>
+        <translation>用化名替换学员姓名（用于在公司外部共享）？</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1050" />
+        <source>Exported %1 trials into %2.</source>
+        <translation>已将 %1 次试验导出到 %2。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1052" />
+        <source>The export failed: %1</source>
+        <translation>导出失败：%1</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1059" />
+        <source>Choose a trial in the list to replay it.</source>
+        <translation>请在列表中选择要回放的试验。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1081" />
+        <source>Replaying trial %1 of %2 (%3).</source>
+        <translation>正在回放第 %1 次试验：%2（%3）。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1086" />
+        <source>This trial cannot be replayed: %1</source>
+        <translation>无法回放此试验：%1</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1145" />
+        <source>All steps done.</source>
+        <translation>所有步骤已完成。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1156" />
+        <source>  (%1 s)</source>
+        <translation>  （%1 秒）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1162" />
+        <source>%1 s of %2 s</source>
+        <translation>%1 秒 / %2 秒</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1164" />
+        <source>replay %1 s of %2 s</source>
+        <translation>回放 %1 秒 / %2 秒</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1168" />
+        <source>time limit %1 s</source>
+        <translation>时间限制 %1 秒</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1183" />
+        <source>view %1 fps · simulation %2 frames/s · %3 ms a frame · %4 contacts · held: %5</source>
+        <translation>视图 %1 fps · 仿真 %2 帧/秒 · 每帧 %3 毫秒 · %4 个接触 · 握持：%5</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1189" />
+        <source>nothing</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1192" />
+        <source>%1: %2, %3 Hz, confidence %4</source>
+        <translation>%1：%2，%3 Hz，置信度 %4</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1200" />
+        <source>%1: %2 s of %3 s</source>
+        <translation>%1：%2 秒 / %3 秒</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1258" />
+        <source>HandsOn help</source>
+        <translation>HandsOn 帮助</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1269" />
+        <source>About HandsOn</source>
+        <translation>关于 HandsOn</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="1270" />
+        <source>&lt;h3&gt;HandsOn %1&lt;/h3&gt;&lt;p&gt;Assembly training with a physics-based virtual hand: a rigid capsule skeleton, a skinned mesh and physical particles on the skin, with an assisted grasp.&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3 · Eigen %4.%5.%6&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;HandsOn %1&lt;/h3&gt;&lt;p&gt;基于物理的虚拟手装配培训：刚性胶囊骨架、蒙皮网格和皮肤上的物理粒子，并带有辅助抓取。&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3 · Eigen %4.%5.%6&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>handson::gui::QuestionnaireDialog</name>
+    <message>
+        <location filename="../Dialogs.cpp" line="20" />
+        <source>How was this trial?</source>
+        <translation>这次试验感觉如何？</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="22" />
+        <source>Please rate this trial from 0 (not at all) to 10 (fully).</source>
+        <translation>请为本次试验打分，0（完全不）到 10（完全）。</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="24" />
+        <source>Comprehensibility: the task was easy to understand</source>
+        <translation>可理解性：任务容易理解</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="25" />
+        <source>Complexity: the operation was simple to do</source>
+        <translation>复杂度：操作简单易做</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="26" />
+        <source>Stability: held parts stayed in the hand</source>
+        <translation>稳定性：握住的零件留在手中</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="27" />
+        <source>Similarity to real operation</source>
+        <translation>与真实操作的相似度</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="46" />
+        <source>Anything else? (optional)</source>
+        <translation>还有其他意见吗？（可选）</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="50" />
+        <source>Submit</source>
+        <translation>提交</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="51" />
+        <source>Skip</source>
+        <translation>跳过</translation>
+    </message>
+</context>
+<context>
+    <name>handson::gui::TrainerDialog</name>
+    <message>
+        <location filename="../Dialogs.cpp" line="75" />
+        <source>Trainer sign-in</source>
+        <translation>培训师登录</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="82" />
+        <source>Trainer</source>
+        <translation>培训师</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="83" />
+        <source>Password</source>
+        <translation>密码</translation>
+    </message>
+</context>
+<context>
+    <name>handson::gui::TrialController</name>
+    <message>
+        <location filename="../TrialController.cpp" line="204" />
+        <source>Replay ended at %1 s.</source>
+        <translation>回放在 %1 秒结束。</translation>
+    </message>
+    <message>
+        <location filename="../TrialController.cpp" line="234" />
+        <source>%1: %2 %3</source>
+        <translation>%1：%2 %3</translation>
+    </message>
+</context>
+</TS>
