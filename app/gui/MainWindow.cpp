@@ -61,6 +61,11 @@
 #include "Dialogs.h"
 #include "TrialController.h"
 
+// the translations are a resource of this static library: registered by hand
+static void initTranslationResources() {
+    Q_INIT_RESOURCE(handson_i18n);
+}
+
 namespace handson::gui {
 namespace {
 
@@ -131,6 +136,7 @@ MainWindow::MainWindow(const LaunchOptions& options, QWidget* parent)
       controller_(std::make_unique<TrialController>()),
       view_(std::make_unique<view::SceneView>()) {
     setObjectName("mainWindow");
+    initTranslationResources();
     buildUi();
     buildMenus();
     restoreSettings(options);

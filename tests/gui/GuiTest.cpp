@@ -1,0 +1,273 @@
+// The workstation as a trainee and a trainer use it: a real window (under Xvfb when there is no
+// display), driven through its own controls.
+
+#include <handson/display/Display.h>
+#include <handson/records/Records.h>
+#include <handson/scenes/Resources.h>
+#include <handson/view/SceneView.h>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest/QtTest>
+
+#include <fstream>
+
+#include "Dialogs.h"
+#include "MainWindow.h"
+#include "TrialController.h"
+
+using handson::gui::MainWindow;
+
+namespace {
+
+template <class T>
+T* child(QObject* parent, const char* name) {
+    T* w = parent->findChild<T*>(name);
+    if (!w) qFatal("no widget %s", name);
+    return w;
+}
+
+/// Picks the item with `data` in a combo box, as a user's click does (the activated signal).
+void choose(QComboBox* box, const QString& data) {
+    int i = -1;
+    for (int k = 0; k < box->count() && i < 0; ++k) {
+        if (box->itemData(k).toString() == data) i = k;
+    }
+    QVERIFY2(i >= 0, qPrintable("no item " + data + " in " + box->objectName()));
+    box->setCurrentIndex(i);
+    emit box->activated(i);
+}
+
+}  // namespace
+
+class GuiTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase();
+    void cleanupTestCase();
+    void loadsEveryBuiltInScene();
+    void aScriptedTrialSucceedsIsRatedAndListed();
+    void switchingMethodInputAndSceneManyTimesKeepsItWorking();
+    void aMalformedSceneIsAMessageAndTheWindowGoesOn();
+    void theLanguageSwitchesToChineseAndBack();
+    void overlaysAndCamerasFollowTheMenu();
+
+  private:
+    void waitLoaded();
+    QTemporaryDir dir_;
+    std::unique_ptr<MainWindow> window_;
+};
+
+void GuiTest::initTestCase() {
+    QVERIFY(dir_.isValid());
+    handson::gui::LaunchOptions options;
+    options.scene = "workbench";
+    options.input = "desktop";
+    options.database = "sqlite:" + dir_.filePath("records.sqlite");
+    options.language = "en";
+    window_ = std::make_unique<MainWindow>(options);
+    window_->resize(1280, 800);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    waitLoaded();
+    QCOMPARE(window_->sceneName(), QString("workbench"));
+}
+
+void GuiTest::cleanupTestCase() {
+    window_.reset();
+}
+
+void GuiTest::waitLoaded() {
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->sceneLoading(), 60000);
+    QTest::qWait(100);
+}
+
+void GuiTest::loadsEveryBuiltInScene() {
+    auto* scenes = child<QComboBox>(window_.get(), "sceneBox");
+    for (const std::string& name : handson::builtInScenes()) {
+        choose(scenes, QString::fromStdString(name));
+        waitLoaded();
+        QCOMPARE(window_->sceneName(), QString::fromStdString(name));
+        QVERIFY2(window_->messageKind() != "error", qPrintable(window_->messageText()));
+        // parts, bench and ghosts are in the view, and it draws
+        QVERIFY(window_->sceneView().visibleActors() > 5);
+        QTRY_VERIFY_WITH_TIMEOUT(window_->renderRate() > 0.0, 5000);
+        auto* tasks = child<QComboBox>(window_.get(), "taskBox");
+        QVERIFY(tasks->count() >= 1);
+        QVERIFY(!child<QLabel>(window_.get(), "instruction")->text().isEmpty());
+    }
+}
+
+void GuiTest::aScriptedTrialSucceedsIsRatedAndListed() {
+    choose(child<QComboBox>(window_.get(), "sceneBox"), "workbench");
+    waitLoaded();
+    choose(child<QComboBox>(window_.get(), "methodBox"), "ours");
+    choose(child<QComboBox>(window_.get(), "inputBox"), "script");
+    choose(child<QComboBox>(window_.get(), "speedBox"), "0");
+    auto* trainee = child<QComboBox>(window_.get(), "traineeBox");
+    trainee->setEditText("Gui Tester, \"B\"");
+    const int rowsBefore = window_->resultRows();
+    QTest::mouseClick(child<QPushButton>(window_.get(), "startButton"), Qt::LeftButton);
+    QVERIFY(window_->controller().trialRunning());
+    QVERIFY(!child<QPushButton>(window_.get(), "startButton")->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->controller().trialRunning(), 240000);
+    QCOMPARE(window_->messageKind(), QString("success"));
+    QVERIFY2(window_->messageText().startsWith("Success"), qPrintable(window_->messageText()));
+
+    // the questionnaire opens after the trial; answer it with its own controls
+    QTRY_VERIFY_WITH_TIMEOUT(window_->questionnaire() != nullptr, 5000);
+    handson::gui::QuestionnaireDialog* q = window_->questionnaire();
+    QTRY_VERIFY(q->isVisible());
+    q->setAnswer(0, 9);
+    q->setAnswer(1, 7);
+    q->setAnswer(2, 10);
+    q->setAnswer(3, 6);
+    q->setComment("felt solid, 稳定");
+    QPushButton* submit = q->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+    QTest::mouseClick(submit, Qt::LeftButton);
+    QTRY_VERIFY(window_->questionnaire() == nullptr || !window_->questionnaire()->isVisible());
+
+    // the trial is in the results view, and in the records with its answers
+    QTRY_COMPARE(window_->resultRows(), rowsBefore + 1);
+    auto* table = child<QTableWidget>(window_.get(), "trialsTable");
+    QCOMPARE(table->item(0, 4)->text(), QString("success"));
+    QCOMPARE(table->item(0, 2)->text(), QString("ours"));
+    auto trainees = window_->records()->trainees();
+    const auto who = window_->records()->traineeByName("Gui Tester, \"B\"");
+    QVERIFY(who.has_value());
+    const auto trials = window_->records()->trials(window_->records()->asTrainee(who->id));
+    QCOMPARE(trials.size(), std::size_t(1));
+    QVERIFY(trials[0].success);
+    QVERIFY(trials[0].questionnaire.has_value());
+    QCOMPARE(trials[0].questionnaire->stability, 10);
+    QCOMPARE(QString::fromStdString(trials[0].questionnaire->comment), QString("felt solid, 稳定"));
+    QCOMPARE(QString::fromStdString(trials[0].input.format), QString("hand-script"));
+
+    // and it replays from the results view
+    table->selectRow(0);
+    QTest::mouseClick(child<QPushButton>(window_.get(), "replayButton"), Qt::LeftButton);
+    QVERIFY2(window_->messageText().startsWith("Replaying"), qPrintable(window_->messageText()));
+    QCOMPARE(window_->controller().input(), handson::gui::InputKind::Replay);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->controller().playhead() > 0.5, 10000);
+    child<QPushButton>(window_.get(), "pauseButton")->setChecked(true);
+    const double at = window_->controller().playhead();
+    QTest::qWait(300);
+    QCOMPARE(window_->controller().playhead(), at);
+    window_->controller().seek(2.0);
+    QCOMPARE(window_->controller().playhead(), 2.0);
+    child<QPushButton>(window_.get(), "pauseButton")->setChecked(false);
+    window_->controller().abortTrial();
+    choose(child<QComboBox>(window_.get(), "inputBox"), "desktop");
+    choose(child<QComboBox>(window_.get(), "speedBox"), "1");
+}
+
+void GuiTest::switchingMethodInputAndSceneManyTimesKeepsItWorking() {
+    auto* methods = child<QComboBox>(window_.get(), "methodBox");
+    auto* inputs = child<QComboBox>(window_.get(), "inputBox");
+    auto* scenes = child<QComboBox>(window_.get(), "sceneBox");
+    const QStringList methodNames = {"ours", "physics", "gesture", "controller"};
+    const QStringList inputNames = {"desktop", "script", "leap", "openxr"};
+    const auto sceneNames = handson::builtInScenes();
+    for (int i = 0; i < 24; ++i) {
+        choose(methods, methodNames[i % methodNames.size()]);
+        choose(inputs, inputNames[(i / 2) % inputNames.size()]);
+        if (i % 4 == 3) {
+            choose(scenes, QString::fromStdString(
+                               sceneNames[static_cast<std::size_t>(i / 4) % sceneNames.size()]));
+            waitLoaded();
+        }
+        QTest::qWait(30);
+        QVERIFY(window_->controller().run() != nullptr);
+    }
+    // still a working window: a trial starts and stops, the view draws
+    choose(inputs, "desktop");
+    child<QComboBox>(window_.get(), "traineeBox")->setEditText("Switcher");
+    QTest::mouseClick(child<QPushButton>(window_.get(), "startButton"), Qt::LeftButton);
+    QVERIFY(window_->controller().trialRunning());
+    QTest::mouseClick(child<QPushButton>(window_.get(), "stopButton"), Qt::LeftButton);
+    QVERIFY(!window_->controller().trialRunning());
+    QVERIFY(child<QPushButton>(window_.get(), "startButton")->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(window_->renderRate() > 0.0, 5000);
+}
+
+void GuiTest::aMalformedSceneIsAMessageAndTheWindowGoesOn() {
+    choose(child<QComboBox>(window_.get(), "sceneBox"), "workbench");
+    waitLoaded();
+    const QString bad = dir_.filePath("broken-scene.json");
+    {
+        std::ofstream out(bad.toStdString());
+        out << "{\n  \"format\": \"handson-scene\",\n  \"version\": 1,\n  \"name\": 42\n}\n";
+    }
+    QVERIFY(window_->loadScene(bad));
+    waitLoaded();
+    QCOMPARE(window_->messageKind(), QString("error"));
+    QVERIFY2(window_->messageText().contains("broken-scene.json"),
+             qPrintable(window_->messageText()));
+    QVERIFY2(window_->messageText().contains(":"), qPrintable(window_->messageText()));
+    QCOMPARE(window_->sceneName(), QString("workbench"));  // the scene shown stays
+    QVERIFY(window_->loadScene(dir_.filePath("no-such-file.json")));
+    waitLoaded();
+    QCOMPARE(window_->messageKind(), QString("error"));
+    choose(child<QComboBox>(window_.get(), "sceneBox"), "race-car");
+    waitLoaded();
+    QCOMPARE(window_->sceneName(), QString("race-car"));
+}
+
+void GuiTest::theLanguageSwitchesToChineseAndBack() {
+    auto* start = child<QPushButton>(window_.get(), "startButton");
+    QCOMPARE(start->text(), QString("Start trial"));
+    window_->setLanguage("zh_CN");
+    QCOMPARE(start->text(), QString::fromUtf8("开始试验"));
+    QCOMPARE(window_->windowTitle(), QString::fromUtf8("HandsOn — 装配培训"));
+    window_->setLanguage("en");
+    QCOMPARE(start->text(), QString("Start trial"));
+}
+
+void GuiTest::overlaysAndCamerasFollowTheMenu() {
+    const int plain = window_->sceneView().visibleActors();
+    for (QAction* a : window_->findChildren<QAction*>()) {
+        if (a->isCheckable() && a->shortcut().toString().startsWith("Ctrl+Shift+"))
+            a->setChecked(true);
+    }
+    QVERIFY(window_->sceneView().overlays().particles);
+    QVERIFY(window_->sceneView().overlays().graspPair);
+    QTRY_VERIFY(window_->sceneView().visibleActors() >= plain);
+    for (QAction* a : window_->findChildren<QAction*>()) {
+        if (a->isCheckable() && a->shortcut().toString().startsWith("Ctrl+Shift+"))
+            a->setChecked(false);
+    }
+    QVERIFY(!window_->sceneView().overlays().any());
+    for (const char* key : {"Ctrl+2", "Ctrl+3", "Ctrl+1"}) {
+        for (QAction* a : window_->findChildren<QAction*>()) {
+            if (a->shortcut() == QKeySequence(key)) a->trigger();
+        }
+        QTest::qWait(50);
+    }
+    QVERIFY(window_->isVisible());
+}
+
+int main(int argc, char** argv) {
+    std::string why;
+    if (!handson::ensureDisplay(&why)) {
+        std::fprintf(stderr, "gui_tests: %s\n", why.c_str());
+        return 1;
+    }
+    QTemporaryDir config;
+    qputenv("XDG_CONFIG_HOME", config.path().toUtf8());  // the tests' own settings
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("HandsOn-tests");
+    QApplication::setApplicationName("HandsOn-tests");
+    GuiTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "GuiTest.moc"
