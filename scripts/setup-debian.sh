@@ -18,6 +18,8 @@ packages=(
   libqt5sql5-sqlite libqt5sql5-psql postgresql-15 libvtk9-dev libvtk9-qt-dev xvfb xauth
   # the workstation: Qt Widgets with VTK's Qt widget; Qt Linguist for the Chinese translation
   qttools5-dev qttools5-dev-tools
+  # a font with the Chinese characters of the translation
+  fonts-wqy-microhei
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the formatting check that runs with the tests
