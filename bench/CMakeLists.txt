@@ -17,6 +17,12 @@ target_compile_definitions(devices_bench PRIVATE
   HANDSON_LEAP_RECORDINGS_DIR="${HANDSON_LEAP_RECORDINGS_DIR}")
 handson_target_defaults(devices_bench)
 
+# frames a second of each built-in scene with the hand moving, drawn offscreen (needs X: Xvfb)
+add_executable(render_bench RenderBenchmark.cpp)
+target_link_libraries(render_bench PRIVATE handson::view handson::display Qt5::Core
+                                           benchmark::benchmark)
+handson_target_defaults(render_bench)
+
 # a smoke run with the tests: the suites still build and run (no timing is asserted)
 if(HANDSON_BUILD_TESTS)
   add_test(NAME bench_smoke
@@ -24,4 +30,6 @@ if(HANDSON_BUILD_TESTS)
   add_test(NAME step_bench_smoke
            COMMAND step_bench --benchmark_min_time=0.01 --benchmark_filter=WholeStep/particles:1088/parts:10/)
   add_test(NAME devices_bench_smoke COMMAND devices_bench --benchmark_min_time=0.01)
+  add_test(NAME render_bench_smoke
+           COMMAND render_bench --benchmark_min_time=0.01 --benchmark_filter=workbench$)
 endif()

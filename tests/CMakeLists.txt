@@ -120,3 +120,12 @@ vtk_module_autoinit(TARGETS gui_tests MODULES VTK::RenderingOpenGL2 VTK::GUISupp
 handson_target_defaults(gui_tests)
 add_test(NAME gui_tests COMMAND gui_tests)
 set_tests_properties(gui_tests PROPERTIES TIMEOUT 900)
+
+# screenshot baselines of the scene view (tests/baselines), compared with a tolerance
+add_executable(view_tests view/ScreenshotTest.cpp)
+target_link_libraries(view_tests PRIVATE handson::view handson::display Qt5::Gui GTest::gtest)
+target_compile_definitions(view_tests PRIVATE
+  HANDSON_BASELINES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
+  HANDSON_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+handson_target_defaults(view_tests)
+gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
