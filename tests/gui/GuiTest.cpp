@@ -11,7 +11,9 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QImage>
 #include <QLabel>
+#include <QProcess>
 #include <QPushButton>
 #include <QSurfaceFormat>
 #include <QTableWidget>
@@ -59,6 +61,7 @@ class GuiTest : public QObject {
     void aMalformedSceneIsAMessageAndTheWindowGoesOn();
     void theLanguageSwitchesToChineseAndBack();
     void overlaysAndCamerasFollowTheMenu();
+    void theProgramStartsShowsItsWindowAndFallsBackWithoutADisplay();
 
   private:
     void waitLoaded();
@@ -252,6 +255,34 @@ void GuiTest::overlaysAndCamerasFollowTheMenu() {
         QTest::qWait(50);
     }
     QVERIFY(window_->isVisible());
+}
+
+void GuiTest::theProgramStartsShowsItsWindowAndFallsBackWithoutADisplay() {
+    // the real program, as a user starts it
+    QProcess gui;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("XDG_CONFIG_HOME", dir_.filePath("program-config"));
+    gui.setProcessEnvironment(env);
+    const QString shot = dir_.filePath("window.png");
+    gui.start(HANDSON_GUI, {"--scene", "race-car", "--db", "sqlite:" + dir_.filePath("p.sqlite"),
+                            "--screenshot", shot});
+    QVERIFY(gui.waitForFinished(120000));
+    QCOMPARE(gui.exitCode(), 0);
+    const QImage image(shot);
+    QVERIFY2(!image.isNull(), qPrintable(gui.readAllStandardError()));
+    QVERIFY(image.width() >= 800 && image.height() >= 500);
+
+    // no display: it says so and runs the headless demo
+    QProcess headless;
+    env.remove("DISPLAY");
+    env.remove("WAYLAND_DISPLAY");
+    env.remove("QT_QPA_PLATFORM");
+    headless.setProcessEnvironment(env);
+    headless.start(HANDSON_GUI, QStringList{});
+    QVERIFY(headless.waitForFinished(120000));
+    QCOMPARE(headless.exitCode(), 0);
+    QVERIFY(QString(headless.readAllStandardError()).contains("no display"));
+    QVERIFY(QString(headless.readAllStandardOutput()).contains("frames read"));
 }
 
 int main(int argc, char** argv) {
