@@ -23,7 +23,9 @@
 #include <QFormLayout>
 #include <QFrame>
 #include <QHBoxLayout>
+#include <QFileInfo>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLibraryInfo>
@@ -334,6 +336,8 @@ void MainWindow::buildUi() {
     liveLayout->addWidget(device_);
     liveLayout->addWidget(keys_);
     liveDock_->setWidget(livePanel);
+    livePanel->setMaximumHeight(120);
+    liveLayout->setSpacing(2);
     addDockWidget(Qt::BottomDockWidgetArea, liveDock_);
 
     // results and replay
@@ -414,6 +418,9 @@ void MainWindow::buildUi() {
 void MainWindow::buildMenus() {
     fileMenu_ = menuBar()->addMenu("");
     openAction_ = fileMenu_->addAction("", this, &MainWindow::openSceneFile, QKeySequence::Open);
+    importAction_ =
+        fileMenu_->addAction("", this, &MainWindow::importPart, QKeySequence("Ctrl+I"));
+    databaseAction_ = fileMenu_->addAction("", this, &MainWindow::chooseDatabase);
     exportAction_ =
         fileMenu_->addAction("", this, &MainWindow::exportRecords, QKeySequence("Ctrl+E"));
     fileMenu_->addSeparator();
@@ -502,6 +509,8 @@ void MainWindow::retranslate() {
                                               tr("Drops / trial")});
     fileMenu_->setTitle(tr("&File"));
     openAction_->setText(tr("&Open scene file…"));
+    importAction_->setText(tr("&Import a part (STL, OBJ, PLY, PCD)…"));
+    databaseAction_->setText(tr("&Records database…"));
     exportAction_->setText(tr("&Export records…"));
     quitAction_->setText(tr("&Quit"));
     sceneMenu_->setTitle(tr("&Scene"));
@@ -680,32 +689,81 @@ QString MainWindow::messageKind() const {
 // --- scenes --------------------------------------------------------------------------------
 
 bool MainWindow::loadScene(const QString& nameOrFile, const QString& task) {
+    const std::string name = nameOrFile.toStdString();
+    return startLoad([name] { return findScene(name); }, task, nameOrFile);
+}
+
+bool MainWindow::startLoad(std::function<SceneDescription()> make, const QString& task,
+                           const QString& what) {
     if (loader_.isRunning()) {
         showMessage(tr("A scene is still loading."), "info");
         return false;
     }
     if (controller_->trialRunning()) controller_->abortTrial();
     loading_->show();
-    statusBar()->showMessage(tr("Loading %1…").arg(nameOrFile));
-    const std::string name = nameOrFile.toStdString();
+    statusBar()->showMessage(tr("Loading %1…").arg(what));
     const std::string taskId = task.toStdString();
-    loader_.setFuture(QtConcurrent::run([name, taskId]() {
+    loader_.setFuture(QtConcurrent::run([make = std::move(make), taskId]() {
         auto out = std::make_shared<Loaded>();
         try {
-            out->scene = findScene(name);
+            out->scene = make();
             if (out->scene.tasks.empty())
-                throw std::invalid_argument(name + ": the scene has no task to run");
-            out->task =
-                !taskId.empty() && out->scene.task(taskId) ? taskId : out->scene.tasks.front().id;
+                throw std::invalid_argument(out->scene.file + ": the scene has no task to run");
+            out->task = !taskId.empty() && out->scene.task(taskId) ? taskId
+                                                                    : out->scene.tasks.front().id;
             // parts and imported meshes are built here, off the window's thread
-            out->warm =
-                std::make_unique<TrialRun>(out->scene, out->task, InteractionMethod::Ours, "");
+            out->warm = std::make_unique<TrialRun>(out->scene, out->task, InteractionMethod::Ours,
+                                                   "");
         } catch (const std::exception& e) {
             out->error = QString::fromStdString(e.what());
         }
         return out;
     }));
     return true;
+}
+
+void MainWindow::importPart() {
+    if (controller_->scene().name.empty()) return;
+    const QString file = QFileDialog::getOpenFileName(
+        this, tr("Import a part"), QString(),
+        tr("CAD meshes and scans (*.stl *.obj *.ply *.pcd);;All files (*)"));
+    if (file.isEmpty()) return;
+    bool ok = false;
+    const QStringList units = {tr("millimetres"), tr("metres"), tr("inches")};
+    const QString unit = QInputDialog::getItem(this, tr("Import a part"),
+                                               tr("The file's unit:"), units, 0, false, &ok);
+    if (!ok) return;
+    importPartFile(file, unit == units[1] ? 1.0 : unit == units[2] ? 0.0254 : 0.001);
+}
+
+bool MainWindow::importPartFile(const QString& file, double unit) {
+    SceneDescription scene = controller_->scene();
+    const std::string path = QFileInfo(file).absoluteFilePath().toStdString();
+    const QString stem = QFileInfo(file).completeBaseName();
+    // holds the imported model until the background run has it (the model cache is weak)
+    auto keep = std::make_shared<std::shared_ptr<const PartModel>>();
+    return startLoad(
+        [scene, path, unit, stem, keep]() mutable {
+            SceneObject part;
+            int n = 1;
+            while (scene.part("imported-" + std::to_string(n)))
+                ++n;
+            part.id = "imported-" + std::to_string(n);
+            part.name = stem.toStdString();
+            part.geometry.type = "mesh";
+            part.geometry.meshFile = path;
+            part.geometry.meshUnit = unit;
+            part.density = 1200.0;  // a plastic print, until the user says otherwise
+            part.colour = {0.85, 0.55, 0.2};
+            // the mesh is read here (the slow part), then stands on the bench in front
+            *keep = partModel(part.geometry);
+            const auto bounds = (*keep)->mesh.bounds();
+            part.pose.position =
+                Vec3(0.0, 0.5 * (bounds.max().y() - bounds.min().y()) + 0.002, 0.2);
+            scene.parts.push_back(part);
+            return scene;
+        },
+        qs(controller_->task()), file);
 }
 
 bool MainWindow::sceneLoading() const {
@@ -752,6 +810,26 @@ void MainWindow::fillTasks() {
     for (const Task& t : controller_->scene().tasks)
         taskBox_->addItem(qs(t.title), qs(t.id));
     taskBox_->setCurrentIndex(taskBox_->findData(qs(controller_->task())));
+}
+
+void MainWindow::chooseDatabase() {
+    bool ok = false;
+    const QString current = records_ ? qs(records_->url().redacted()) : dbUrl_;
+    const QString url = QInputDialog::getText(
+        this, tr("Records database"),
+        tr("sqlite:PATH, or postgresql://USER:PASSWORD@HOST:PORT/DATABASE (empty: this "
+           "workstation's file)"),
+        QLineEdit::Normal, current.contains("***") ? QString() : current, &ok);
+    if (!ok) return;
+    dbUrl_ = url.trimmed();
+    trainer_.reset();
+    trainee_.reset();
+    session_.reset();
+    openRecords(dbUrl_.isEmpty() ? qs(records::defaultDatabaseUrl()) : dbUrl_);
+    QSettings s;
+    if (dbUrl_.isEmpty()) s.remove("database");
+    else s.setValue("database", dbUrl_);
+    retranslate();
 }
 
 void MainWindow::openSceneFile() {

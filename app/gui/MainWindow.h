@@ -13,6 +13,7 @@
 #include <QTimer>
 #include <QTranslator>
 
+#include <functional>
 #include <memory>
 
 class QAction;
@@ -56,6 +57,10 @@ class MainWindow : public QMainWindow {
     /// in the window) when it cannot be read; the current scene stays.
     bool loadScene(const QString& nameOrFile, const QString& task = {});
     bool sceneLoading() const;
+    /// Adds the user's own part (a mesh or scan, `unit` metres a file unit) to the scene, built
+    /// in the background; it stands on the bench in front of the trainee. False and a message
+    /// when it cannot be started.
+    bool importPartFile(const QString& file, double unit);
     QString sceneName() const;
     /// The message bar's text (errors, results), and its kind ("error", "success", "info").
     QString messageText() const;
@@ -105,6 +110,9 @@ class MainWindow : public QMainWindow {
     void exportRecords();
     void replaySelected();
     void openSceneFile();
+    void importPart();
+    void chooseDatabase();
+    bool startLoad(std::function<SceneDescription()> make, const QString& task, const QString& what);
     void showHelp();
     void showAbout();
     void setCamera(int preset);
@@ -166,6 +174,8 @@ class MainWindow : public QMainWindow {
     QMenu* languageMenu_ = nullptr;
     QMenu* helpMenu_ = nullptr;
     QAction* openAction_ = nullptr;
+    QAction* importAction_ = nullptr;
+    QAction* databaseAction_ = nullptr;
     QAction* exportAction_ = nullptr;
     QAction* quitAction_ = nullptr;
     QAction* startAction_ = nullptr;

@@ -59,6 +59,7 @@ class GuiTest : public QObject {
     void aScriptedTrialSucceedsIsRatedAndListed();
     void switchingMethodInputAndSceneManyTimesKeepsItWorking();
     void aMalformedSceneIsAMessageAndTheWindowGoesOn();
+    void aUsersOwnPartIsImportedIntoTheScene();
     void theLanguageSwitchesToChineseAndBack();
     void overlaysAndCamerasFollowTheMenu();
     void theProgramStartsShowsItsWindowAndFallsBackWithoutADisplay();
@@ -222,6 +223,48 @@ void GuiTest::aMalformedSceneIsAMessageAndTheWindowGoesOn() {
     choose(child<QComboBox>(window_.get(), "sceneBox"), "race-car");
     waitLoaded();
     QCOMPARE(window_->sceneName(), QString("race-car"));
+}
+
+void GuiTest::aUsersOwnPartIsImportedIntoTheScene() {
+    choose(child<QComboBox>(window_.get(), "sceneBox"), "workbench");
+    waitLoaded();
+    const std::size_t parts = window_->controller().scene().parts.size();
+    const int actors = window_->sceneView().visibleActors();
+    // a 40 mm cube in millimetres, ASCII STL, as CAD exports it
+    const QString stl = dir_.filePath("bracket.stl");
+    {
+        std::ofstream out(stl.toStdString());
+        const double v[8][3] = {{0, 0, 0},   {40, 0, 0},   {40, 40, 0}, {0, 40, 0},
+                                {0, 0, 40},  {40, 0, 40},  {40, 40, 40}, {0, 40, 40}};
+        const int f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                              {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+        out << "solid bracket\n";
+        for (const auto& tri : f) {
+            out << " facet normal 0 0 0\n  outer loop\n";
+            for (int k : tri)
+                out << "   vertex " << v[k][0] << " " << v[k][1] << " " << v[k][2] << "\n";
+            out << "  endloop\n endfacet\n";
+        }
+        out << "endsolid bracket\n";
+    }
+    QVERIFY(window_->importPartFile(stl, 0.001));
+    waitLoaded();
+    QVERIFY2(window_->messageKind() != "error", qPrintable(window_->messageText()));
+    QCOMPARE(window_->controller().scene().parts.size(), parts + 1);
+    QCOMPARE(QString::fromStdString(window_->controller().scene().parts.back().name),
+             QString("bracket"));
+    QTRY_VERIFY(window_->sceneView().visibleActors() == actors + 1);
+    // a file that is not a mesh: a message naming it, and the scene stays as it was
+    const QString junk = dir_.filePath("junk.stl");
+    {
+        std::ofstream out(junk.toStdString());
+        out << "this is not a mesh\n";
+    }
+    QVERIFY(window_->importPartFile(junk, 0.001));
+    waitLoaded();
+    QCOMPARE(window_->messageKind(), QString("error"));
+    QVERIFY2(window_->messageText().contains("junk.stl"), qPrintable(window_->messageText()));
+    QCOMPARE(window_->controller().scene().parts.size(), parts + 1);
 }
 
 void GuiTest::theLanguageSwitchesToChineseAndBack() {
