@@ -102,6 +102,31 @@ void TrainerDialog::setPassword(const QString& password) {
     password_->setText(password);
 }
 
+namespace {
+
+// the desktop hand's actions (devices/DesktopHand.cpp), for Qt Linguist
+[[maybe_unused]] const char* const kDesktopActions[] = {
+    QT_TRANSLATE_NOOP("DesktopHand", "move left"),
+    QT_TRANSLATE_NOOP("DesktopHand", "move right"),
+    QT_TRANSLATE_NOOP("DesktopHand", "move up"),
+    QT_TRANSLATE_NOOP("DesktopHand", "move down"),
+    QT_TRANSLATE_NOOP("DesktopHand", "move away from you"),
+    QT_TRANSLATE_NOOP("DesktopHand", "move toward you"),
+    QT_TRANSLATE_NOOP("DesktopHand", "turn left"),
+    QT_TRANSLATE_NOOP("DesktopHand", "turn right"),
+    QT_TRANSLATE_NOOP("DesktopHand", "tilt the fingers up"),
+    QT_TRANSLATE_NOOP("DesktopHand", "tilt the fingers down"),
+    QT_TRANSLATE_NOOP("DesktopHand", "roll the wrist left"),
+    QT_TRANSLATE_NOOP("DesktopHand", "roll the wrist right"),
+    QT_TRANSLATE_NOOP("DesktopHand", "close the hand (release: open)"),
+    QT_TRANSLATE_NOOP("DesktopHand", "pinch thumb and index"),
+    QT_TRANSLATE_NOOP("DesktopHand", "keep the hand closed / open it again"),
+    QT_TRANSLATE_NOOP("DesktopHand", "switch between right and left hand"),
+    QT_TRANSLATE_NOOP("DesktopHand", "back to the start pose"),
+};
+
+}  // namespace
+
 QString helpHtml() {
     QString html = "<h2>" + QObject::tr("The desktop hand") + "</h2><p>" +
                    QObject::tr(

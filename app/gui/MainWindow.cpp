@@ -20,10 +20,10 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QFrame>
 #include <QHBoxLayout>
-#include <QFileInfo>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QKeyEvent>
@@ -418,8 +418,7 @@ void MainWindow::buildUi() {
 void MainWindow::buildMenus() {
     fileMenu_ = menuBar()->addMenu("");
     openAction_ = fileMenu_->addAction("", this, &MainWindow::openSceneFile, QKeySequence::Open);
-    importAction_ =
-        fileMenu_->addAction("", this, &MainWindow::importPart, QKeySequence("Ctrl+I"));
+    importAction_ = fileMenu_->addAction("", this, &MainWindow::importPart, QKeySequence("Ctrl+I"));
     databaseAction_ = fileMenu_->addAction("", this, &MainWindow::chooseDatabase);
     exportAction_ =
         fileMenu_->addAction("", this, &MainWindow::exportRecords, QKeySequence("Ctrl+E"));
@@ -709,11 +708,11 @@ bool MainWindow::startLoad(std::function<SceneDescription()> make, const QString
             out->scene = make();
             if (out->scene.tasks.empty())
                 throw std::invalid_argument(out->scene.file + ": the scene has no task to run");
-            out->task = !taskId.empty() && out->scene.task(taskId) ? taskId
-                                                                    : out->scene.tasks.front().id;
+            out->task =
+                !taskId.empty() && out->scene.task(taskId) ? taskId : out->scene.tasks.front().id;
             // parts and imported meshes are built here, off the window's thread
-            out->warm = std::make_unique<TrialRun>(out->scene, out->task, InteractionMethod::Ours,
-                                                   "");
+            out->warm =
+                std::make_unique<TrialRun>(out->scene, out->task, InteractionMethod::Ours, "");
         } catch (const std::exception& e) {
             out->error = QString::fromStdString(e.what());
         }
@@ -730,8 +729,8 @@ void MainWindow::importPart() {
     if (file.isEmpty()) return;
     bool ok = false;
     const QStringList units = {tr("millimetres"), tr("metres"), tr("inches")};
-    const QString unit = QInputDialog::getItem(this, tr("Import a part"),
-                                               tr("The file's unit:"), units, 0, false, &ok);
+    const QString unit = QInputDialog::getItem(this, tr("Import a part"), tr("The file's unit:"),
+                                               units, 0, false, &ok);
     if (!ok) return;
     importPartFile(file, unit == units[1] ? 1.0 : unit == units[2] ? 0.0254 : 0.001);
 }
@@ -827,8 +826,10 @@ void MainWindow::chooseDatabase() {
     session_.reset();
     openRecords(dbUrl_.isEmpty() ? qs(records::defaultDatabaseUrl()) : dbUrl_);
     QSettings s;
-    if (dbUrl_.isEmpty()) s.remove("database");
-    else s.setValue("database", dbUrl_);
+    if (dbUrl_.isEmpty())
+        s.remove("database");
+    else
+        s.setValue("database", dbUrl_);
     retranslate();
 }
 

@@ -112,7 +112,8 @@ class MainWindow : public QMainWindow {
     void openSceneFile();
     void importPart();
     void chooseDatabase();
-    bool startLoad(std::function<SceneDescription()> make, const QString& task, const QString& what);
+    bool startLoad(std::function<SceneDescription()> make, const QString& task,
+                   const QString& what);
     void showHelp();
     void showAbout();
     void setCamera(int preset);

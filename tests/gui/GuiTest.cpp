@@ -234,8 +234,8 @@ void GuiTest::aUsersOwnPartIsImportedIntoTheScene() {
     const QString stl = dir_.filePath("bracket.stl");
     {
         std::ofstream out(stl.toStdString());
-        const double v[8][3] = {{0, 0, 0},   {40, 0, 0},   {40, 40, 0}, {0, 40, 0},
-                                {0, 0, 40},  {40, 0, 40},  {40, 40, 40}, {0, 40, 40}};
+        const double v[8][3] = {{0, 0, 0},  {40, 0, 0},  {40, 40, 0},  {0, 40, 0},
+                                {0, 0, 40}, {40, 0, 40}, {40, 40, 40}, {0, 40, 40}};
         const int f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
                               {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
         out << "solid bracket\n";

@@ -1,69 +1,157 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>DesktopHand</name>
+    <message>
+        <location filename="../Dialogs.cpp" line="109" />
+        <source>move left</source>
+        <translation>向左移动</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="110" />
+        <source>move right</source>
+        <translation>向右移动</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="111" />
+        <source>move up</source>
+        <translation>向上移动</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="112" />
+        <source>move down</source>
+        <translation>向下移动</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="113" />
+        <source>move away from you</source>
+        <translation>向远处移动</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="114" />
+        <source>move toward you</source>
+        <translation>向近处移动</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="115" />
+        <source>turn left</source>
+        <translation>向左转</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="116" />
+        <source>turn right</source>
+        <translation>向右转</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="117" />
+        <source>tilt the fingers up</source>
+        <translation>手指向上倾斜</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="118" />
+        <source>tilt the fingers down</source>
+        <translation>手指向下倾斜</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="119" />
+        <source>roll the wrist left</source>
+        <translation>手腕向左滚转</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="120" />
+        <source>roll the wrist right</source>
+        <translation>手腕向右滚转</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="121" />
+        <source>close the hand (release: open)</source>
+        <translation>握拳（松开：张开）</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="122" />
+        <source>pinch thumb and index</source>
+        <translation>拇指与食指捏合</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="123" />
+        <source>keep the hand closed / open it again</source>
+        <translation>保持握拳 / 再次张开</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="124" />
+        <source>switch between right and left hand</source>
+        <translation>切换左右手</translation>
+    </message>
+    <message>
+        <location filename="../Dialogs.cpp" line="125" />
+        <source>back to the start pose</source>
+        <translation>回到起始姿态</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
-        <location filename="../Dialogs.cpp" line="106" />
+        <location filename="../Dialogs.cpp" line="131" />
         <source>The desktop hand</source>
         <translation>桌面手</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="107" />
+        <location filename="../Dialogs.cpp" line="132" />
         <source>Without a tracker, the mouse and keyboard drive the virtual hand. Click into the view first. Hold Alt (or use the middle button) to turn the camera with the mouse instead.</source>
         <translation>没有跟踪器时，由鼠标和键盘驱动虚拟手。请先点击视图。按住 Alt（或使用中键）可改用鼠标旋转相机。</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="117" />
+        <location filename="../Dialogs.cpp" line="142" />
         <source>Overlays</source>
         <translation>叠加显示</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="118" />
+        <location filename="../Dialogs.cpp" line="143" />
         <source>Particles</source>
         <translation>粒子</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="119" />
+        <location filename="../Dialogs.cpp" line="144" />
         <source>the physical particles on the skin that touch, push and rub parts</source>
         <translation>皮肤上接触、推动和摩擦零件的物理粒子</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="121" />
+        <location filename="../Dialogs.cpp" line="146" />
         <source>Bones</source>
         <translation>骨骼</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="122" />
+        <location filename="../Dialogs.cpp" line="147" />
         <source>the rigid capsule skeleton the tracker drives</source>
         <translation>由跟踪器驱动的刚性胶囊骨架</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="123" />
+        <location filename="../Dialogs.cpp" line="148" />
         <source>Contacts</source>
         <translation>接触</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="124" />
+        <location filename="../Dialogs.cpp" line="149" />
         <source>where skin or bone touches a part, with the surface normal</source>
         <translation>皮肤或骨骼接触零件的位置，以及表面法线</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="126" />
+        <location filename="../Dialogs.cpp" line="151" />
         <source>Grasp state</source>
         <translation>抓取状态</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="127" />
+        <location filename="../Dialogs.cpp" line="152" />
         <source>parts coloured grey (free), yellow (touched), green (grasped), blue (bound: held rigidly), orange (just released)</source>
         <translation>零件颜色：灰色（自由）、黄色（接触）、绿色（抓取）、蓝色（绑定：刚性握持）、橙色（刚释放）</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="131" />
+        <location filename="../Dialogs.cpp" line="156" />
         <source>Opposing pair</source>
         <translation>对向接触对</translation>
     </message>
     <message>
-        <location filename="../Dialogs.cpp" line="132" />
+        <location filename="../Dialogs.cpp" line="157" />
         <source>the two contacts whose normals oppose and so hold the part (magenta line), with their normals (yellow): why a part is held</source>
         <translation>法线相对、从而握住零件的两个接触点（品红色连线）及其法线（黄色）：零件为何被握住</translation>
     </message>
