@@ -24,6 +24,7 @@
 
 #include <handson/devices/Recording.h>
 
+#include "../support/Files.h"
 #include "../support/Recordings.h"
 #include "../support/RecordsBackends.h"
 
@@ -35,12 +36,7 @@ using test::rawQuery;
 
 class Experiment : public test::BackendTest {};
 
-std::string slurp(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::slurp;
 
 int runCli(const std::string& args, std::string* out, const std::filesystem::path& errFile) {
     const std::string command = std::string(HANDSON_CLI) + " " + args + " 2>" + errFile.string();

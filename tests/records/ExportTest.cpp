@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/Files.h"
 #include "../support/RecordsBackends.h"
 #include "../support/SampleTrials.h"
 
@@ -22,12 +23,7 @@ using test::sampleTrial;
 
 class Export : public test::BackendTest {};
 
-std::string slurp(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::slurp;
 
 /// The CSV's rows as maps column -> value.
 std::vector<std::map<std::string, std::string>> csvRows(const std::filesystem::path& p) {

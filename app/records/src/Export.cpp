@@ -68,17 +68,6 @@ nlohmann::json cellJson(const Cell& c) {
     return nullptr;
 }
 
-void writeWhole(const QString& path, const std::string& content) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(content.data(), static_cast<qint64>(content.size())) !=
-            static_cast<qint64>(content.size()) ||
-        !file.commit()) {
-        throw std::runtime_error("export: cannot write " + path.toStdString() + ": " +
-                                 file.errorString().toStdString());
-    }
-}
-
 }  // namespace
 
 Stat statOf(const std::vector<double>& values) {
@@ -433,7 +422,8 @@ ExportResult exportRecords(Records& records, const Viewer& viewer, const std::st
     nlohmann::json files = nlohmann::json::array();
     for (const Table& t : tables) {
         const std::string file = t.name + (format == ExportFormat::Csv ? ".csv" : ".json");
-        writeWhole(out.filePath(q(file)), format == ExportFormat::Csv ? toCsv(t) : toJson(t));
+        writeWhole("export", out.filePath(q(file)),
+                   format == ExportFormat::Csv ? toCsv(t) : toJson(t));
         result.files.push_back(out.filePath(q(file)).toStdString());
         files.push_back({{"file", file}, {"rows", t.rows.size()}, {"columns", t.columns}});
     }
@@ -450,7 +440,7 @@ ExportResult exportRecords(Records& records, const Viewer& viewer, const std::st
         {"notes",
          "completion_time is of the successful trials; standard deviations are of the sample "
          "(n - 1); questionnaire items are 0-10 and come only from trainees who answered"}};
-    writeWhole(out.filePath("export.json"), meta.dump(2) + "\n");
+    writeWhole("export", out.filePath("export.json"), meta.dump(2) + "\n");
     result.files.push_back(out.filePath("export.json").toStdString());
     return result;
 }

@@ -2,10 +2,12 @@
 // Small Qt helpers private to the records library.
 
 #include <QCoreApplication>
+#include <QSaveFile>
 #include <QString>
 #include <QVariant>
 
 #include <atomic>
+#include <stdexcept>
 #include <string>
 
 namespace handson::records {
@@ -31,6 +33,19 @@ inline void ensureQtApplication() {
 inline QString uniqueConnectionName(const char* what) {
     static std::atomic<int> counter{0};
     return QString("handson-%1-%2").arg(what).arg(++counter);
+}
+
+/// Writes `content` to `path` whole or not at all (a temporary file renamed into place).
+/// Throws std::runtime_error naming the file, `what` first ("export", "report").
+inline void writeWhole(const char* what, const QString& path, const std::string& content) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(content.data(), static_cast<qint64>(content.size())) !=
+            static_cast<qint64>(content.size()) ||
+        !file.commit()) {
+        throw std::runtime_error(std::string(what) + ": cannot write " + path.toStdString() + ": " +
+                                 file.errorString().toStdString());
+    }
 }
 
 }  // namespace handson::records

@@ -97,17 +97,6 @@ nlohmann::json statJson(const Stat& s) {
             {"sd", s.sd ? nlohmann::json(*s.sd) : nlohmann::json(nullptr)}};
 }
 
-void writeWhole(const QString& path, const std::string& content) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(content.data(), static_cast<qint64>(content.size())) !=
-            static_cast<qint64>(content.size()) ||
-        !file.commit()) {
-        throw std::runtime_error("report: cannot write " + path.toStdString() + ": " +
-                                 file.errorString().toStdString());
-    }
-}
-
 }  // namespace
 
 std::vector<std::string> reportChartNames() {
@@ -151,14 +140,14 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
                              {"seed", info.seed},           {"plan", info.plan},
                              {"database", info.database},   {"version", info.version},
                              {"trials", trials.size()},     {"summary", summary}};
-    writeWhole(out.filePath("summary.json"), doc.dump(2) + "\n");
+    writeWhole("report", out.filePath("summary.json"), doc.dump(2) + "\n");
     result.files.push_back(out.filePath("summary.json").toStdString());
-    writeWhole(out.filePath("summary.csv"), toCsv(summaryTable(rows)));
+    writeWhole("report", out.filePath("summary.csv"), toCsv(summaryTable(rows)));
     result.files.push_back(out.filePath("summary.csv").toStdString());
     ExportOptions pseudo;
     pseudo.pseudonymise = false;
     const std::vector<Table> tables = exportTables(trials, {}, pseudo);
-    writeWhole(out.filePath("trials.csv"), toCsv(tables.front()));
+    writeWhole("report", out.filePath("trials.csv"), toCsv(tables.front()));
     result.files.push_back(out.filePath("trials.csv").toStdString());
 
     // --- the charts ----------------------------------------------------------------------
@@ -269,7 +258,7 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
         "<h2>Files</h2>\n<p><a href=\"summary.json\">summary.json</a> (the exact numbers), "
         "<a href=\"summary.csv\">summary.csv</a>, <a href=\"trials.csv\">trials.csv</a> (one "
         "row a trial).</p>\n</body></html>\n";
-    writeWhole(out.filePath("index.html"), page);
+    writeWhole("report", out.filePath("index.html"), page);
     result.files.insert(result.files.begin(), out.filePath("index.html").toStdString());
     return result;
 }
