@@ -1228,16 +1228,14 @@ void MainWindow::applyOverlays() {
 }
 
 void MainWindow::renderFrame() {
-    static const TrialRun* shown = nullptr;
-    static QElapsedTimer clock;
-    if (!clock.isValid()) clock.start();
+    if (!renderClock_.isValid()) renderClock_.start();
     const TrialRun* run = controller_->run();
     if (!run || sceneLoading()) return;
-    if (run != shown) {
+    if (controller_->runGeneration() != shownGeneration_) {
         // a fresh run (a new trial, scene, task or method): the same parts, new bodies
         view_->setScene(run->instance(), controller_->scene().task(controller_->task()));
         if (camera_ != 0) setCamera(camera_);
-        shown = run;
+        shownGeneration_ = controller_->runGeneration();
         viewDirty_ = true;
     }
     if (controller_->input() == InputKind::Replay && !seekSlider_->isSliderDown())
@@ -1247,11 +1245,11 @@ void MainWindow::renderFrame() {
     view_->update(run->instance(), &run->runner());
     vtkWidget_->renderWindow()->Render();
     ++renderedFrames_;
-    if (clock.elapsed() >= 1000) {
-        renderRate_ =
-            static_cast<double>(renderedFrames_) * 1000.0 / static_cast<double>(clock.elapsed());
+    if (renderClock_.elapsed() >= 1000) {
+        renderRate_ = static_cast<double>(renderedFrames_) * 1000.0 /
+                      static_cast<double>(renderClock_.elapsed());
         renderedFrames_ = 0;
-        clock.restart();
+        renderClock_.restart();
     }
 }
 
@@ -1332,7 +1330,7 @@ void MainWindow::refreshLive() {
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     DesktopHandTracker* hand = controller_->desktopHand();
     if (watched != vtkWidget_ || !hand) return QMainWindow::eventFilter(watched, event);
-    static QPoint last;
+    QPoint& last = lastMouse_;
     switch (event->type()) {
         case QEvent::KeyPress:
         case QEvent::KeyRelease: {

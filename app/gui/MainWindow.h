@@ -7,8 +7,10 @@
 #include <handson/records/Records.h>
 #include <handson/scenes/Trial.h>
 
+#include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QMainWindow>
+#include <QPoint>
 #include <QPointer>
 #include <QTimer>
 #include <QTranslator>
@@ -193,6 +195,9 @@ class MainWindow : public QMainWindow {
     QTimer renderTimer_;
     QTimer liveTimer_;
     long renderedFrames_ = 0;
+    long shownGeneration_ = -1;  ///< the controller's run the view shows
+    QElapsedTimer renderClock_;
+    QPoint lastMouse_;
     double renderRate_ = 0.0;
     bool viewDirty_ = true;
     QTranslator translator_;

@@ -154,6 +154,7 @@ void TrialController::resetRun() {
     auto fresh =
         std::make_unique<TrialRun>(scene_, task_, method_, inputDescription().toStdString());
     run_ = std::move(fresh);
+    ++generation_;
     next_ = 0;
     playhead_ = 0.0;
     liveOrigin_.reset();

@@ -57,6 +57,8 @@ class TrialController : public QObject {
     const SceneDescription& scene() const { return scene_; }
     const std::string& task() const { return task_; }
     const TrialRun* run() const { return run_.get(); }
+    /// Changes whenever run() is a new run (a new trial, scene, task, method or input).
+    long runGeneration() const { return generation_; }
     /// Seconds of the input (scripts, recordings, replays; 0 for live sources).
     double inputDuration() const;
     double playhead() const { return playhead_; }
@@ -89,6 +91,7 @@ class TrialController : public QObject {
     InteractionMethod method_ = InteractionMethod::Ours;
     InputKind input_ = InputKind::Desktop;
     std::unique_ptr<TrialRun> run_;
+    long generation_ = 0;
     bool counting_ = false;
     bool paused_ = false;
     double speed_ = 1.0;
