@@ -252,13 +252,12 @@ int experimentCommand(const std::vector<std::string>& args) {
     if (!report.charts)
         std::fprintf(stderr, "handson-cli experiment: no charts: %s\n", report.chartsNote.c_str());
     for (const records::SummaryRow& r : records::summarise(stored)) {
-        std::printf("  %-32s %-10s n=%-3d success %5.1f%%  time %s s  drops %.2f\n",
+        char time[32] = "—";
+        if (r.completionTime.mean)
+            std::snprintf(time, sizeof time, "%.2f s", *r.completionTime.mean);
+        std::printf("  %-32s %-10s n=%-3d success %5.1f%%  time %-9s  drops/trial %.2f\n",
                     (r.scene + "/" + r.task).c_str(), r.method.c_str(), r.n,
-                    100.0 * r.success.mean.value_or(0.0),
-                    r.completionTime.mean
-                        ? std::to_string(*r.completionTime.mean).substr(0, 6).c_str()
-                        : "—",
-                    r.drops.mean.value_or(0.0));
+                    100.0 * r.success.mean.value_or(0.0), time, r.drops.mean.value_or(0.0));
     }
     return kExitOk;
 }
