@@ -1162,13 +1162,22 @@ void MainWindow::exportRecords() {
     const auto pick = QMessageBox::question(
         this, tr("Pseudonymise?"),
         tr("Replace trainee names by pseudonyms (for sharing outside the company)?"));
+    exportTo(dir, pick == QMessageBox::Yes);
+}
+
+bool MainWindow::exportTo(const QString& dir, bool pseudonymise) {
+    if (!records_ || !trainer_) {
+        showMessage(tr("Only a signed-in trainer may export."), "error");
+        return false;
+    }
     try {
-        const records::ExportResult r =
-            records::exportRecords(*records_, *trainer_, dir.toStdString(),
-                                   records::ExportFormat::Csv, pick == QMessageBox::Yes);
+        const records::ExportResult r = records::exportRecords(
+            *records_, *trainer_, dir.toStdString(), records::ExportFormat::Csv, pseudonymise);
         showMessage(tr("Exported %1 trials into %2.").arg(r.trials).arg(dir), "success");
+        return true;
     } catch (const std::exception& e) {
         showMessage(tr("The export failed: %1").arg(qs(e.what())), "error");
+        return false;
     }
 }
 

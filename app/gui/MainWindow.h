@@ -76,6 +76,8 @@ class MainWindow : public QMainWindow {
     double renderRate() const { return renderRate_; }
     view::SceneView& sceneView() { return *view_; }
     void setLanguage(const QString& code);  ///< "en" or "zh_CN"
+    /// The signed-in trainer's export into `dir` (CSV). False, with a message, otherwise.
+    bool exportTo(const QString& dir, bool pseudonymise);
 
   protected:
     void closeEvent(QCloseEvent* event) override;

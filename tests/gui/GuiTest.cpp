@@ -11,6 +11,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QFile>
 #include <QImage>
 #include <QLabel>
 #include <QProcess>
@@ -18,6 +19,7 @@
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest/QtTest>
 
 #include <fstream>
@@ -57,6 +59,7 @@ class GuiTest : public QObject {
     void cleanupTestCase();
     void loadsEveryBuiltInScene();
     void aScriptedTrialSucceedsIsRatedAndListed();
+    void aTrainerSignsInSeesEveryonesSummaryAndExports();
     void switchingMethodInputAndSceneManyTimesKeepsItWorking();
     void aMalformedSceneIsAMessageAndTheWindowGoesOn();
     void aUsersOwnPartIsImportedIntoTheScene();
@@ -171,6 +174,47 @@ void GuiTest::aScriptedTrialSucceedsIsRatedAndListed() {
     window_->controller().abortTrial();
     choose(child<QComboBox>(window_.get(), "inputBox"), "desktop");
     choose(child<QComboBox>(window_.get(), "speedBox"), "1");
+}
+
+namespace {
+
+/// Fills the trainer sign-in dialog once it is up, and accepts it.
+void answerSignIn(const QString& name, const QString& password) {
+    QTimer::singleShot(200, [name, password] {
+        auto* dialog =
+            qobject_cast<handson::gui::TrainerDialog*>(QApplication::activeModalWidget());
+        if (!dialog) return;
+        dialog->setName(name);
+        dialog->setPassword(password);
+        dialog->accept();
+    });
+}
+
+}  // namespace
+
+void GuiTest::aTrainerSignsInSeesEveryonesSummaryAndExports() {
+    const QString out = dir_.filePath("export");
+    QVERIFY(!window_->exportTo(out, false));  // nobody signed in
+    QCOMPARE(window_->messageKind(), QString("error"));
+    // the first sign-in of an empty database makes the account
+    answerSignIn("Ms Li", "a long trainer password");
+    QTest::mouseClick(child<QPushButton>(window_.get(), "signInButton"), Qt::LeftButton);
+    QTRY_VERIFY(child<QPushButton>(window_.get(), "signInButton")->text().contains("Ms Li"));
+    auto* summary = child<QTableWidget>(window_.get(), "summaryTable");
+    QTRY_VERIFY(summary->rowCount() >= 1);
+    QCOMPARE(summary->item(0, 1)->text(), QString("ours"));
+    QVERIFY(!child<QLabel>(window_.get(), "chart")->pixmap(Qt::ReturnByValue).isNull());
+    QVERIFY(window_->exportTo(out, true));
+    QVERIFY(QFile::exists(out + "/trials.csv"));
+    QVERIFY(QFile::exists(out + "/summary.csv"));
+    QFile csv(out + "/trials.csv");
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    QVERIFY(!csv.readAll().contains("Gui Tester"));  // pseudonymised
+    // a wrong password is refused, with a message
+    answerSignIn("Ms Li", "not the password");
+    QTest::mouseClick(child<QPushButton>(window_.get(), "signInButton"), Qt::LeftButton);
+    QTRY_COMPARE(window_->messageKind(), QString("error"));
+    QVERIFY2(window_->messageText().contains("wrong password"), qPrintable(window_->messageText()));
 }
 
 void GuiTest::switchingMethodInputAndSceneManyTimesKeepsItWorking() {
