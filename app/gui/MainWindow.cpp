@@ -1096,8 +1096,14 @@ void MainWindow::refreshResults() {
             summaryTable_->setItem(r, c, new QTableWidgetItem(cells[c]));
     }
     summaryTable_->resizeColumnsToContents();
-    // the charts of the report, drawn into a folder of this session
-    static QTemporaryDir charts;
+    // the charts of the report, drawn into a folder of this window, again only when the trials
+    // shown changed (drawing them takes a while)
+    const std::string chartsKey =
+        std::to_string(trials.size()) + "/" + (trials.empty() ? "" : trials.back().id) + "/" +
+        std::to_string(rows.empty() ? 0 : rows.front().questionnaire[0].n);
+    if (chartsKey == chartsKey_) return;
+    chartsKey_ = chartsKey;
+    QTemporaryDir& charts = chartsDir_;
     try {
         records::ReportInfo info;
         info.command = "HandsOn results view";

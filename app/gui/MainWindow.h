@@ -12,6 +12,7 @@
 #include <QMainWindow>
 #include <QPoint>
 #include <QPointer>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <QTranslator>
 
@@ -197,6 +198,8 @@ class MainWindow : public QMainWindow {
     QTimer renderTimer_;
     QTimer liveTimer_;
     long renderedFrames_ = 0;
+    QTemporaryDir chartsDir_;    ///< the summary's charts
+    std::string chartsKey_;      ///< the trials they were drawn from
     long shownGeneration_ = -1;  ///< the controller's run the view shows
     QElapsedTimer renderClock_;
     QPoint lastMouse_;
