@@ -781,8 +781,9 @@ void MainWindow::sceneLoaded() {
         showMessage(tr("The scene cannot be loaded: %1").arg(loaded->error), "error");
         return;
     }
+    clearMessage();
     try {
-        controller_->setScene(loaded->scene, loaded->task);
+        controller_->setScene(loaded->scene, loaded->task);  // keeps the input
     } catch (const std::exception& e) {
         showMessage(tr("The scene cannot be shown: %1").arg(qs(e.what())), "error");
         return;
@@ -796,11 +797,17 @@ void MainWindow::sceneLoaded() {
         sceneBox_->setCurrentIndex(sceneBox_->count() - 1);
     }
     fillTasks();
-    onInputChosen();
-    view_->setScene(controller_->run()->instance(), controller_->scene().task(controller_->task()));
-    setCamera(camera_);
+    if (!inputApplied_) {
+        onInputChosen();  // the first scene: the input chosen at start
+        inputApplied_ = true;
+    } else {
+        // the controller may have fallen back to the desktop hand (no script for this task)
+        const char* const kinds[] = {"desktop", "script", "recording", "", "leap", "openxr"};
+        const int k = inputBox_->findData(kinds[static_cast<int>(controller_->input())]);
+        if (k >= 0) inputBox_->setCurrentIndex(k);
+    }
+    setCamera(camera_);  // the view itself follows the new run when it renders
     viewDirty_ = true;
-    clearMessage();
     statusBar()->showMessage(tr("%1 loaded").arg(qs(loaded->scene.title)), 4000);
 }
 
@@ -1207,8 +1214,6 @@ void MainWindow::replaySelected() {
         }
         controller_->setMethod(methodFromName(trial->method));
         controller_->setInput(InputKind::Replay, {}, {}, &trial->input);
-        view_->setScene(controller_->run()->instance(),
-                        controller_->scene().task(controller_->task()));
         seekSlider_->setRange(0, static_cast<int>(std::ceil(controller_->inputDuration() * 10.0)));
         pauseButton_->setChecked(false);
         controller_->startTrial();

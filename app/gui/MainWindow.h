@@ -205,6 +205,7 @@ class MainWindow : public QMainWindow {
     QPoint lastMouse_;
     double renderRate_ = 0.0;
     bool viewDirty_ = true;
+    bool inputApplied_ = false;  ///< the input box's choice has reached the controller
     QTranslator translator_;
     QTranslator qtTranslator_;
     QString language_ = "en";

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace handson::gui {
 namespace {
@@ -47,6 +48,7 @@ void TrialController::setScene(const SceneDescription& scene, const std::string&
     scene_ = scene;
     task_ = task;
     counting_ = false;
+    recompileScript();
     resetRun();
 }
 
@@ -54,16 +56,36 @@ void TrialController::setTask(const std::string& taskId) {
     if (!scene_.task(taskId)) throw std::invalid_argument("no task '" + taskId + "'");
     task_ = taskId;
     counting_ = false;
-    if (input_ == InputKind::Script) setInput(InputKind::Script);
+    recompileScript();
     resetRun();
 }
 
 void TrialController::setMethod(InteractionMethod method) {
     method_ = method;
     counting_ = false;
-    // a hand script pinches differently with gesture binding: compile it again
-    if (input_ == InputKind::Script) setInput(InputKind::Script);
+    recompileScript();  // a hand script pinches differently with gesture binding
     resetRun();
+}
+
+std::pair<TrialInput, records::StoredInput> TrialController::compileScript() const {
+    const std::string path = referenceScript(scene_.name, task_);
+    if (path.empty()) throw std::runtime_error("task " + task_ + " has no reference hand script");
+    const std::string text = readText(path);
+    TrialInput frames = scriptTrialInput(text, path, scene_, method_, seed_);
+    records::StoredInput keep = records::storeScript(text, path, seed_, frames.description);
+    return {std::move(frames), std::move(keep)};
+}
+
+void TrialController::recompileScript() {
+    if (input_ != InputKind::Script || scene_.name.empty()) return;
+    try {
+        std::tie(frames_, stored_) = compileScript();
+    } catch (const std::exception& e) {
+        // this scene or task has no script to play: the desktop hand instead
+        emit notice(tr("The hand script cannot be used here (%1): the desktop hand is the input.")
+                        .arg(QString::fromStdString(e.what())));
+        setInput(InputKind::Desktop);
+    }
 }
 
 void TrialController::setInput(InputKind kind, const QString& file, std::optional<unsigned> seed,
@@ -73,12 +95,14 @@ void TrialController::setInput(InputKind kind, const QString& file, std::optiona
     std::unique_ptr<Tracker> tracker;
     switch (kind) {
         case InputKind::Script: {
-            const std::string path = referenceScript(scene_.name, task_);
-            if (path.empty())
-                throw std::runtime_error("task " + task_ + " has no reference hand script");
-            const std::string text = readText(path);
-            frames = scriptTrialInput(text, path, scene_, method_, seed);
-            keep = records::storeScript(text, path, seed, frames.description);
+            const std::optional<unsigned> previous = seed_;
+            seed_ = seed;
+            try {
+                std::tie(frames, keep) = compileScript();
+            } catch (...) {
+                seed_ = previous;
+                throw;
+            }
             break;
         }
         case InputKind::Recording: {

@@ -18,6 +18,7 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 
 namespace handson::gui {
 
@@ -29,7 +30,8 @@ class TrialController : public QObject {
     explicit TrialController(QObject* parent = nullptr);
     ~TrialController() override;
 
-    /// Shows `scene` with `taskId` (the first task when empty). Throws std::invalid_argument.
+    /// Shows `scene` with `taskId` (the first task when empty), keeping the input (a hand script
+    /// is compiled again for the scene, task and method). Throws std::invalid_argument.
     void setScene(const SceneDescription& scene, const std::string& taskId);
     void setTask(const std::string& taskId);
     void setMethod(InteractionMethod method);
@@ -82,6 +84,10 @@ class TrialController : public QObject {
 
   private:
     void tick();
+    /// The task's reference script for this scene, method and seed, and its stored form.
+    std::pair<TrialInput, records::StoredInput> compileScript() const;
+    /// With the script input: compiles it again after a scene, task or method change.
+    void recompileScript();
     void resetRun();
     void finish();
     void pushFrame(const HandFrame& frame, const ControllerFrame& controllers);
@@ -97,6 +103,7 @@ class TrialController : public QObject {
     double speed_ = 1.0;
     // scripted inputs: frames from t = 0, played by the playhead
     TrialInput frames_;
+    std::optional<unsigned> seed_;  ///< the script's synthetic trainee
     records::StoredInput stored_;
     std::size_t next_ = 0;
     double playhead_ = 0.0;

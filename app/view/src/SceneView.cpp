@@ -43,14 +43,21 @@ constexpr std::array<double, 3> kGhostDone{0.2, 0.85, 0.35};
 constexpr std::array<double, 3> kSkin{0.93, 0.75, 0.64};
 constexpr std::array<double, 3> kBench{0.55, 0.43, 0.32};
 
-Ptr<vtkMatrix4x4> matrixOf(const Pose& pose) {
+/// Poses an actor: its user matrix (made on first use, then only overwritten: this runs for
+/// every part on every frame).
+void setPose(vtkActor* actor, const Pose& pose) {
+    vtkMatrix4x4* m = actor->GetUserMatrix();
+    if (!m) {
+        vtkNew<vtkMatrix4x4> fresh;
+        actor->SetUserMatrix(fresh);
+        m = actor->GetUserMatrix();
+    }
     const Transform t = pose.toTransform();
-    auto m = Ptr<vtkMatrix4x4>::New();
     for (int r = 0; r < 4; ++r) {
         for (int c = 0; c < 4; ++c)
             m->SetElement(r, c, t.matrix()(r, c));
     }
-    return m;
+    actor->Modified();
 }
 
 Ptr<vtkPolyData> polyOf(const RenderMesh& mesh) {
@@ -305,7 +312,7 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
         a.colour = part.colour;
         a.fixture = part.fixture;
         a.actor = meshActor(polyFor(*part.model), part.colour);
-        a.actor->SetUserMatrix(matrixOf(instance.simulation().physics().pose(part.simId)));
+        setPose(a.actor, instance.simulation().physics().pose(part.simId));
         v.renderer->AddActor(a.actor);
         v.parts.push_back(a);
     }
@@ -325,7 +332,7 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
             g.actor = meshActor(polyFor(*part->model), kGhost);
             g.actor->GetProperty()->SetOpacity(0.32);
             g.actor->GetProperty()->SetSpecular(0.0);
-            g.actor->SetUserMatrix(matrixOf(target->pose));
+            setPose(g.actor, target->pose);
             g.actor->PickableOff();
             v.renderer->AddActor(g.actor);
             v.ghosts.push_back(g);
@@ -348,7 +355,7 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
     const Simulation& sim = instance.simulation();
     const Overlays& o = v.overlays;
     for (PartActor& a : v.parts) {
-        a.actor->SetUserMatrix(matrixOf(sim.physics().pose(a.sim)));
+        setPose(a.actor, sim.physics().pose(a.sim));
         std::array<double, 3> c = a.colour;
         if (o.graspState && !a.fixture)
             c = graspStateColour(static_cast<int>(sim.status(a.sim).state));
