@@ -26,8 +26,8 @@ void BM_SceneFrame(benchmark::State& state, const std::string& sceneName, const 
     std::ifstream in(file);
     std::ostringstream text;
     text << in.rdbuf();
-    const TrialInput input =
-        scriptTrialInput(text.str(), file, scene, InteractionMethod::Ours, std::nullopt);
+    const TrialInput input = materialized(
+        scriptTrialInput(text.str(), file, scene, InteractionMethod::Ours, std::nullopt));
     static view::SceneView* view = new view::SceneView;  // one offscreen window a process
     view->setOverlays(view::Overlays::parse(overlays));
     auto run = std::make_unique<TrialRun>(scene, task, InteractionMethod::Ours, "");

@@ -12,6 +12,7 @@ add_library(handson_core
   src/LeapFrame.cpp
   src/MountTransform.cpp
   src/OpenXrHand.cpp
+  src/PrintableText.cpp
   src/PartShape.cpp
   src/PhysicsWorld.cpp
   src/Simulation.cpp
@@ -21,6 +22,7 @@ add_library(handson_core
   src/Skinning.cpp
   src/SurfaceIndex.cpp
   src/TaskRunner.cpp
+  src/TimestampGuard.cpp
 )
 add_library(handson::core ALIAS handson_core)
 target_include_directories(handson_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

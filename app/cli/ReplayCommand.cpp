@@ -73,6 +73,9 @@ void printText(const ReplayReport& r) {
     std::printf("  hands seen           %s\n", handsSeen(r).c_str());
     std::printf("  duration             %.3f s, %ld substeps of 1/240 s\n", r.durationSeconds,
                 r.substeps);
+    if (r.gaps > 0)
+        std::printf("  pauses               %ld (not simulated: the hands restarted after each)\n",
+                    r.gaps);
     std::printf("  max particle offset  %.3f mm\n", r.maxParticleOffset * 1e3);
     std::printf("  mean frame time      %.1f us (skinning + particle update)\n", r.meanFrameMicros);
 }
@@ -91,6 +94,9 @@ void printJson(const ReplayReport& r) {
     for (Side side : kSides) {
         if (r.handsSeen[sideIndex(side)]) hands.push_back(std::string(sideName(side)));
     }
+    nlohmann::json rejectedFrames = nlohmann::json::array();
+    for (const RejectedFrame& f : r.rejectedFrames)
+        rejectedFrames.push_back({{"line", f.line}, {"reason", std::string(reasonName(f.reason))}});
     nlohmann::json out = {
         {"source", r.source},
         {"frames_read", r.framesRead},
@@ -98,6 +104,11 @@ void printJson(const ReplayReport& r) {
         {"frames_rejected", r.framesRejected},
         {"rejected_by_reason", byReason},
         {"hands_rejected_by_reason", handsByReason},
+        {"rejected_frames", rejectedFrames},
+        {"rejected_frames_listed_all",
+         r.rejectedFrames.size() == static_cast<std::size_t>(r.framesRejected)},
+        {"first_problem", r.firstRejection},
+        {"pauses", r.gaps},
         {"hands_seen", hands},
         {"duration_s", r.durationSeconds},
         {"substeps", r.substeps},

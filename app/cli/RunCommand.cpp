@@ -177,7 +177,7 @@ int runCommand(const std::vector<std::string>& args) {
             if (!in) throw SceneError(input, 0, 0, "", "no such file, or it cannot be read");
             std::ostringstream text;
             text << in.rdbuf();
-            trial = scriptTrialInput(text.str(), input, scene, method, seed);
+            trial = scriptTrialInput(text.str(), input, scene, method, seed, taskId);
             stored = records::storeScript(text.str(), input, seed, trial.description);
         } else {
             auto source = openRecording(input);

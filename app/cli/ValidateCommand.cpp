@@ -1,9 +1,17 @@
 // handson-cli validate FILE...: checks scene and task files (and hand scripts) without running
 // anything; stops at the first bad one with its file, line, column and field.
 
+#include <handson/core/HandSettings.h>
+#include <handson/scenes/Resources.h>
 #include <handson/scenes/Scene.h>
+#include <handson/scenes/SceneInstance.h>
+#include <handson/scenes/TaskScript.h>
+#include <handson/scenes/Trial.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <map>
 
 #include "Commands.h"
 
@@ -13,8 +21,12 @@ namespace {
 constexpr const char* kValidateUsage =
     "usage: handson-cli validate FILE...\n"
     "\n"
-    "Checks scene and task files (docs/scene-format.md): JSON syntax, every field's type and\n"
-    "range, shapes and their dimensions, mesh files, ids, and the order of each task's steps.\n"
+    "Checks scene files and hand scripts (docs/scene-format.md): JSON syntax, every field's type\n"
+    "and range, shapes and their dimensions, mesh files (inside the scene's folder or\n"
+    "$HANDSON_MESH_PATH, and real meshes), ids, the order of each task's steps, and that every\n"
+    "part can be built as `run` builds it. A hand script is compiled against its scene (a\n"
+    "built-in one, one given before it on the command line, or SCENE.json beside it) with every\n"
+    "method, and its task must be one of that scene's.\n"
     "Prints one line per good file; stops at the first bad one with its location.\n"
     "\n"
     "exit status: 0 every file is good, 1 a file is bad, 2 bad options\n";
@@ -36,9 +48,58 @@ int validateCommand(const std::vector<std::string>& args) {
             return kExitUsage;
         }
     }
+    std::map<std::string, SceneDescription> scenes;  // the scenes validated so far, by name
     for (const std::string& file : args) {
         try {
+            const JsonValue root = readJsonFile(file);
+            const JsonValue* format = root.isObject() ? root.find("format") : nullptr;
+            if (format && format->isString() && format->string == "handson-script") {
+                const TaskScriptFile script = loadTaskScript(file);
+                SceneDescription scene;
+                if (const auto it = scenes.find(script.scene); it != scenes.end()) {
+                    scene = it->second;
+                } else {
+                    const auto beside =
+                        std::filesystem::path(file).parent_path() / (script.scene + ".json");
+                    std::error_code ec;
+                    if (std::filesystem::is_regular_file(beside, ec)) {
+                        scene = loadScene(beside.string());
+                    } else if (const auto names = builtInScenes();
+                               std::find(names.begin(), names.end(), script.scene) != names.end()) {
+                        scene = findScene(script.scene);
+                    } else {
+                        throw SceneError(file, script.sceneAt[0], script.sceneAt[1], "scene",
+                                         "no scene \"" + script.scene +
+                                             "\": not built in, not given before this script, "
+                                             "and no " +
+                                             beside.string());
+                    }
+                }
+                if (!script.task.empty() && !scene.task(script.task)) {
+                    std::string known;
+                    for (const Task& t : scene.tasks)
+                        known += (known.empty() ? "" : ", ") + t.id;
+                    throw SceneError(file, script.taskAt[0], script.taskAt[1], "task",
+                                     "scene " + scene.name + " has no task \"" + script.task +
+                                         "\" (it has: " + (known.empty() ? "none" : known) + ")");
+                }
+                double seconds = 0.0;
+                for (InteractionMethod m :
+                     {InteractionMethod::Ours, InteractionMethod::Physics,
+                      InteractionMethod::Gesture, InteractionMethod::Controller}) {
+                    seconds = compileTaskScript(script, scene, m).duration();
+                }
+                std::printf("%s: ok: hand script for scene \"%s\"%s, %zu actions, %.1f s\n",
+                            file.c_str(), scene.name.c_str(),
+                            script.task.empty() ? "" : (", task \"" + script.task + "\"").c_str(),
+                            script.actions.size(), seconds);
+                continue;
+            }
             const SceneDescription s = loadScene(file);
+            // every part built as `run` builds it: meshes read, surfaces sampled, physics filled
+            const SceneInstance instance(s, HandSettings{});
+            (void)instance;
+            scenes[s.name] = s;
             std::size_t steps = 0;
             for (const Task& t : s.tasks)
                 steps += t.steps.size();

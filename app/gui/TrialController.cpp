@@ -71,7 +71,8 @@ std::pair<TrialInput, records::StoredInput> TrialController::compileScript() con
     const std::string path = referenceScript(scene_.name, task_);
     if (path.empty()) throw std::runtime_error("task " + task_ + " has no reference hand script");
     const std::string text = readText(path);
-    TrialInput frames = scriptTrialInput(text, path, scene_, method_, seed_);
+    // the window seeks and replays: its frames are held in memory
+    TrialInput frames = materialized(scriptTrialInput(text, path, scene_, method_, seed_, task_));
     records::StoredInput keep = records::storeScript(text, path, seed_, frames.description);
     return {std::move(frames), std::move(keep)};
 }
@@ -118,7 +119,7 @@ void TrialController::setInput(InputKind kind, const QString& file, std::optiona
         }
         case InputKind::Replay: {
             if (!stored) throw std::runtime_error("no stored trial to replay");
-            frames = records::restoreInput(*stored, scene_, method_);
+            frames = materialized(records::restoreInput(*stored, scene_, method_));
             keep = *stored;
             break;
         }

@@ -15,6 +15,15 @@ std::optional<RejectReason> checkHand(const TrackedHand& hand, const HandSetting
             if (!allFinite(j)) return RejectReason::NonFiniteValue;
         }
     }
+    const double far = settings.maxHandDistance;
+    if (hand.palm.position.norm() > far || hand.wrist.norm() > far) {
+        return RejectReason::PositionOutOfRange;
+    }
+    for (const FingerJoints& f : hand.fingers) {
+        for (const Vec3& j : f.joints) {
+            if (j.norm() > far) return RejectReason::PositionOutOfRange;
+        }
+    }
     for (int f = 0; f < kFingerCount; ++f) {
         for (int j = kMcp; j < kTip; ++j) {
             const double length = (hand.joint(f, j + 1) - hand.joint(f, j)).norm();
@@ -26,23 +35,25 @@ std::optional<RejectReason> checkHand(const TrackedHand& hand, const HandSetting
     return std::nullopt;
 }
 
-std::vector<RejectReason> FrameGate::admit(HandFrame& frame) {
+std::vector<RejectReason> FrameGate::admit(HandFrame& frame, std::optional<double> nextTimestamp) {
     std::vector<RejectReason> rejected;
-    if (!std::isfinite(frame.timestamp)) {
+    const TimeVerdict verdict = time_.check(frame.timestamp, std::nullopt, nextTimestamp);
+    timeUsable_ = verdict == TimeVerdict::Accepted || verdict == TimeVerdict::AfterGap;
+    afterGap_ = verdict == TimeVerdict::AfterGap;
+    if (!timeUsable_) {
+        const RejectReason why = verdict == TimeVerdict::NonFinite ? RejectReason::NonFiniteValue
+                                 : verdict == TimeVerdict::Jump
+                                     ? RejectReason::TimestampJump
+                                     : RejectReason::TimestampNotIncreasing;
         for (Side s : kSides) {
-            if (frame.hand(s)) rejected.push_back(RejectReason::NonFiniteValue);
+            if (frame.hand(s)) rejected.push_back(why);
             frame.hand(s).reset();
         }
+        if (rejected.empty()) rejected.push_back(why);
         return rejected;
     }
-    if (lastTimestamp_ && frame.timestamp <= *lastTimestamp_) {
-        for (Side s : kSides) {
-            if (frame.hand(s)) rejected.push_back(RejectReason::TimestampNotIncreasing);
-            frame.hand(s).reset();
-        }
-        return rejected;
-    }
-    lastTimestamp_ = frame.timestamp;
+    // after a pause the palms start afresh: nothing to compare their positions with
+    if (afterGap_) last_ = {};
     for (Side s : kSides) {
         std::optional<TrackedHand>& hand = frame.hand(s);
         if (!hand) continue;
@@ -68,7 +79,9 @@ std::vector<RejectReason> FrameGate::admit(HandFrame& frame) {
 }
 
 void FrameGate::reset() {
-    lastTimestamp_.reset();
+    time_.reset();
+    timeUsable_ = false;
+    afterGap_ = false;
     last_ = {};
 }
 

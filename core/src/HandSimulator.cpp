@@ -20,6 +20,7 @@ void HandSimulator::activate(HandState& h, const TrackedHand& tracked, double ti
         h.model = HandModel::build(settings_, tracked.side, dims);
     }
     h.active = true;
+    ++h.activation;
     h.tracked = tracked;
     h.lastSeen = time;
     h.pose = skeletonFromHand(tracked);
@@ -65,6 +66,19 @@ int HandSimulator::push(const HandFrame& frame, const SubstepHook& afterSubstep)
         return 0;
     }
     if (!(t1 > frameTime_)) return 0;
+    if (t1 - frameTime_ > settings_.timing.maxFrameGap) {
+        // a pause, not motion: nothing is simulated across it, the hands restart where this
+        // frame puts them (and whatever they held is let go)
+        for (HandState& h : hands_)
+            h.active = false;
+        simTime_ = t1;
+        frameTime_ = t1;
+        for (Side s : kSides) {
+            if (frame.hand(s)) activate(hands_[sideIndex(s)], *frame.hand(s), t1);
+        }
+        ++stats_.gaps;
+        return 0;
+    }
 
     // which hands move toward a new pose, which hold their last one, which are gone
     std::array<bool, 2> appearing{};

@@ -193,6 +193,11 @@ PhysicsWorld::~PhysicsWorld() = default;
 
 PartId PhysicsWorld::addPart(const PartDescription& d) {
     if (!d.shape) throw std::invalid_argument("part '" + d.name + "' has no shape");
+    // the sweep-and-prune broadphase has room for kMaxBodies handles; beyond, Bullet crashes
+    if (impl_->world.getNumCollisionObjects() >= kMaxBodies) {
+        throw std::length_error("the physics world is full (" + std::to_string(kMaxBodies) +
+                                " bodies): part '" + d.name + "' does not fit");
+    }
     if (!(d.mass >= 0.0)) throw std::invalid_argument("part '" + d.name + "' has a negative mass");
     Impl::Part p;
     p.description = d;

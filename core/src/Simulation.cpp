@@ -131,6 +131,7 @@ Simulation::Grip Simulation::grip(Side side) const {
     }
     const HandState& h = hands_.hand(side);
     if (!h.active) return g;
+    g.activation = h.activation;
     g.aperture = (h.tracked.joint(0, kTip) - h.tracked.joint(1, kTip)).norm();
     g.grab = h.tracked.grabStrength;
     return g;
@@ -141,6 +142,8 @@ bool Simulation::opened(Side side, const Grip& then) const {
         return grip(side).trigger < settings_.triggerRelease;
     }
     if (!hands_.hand(side).active) return true;
+    // a hand tracked anew (after a pause or a long dropout) holds nothing it held before
+    if (then.activation != hands_.hand(side).activation) return true;
     const Grip now = grip(side);
     return now.aperture > then.aperture + settings_.openAperture ||
            now.grab < then.grab - settings_.openGrab;
@@ -566,7 +569,10 @@ void Simulation::updateGesture(double time) {
         // the Interaction Engine's grab: grab or pinch strength over a threshold
         const double c = h.active ? std::max(h.tracked.grabStrength, h.tracked.pinchStrength) : 0.0;
         if (bound) {
-            if (!h.active || c < settings_.gestureRelease) release(*bound, time);
+            if (!h.active || c < settings_.gestureRelease ||
+                bound->gripAtGrasp[i].activation != h.activation) {
+                release(*bound, time);
+            }
             continue;
         }
         if (!h.active || c <= settings_.gestureGrab) continue;

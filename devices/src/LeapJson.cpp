@@ -1,3 +1,4 @@
+#include <handson/core/PrintableText.h>
 #include <handson/devices/LeapJson.h>
 
 #include <nlohmann/json.hpp>
@@ -85,7 +86,7 @@ std::string withNonFiniteTokensAsNull(std::string_view text) {
 LeapParseResult fail(RejectReason reason, std::string detail) {
     LeapParseResult r;
     r.reason = reason;
-    r.detail = std::move(detail);
+    r.detail = printable(detail, 160);  // parser messages quote the input's bytes
     return r;
 }
 
@@ -120,8 +121,12 @@ LeapParseResult parseLeapFrame(std::string_view text) {
         return fail(RejectReason::NotAFrame, "no numeric \"timestamp\"");
     }
     const double ts = timestamp->get<double>();
-    if (!std::isfinite(ts) || std::abs(ts) > 9.0e18) {
+    if (!std::isfinite(ts)) {
         return fail(RejectReason::NonFiniteValue, "\"timestamp\" is not a finite number");
+    }
+    // 1e16 us is 317 years: no clock reads more (and differences of such times cannot overflow)
+    if (std::abs(ts) > 1.0e16) {
+        return fail(RejectReason::TimestampJump, "\"timestamp\" lies beyond any clock");
     }
 
     LeapFrame frame;

@@ -25,13 +25,16 @@ LeapJsonlRecording::LeapJsonlRecording(const std::string& path, const MountTrans
     in_.open(path, std::ios::binary);
     if (!in_) throw RecordingError(path + ": cannot open: " + std::strerror(errno));
 
-    // a recording shows itself in its first few non-empty lines
+    // a recording is a file with at least one frame in it: garbage lines before it (or anywhere)
+    // are skipped and counted when read, never a reason to lose the frames after them
     std::string line;
-    long checked = 0;
+    long lineNumber = 0;
+    long nonEmpty = 0;
     std::string firstProblem;
-    while (checked < 5 && std::getline(in_, line)) {
+    while (std::getline(in_, line)) {
+        ++lineNumber;
         if (blank(line)) continue;
-        ++checked;
+        ++nonEmpty;
         const LeapParseResult r = parseLeapFrame(line);
         if (r.frame) {
             in_.clear();
@@ -39,13 +42,13 @@ LeapJsonlRecording::LeapJsonlRecording(const std::string& path, const MountTrans
             return;
         }
         if (firstProblem.empty()) {
-            firstProblem = "line " + std::to_string(checked) + ": " +
+            firstProblem = "line " + std::to_string(lineNumber) + ": " +
                            std::string(reasonName(r.reason)) + " (" + r.detail + ")";
         }
     }
-    if (checked == 0) throw RecordingError(path + ": empty file, not a recording");
-    throw RecordingError(path + ": not a Leap Motion v6 recording: no frame in its first " +
-                         std::to_string(checked) + " lines; " + firstProblem);
+    if (nonEmpty == 0) throw RecordingError(path + ": empty file, not a recording");
+    throw RecordingError(path + ": not a Leap Motion v6 recording: none of its " +
+                         std::to_string(nonEmpty) + " lines is a frame; " + firstProblem);
 }
 
 std::string LeapJsonlRecording::description() const {

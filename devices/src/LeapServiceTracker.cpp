@@ -1,3 +1,4 @@
+#include <handson/core/PrintableText.h>
 #include <handson/devices/LeapJson.h>
 #include <handson/devices/LeapServiceTracker.h>
 
@@ -62,8 +63,10 @@ struct LeapServiceTracker::Impl {
 
     void onDisconnected() {
         if (!running) return;
-        const std::string why = socket.closeReason().isEmpty() ? socket.errorString().toStdString()
-                                                               : socket.closeReason().toStdString();
+        // the close reason is the peer's text: shown escaped and short
+        const std::string why = socket.closeReason().isEmpty()
+                                    ? socket.errorString().toStdString()
+                                    : handson::quoted(socket.closeReason().toStdString());
         char retryText[64];
         std::snprintf(retryText, sizeof retryText, "; retrying in %.2f s", backoff);
         const std::string what = connectedNow
@@ -92,8 +95,9 @@ struct LeapServiceTracker::Impl {
             serviceVersion = j.contains("serviceVersion") && j["serviceVersion"].is_string()
                                  ? j["serviceVersion"].get<std::string>()
                                  : std::string();
-            owner.setDevice(serviceVersion.empty() ? "Leap Motion service (protocol v6)"
-                                                   : "Leap Motion service " + serviceVersion);
+            owner.setDevice(serviceVersion.empty()
+                                ? "Leap Motion service (protocol v6)"
+                                : "Leap Motion service " + printable(serviceVersion, 40));
             return;
         }
         if (j.is_object() && j.contains("event") && j["event"].is_object()) {
@@ -131,13 +135,12 @@ struct LeapServiceTracker::Impl {
             baseUs = ts;
             lastUs = ts;
         } else if (rebaseOnNextFrame && ts <= lastUs) {
-            // the service restarted and its clock with it: continue the timeline
-            baseTime = owner.lastFrameTime() + 0.001;
+            // the service restarted and its clock with it: continue the timeline at the real
+            // time now, so the outage stays visible (in the recording, as a pause)
+            baseTime = owner.trackerTimeNow();
             baseUs = ts;
-        } else if (ts <= lastUs) {
-            owner.reject("out_of_order");
-            return;
         }
+        // frames out of order and clocks that jump are the timestamp guard's (deliver())
         rebaseOnNextFrame = false;
         const double t = baseTime + static_cast<double>(ts - *baseUs) * 1e-6;
         const MappedFrame mapped = mapLeapFrame(*parsed.frame, owner.options_.mount, t);

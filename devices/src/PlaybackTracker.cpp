@@ -90,6 +90,8 @@ void PlaybackTracker::seek(double seconds) {
     if (seconds < current) {
         ++seeks_;
         resetTimeline();
+    } else {
+        expectTimeJump();  // forward: the timeline goes on after a pause
     }
 }
 

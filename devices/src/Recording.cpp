@@ -1,3 +1,4 @@
+#include <handson/core/TimestampGuard.h>
 #include <handson/devices/LeapPlayback.h>
 #include <handson/devices/Recording.h>
 
@@ -311,14 +312,29 @@ std::unique_ptr<FrameSource> openRecording(const std::string& path,
 }
 
 std::vector<HandFrame> readAllFrames(FrameSource& source, long* skipped) {
-    std::vector<HandFrame> frames;
+    std::vector<HandFrame> read;
     long bad = 0;
     while (auto item = source.next()) {
         if (item->isFrame) {
-            frames.push_back(std::move(item->frame));
+            read.push_back(std::move(item->frame));
         } else {
             ++bad;
         }
+    }
+    // a time out of order or one that jumps would stall playback and seeking: skipped too (with
+    // the next frame's time at hand, a pause is kept and a garbage time dropped)
+    std::vector<HandFrame> frames;
+    frames.reserve(read.size());
+    TimestampGuard time;
+    for (std::size_t i = 0; i < read.size(); ++i) {
+        std::optional<double> next;
+        if (i + 1 < read.size()) next = read[i + 1].timestamp;
+        const TimeVerdict verdict = time.check(read[i].timestamp, std::nullopt, next);
+        if (verdict != TimeVerdict::Accepted && verdict != TimeVerdict::AfterGap) {
+            ++bad;
+            continue;
+        }
+        frames.push_back(std::move(read[i]));
     }
     if (skipped) *skipped = bad;
     return frames;

@@ -16,11 +16,16 @@ ReplayReport replay(FrameSource& source, HandSimulator& simulator,
                                 (detail.empty() ? "" : " (" + detail + ")");
     };
 
-    while (std::optional<SourceItem> item = source.next()) {
+    // one item read ahead: the next frame's time tells a pause from a garbage timestamp
+    std::optional<SourceItem> ahead = source.next();
+    while (std::optional<SourceItem> item = std::move(ahead)) {
+        ahead = source.next();
+        std::optional<double> nextTime;
+        if (ahead && ahead->isFrame) nextTime = ahead->frame.timestamp;
         ++report.framesRead;
         std::vector<RejectReason> reasons = item->rejections;
         if (item->isFrame) {
-            const std::vector<RejectReason> gated = gate.admit(item->frame);
+            const std::vector<RejectReason> gated = gate.admit(item->frame, nextTime);
             reasons.insert(reasons.end(), gated.begin(), gated.end());
         }
         for (RejectReason r : reasons)
@@ -29,6 +34,8 @@ ReplayReport replay(FrameSource& source, HandSimulator& simulator,
             const RejectReason why = reasons.empty() ? RejectReason::NoHands : reasons.front();
             ++report.framesRejected;
             report.frameRejections.add(why);
+            if (report.rejectedFrames.size() < ReplayReport::kMaxListedRejections)
+                report.rejectedFrames.push_back({item->line, why});
             noteFirst(*item, why, item->detail);
             continue;
         }
@@ -45,6 +52,7 @@ ReplayReport replay(FrameSource& source, HandSimulator& simulator,
     const SimulationStats& stats = simulator.stats();
     report.durationSeconds = firstUsed ? lastUsed - *firstUsed : 0.0;
     report.substeps = stats.substeps;
+    report.gaps = stats.gaps;
     report.maxParticleOffset = stats.maxParticleOffset;
     report.meanFrameMicros = report.framesUsed > 0 ? 1e6 * stats.skinAndParticleSeconds /
                                                          static_cast<double>(report.framesUsed)

@@ -78,14 +78,19 @@ std::optional<HandFrame> TrackerBase::latest() const {
     return hold_.at(*lastTimestamp_ + (clock_() - lastFrameWall_));
 }
 
-bool TrackerBase::deliver(const HandFrame& frame) {
+bool TrackerBase::deliver(const HandFrame& input) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (lastTimestamp_ && !(frame.timestamp > *lastTimestamp_)) {
+    const double wall = clock_();
+    HandFrame frame = input;
+    const TimeVerdict verdict = time_.check(frame.timestamp, wall);
+    if (verdict != TimeVerdict::Accepted && verdict != TimeVerdict::AfterGap) {
         ++status_.messagesRejected;
-        ++status_.rejectedByReason["out_of_order"];
+        ++status_.rejectedByReason[verdict == TimeVerdict::OutOfOrder ? "out_of_order"
+                                   : verdict == TimeVerdict::Jump     ? "timestamp_jump"
+                                                                      : "non_finite_value"];
         return false;
     }
-    const double wall = clock_();
+    if (verdict == TimeVerdict::AfterGap) ++status_.gaps;
     lastTimestamp_ = frame.timestamp;
     lastFrameWall_ = wall;
     hold_.apply(frame);
@@ -150,13 +155,25 @@ void TrackerBase::countReconnect() {
 void TrackerBase::resetTimeline() {
     std::lock_guard<std::mutex> lock(mutex_);
     lastTimestamp_.reset();
+    time_.reset();
     recentFrameTimes_.clear();
     hold_.reset();
+}
+
+void TrackerBase::expectTimeJump() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    time_.expectJump();
 }
 
 double TrackerBase::lastFrameTime() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return lastTimestamp_.value_or(0.0);
+}
+
+double TrackerBase::trackerTimeNow() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!lastTimestamp_) return 0.0;
+    return *lastTimestamp_ + (clock_() - lastFrameWall_);
 }
 
 }  // namespace handson

@@ -1,3 +1,4 @@
+#include <handson/core/PrintableText.h>
 #include <handson/scenes/Json.h>
 
 #include <cerrno>
@@ -6,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 namespace handson {
 namespace {
@@ -20,6 +22,8 @@ class Parser {
     Parser(std::string_view text, const std::string& file) : text_(text), file_(file) {}
 
     JsonValue document() {
+        // editors write a UTF-8 byte-order mark: it is no part of the JSON
+        if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
         skipSpace();
         JsonValue v = value(0);
         skipSpace();
@@ -33,6 +37,8 @@ class Parser {
     }
 
     char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
+    /// The character at the cursor, for a message (escaped when it is not printable ASCII).
+    std::string shown() const { return printable(text_.substr(pos_, 1)); }
     bool atEnd() const { return pos_ >= text_.size(); }
     void advance() {
         if (text_[pos_] == '\n') {
@@ -59,7 +65,7 @@ class Parser {
     void expect(char c, const char* what) {
         if (peek() != c) {
             if (atEnd()) fail(std::string("the file ends early: expected ") + what);
-            fail(std::string("expected ") + what + ", found '" + peek() + "'");
+            fail(std::string("expected ") + what + ", found '" + shown() + "'");
         }
         advance();
     }
@@ -73,6 +79,7 @@ class Parser {
         const char c = peek();
         if (c == '{') {
             v.type = JsonValue::Type::Object;
+            std::unordered_set<std::string> keys;
             advance();
             skipSpace();
             if (peek() == '}') {
@@ -88,12 +95,10 @@ class Parser {
                 }
                 const int keyLine = line_, keyColumn = column_;
                 std::string key = stringBody();
-                for (const auto& [k, unused] : v.object) {
-                    (void)unused;
-                    if (k == key) {
-                        throw SceneError(file_, keyLine, keyColumn, key,
-                                         "the key appears twice in this object");
-                    }
+                // a hash set: objects with millions of keys are checked in linear time
+                if (!keys.insert(key).second) {
+                    throw SceneError(file_, keyLine, keyColumn, key,
+                                     "the key appears twice in this object");
                 }
                 skipSpace();
                 expect(':', "':' after the key");
@@ -163,7 +168,10 @@ class Parser {
                 fail(std::string(word) + " is not a number JSON allows: give a finite number");
             }
         }
-        fail(std::string("expected a value, found '") + c + "'");
+        if (text_.substr(pos_, 3) == "\xEF\xBB\xBF") {
+            fail("a UTF-8 byte-order mark inside the document (only its very start may have one)");
+        }
+        fail("expected a value, found '" + shown() + "'");
     }
 
     double numberBody() {
@@ -233,6 +241,42 @@ class Parser {
         return v;
     }
 
+    // one UTF-8 encoded character (a lead byte and its continuation bytes), checked: no
+    // overlong forms, no surrogates, nothing past U+10FFFF
+    void utf8Sequence(std::string& out) {
+        const auto lead = static_cast<unsigned char>(peek());
+        int length = 0;
+        unsigned cp = 0;
+        if (lead >= 0xC2 && lead <= 0xDF) {
+            length = 2;
+            cp = lead & 0x1Fu;
+        } else if (lead >= 0xE0 && lead <= 0xEF) {
+            length = 3;
+            cp = lead & 0x0Fu;
+        } else if (lead >= 0xF0 && lead <= 0xF4) {
+            length = 4;
+            cp = lead & 0x07u;
+        } else {
+            fail("invalid UTF-8 in a string (byte " + shown() + ")");
+        }
+        if (pos_ + static_cast<std::size_t>(length) > text_.size()) {
+            fail("invalid UTF-8 in a string: the file ends inside a character");
+        }
+        for (int i = 1; i < length; ++i) {
+            const auto b = static_cast<unsigned char>(text_[pos_ + static_cast<std::size_t>(i)]);
+            if ((b & 0xC0u) != 0x80u) fail("invalid UTF-8 in a string (a character cut short)");
+            cp = (cp << 6) | (b & 0x3Fu);
+        }
+        if ((length == 3 && cp < 0x800) || (length == 4 && cp < 0x10000) || cp > 0x10FFFF ||
+            (cp >= 0xD800 && cp <= 0xDFFF)) {
+            fail("invalid UTF-8 in a string (an overlong form or a surrogate)");
+        }
+        out.append(text_.substr(pos_, static_cast<std::size_t>(length)));
+        // one column per character
+        pos_ += static_cast<std::size_t>(length);
+        ++column_;
+    }
+
     std::string stringBody() {
         expect('"', "'\"'");
         std::string out;
@@ -244,12 +288,17 @@ class Parser {
                 return out;
             }
             if (static_cast<unsigned char>(c) < 0x20) fail("a control character inside a string");
+            if (static_cast<unsigned char>(c) >= 0x80) {
+                utf8Sequence(out);
+                continue;
+            }
             if (c != '\\') {
                 out += c;
                 advance();
                 continue;
             }
             advance();
+            if (atEnd()) fail("the file ends inside a string, after a backslash");
             const char e = peek();
             advance();
             switch (e) {
@@ -279,10 +328,18 @@ class Parser {
                     break;
                 case 'u': {
                     unsigned cp = hex4();
-                    if (cp >= 0xD800 && cp <= 0xDBFF && peek() == '\\') {
+                    if (cp >= 0xDC00 && cp <= 0xDFFF) {
+                        fail("a \\u escape of a lone low surrogate is not a character");
+                    }
+                    if (cp >= 0xD800 && cp <= 0xDBFF) {
+                        if (peek() != '\\')
+                            fail("a high surrogate \\u escape without its low half");
                         advance();
-                        expect('u', "a low surrogate");
+                        expect('u', "the low surrogate of a \\u escape pair");
                         const unsigned low = hex4();
+                        if (low < 0xDC00 || low > 0xDFFF) {
+                            fail("a high surrogate \\u escape followed by no low surrogate");
+                        }
                         cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
                     }
                     appendUtf8(out, cp);

@@ -4,10 +4,12 @@
 
 #include <handson/core/Math.h>
 #include <handson/scenes/Json.h>
+#include <handson/scenes/Scene.h>
 
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <initializer_list>
 #include <sstream>
 #include <string>
@@ -62,6 +64,26 @@ class Reader {
         return d;
     }
 
+    /// `d` (read from `v`) if it is at most `max`, else a located error.
+    double atMost(const JsonValue& v, const std::string& field, double d, double max,
+                  const std::string& unit) const {
+        if (d > max) {
+            fail(v, field, "expected at most " + text(max) + " " + unit + ", got " + text(d));
+        }
+        return d;
+    }
+
+    /// A number in [min, max].
+    double between(const JsonValue& v, const std::string& field, double min, double max,
+                   const std::string& unit) const {
+        const double d = number(v, field, "a number (" + unit + ")");
+        if (!(d >= min && d <= max)) {
+            fail(v, field,
+                 "expected " + text(min) + " to " + text(max) + " " + unit + ", got " + text(d));
+        }
+        return d;
+    }
+
     std::string string(const JsonValue& v, const std::string& field) const {
         if (!v.isString()) fail(v, field, "expected a string, got " + v.typeName());
         return v.string;
@@ -84,14 +106,22 @@ class Reader {
         return v.boolean;
     }
 
-    Vec3 vec3(const JsonValue& v, const std::string& field, const std::string& unit) const {
+    /// Three numbers, each at most `maxAbs` from zero.
+    Vec3 vec3(const JsonValue& v, const std::string& field, const std::string& unit,
+              double maxAbs = 1e6) const {
         if (!v.isArray() || v.array.size() != 3) {
             fail(v, field, "expected a list of 3 numbers (" + unit + ")");
         }
         Vec3 out;
         for (int i = 0; i < 3; ++i) {
-            out[i] = number(v.array[static_cast<std::size_t>(i)],
-                            field + "[" + std::to_string(i) + "]", "a number (" + unit + ")");
+            const JsonValue& e = v.array[static_cast<std::size_t>(i)];
+            const std::string f = field + "[" + std::to_string(i) + "]";
+            out[i] = number(e, f, "a number (" + unit + ")");
+            if (std::abs(out[i]) > maxAbs) {
+                fail(e, f,
+                     "expected a number from -" + text(maxAbs) + " to " + text(maxAbs) + " (" +
+                         unit + "), got " + text(out[i]));
+            }
         }
         return out;
     }
@@ -101,9 +131,9 @@ class Reader {
         onlyKeys(v, field, {"position", "rotation_deg"});
         Pose p;
         if (const JsonValue* pos = v.find("position"))
-            p.position = vec3(*pos, field + ".position", "m");
+            p.position = vec3(*pos, field + ".position", "m", scene_limits::kMaxPosition);
         if (const JsonValue* rot = v.find("rotation_deg")) {
-            const Vec3 r = vec3(*rot, field + ".rotation_deg", "degrees about x, y, z");
+            const Vec3 r = vec3(*rot, field + ".rotation_deg", "degrees about x, y, z", 3600.0);
             // applied in the order x, then y, then z (about the world axes)
             p.rotation = (Eigen::AngleAxisd(degToRad(r.z()), Vec3::UnitZ()) *
                           Eigen::AngleAxisd(degToRad(r.y()), Vec3::UnitY()) *

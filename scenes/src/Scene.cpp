@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -16,8 +17,13 @@ namespace {
 
 using detail::Reader;
 
+namespace lim = scene_limits;
+
 double unitToMetres(const Reader& r, const JsonValue& v, const std::string& field) {
-    if (v.isNumber()) return r.positive(v, field, "metres per file unit");
+    if (v.isNumber()) {
+        return r.atMost(v, field, r.positive(v, field, "metres per file unit"), 1000.0,
+                        "metres per file unit");
+    }
     const std::string u = r.string(v, field);
     if (u == "m") return 1.0;
     if (u == "cm") return 0.01;
@@ -25,6 +31,42 @@ double unitToMetres(const Reader& r, const JsonValue& v, const std::string& fiel
     if (u == "in") return 0.0254;
     r.fail(v, field,
            "expected a unit: \"m\", \"cm\", \"mm\", \"in\" or metres per unit, got \"" + u + "\"");
+}
+
+bool inside(const std::filesystem::path& file, const std::filesystem::path& folder) {
+    const auto f = file.lexically_normal();
+    const auto d = folder.lexically_normal();
+    auto fi = f.begin();
+    for (auto di = d.begin(); di != d.end(); ++di, ++fi) {
+        if (di->empty()) continue;  // a trailing separator
+        if (fi == f.end() || *fi != *di) return false;
+    }
+    return true;
+}
+
+// A mesh path resolves inside the scene's folder or a mesh library folder, links followed: a
+// scene file from elsewhere must not read /etc/passwd or a user's private files
+std::string resolveMeshPath(const Reader& r, const JsonValue& at, const std::string& field,
+                            const std::string& given, const std::filesystem::path& sceneDir) {
+    namespace fs = std::filesystem;
+    if (given.empty()) r.fail(at, field, "expected a mesh file name");
+    std::error_code ec;
+    const fs::path base = fs::weakly_canonical(fs::absolute(sceneDir.empty() ? "." : sceneDir), ec);
+    fs::path p = given;
+    if (p.is_relative()) p = base / p;
+    const fs::path real = fs::weakly_canonical(p, ec);
+    std::vector<fs::path> allowed{base};
+    for (const std::string& folder : meshLibraryFolders())
+        allowed.push_back(fs::weakly_canonical(fs::absolute(folder), ec));
+    const bool ok = std::any_of(allowed.begin(), allowed.end(),
+                                [&](const fs::path& d) { return inside(real, d); });
+    if (!ok) {
+        r.fail(at, field,
+               "the mesh file \"" + given + "\" lies outside the scene's folder " + base.string() +
+                   " (and every folder in HANDSON_MESH_PATH): copy it next to the scene");
+    }
+    if (!fs::is_regular_file(real, ec)) r.fail(at, field, "no such mesh file: " + given);
+    return real.string();
 }
 
 PartGeometry geometry(const Reader& r, const JsonValue& v, const std::string& field,
@@ -36,13 +78,8 @@ PartGeometry geometry(const Reader& r, const JsonValue& v, const std::string& fi
     if (g.type == "mesh") {
         r.onlyKeys(v, field, {"type", "file", "unit"});
         const JsonValue& fileValue = r.require(v, "file", field);
-        std::filesystem::path p = r.string(fileValue, field + ".file");
-        if (p.is_relative()) p = sceneDir / p;
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(p, ec)) {
-            r.fail(fileValue, field + ".file", "no such mesh file: " + p.string());
-        }
-        g.meshFile = p.string();
+        const std::string given = r.string(fileValue, field + ".file");
+        g.meshFile = resolveMeshPath(r, fileValue, field + ".file", given, sceneDir);
         if (const JsonValue* unit = v.find("unit"))
             g.meshUnit = unitToMetres(r, *unit, field + ".unit");
         return g;
@@ -72,6 +109,13 @@ PartGeometry geometry(const Reader& r, const JsonValue& v, const std::string& fi
         if (it->integer && std::floor(d) != d) {
             r.fail(value, field + "." + key, "expected a whole number (" + it->meaning + ")");
         }
+        // counts, angles and lengths each have their limit
+        const bool degrees = key.size() > 4 && key.compare(key.size() - 4, 4, "_deg") == 0;
+        r.atMost(value, field + "." + key, d,
+                 it->integer ? lim::kMaxCount
+                 : degrees   ? 360.0
+                             : lim::kMaxDimension,
+                 it->integer || degrees ? "(" + it->meaning + ")" : "m (" + it->meaning + ")");
         g.params[key] = d;
     }
     if (const auto problem = checkGeometry(g)) {
@@ -88,6 +132,8 @@ SceneObject sceneObject(const Reader& r, const JsonValue& v, const std::string& 
     SceneObject o;
     o.fixture = fixture;
     o.line = v.line;
+    o.column = v.column;
+    o.field = field;
     o.id = r.id(r.require(v, "id", field), field + ".id");
     o.name = o.id;
     if (const JsonValue* n = v.find("name")) o.name = r.string(*n, field + ".name");
@@ -95,8 +141,11 @@ SceneObject sceneObject(const Reader& r, const JsonValue& v, const std::string& 
     const JsonValue* mass = v.find("mass");
     const JsonValue* density = v.find("density");
     if (mass && density) r.fail(*density, field + ".density", "give mass or density, not both");
-    if (mass) o.mass = r.positive(*mass, field + ".mass", "kg");
-    if (density) o.density = r.positive(*density, field + ".density", "kg/m^3");
+    if (mass) o.mass = r.between(*mass, field + ".mass", lim::kMinMass, lim::kMaxMass, "kg");
+    if (density) {
+        o.density =
+            r.between(*density, field + ".density", lim::kMinDensity, lim::kMaxDensity, "kg/m^3");
+    }
     if (!fixture && !mass && !density) {
         r.fail(v, field + ".mass", "missing: a part needs a mass (kg) or a density (kg/m^3)");
     }
@@ -119,10 +168,15 @@ Target target(const Reader& r, const JsonValue& v, const std::string& field) {
     Target t;
     t.id = r.id(r.require(v, "id", field), field + ".id");
     t.pose = r.pose(r.require(v, "pose", field), field + ".pose");
+    const JsonValue& tolerance = r.require(v, "tolerance_mm", field);
     t.positionTolerance =
-        r.positive(r.require(v, "tolerance_mm", field), field + ".tolerance_mm", "mm") * 1e-3;
+        r.atMost(tolerance, field + ".tolerance_mm",
+                 r.positive(tolerance, field + ".tolerance_mm", "mm"), lim::kMaxToleranceMm, "mm") *
+        1e-3;
     if (const JsonValue* a = v.find("angle_tolerance_deg")) {
-        t.angleTolerance = degToRad(r.positive(*a, field + ".angle_tolerance_deg", "degrees"));
+        t.angleTolerance = degToRad(
+            r.atMost(*a, field + ".angle_tolerance_deg",
+                     r.positive(*a, field + ".angle_tolerance_deg", "degrees"), 180.0, "degrees"));
     }
     if (const JsonValue* axis = v.find("insertion_axis")) {
         const Vec3 a = r.vec3(*axis, field + ".insertion_axis", "a direction");
@@ -142,7 +196,10 @@ Task task(const Reader& r, const JsonValue& v, const std::string& field,
     t.id = r.id(r.require(v, "id", field), field + ".id");
     t.title = t.id;
     if (const JsonValue* title = v.find("title")) t.title = r.string(*title, field + ".title");
-    t.timeLimit = r.positive(r.require(v, "time_limit_s", field), field + ".time_limit_s", "s");
+    const JsonValue& limit = r.require(v, "time_limit_s", field);
+    t.timeLimit =
+        r.atMost(limit, field + ".time_limit_s", r.positive(limit, field + ".time_limit_s", "s"),
+                 lim::kMaxTimeLimit, "s");
     const JsonValue& steps = r.require(v, "steps", field);
     if (!steps.isArray() || steps.array.empty()) {
         r.fail(steps, field + ".steps", "expected a non-empty list of steps");
@@ -191,7 +248,10 @@ Task task(const Reader& r, const JsonValue& v, const std::string& field,
                 r.fail(*actionValue, sf + ".action", "expected \"remove\", got \"" + a + "\"");
             step.action = StepAction::Remove;
             if (const JsonValue* d = s.find("remove_distance_mm")) {
-                step.removeDistance = r.positive(*d, sf + ".remove_distance_mm", "mm") * 1e-3;
+                step.removeDistance =
+                    r.atMost(*d, sf + ".remove_distance_mm",
+                             r.positive(*d, sf + ".remove_distance_mm", "mm"), 1e4, "mm") *
+                    1e-3;
             }
         } else {
             r.fail(s, sf + ".target", "missing: a step needs a target or an action");
@@ -250,6 +310,20 @@ Task task(const Reader& r, const JsonValue& v, const std::string& field,
 
 }  // namespace
 
+std::vector<std::string> meshLibraryFolders() {
+    std::vector<std::string> out;
+    const char* env = std::getenv("HANDSON_MESH_PATH");
+    if (!env) return out;
+    std::string list = env;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t end = std::min(list.find(':', start), list.size());
+        if (end > start) out.push_back(list.substr(start, end - start));
+        start = end + 1;
+    }
+    return out;
+}
+
 const SceneObject* SceneDescription::part(const std::string& id) const {
     for (const SceneObject& p : parts)
         if (p.id == id) return &p;
@@ -294,9 +368,10 @@ SceneDescription parseScene(const std::string& text, const std::string& file) {
     if (const JsonValue* c = root.find("camera")) {
         r.object(*c, "camera");
         r.onlyKeys(*c, "camera", {"eye", "target"});
-        if (const JsonValue* e = c->find("eye")) scene.camera.eye = r.vec3(*e, "camera.eye", "m");
+        if (const JsonValue* e = c->find("eye"))
+            scene.camera.eye = r.vec3(*e, "camera.eye", "m", 1000.0);
         if (const JsonValue* t = c->find("target"))
-            scene.camera.target = r.vec3(*t, "camera.target", "m");
+            scene.camera.target = r.vec3(*t, "camera.target", "m", 1000.0);
     }
     if (const JsonValue* b = root.find("bench")) {
         if (b->isBool()) {
@@ -305,7 +380,7 @@ SceneDescription parseScene(const std::string& text, const std::string& file) {
             r.object(*b, "bench");
             r.onlyKeys(*b, "bench", {"size"});
             if (const JsonValue* s = b->find("size")) {
-                scene.benchSize = r.vec3(*s, "bench.size", "m");
+                scene.benchSize = r.vec3(*s, "bench.size", "m", lim::kMaxBenchSize);
                 for (int i = 0; i < 3; ++i) {
                     if (!(scene.benchSize[i] > 0.0))
                         r.fail(*s, "bench.size", "expected positive sizes (m)");
@@ -319,6 +394,12 @@ SceneDescription parseScene(const std::string& text, const std::string& file) {
         const JsonValue* list = root.find(key);
         if (!list) return;
         if (!list->isArray()) r.fail(*list, key, "expected a list");
+        if (objectIds.size() + list->array.size() > lim::kMaxObjects) {
+            r.fail(*list, key,
+                   "a scene holds at most " + std::to_string(lim::kMaxObjects) +
+                       " parts and fixtures together; this one has " +
+                       std::to_string(objectIds.size() + list->array.size()));
+        }
         for (std::size_t i = 0; i < list->array.size(); ++i) {
             const std::string f = std::string(key) + "[" + std::to_string(i) + "]";
             SceneObject o = sceneObject(r, list->array[i], f, fixture, dir);

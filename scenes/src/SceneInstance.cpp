@@ -66,10 +66,22 @@ SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& 
         p.simId = simulation_->addPart(d, spacing);
         parts_.push_back(std::move(p));
     };
+    // a part that cannot be built (a mesh that is no mesh, a shape too large to sample, a full
+    // physics world) is refused where the scene defines it
+    auto addLocated = [&](const SceneObject& o) {
+        try {
+            add(o);
+        } catch (const SceneError&) {
+            throw;
+        } catch (const std::exception& e) {
+            throw SceneError(scene.file, o.line, o.column, o.field.empty() ? o.id : o.field,
+                             std::string("cannot be built: ") + e.what());
+        }
+    };
     for (const SceneObject& o : scene.parts)
-        add(o);
+        addLocated(o);
     for (const SceneObject& o : scene.fixtures)
-        add(o);
+        addLocated(o);
 }
 
 std::map<std::string, PartId> SceneInstance::movableParts() const {

@@ -19,6 +19,11 @@ using detail::Reader;
 constexpr double kTravelSpeed = 0.35;  // m/s, the mean speed of a free move
 constexpr double kHover = 0.10;        // m above the grasp and place poses
 
+// an action lasts at most an hour: a longer one is a typo, and no task waits for it
+double scriptSeconds(const Reader& r, const JsonValue& v, const std::string& field) {
+    return r.atMost(v, field, r.positive(v, field, "s"), kMaxActionSeconds, "s");
+}
+
 ScriptAction action(const Reader& r, const JsonValue& v, const std::string& field) {
     r.object(v, field);
     const std::string kind = r.string(r.require(v, "do", field), field + ".do");
@@ -27,25 +32,31 @@ ScriptAction action(const Reader& r, const JsonValue& v, const std::string& fiel
     a.column = v.column;
     auto seconds = [&]() {
         if (const JsonValue* s = v.find("seconds"))
-            a.seconds = r.positive(*s, field + ".seconds", "s");
+            a.seconds = scriptSeconds(r, *s, field + ".seconds");
     };
     if (kind == "wait") {
         r.onlyKeys(v, field, {"do", "seconds"});
         a.kind = ScriptAction::Kind::Wait;
-        a.seconds = r.positive(r.require(v, "seconds", field), field + ".seconds", "s");
+        a.seconds = scriptSeconds(r, r.require(v, "seconds", field), field + ".seconds");
     } else if (kind == "reach") {
         r.onlyKeys(v, field, {"do", "part", "seconds", "depth_mm", "grip"});
         a.kind = ScriptAction::Kind::Reach;
         a.part = r.id(r.require(v, "part", field), field + ".part");
         seconds();
         if (const JsonValue* d = v.find("depth_mm"))
-            a.depth = r.positive(*d, field + ".depth_mm", "mm") * 1e-3;
+            a.depth = r.atMost(*d, field + ".depth_mm", r.positive(*d, field + ".depth_mm", "mm"),
+                               1000.0, "mm") *
+                      1e-3;
         if (const JsonValue* g = v.find("grip")) {
             const std::string gf = field + ".grip";
             r.object(*g, gf);
             r.onlyKeys(*g, gf, {"at", "width_mm", "across"});
-            a.gripAt = r.vec3(r.require(*g, "at", gf), gf + ".at", "m, in the part's frame");
-            a.gripWidth = r.positive(r.require(*g, "width_mm", gf), gf + ".width_mm", "mm") * 1e-3;
+            a.gripAt = r.vec3(r.require(*g, "at", gf), gf + ".at", "m, in the part's frame",
+                              scene_limits::kMaxDimension);
+            const JsonValue& width = r.require(*g, "width_mm", gf);
+            a.gripWidth = r.atMost(width, gf + ".width_mm",
+                                   r.positive(width, gf + ".width_mm", "mm"), 1000.0, "mm") *
+                          1e-3;
             if (const JsonValue* x = g->find("across")) {
                 const std::string axis = r.string(*x, gf + ".across");
                 if (axis != "x" && axis != "z")
@@ -65,7 +76,8 @@ ScriptAction action(const Reader& r, const JsonValue& v, const std::string& fiel
     } else if (kind == "turn") {
         r.onlyKeys(v, field, {"do", "degrees", "seconds"});
         a.kind = ScriptAction::Kind::Turn;
-        a.degrees = r.number(r.require(v, "degrees", field), field + ".degrees", "degrees");
+        a.degrees = r.between(r.require(v, "degrees", field), field + ".degrees", -3600.0, 3600.0,
+                              "degrees");
         seconds();
     } else if (kind == "release") {
         r.onlyKeys(v, field, {"do", "seconds"});
@@ -84,7 +96,7 @@ ScriptAction action(const Reader& r, const JsonValue& v, const std::string& fiel
         };
         unit("grip", a.grip);
         unit("pinch", a.pinch);
-        a.seconds = r.positive(r.require(v, "seconds", field), field + ".seconds", "s");
+        a.seconds = scriptSeconds(r, r.require(v, "seconds", field), field + ".seconds");
     } else {
         r.fail(v, field + ".do",
                "unknown action \"" + kind +
@@ -149,15 +161,23 @@ TaskScriptFile parseTaskScript(const std::string& text, const std::string& file)
     }
     TaskScriptFile s;
     s.file = file;
-    s.scene = r.id(r.require(root, "scene", ""), "scene");
-    if (const JsonValue* t = root.find("task")) s.task = r.id(*t, "task");
+    const JsonValue& sceneValue = r.require(root, "scene", "");
+    s.scene = r.id(sceneValue, "scene");
+    s.sceneAt = {sceneValue.line, sceneValue.column};
+    if (const JsonValue* t = root.find("task")) {
+        s.task = r.id(*t, "task");
+        s.taskAt = {t->line, t->column};
+    }
     if (const JsonValue* h = root.find("hand")) {
         const std::string side = r.string(*h, "hand");
         if (side != "right" && side != "left") r.fail(*h, "hand", "expected \"right\" or \"left\"");
         s.side = side == "left" ? Side::Left : Side::Right;
     }
-    if (const JsonValue* rate = root.find("rate_hz")) s.rate = r.positive(*rate, "rate_hz", "Hz");
-    if (const JsonValue* start = root.find("start")) s.start = r.vec3(*start, "start", "m");
+    if (const JsonValue* rate = root.find("rate_hz")) {
+        s.rate = r.between(*rate, "rate_hz", kMinScriptRate, kMaxScriptRate, "Hz");
+    }
+    if (const JsonValue* start = root.find("start"))
+        s.start = r.vec3(*start, "start", "m", scene_limits::kMaxPosition);
     const JsonValue& actions = r.require(root, "actions", "");
     if (!actions.isArray() || actions.array.empty())
         r.fail(actions, "actions", "expected a non-empty list");
@@ -178,6 +198,11 @@ TaskScriptFile loadTaskScript(const std::string& path) {
 
 CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescription& scene,
                                  InteractionMethod method) {
+    if (script.scene != scene.name) {
+        throw SceneError(script.file, script.sceneAt[0], script.sceneAt[1], "scene",
+                         "the script is written for scene \"" + script.scene + "\", not for \"" +
+                             scene.name + "\"");
+    }
     CompiledScript out;
     out.side = script.side;
     out.rate = script.rate;
@@ -435,43 +460,82 @@ CompiledScript syntheticTrainee(const CompiledScript& reference, unsigned seed) 
     return out;
 }
 
-std::vector<HandFrame> scriptMotionFrames(const CompiledScript& script,
-                                          const HandDimensions& dims) {
-    HandScript hs(script.side, dims);
-    for (const MotionKey& k : script.keys)
-        hs.key(k.time, k.palm, k.grip, k.pinch);
-    std::vector<HandFrame> frames = scriptFrames({&hs}, script.rate);
-    if (script.tremorScale > 0.0) {
+ScriptFrameStream::ScriptFrameStream(const CompiledScript& script, double endTime,
+                                     const HandDimensions& dims)
+    : script_(script), hand_(script.side, dims) {
+    for (const MotionKey& k : script_.keys)
+        hand_.key(k.time, k.palm, k.grip, k.pinch);
+    // the frames scriptFrames() gives: i / rate for i = 0 .. floor(end * rate)
+    const double end = std::min(hand_.duration(), endTime);
+    count_ = static_cast<long>(std::floor(end * script_.rate + 1e-9)) + 1;
+    wandTip_ = pinchGripFor(HandDimensions::defaultAdult(), script_.side, 0.04).centre;
+    if (script_.tremorScale > 0.0) {
         // band-limited tremor: a few sinusoids around the measured centroid, random phases,
         // scaled to the measured per-axis RMS (a sum of n unit sinusoids has RMS sqrt(n / 2))
-        const TremorProfile p = defaultTremor();
-        std::mt19937 rng(script.seed * 40503u + 7u);
+        tremor_ = defaultTremor();
+        std::mt19937 rng(script_.seed * 40503u + 7u);
         std::uniform_real_distribution<double> phase(0.0, 2.0 * kPi), spread(-2.0, 2.0);
-        constexpr int kWaves = 4;
-        std::array<std::array<double, kWaves>, 3> freq{}, ph{};
-        for (auto& axis : freq)
+        for (auto& axis : freq_)
             for (double& f : axis)
-                f = std::max(2.0, p.centroidHz + spread(rng));
-        for (auto& axis : ph)
+                f = std::max(2.0, tremor_.centroidHz + spread(rng));
+        for (auto& axis : phase_)
             for (double& f : axis)
                 f = phase(rng);
-        const double norm = 1.0 / std::sqrt(kWaves / 2.0);
-        for (HandFrame& f : frames) {
-            auto& hand = f.hand(script.side);
-            if (!hand) continue;
+    }
+}
+
+bool ScriptFrameStream::next(HandFrame& f, ControllerFrame& wands) {
+    if (next_ >= count_) return false;
+    f = HandFrame{};
+    f.timestamp = static_cast<double>(next_) / script_.rate;
+    ++next_;
+    f.hand(script_.side) = hand_.handAt(f.timestamp);
+    if (script_.tremorScale > 0.0) {
+        if (auto& hand = f.hand(script_.side)) {
+            const double norm = 1.0 / std::sqrt(kWaves / 2.0);
             Vec3 offset;
             for (int a = 0; a < 3; ++a) {
                 double s = 0.0;
                 for (int w = 0; w < kWaves; ++w)
                     s += std::sin(
-                        2.0 * kPi * freq[static_cast<std::size_t>(a)][static_cast<std::size_t>(w)] *
+                        2.0 * kPi *
+                            freq_[static_cast<std::size_t>(a)][static_cast<std::size_t>(w)] *
                             f.timestamp +
-                        ph[static_cast<std::size_t>(a)][static_cast<std::size_t>(w)]);
-                offset[a] = script.tremorScale * p.rms[a] * norm * s;
+                        phase_[static_cast<std::size_t>(a)][static_cast<std::size_t>(w)]);
+                offset[a] = script_.tremorScale * tremor_.rms[a] * norm * s;
             }
             hand = transformed(*hand, Transform(Eigen::Translation3d(offset)));
         }
     }
+    wands = wandsFor(f);
+    return true;
+}
+
+ControllerFrame ScriptFrameStream::wandsFor(const HandFrame& f) {
+    while (key_ + 1 < script_.keys.size() && script_.keys[key_ + 1].time <= f.timestamp)
+        ++key_;
+    ControllerFrame c;
+    if (const auto& hand = f.hand(script_.side)) {
+        ControllerState s;
+        // the wand held in the hand: its tip a fixed point under the palm (where a pinch of
+        // a few centimetres would be), pointing where the fingers point
+        s.pose.position = hand->palm.position + hand->palm.rotation * wandTip_;
+        s.pose.rotation = hand->palm.rotation * Quat(Eigen::AngleAxisd(kPi, Vec3::UnitY()));
+        s.trigger = script_.keys[key_].holding ? 1.0 : 0.0;
+        c.controllers[static_cast<std::size_t>(sideIndex(script_.side))] = s;
+    }
+    return c;
+}
+
+std::vector<HandFrame> scriptMotionFrames(const CompiledScript& script,
+                                          const HandDimensions& dims) {
+    ScriptFrameStream stream(script, std::numeric_limits<double>::infinity(), dims);
+    std::vector<HandFrame> frames;
+    frames.reserve(static_cast<std::size_t>(stream.frameCount()));
+    HandFrame f;
+    ControllerFrame unused;
+    while (stream.next(f, unused))
+        frames.push_back(std::move(f));
     return frames;
 }
 

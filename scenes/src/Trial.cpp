@@ -99,8 +99,13 @@ bool TrialRun::push(const HandFrame& input, const ControllerFrame& controllers) 
     Simulation& sim = m.instance->simulation();
     HandFrame f = input;
     const auto rejected = m.gate->admit(f);
+    // a time out of order, a jump or garbage: the frame is dropped whole, hands and wands
+    if (!m.gate->timeUsable()) {
+        ++m.report.framesRejected;
+        return true;
+    }
     if (!rejected.empty() && f.handCount() == 0 && input.handCount() > 0) ++m.report.framesRejected;
-    if (f.timestamp <= sim.time()) return true;  // out of order: the gate dropped its hands
+    if (f.timestamp <= sim.time()) return true;
     const ControllerFrame wands =
         m.method == InteractionMethod::Controller ? controllers : ControllerFrame{};
     if (m.method == InteractionMethod::Controller) {
@@ -170,27 +175,75 @@ TrialReport runTrial(
     InteractionMethod method,
     const std::function<void(const SceneInstance&, const TaskRunner&)>& afterFrame) {
     TrialRun run(scene, taskId, method, input.description);
+    auto push = [&](const HandFrame& frame, const ControllerFrame& controllers) {
+        const long before = run.frames();
+        const bool more = run.push(frame, controllers);
+        if (afterFrame && run.frames() > before) afterFrame(run.instance(), run.runner());
+        return more;
+    };
+    if (input.stream) {
+        // frames made one at a time: a long script never sits in memory whole
+        const std::unique_ptr<TrialFrameSource> source = input.stream();
+        HandFrame frame;
+        ControllerFrame controllers;
+        while (source->next(frame, controllers)) {
+            if (!push(frame, controllers)) break;
+        }
+        return run.report();
+    }
     for (std::size_t i = 0; i < input.frames.size(); ++i) {
         const ControllerFrame controllers =
             i < input.controllers.size() ? input.controllers[i] : ControllerFrame{};
-        const long before = run.frames();
-        const bool more = run.push(input.frames[i], controllers);
-        if (afterFrame && run.frames() > before) afterFrame(run.instance(), run.runner());
-        if (!more) break;
+        if (!push(input.frames[i], controllers)) break;
     }
     return run.report();
 }
 
+TrialInput materialized(const TrialInput& input, std::size_t maxFrames) {
+    if (!input.stream) return input;
+    TrialInput out;
+    out.description = input.description;
+    const std::unique_ptr<TrialFrameSource> source = input.stream();
+    HandFrame frame;
+    ControllerFrame controllers;
+    while (source->next(frame, controllers)) {
+        if (out.frames.size() >= maxFrames) {
+            throw std::length_error(input.description + ": more than " + std::to_string(maxFrames) +
+                                    " frames to hold in memory");
+        }
+        out.frames.push_back(frame);
+        out.controllers.push_back(controllers);
+    }
+    return out;
+}
+
 TrialInput scriptTrialInput(const std::string& scriptText, const std::string& file,
                             const SceneDescription& scene, InteractionMethod method,
-                            std::optional<unsigned> seed) {
+                            std::optional<unsigned> seed, const std::string& taskId) {
     const TaskScriptFile script = parseTaskScript(scriptText, file);
+    if (!taskId.empty() && !script.task.empty() && script.task != taskId) {
+        throw SceneError(
+            file, script.taskAt[0], script.taskAt[1], "task",
+            "the script is written for task \"" + script.task + "\", not for \"" + taskId + "\"");
+    }
     CompiledScript compiled = compileTaskScript(script, scene, method);
     if (seed) compiled = syntheticTrainee(compiled, *seed);
+    // no trial outlasts its task's time limit: frames past it are never made (the longest
+    // limit of the scene's tasks when the script names none)
+    const std::string& id = taskId.empty() ? script.task : taskId;
+    double limit = 0.0;
+    if (const Task* t = scene.task(id)) {
+        limit = t->timeLimit;
+    } else {
+        for (const Task& other : scene.tasks)
+            limit = std::max(limit, other.timeLimit);
+    }
+    const double endTime = limit > 0.0 ? limit + 1.0 : scene_limits::kMaxTimeLimit;
     TrialInput input;
-    input.frames = scriptMotionFrames(compiled);
-    input.controllers = scriptControllerFrames(compiled, input.frames);
     input.description = "hand script " + file + (seed ? ", trainee " + std::to_string(*seed) : "");
+    input.stream = [compiled, endTime]() -> std::unique_ptr<TrialFrameSource> {
+        return std::make_unique<ScriptFrameStream>(compiled, endTime);
+    };
     return input;
 }
 

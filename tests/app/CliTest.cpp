@@ -245,8 +245,7 @@ TEST(CliValidate, GoodFilesPassAndTheFirstBadOneStopsWithItsLocation) {
          "  \"parts\": [{\"id\": \"a\", \"shape\": {\"type\": \"box\"}, \"mass\": -2}]", "}"});
     r = cli("validate " + scenes + "workbench.json " + bad.string(), dir);
     EXPECT_EQ(r.status, 1);
-    EXPECT_EQ(r.err,
-              bad.string() + ":5:59: parts[0].mass: expected a positive number (kg), got -2\n");
+    EXPECT_EQ(r.err, bad.string() + ":5:59: parts[0].mass: expected 0.0001 to 10000 kg, got -2\n");
     EXPECT_EQ(cli("validate", dir).status, 2);
 }
 

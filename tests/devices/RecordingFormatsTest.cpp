@@ -112,8 +112,13 @@ TEST(Recording, RecordThenPlayBackGivesIdenticalFrames) {
     // the demo motion (two hands, every field set) and a real recording (partial skeletons)
     std::vector<HandFrame> frames = demoMotion();
     auto real = openRecording((test::recordingsDir() / "confidence-74fps.jsonl").string());
-    const std::vector<HandFrame> realFrames = readAllFrames(*real);
+    std::vector<HandFrame> realFrames = readAllFrames(*real);
     ASSERT_GT(realFrames.size(), 1000u);
+    // one take: the real frames go on after the demo's (a clock that restarts is re-anchored,
+    // see RecordingTimeline below)
+    const double after = frames.back().timestamp + 0.01;
+    for (HandFrame& f : realFrames)
+        f.timestamp += after;
     frames.insert(frames.end(), realFrames.begin(), realFrames.end());
     const auto path = (dir.path() / "take.jsonl").string();
     {

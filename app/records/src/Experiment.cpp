@@ -119,7 +119,7 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
                     p.remainingS = p.done > 0 ? p.elapsedS / p.done * (p.total - p.done) : 0.0;
                     if (progress) progress(p);
                     const TrialInput input = scriptTrialInput(task.scriptText, task.scriptFile,
-                                                              task.scene, method, seed);
+                                                              task.scene, method, seed, task.task);
                     const std::string startedAt = utcNow();
                     const TrialReport report = runTrial(task.scene, task.task, input, method);
                     TrialRecord record = recordFromReport(

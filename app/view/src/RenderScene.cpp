@@ -35,7 +35,7 @@ RenderResult renderScene(SceneView& view, const RenderRequest& request, const st
         std::ostringstream text;
         text << in.rdbuf();
         const TrialInput input =
-            scriptTrialInput(text.str(), script, scene, request.method, std::nullopt);
+            materialized(scriptTrialInput(text.str(), script, scene, request.method, std::nullopt));
         const Simulation& sim = run.instance().simulation();
         double graspAt = -1.0;
         for (std::size_t i = 0; i < input.frames.size(); ++i) {

@@ -1,6 +1,7 @@
 #pragma once
-// Checks mapped HandFrames before they reach the simulation: finite values, plausible bones,
-// increasing timestamps, no palm teleporting between frames. Bad hands are removed with a
+// Checks mapped HandFrames before they reach the simulation: finite values, plausible bones and
+// positions, a sane timeline (TimestampGuard: no jumps, no frames out of order), no palm
+// teleporting between frames. Bad hands are removed with a
 // reason; a hand that keeps "jumping" for longer than reacquireAfterSeconds is re-acquired
 // where it now is (the tracker lost and found it), so one bad frame cannot lock a hand out.
 
@@ -22,8 +23,18 @@ class FrameGate {
     explicit FrameGate(const HandSettings& settings = {}) : settings_(settings) {}
 
     /// Removes the hands of `frame` that must not be used and returns why, one entry each. A
-    /// frame whose timestamp does not increase loses both hands (TimestampNotIncreasing).
-    std::vector<RejectReason> admit(HandFrame& frame);
+    /// frame whose time cannot be used (not increasing, a jump, not finite) loses both hands and
+    /// gives its reason once per hand, or once when it has none; timeUsable() is then false and
+    /// the frame must not advance the simulation. After a re-anchor the frame's timestamp is
+    /// replaced by the time to use (see TimestampGuard).
+    /// `nextTimestamp`, when the caller has read ahead (a file), lets a pause be told from a
+    /// garbage time at once (see TimestampGuard::check).
+    std::vector<RejectReason> admit(HandFrame& frame,
+                                    std::optional<double> nextTimestamp = std::nullopt);
+    /// Whether the last admitted frame's time may advance the simulation.
+    bool timeUsable() const { return timeUsable_; }
+    /// Whether the last admitted frame came after a pause or a re-anchor (hands restart).
+    bool afterGap() const { return afterGap_; }
 
     void reset();
 
@@ -33,7 +44,9 @@ class FrameGate {
         double time = 0.0;
     };
     HandSettings settings_;
-    std::optional<double> lastTimestamp_;
+    TimestampGuard time_{settings_.timing};
+    bool timeUsable_ = false;
+    bool afterGap_ = false;
     std::array<std::optional<LastAccepted>, 2> last_{};
 };
 

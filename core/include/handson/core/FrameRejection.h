@@ -21,8 +21,10 @@ enum class RejectReason {
     ImplausibleBoneLength,   ///< a phalanx shorter or longer than any real hand's
     PalmJump,                ///< the palm moved farther since the last frame than a hand can
     TimestampNotIncreasing,  ///< a frame older than, or as old as, the one before it
+    TimestampJump,           ///< a time implausibly far from the stream's, or beyond any clock
+    PositionOutOfRange,      ///< a joint farther from the scene than any tracked hand can be
 };
-constexpr int kRejectReasonCount = 13;
+constexpr int kRejectReasonCount = 15;
 
 constexpr std::string_view reasonName(RejectReason r) {
     constexpr std::array<std::string_view, kRejectReasonCount> names = {"malformed_json",
@@ -37,7 +39,9 @@ constexpr std::string_view reasonName(RejectReason r) {
                                                                         "zero_direction",
                                                                         "implausible_bone_length",
                                                                         "palm_jump",
-                                                                        "timestamp_not_increasing"};
+                                                                        "timestamp_not_increasing",
+                                                                        "timestamp_jump",
+                                                                        "position_out_of_range"};
     return names[static_cast<std::size_t>(r)];
 }
 

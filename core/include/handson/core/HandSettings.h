@@ -2,6 +2,8 @@
 // Every tunable of the virtual hand, with the paper's defaults (DESIGN.md §1) and where each
 // comes from. One struct, passed by const reference; nothing here changes while simulating.
 
+#include <handson/core/TimestampGuard.h>
+
 namespace handson {
 
 /// How a skin particle is pulled toward its skin vertex (eq. 2).
@@ -45,6 +47,12 @@ struct HandSettings {
     double palmJumpSlack = 0.03;   ///< m; allowance added to maxPalmSpeed * dt
     /// s; after this long without an accepted frame a hand is re-acquired wherever it is
     double reacquireAfterSeconds = 0.25;
+    /// m; no joint of a tracked hand lies farther than this from the scene's origin (the first
+    /// frame included): beyond it a position is tracking garbage
+    double maxHandDistance = 20.0;
+    /// timestamps: jumps, pauses, clocks out of range (see TimestampGuard); maxFrameGap is also
+    /// the longest span the hand simulator walks in substeps (a longer one restarts the hands)
+    TimestampSettings timing;
 
     // --- contacts: particles and bones against parts ---
     InteractionMethod method = InteractionMethod::Ours;  ///< see InteractionMethod

@@ -16,6 +16,7 @@ namespace handson {
 /// The mutable state of one hand.
 struct HandState {
     bool active = false;
+    long activation = 0;  ///< counts the times this hand became tracked (a new hand each time)
     std::shared_ptr<const HandModel> model;
     TrackedHand tracked;               ///< the last tracker hand (grab, pinch, confidence ...)
     SkeletonPose pose;                 ///< bone transforms at the current substep
@@ -37,6 +38,7 @@ struct SimulationStats {
     double maxParticleOffset = 0.0;       ///< m, largest particle-to-vertex distance seen
     double skinAndParticleSeconds = 0.0;  ///< wall time spent skinning and stepping particles
     std::array<long, 2> activations{};    ///< times each side (left, right) became tracked
+    long gaps = 0;                        ///< pauses longer than maxFrameGap (not simulated)
 };
 
 class HandSimulator {
@@ -53,7 +55,9 @@ class HandSimulator {
     using SubstepHook = std::function<void(HandSimulator&, double time)>;
 
     /// Advances the simulation to `frame.timestamp` in fixed substeps. The frame must have passed
-    /// a FrameGate (finite, increasing time). Returns the number of substeps run.
+    /// a FrameGate (finite, increasing time). A span longer than settings().timing.maxFrameGap
+    /// is a pause: it is not simulated, the hands restart at this frame. Returns the number of
+    /// substeps run (at most maxFrameGap / substep).
     int push(const HandFrame& frame, const SubstepHook& afterSubstep = {});
 
     const HandState& hand(Side s) const { return hands_[sideIndex(s)]; }

@@ -39,7 +39,12 @@ class PhysicsWorld {
     PhysicsWorld(const PhysicsWorld&) = delete;
     PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
-    /// Adds a part; throws std::invalid_argument for a missing shape or a negative mass.
+    /// Bodies the world holds at most (the bench included): Bullet's sweep-and-prune
+    /// broadphase has 16,384 handles and crashes beyond them.
+    static constexpr int kMaxBodies = 16000;
+
+    /// Adds a part; throws std::invalid_argument for a missing shape or a negative mass,
+    /// std::length_error when the world already holds kMaxBodies.
     PartId addPart(const PartDescription& part);
     int partCount() const;
     const PartDescription& description(PartId id) const;

@@ -107,6 +107,7 @@ class Simulation {
         double aperture = 0.0;  ///< m, thumb tip to index tip
         double grab = 0.0;      ///< grab strength
         double trigger = 0.0;   ///< controller trigger
+        long activation = -1;   ///< which tracking of the hand (HandState::activation) it was
     };
     Grip grip(Side side) const;
     /// Whether the grip of `side` has opened since it was `then`.

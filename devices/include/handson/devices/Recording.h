@@ -71,7 +71,8 @@ class HandsOnRecording : public FrameSource {
 std::unique_ptr<FrameSource> openRecording(
     const std::string& path, const MountTransform& leapMount = MountTransform::leapOnDesk());
 
-/// Every frame of a recording, in memory (for playback with seek). Items that are not frames
+/// Every frame of a recording, in memory (for playback with seek), on a sane timeline (see
+/// TimestampGuard): items that are not frames, frames out of order and frames whose time jumps
 /// are skipped; `skipped`, when given, counts them.
 std::vector<HandFrame> readAllFrames(FrameSource& source, long* skipped = nullptr);
 

@@ -10,6 +10,12 @@
 
 namespace handson {
 
+/// One rejected frame: where it was and why.
+struct RejectedFrame {
+    long line = 0;  ///< line in the file (message number for a stream)
+    RejectReason reason = RejectReason::NoHands;
+};
+
 struct ReplayReport {
     std::string source;
     long framesRead = 0;              ///< items read (non-empty lines of a file)
@@ -23,6 +29,11 @@ struct ReplayReport {
     double maxParticleOffset = 0.0;  ///< m
     double meanFrameMicros = 0.0;    ///< skinning + particle update per used frame
     std::string firstRejection;      ///< the first problem met, with its line
+    /// the rejected frames, oldest first; the first kMaxListedRejections only (framesRejected
+    /// counts them all)
+    std::vector<RejectedFrame> rejectedFrames;
+    static constexpr std::size_t kMaxListedRejections = 10000;
+    long gaps = 0;  ///< pauses not simulated (hands restarted), see TimestampSettings
 };
 
 /// Replays `source` into `simulator`. `afterFrame`, when given, is called after each used frame.

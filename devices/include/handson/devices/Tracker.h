@@ -10,6 +10,7 @@
 
 #include <handson/core/HandFrame.h>
 #include <handson/core/Simulation.h>
+#include <handson/core/TimestampGuard.h>
 #include <handson/devices/Recording.h>
 
 #include <chrono>
@@ -45,6 +46,7 @@ struct TrackerStatus {
     long messagesRejected = 0;
     std::map<std::string, long> rejectedByReason;  ///< messages and hands skipped, by reason
     int reconnects = 0;                            ///< connections re-established
+    int gaps = 0;  ///< pauses in the stream (longer than TimestampSettings::maxFrameGap)
 };
 
 class Tracker {
@@ -102,8 +104,11 @@ class TrackerBase : public Tracker {
     static constexpr std::size_t kMaxQueuedFrames = 4096;
 
   protected:
-    /// Queues a frame (tracker time in its timestamp). A frame not newer than the previous is
-    /// rejected as "out_of_order". Returns whether it was accepted.
+    /// Queues a frame (tracker time in its timestamp) through a TimestampGuard on the wall
+    /// clock: a frame not newer than the previous is rejected as "out_of_order", one whose time
+    /// jumps implausibly as "timestamp_jump" (the stream re-anchors after a few consistent
+    /// frames; a jump that matches the wall time is a pause, counted in `gaps`). Returns whether
+    /// it was accepted.
     bool deliver(const HandFrame& frame);
     void reject(const std::string& reason);
     void setState(TrackerState state, const std::string& detail = "");
@@ -111,9 +116,13 @@ class TrackerBase : public Tracker {
     void countReconnect();
     /// Forgets the previous frame's time (a new stream whose clock starts again).
     void resetTimeline();
+    /// The next frame may lie any time ahead (a forward seek): it is taken as a pause.
+    void expectTimeJump();
     double now() const { return clock_(); }
     /// Tracker time of the last accepted frame (0 before any).
     double lastFrameTime() const;
+    /// Tracker time now: the last frame's time plus the wall time since it came (0 before any).
+    double trackerTimeNow() const;
 
   private:
     mutable std::mutex mutex_;
@@ -122,6 +131,7 @@ class TrackerBase : public Tracker {
     TrackerStatus status_;
     std::deque<HandFrame> queue_;
     std::optional<double> lastTimestamp_;
+    TimestampGuard time_;
     double lastFrameWall_ = 0.0;           ///< clock time of the latest accepted frame
     double lastHandWall_ = 0.0;            ///< clock time of the latest frame with a hand
     std::deque<double> recentFrameTimes_;  ///< tracker times of the last second's frames

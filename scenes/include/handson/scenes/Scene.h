@@ -18,6 +18,26 @@ namespace handson {
 constexpr int kSceneFormatVersion = 1;
 constexpr const char* kSceneFormatName = "handson-scene";
 
+/// What a scene may hold: beyond these a number is refused where it stands, by the loader (and
+/// so by `validate`) as by `run`.
+namespace scene_limits {
+constexpr double kMaxPosition = 50.0;      ///< m from the origin (the physics covers +-100 m)
+constexpr double kMaxDimension = 10.0;     ///< m, any length of a part's shape
+constexpr double kMaxCount = 1000.0;       ///< a count parameter of a shape (teeth ...)
+constexpr double kMinMass = 1e-4;          ///< kg (0.1 g)
+constexpr double kMaxMass = 10000.0;       ///< kg
+constexpr double kMinDensity = 1.0;        ///< kg/m^3
+constexpr double kMaxDensity = 1e5;        ///< kg/m^3
+constexpr double kMaxTimeLimit = 86400.0;  ///< s, a task's time limit
+constexpr double kMaxToleranceMm = 1000.0;
+constexpr double kMaxBenchSize = 100.0;     ///< m
+constexpr std::size_t kMaxObjects = 10000;  ///< parts and fixtures together
+}  // namespace scene_limits
+
+/// Folders a scene's mesh paths may point into besides the scene's own folder:
+/// $HANDSON_MESH_PATH, folders separated by ':'.
+std::vector<std::string> meshLibraryFolders();
+
 /// What a part is made of: a library shape and its parameters (metres), or a mesh file.
 struct PartGeometry {
     std::string type;                      ///< "box", "hex_bolt", ..., or "mesh"
@@ -37,6 +57,8 @@ struct SceneObject {
     std::array<double, 3> colour{0.7, 0.7, 0.72};  ///< linear RGB, 0..1
     bool fixture = false;                          ///< static: the bench's furniture
     int line = 0;                                  ///< where it is defined
+    int column = 0;
+    std::string field;  ///< e.g. "parts[3]", for messages
 };
 
 struct CameraPreset {

@@ -8,7 +8,12 @@
 
 #include <handson/core/HandSettings.h>
 #include <handson/core/Simulation.h>
+#include <handson/devices/HandScript.h>
 #include <handson/scenes/Scene.h>
+#include <handson/scenes/Trial.h>
+
+#include <array>
+#include <limits>
 
 #include <optional>
 #include <string>
@@ -34,10 +39,16 @@ struct ScriptAction {
     int index = 0;  ///< its place in the list, for messages
 };
 
+constexpr double kMinScriptRate = 1.0;        ///< Hz
+constexpr double kMaxScriptRate = 1000.0;     ///< Hz: no tracker gives more
+constexpr double kMaxActionSeconds = 3600.0;  ///< s, one action
+
 struct TaskScriptFile {
     std::string file;
-    std::string scene;  ///< the scene it is written for
-    std::string task;   ///< the task it completes (may be empty)
+    std::string scene;             ///< the scene it is written for
+    std::string task;              ///< the task it completes (may be empty)
+    std::array<int, 2> sceneAt{};  ///< line, column of the "scene" field
+    std::array<int, 2> taskAt{};   ///< line, column of the "task" field
     Side side = Side::Right;
     double rate = 90.0;  ///< Hz of the frames it gives
     Vec3 start{0.0, 0.22, 0.18};
@@ -87,6 +98,30 @@ TremorProfile defaultTremor();
 /// A synthetic trainee of `seed`: the same script slower or faster (a personal pace and a
 /// per-move jitter), with wandering free moves and tremor. Deterministic for a seed.
 CompiledScript syntheticTrainee(const CompiledScript& reference, unsigned seed);
+
+/// A compiled script's frames one at a time (with its tremor), each with the wand state that
+/// goes with it: exactly what scriptMotionFrames() and scriptControllerFrames() give, up to
+/// `endTime` (s), without holding them all.
+class ScriptFrameStream : public TrialFrameSource {
+  public:
+    explicit ScriptFrameStream(const CompiledScript& script,
+                               double endTime = std::numeric_limits<double>::infinity(),
+                               const HandDimensions& dims = HandDimensions::defaultAdult());
+    bool next(HandFrame& frame, ControllerFrame& wands) override;
+    long frameCount() const { return count_; }
+
+  private:
+    ControllerFrame wandsFor(const HandFrame& frame);
+    static constexpr int kWaves = 4;
+    CompiledScript script_;
+    HandScript hand_;
+    long count_ = 0;
+    long next_ = 0;
+    std::size_t key_ = 0;
+    Vec3 wandTip_ = Vec3::Zero();
+    TremorProfile tremor_;
+    std::array<std::array<double, kWaves>, 3> freq_{}, phase_{};
+};
 
 /// The frames of a compiled script (with its tremor), and the wand states that go with them
 /// (a controller held in the hand, its trigger pulled while a part is held).

@@ -16,11 +16,26 @@ namespace handson {
 
 class SceneInstance;
 
+/// Frames made one at a time, each with its wand state: a long hand script is never held whole.
+class TrialFrameSource {
+  public:
+    virtual ~TrialFrameSource() = default;
+    /// The next frame and its wands; false after the last.
+    virtual bool next(HandFrame& frame, ControllerFrame& wands) = 0;
+};
+
 struct TrialInput {
     std::vector<HandFrame> frames;
     std::vector<ControllerFrame> controllers;  ///< empty, or one per frame
     std::string description;
+    /// When set, the frames come from a fresh source made by this (and `frames` is empty): what
+    /// scriptTrialInput() gives. Each call starts from the first frame.
+    std::function<std::unique_ptr<TrialFrameSource>()> stream;
 };
+
+/// `input` with every frame in memory (for seeking and replay in the window). Throws
+/// std::length_error beyond `maxFrames`.
+TrialInput materialized(const TrialInput& input, std::size_t maxFrames = 2'000'000);
 
 struct TrialReport {
     std::string scene, task, method, input;
@@ -84,7 +99,7 @@ InteractionMethod methodFromName(const std::string& name);
 /// compiled, and varied as synthetic trainee `seed` when given. Throws SceneError.
 TrialInput scriptTrialInput(const std::string& scriptText, const std::string& file,
                             const SceneDescription& scene, InteractionMethod method,
-                            std::optional<unsigned> seed);
+                            std::optional<unsigned> seed, const std::string& taskId = "");
 
 /// Runs `taskId` of `scene`. `afterFrame`, when given, sees the instance after every frame.
 /// Throws std::invalid_argument for an unknown task.
