@@ -44,13 +44,15 @@ constexpr const char* kExperimentUsage =
 
 constexpr const char* kExportUsage =
     "usage: handson-cli export --out DIR [--format csv|json] [--pseudonymise] [--db URL]\n"
-    "                          [--trainer NAME]\n"
+    "                          [--trainer NAME] [--raw-csv]\n"
     "\n"
     "Exports every trial (trials, steps, events and the summary per task and method, one file\n"
     "each, plus export.json saying what and from where). A trainer's export: the trainer's name\n"
     "from --trainer or $HANDSON_TRAINER, the password from $HANDSON_TRAINER_PASSWORD or the\n"
     "first line of stdin. --pseudonymise replaces trainee ids by salted hashes and leaves out\n"
-    "names, comments and workstations, for sharing outside the company.\n";
+    "names, comments and workstations, for sharing outside the company.\n"
+    "CSV text cells that begin with = + - @ tab or CR get a leading ' so that no spreadsheet\n"
+    "runs them as formulas; --raw-csv writes them exactly as stored (JSON is always exact).\n";
 
 constexpr const char* kTrainerUsage =
     "usage: handson-cli trainer add NAME [--db URL] [--as TRAINER]\n"
@@ -141,6 +143,8 @@ int experimentCommand(const std::vector<std::string>& args) {
     std::string command = "handson-cli experiment";
     for (const std::string& a : args)
         command += " " + a;
+    // the command line goes into the report: never with a password in it
+    command = records::redactSecrets(command);
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         const bool value = i + 1 < args.size();
@@ -175,7 +179,7 @@ int experimentCommand(const std::vector<std::string>& args) {
         } else {
             std::fprintf(stderr,
                          "handson-cli experiment: unknown option or missing value '%s'\n\n%s",
-                         a.c_str(), kExperimentUsage);
+                         records::redactSecrets(a).c_str(), kExperimentUsage);
             return kExitUsage;
         }
     }
@@ -220,12 +224,13 @@ int experimentCommand(const std::vector<std::string>& args) {
 
     // the report from what the records hold (each synthetic trainee may read their own)
     std::vector<records::TrialRecord> stored;
+    std::vector<records::Trainee> reported;
     if (run.queued == 0) {
         const std::set<std::string> ids(run.trialIds.begin(), run.trialIds.end());
         std::set<std::string> owners;
         for (int i = 0; i < plan.trainees; ++i) {
             auto t = recordsDb->traineeByName(records::syntheticTraineeName(plan.seed, i));
-            if (t) owners.insert(t->id);
+            if (t && owners.insert(t->id).second) reported.push_back(*t);
         }
         for (const std::string& owner : owners) {
             for (records::TrialRecord& t : recordsDb->trials(recordsDb->asTrainee(owner))) {
@@ -241,6 +246,7 @@ int experimentCommand(const std::vector<std::string>& args) {
     }
     records::ReportInfo info;
     info.command = command;
+    info.trainees = reported;
     info.seed = plan.seed;
     info.plan = planText;
     info.database = recordsDb->url().redacted();
@@ -265,6 +271,7 @@ int experimentCommand(const std::vector<std::string>& args) {
 int exportCommand(const std::vector<std::string>& args) {
     std::string db, out, format = "csv", trainer;
     bool pseudonymise = false;
+    records::CsvCells cells = records::CsvCells::Safe;
     if (const char* t = std::getenv("HANDSON_TRAINER")) trainer = t;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -274,6 +281,8 @@ int exportCommand(const std::vector<std::string>& args) {
             return kExitOk;
         } else if (a == "--pseudonymise" || a == "--pseudonymize") {
             pseudonymise = true;
+        } else if (a == "--raw-csv") {
+            cells = records::CsvCells::Raw;
         } else if (a == "--db" && value) {
             db = args[++i];
         } else if (a == "--out" && value) {
@@ -284,7 +293,7 @@ int exportCommand(const std::vector<std::string>& args) {
             trainer = args[++i];
         } else {
             std::fprintf(stderr, "handson-cli export: unknown option or missing value '%s'\n\n%s",
-                         a.c_str(), kExportUsage);
+                         records::redactSecrets(a).c_str(), kExportUsage);
             return kExitUsage;
         }
     }
@@ -307,7 +316,7 @@ int exportCommand(const std::vector<std::string>& args) {
     try {
         const records::Viewer viewer = recordsDb->asTrainer(trainer, password);
         const records::ExportResult r =
-            records::exportRecords(*recordsDb, viewer, out, fmt, pseudonymise);
+            records::exportRecords(*recordsDb, viewer, out, fmt, pseudonymise, cells);
         std::printf("exported %d trials of %d trainees%s from %s:\n", r.trials, r.trainees,
                     pseudonymise ? " (pseudonymised)" : "", recordsDb->url().redacted().c_str());
         for (const std::string& f : r.files)
@@ -337,7 +346,7 @@ int trainerCommand(const std::vector<std::string>& args) {
             name = a;
         } else {
             std::fprintf(stderr, "handson-cli trainer: unknown option or missing value '%s'\n\n%s",
-                         a.c_str(), kTrainerUsage);
+                         records::redactSecrets(a).c_str(), kTrainerUsage);
             return kExitUsage;
         }
     }

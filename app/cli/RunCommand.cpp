@@ -105,6 +105,7 @@ int runCommand(const std::vector<std::string>& args) {
     std::string sceneName, taskId, input, methodText = "ours", trainee, dbUrl;
     std::optional<unsigned> seed;
     bool json = false;
+    bool traineeGiven = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         const bool value = i + 1 < args.size();
@@ -123,6 +124,7 @@ int runCommand(const std::vector<std::string>& args) {
             methodText = args[++i];
         } else if (a == "--trainee" && value) {
             trainee = args[++i];
+            traineeGiven = true;
         } else if (a == "--db" && value) {
             dbUrl = args[++i];
         } else if (a == "--trainee-seed" && value) {
@@ -136,7 +138,7 @@ int runCommand(const std::vector<std::string>& args) {
             ++i;
         } else {
             std::fprintf(stderr, "handson-cli run: unknown option or missing value '%s'\n\n%s",
-                         a.c_str(), kRunUsage);
+                         records::redactSecrets(a).c_str(), kRunUsage);
             return kExitUsage;
         }
     }
@@ -144,6 +146,12 @@ int runCommand(const std::vector<std::string>& args) {
         std::fprintf(stderr, "handson-cli run: --scene, --task and --input are required\n\n%s",
                      kRunUsage);
         return kExitUsage;
+    }
+    if (traineeGiven) {
+        if (const auto problem = records::traineeNameProblem(trainee)) {
+            std::fprintf(stderr, "handson-cli run: --trainee: %s\n", problem->c_str());
+            return kExitUsage;
+        }
     }
     InteractionMethod method;
     try {
@@ -203,7 +211,7 @@ int runCommand(const std::vector<std::string>& args) {
             record.startedAt = startedAt;
             const records::SaveResult saved = db->saveTrial(std::move(record));
             savedAs = saved.trialId + (saved.where == records::SaveResult::Where::Queued
-                                           ? " (queued: " + saved.reason + ")"
+                                           ? " (" + saved.reason + ")"
                                            : " in " + db->url().redacted());
         }
         if (json) {

@@ -41,7 +41,7 @@ std::string printable(std::string_view text, std::size_t maxBytes) {
     return out;
 }
 
-std::string quoted(std::string_view text, std::size_t maxBytes) {
+std::string quotedPrintable(std::string_view text, std::size_t maxBytes) {
     return "\"" + printable(text, maxBytes) + "\"";
 }
 

@@ -66,7 +66,7 @@ struct LeapServiceTracker::Impl {
         // the close reason is the peer's text: shown escaped and short
         const std::string why = socket.closeReason().isEmpty()
                                     ? socket.errorString().toStdString()
-                                    : handson::quoted(socket.closeReason().toStdString());
+                                    : quotedPrintable(socket.closeReason().toStdString());
         char retryText[64];
         std::snprintf(retryText, sizeof retryText, "; retrying in %.2f s", backoff);
         const std::string what = connectedNow

@@ -4,6 +4,9 @@
 
 #include <handson/records/Database.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <QDir>
 #include <QFileInfo>
 #include <QSqlDatabase>
@@ -75,6 +78,12 @@ class Connection {
                 throw DatabaseError("records database " + url_.redacted() +
                                     ": cannot create the folder " +
                                     info.absolutePath().toStdString());
+            // trainees' records are personal data: a new file (and the journal files SQLite
+            // makes beside it with its mode) is readable by its owner only
+            if (!info.exists()) {
+                const int fd = ::open(url_.path.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0600);
+                if (fd >= 0) ::close(fd);
+            }
         }
         if (!db.open()) {
             const std::string why = scrub(db.lastError().text().toStdString());

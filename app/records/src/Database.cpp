@@ -8,6 +8,7 @@
 #include <QUrlQuery>
 
 #include <cstdlib>
+#include <regex>
 
 namespace handson::records {
 
@@ -21,6 +22,17 @@ std::string DatabaseUrl::redacted() const {
     }
     out += host + ":" + std::to_string(port) + "/" + database;
     return out;
+}
+
+std::string redactSecrets(const std::string& text) {
+    // SCHEME://USER:PASSWORD@ -> SCHEME://USER:***@ (up to the last '@' before the path: a
+    // password may hold a raw '@')
+    static const std::regex userinfo(R"(([A-Za-z][A-Za-z0-9+.\-]*://[^/\s:@]*):[^\s/]*@)");
+    // password=... in a query or a key=value list
+    static const std::regex option(R"(((?:password|passwd|pwd|secret)=)[^&;\s']*)",
+                                   std::regex::icase);
+    std::string out = std::regex_replace(text, userinfo, "$1:***@");
+    return std::regex_replace(out, option, "$1***");
 }
 
 DatabaseUrl parseDatabaseUrl(const std::string& text) {

@@ -290,7 +290,7 @@ std::vector<Table> exportTables(const std::vector<TrialRecord>& trials,
     return {tr, st, ev, summaryTable(summarise(trials))};
 }
 
-std::string toCsv(const Table& table) {
+std::string toCsv(const Table& table, CsvCells cells) {
     std::string out;
     const auto field = [&](const std::string& v) {
         const bool quote = v.find_first_of(",\"\r\n") != std::string::npos ||
@@ -314,11 +314,22 @@ std::string toCsv(const Table& table) {
     for (const auto& row : table.rows) {
         for (std::size_t i = 0; i < row.size(); ++i) {
             if (i) out += ',';
-            field(cellText(row[i]));
+            std::string text = cellText(row[i]);
+            // a text a spreadsheet would run as a formula gets a leading apostrophe (numbers,
+            // negative ones too, are numbers and stay as they are)
+            if (cells == CsvCells::Safe && std::holds_alternative<std::string>(row[i]) &&
+                formulaLike(text)) {
+                text.insert(text.begin(), '\'');
+            }
+            field(text);
         }
         out += "\r\n";
     }
     return out;
+}
+
+bool formulaLike(const std::string& text) {
+    return !text.empty() && std::string_view("=+-@\t\r").find(text.front()) != std::string::npos;
 }
 
 std::string toJson(const Table& table) {
@@ -402,7 +413,7 @@ ExportFormat exportFormatFromName(const std::string& name) {
 }
 
 ExportResult exportRecords(Records& records, const Viewer& viewer, const std::string& dir,
-                           ExportFormat format, bool pseudonymise) {
+                           ExportFormat format, bool pseudonymise, CsvCells cells) {
     if (!viewer.isTrainer()) throw AccessDenied("only a trainer may export");
     const std::vector<Trainee> trainees = records.allTrainees(viewer);
     const std::vector<TrialRecord> trials = records.trials(viewer);
@@ -423,7 +434,7 @@ ExportResult exportRecords(Records& records, const Viewer& viewer, const std::st
     for (const Table& t : tables) {
         const std::string file = t.name + (format == ExportFormat::Csv ? ".csv" : ".json");
         writeWhole("export", out.filePath(q(file)),
-                   format == ExportFormat::Csv ? toCsv(t) : toJson(t));
+                   format == ExportFormat::Csv ? toCsv(t, cells) : toJson(t));
         result.files.push_back(out.filePath(q(file)).toStdString());
         files.push_back({{"file", file}, {"rows", t.rows.size()}, {"columns", t.columns}});
     }
@@ -434,6 +445,7 @@ ExportResult exportRecords(Records& records, const Viewer& viewer, const std::st
         {"database", records.url().redacted()},
         {"schema_version", records.schemaVersion()},
         {"pseudonymised", pseudonymise},
+        {"csv_formulas_neutralised", format == ExportFormat::Csv && cells == CsvCells::Safe},
         {"trials", result.trials},
         {"trainees", result.trainees},
         {"files", files},

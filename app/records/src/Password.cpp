@@ -7,19 +7,28 @@
 #include <QString>
 #include <QStringList>
 
+#include <atomic>
+
 namespace handson::records {
 namespace {
 
 constexpr int kSaltBytes = 16;
 constexpr int kKeyBytes = 32;
 
+std::atomic<long long> work{0};
+
 QByteArray derive(const std::string& password, const QByteArray& salt, int iterations) {
+    work += iterations;
     return QPasswordDigestor::deriveKeyPbkdf2(QCryptographicHash::Sha256,
                                               QByteArray::fromStdString(password), salt, iterations,
                                               kKeyBytes);
 }
 
 }  // namespace
+
+long long passwordWork() {
+    return work.load();
+}
 
 std::string hashPassword(const std::string& password, int iterations) {
     QByteArray salt(kSaltBytes, '\0');

@@ -1,3 +1,4 @@
+#include <handson/core/PrintableText.h>
 #include <handson/records/Password.h>
 #include <handson/records/Records.h>
 
@@ -14,6 +15,7 @@
 #include <QSqlQuery>
 #include <QSqlRecord>
 #include <QStandardPaths>
+#include <QStringList>
 #include <QUuid>
 #include <QVariant>
 
@@ -21,6 +23,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "Connection.h"
@@ -171,6 +175,12 @@ void checkQuestionnaire(const Questionnaire& a) {
 
 // --- Records ---------------------------------------------------------------------------------
 
+namespace {
+double unixSeconds() {
+    return static_cast<double>(QDateTime::currentMSecsSinceEpoch()) / 1000.0;
+}
+}  // namespace
+
 struct Records::Impl {
     OpenOptions options;
     Connection main;
@@ -182,6 +192,7 @@ struct Records::Impl {
     std::chrono::steady_clock::time_point lastAttempt{};
     std::map<std::string, Session> sessions;          ///< started by this process
     std::map<std::string, std::string> traineeNames;  ///< id -> name, as seen
+    std::string standInHash;  ///< checked for unknown trainer names (as costly as a real one)
 
     Impl(const DatabaseUrl& url, const OpenOptions& o) : options(o), main(url, "records") {
         outboxPath = o.outboxPath.empty() ? outboxDefaultPath(url) : o.outboxPath;
@@ -422,12 +433,26 @@ int Records::schemaVersion() const {
     return impl_->connected ? impl_->version : 0;
 }
 
-Trainee Records::ensureTrainee(const std::string& rawName) {
-    std::string name = rawName;
-    const auto notSpace = [](unsigned char c) { return !std::isspace(c); };
-    name.erase(name.begin(), std::find_if(name.begin(), name.end(), notSpace));
-    name.erase(std::find_if(name.rbegin(), name.rend(), notSpace).base(), name.end());
-    if (name.empty()) throw std::invalid_argument("a trainee needs a name");
+std::optional<std::string> traineeNameProblem(const std::string& name) {
+    if (name.empty()) return "a trainee needs a name (it is empty)";
+    if (name.size() > 200) return "a trainee's name has at most 200 bytes";
+    for (char ch : name) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c < 0x20 || c == 0x7f) {
+            return "a trainee's name holds a control character (tab, line break ...): " +
+                   quotedPrintable(name);
+        }
+    }
+    if (std::isspace(static_cast<unsigned char>(name.front())) ||
+        std::isspace(static_cast<unsigned char>(name.back()))) {
+        return "a trainee's name begins or ends with a space: " + quotedPrintable(name) +
+               " (names are stored exactly as given, never trimmed)";
+    }
+    return std::nullopt;
+}
+
+Trainee Records::ensureTrainee(const std::string& name) {
+    if (const auto problem = traineeNameProblem(name)) throw std::invalid_argument(*problem);
     if (impl_->ensureConnected(false)) {
         try {
             impl_->main.exec(
@@ -522,8 +547,17 @@ SaveResult Records::saveTrial(TrialRecord t) {
         result.reason = "records database " + impl_->main.url().redacted() +
                         " cannot be reached: " + impl_->lastError;
     }
-    impl_->enqueue(t, name, session, result.reason);
+    try {
+        impl_->enqueue(t, name, session, result.reason);
+    } catch (const DatabaseError& e) {
+        // nowhere to keep it (a full disk, say): say so, and why, for both places
+        throw DatabaseError("trial " + t.id + " is lost: it could not be stored (" + result.reason +
+                            ") nor queued in the outbox " + impl_->outboxPath + " (" + e.what() +
+                            ")");
+    }
     result.where = SaveResult::Where::Queued;
+    result.reason = "queued in the outbox " + impl_->outboxPath +
+                    ", to be sent on the next save or start: " + result.reason;
     return result;
 }
 
@@ -589,13 +623,51 @@ Viewer Records::asTrainee(const std::string& traineeId) const {
 
 Viewer Records::asTrainer(const std::string& name, const std::string& password) {
     impl_->requireConnected();
+    // repeated failures (from any process: they are kept in the database) make the next try
+    // wait: kFreeSignInFailures free, then a window that doubles, up to signInBackoffMaxSeconds
+    const auto [failures, lastFailure] = signInFailures();
+    if (failures >= kFreeSignInFailures) {
+        const double window =
+            std::min(impl_->options.signInBackoffMaxSeconds,
+                     impl_->options.signInBackoffSeconds *
+                         std::pow(2.0, static_cast<double>(failures - kFreeSignInFailures)));
+        const double wait = lastFailure + window - unixSeconds();
+        if (wait > 0.0) {
+            char text[160];
+            std::snprintf(text, sizeof text,
+                          "%d failed trainer sign-ins in a row: try again in %.0f s", failures,
+                          std::ceil(wait));
+            throw AccessDenied(text);
+        }
+    }
     QSqlQuery r = impl_->main.exec("SELECT password_hash FROM trainers WHERE name = ?", {q(name)});
     const bool known = r.next();
-    const std::string stored = known ? s(r.value(0)) : hashPassword("", 1000);
-    // an unknown name costs the same check as a wrong password
+    // an unknown name costs exactly the check of a wrong password: a stand-in hash with the
+    // iterations real ones have, made once
+    if (!known && impl_->standInHash.empty())
+        impl_->standInHash = hashPassword("", impl_->options.passwordIterations);
+    const std::string stored = known ? s(r.value(0)) : impl_->standInHash;
     const bool ok = verifyPassword(password, stored) && known;
-    if (!ok) throw AccessDenied("trainer '" + name + "': unknown name or wrong password");
+    if (!ok) {
+        setSignInFailures(failures + 1, unixSeconds());
+        throw AccessDenied("trainer '" + name + "': unknown name or wrong password");
+    }
+    if (failures > 0) setSignInFailures(0, 0.0);
     return Viewer(Viewer::Role::Trainer, "", name);
+}
+
+std::pair<int, double> Records::signInFailures() {
+    QSqlQuery r = impl_->main.exec("SELECT value FROM settings WHERE key = ?", {"signin_failures"});
+    if (!r.next()) return {0, 0.0};
+    const QStringList parts = r.value(0).toString().split(' ');
+    if (parts.size() != 2) return {0, 0.0};
+    return {parts[0].toInt(), parts[1].toDouble()};
+}
+
+void Records::setSignInFailures(int failures, double when) {
+    const QString value = QString::number(failures) + " " + QString::number(when, 'f', 3);
+    impl_->main.exec("DELETE FROM settings WHERE key = ?", {"signin_failures"});
+    impl_->main.exec("INSERT INTO settings (key, value) VALUES (?, ?)", {"signin_failures", value});
 }
 
 bool Records::hasTrainers() {

@@ -1,6 +1,7 @@
 #include <handson/records/Report.h>
 
 #include <handson/display/Display.h>
+#include <handson/records/Database.h>
 #include <handson/records/Export.h>
 
 #include <QDir>
@@ -136,17 +137,18 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
                            {"max_penetration_mm", statJson(r.maxPenetration)},
                            {"questionnaire", q}});
     }
-    const nlohmann::json doc{{"generated_at", generatedAt}, {"command", info.command},
-                             {"seed", info.seed},           {"plan", info.plan},
-                             {"database", info.database},   {"version", info.version},
-                             {"trials", trials.size()},     {"summary", summary}};
+    const nlohmann::json doc{
+        {"generated_at", generatedAt}, {"command", redactSecrets(info.command)},
+        {"seed", info.seed},           {"plan", info.plan},
+        {"database", info.database},   {"version", info.version},
+        {"trials", trials.size()},     {"summary", summary}};
     writeWhole("report", out.filePath("summary.json"), doc.dump(2) + "\n");
     result.files.push_back(out.filePath("summary.json").toStdString());
     writeWhole("report", out.filePath("summary.csv"), toCsv(summaryTable(rows)));
     result.files.push_back(out.filePath("summary.csv").toStdString());
     ExportOptions pseudo;
     pseudo.pseudonymise = false;
-    const std::vector<Table> tables = exportTables(trials, {}, pseudo);
+    const std::vector<Table> tables = exportTables(trials, info.trainees, pseudo);
     writeWhole("report", out.filePath("trials.csv"), toCsv(tables.front()));
     result.files.push_back(out.filePath("trials.csv").toStdString());
 
@@ -198,7 +200,7 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
         "code{background:#f2f2f2;padding:1px 4px}img{max-width:100%;border:1px solid #ddd}\n"
         ".sw{display:inline-block;width:1em;height:1em;vertical-align:middle;margin:0 4px}\n"
         "</style></head><body>\n<h1>HandsOn experiment report</h1>\n";
-    page += "<p>Produced by <code>" + html(info.command) + "</code> (HandsOn " +
+    page += "<p>Produced by <code>" + html(redactSecrets(info.command)) + "</code> (HandsOn " +
             html(info.version) + ", seed " + std::to_string(info.seed) + ") at " +
             html(generatedAt) + ".<br>Plan: " + html(info.plan) + ".<br>Records: <code>" +
             html(info.database) + "</code>, " + std::to_string(trials.size()) + " trials.</p>\n";

@@ -13,6 +13,6 @@ namespace handson {
 std::string printable(std::string_view text, std::size_t maxBytes = 80);
 
 /// printable(text) in double quotes.
-std::string quoted(std::string_view text, std::size_t maxBytes = 80);
+std::string quotedPrintable(std::string_view text, std::size_t maxBytes = 80);
 
 }  // namespace handson

@@ -32,6 +32,11 @@ struct DatabaseUrl {
 /// password).
 DatabaseUrl parseDatabaseUrl(const std::string& url);
 
+/// `text` (a command line, a message) with the secret of every URL in it replaced by "***":
+/// "SCHEME://USER:PASSWORD@" and "password=..." query options. What reports, logs and errors
+/// write in place of anything a user typed.
+std::string redactSecrets(const std::string& text);
+
 /// $HANDSON_DB, else a SQLite file in the user's data folder
 /// (~/.local/share/HandsOn/handson.sqlite on Linux).
 std::string defaultDatabaseUrl();

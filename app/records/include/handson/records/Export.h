@@ -64,9 +64,18 @@ std::vector<Table> exportTables(const std::vector<TrialRecord>& trials,
                                 const std::vector<Trainee>& trainees, const ExportOptions& options);
 Table summaryTable(const std::vector<SummaryRow>& rows);
 
+/// How text cells that begin like a spreadsheet formula are written.
+enum class CsvCells {
+    Safe,  ///< a text beginning with = + - @ tab or CR gets a leading ' (no formula runs)
+    Raw,   ///< exactly as stored
+};
+/// Whether a spreadsheet would take `text` for a formula (its first character is = + - @ tab CR).
+bool formulaLike(const std::string& text);
+
 /// RFC 4180: fields with commas, quotes, line breaks or edge spaces quoted, quotes doubled,
-/// CRLF between records; numbers written so that they read back to the same doubles.
-std::string toCsv(const Table& table);
+/// CRLF between records; numbers written so that they read back to the same doubles. Text
+/// cells per `cells` (numbers are never changed).
+std::string toCsv(const Table& table, CsvCells cells = CsvCells::Safe);
 /// An array of objects, one per row, keys the column names.
 std::string toJson(const Table& table);
 /// Parses RFC 4180 CSV (the inverse of toCsv, as text). Throws std::runtime_error naming the
@@ -85,6 +94,6 @@ struct ExportResult {
 /// Writes trials, steps, events, summary (and export.json saying what, when, from where) into
 /// `dir`, each file replaced whole or not at all. Trainer only: AccessDenied otherwise.
 ExportResult exportRecords(Records& records, const Viewer& viewer, const std::string& dir,
-                           ExportFormat format, bool pseudonymise);
+                           ExportFormat format, bool pseudonymise, CsvCells cells = CsvCells::Safe);
 
 }  // namespace handson::records

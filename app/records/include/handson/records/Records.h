@@ -116,7 +116,7 @@ struct SaveResult {
     enum class Where { Stored, Queued };
     Where where = Where::Stored;
     std::string trialId;
-    std::string reason;  ///< why it was queued
+    std::string reason;  ///< where it was queued and why
 };
 
 struct TrialFilter {
@@ -131,7 +131,19 @@ struct OpenOptions {
     int migrateTo = 0;
     /// PBKDF2 iterations for new trainer passwords (the stored hash keeps its own count).
     int passwordIterations = 200000;
+    /// s; after kFreeSignInFailures failed trainer sign-ins in a row, the next waits this long,
+    /// doubling with each further failure, up to signInBackoffMaxSeconds
+    double signInBackoffSeconds = 2.0;
+    double signInBackoffMaxSeconds = 300.0;
 };
+
+/// Failed trainer sign-ins in a row that cost no waiting.
+constexpr int kFreeSignInFailures = 3;
+
+/// Why `name` cannot be a trainee's name, or nothing. Names are stored exactly as given: an
+/// empty name, one with a control character (a tab or line break) or with a space at either
+/// end is refused, never trimmed.
+std::optional<std::string> traineeNameProblem(const std::string& name);
 
 class Records {
   public:
@@ -149,8 +161,8 @@ class Records {
     int schemaVersion() const;  ///< of the database (0 while unreachable)
 
     // --- the trainee at the workstation: no password -----------------------------------
-    /// The trainee of that name, created if new (names are unique; leading/trailing spaces are
-    /// trimmed; an empty name is refused with std::invalid_argument).
+    /// The trainee of that name, created if new (names are unique and stored exactly as given;
+    /// a name traineeNameProblem() refuses throws std::invalid_argument).
     Trainee ensureTrainee(const std::string& name);
     std::vector<Trainee> trainees();
     std::optional<Trainee> traineeByName(const std::string& name);
@@ -170,7 +182,9 @@ class Records {
 
     // --- who may see what ------------------------------------------------------------------
     Viewer asTrainee(const std::string& traineeId) const;
-    /// Throws AccessDenied for an unknown trainer or a wrong password (the same message).
+    /// Throws AccessDenied for an unknown trainer or a wrong password (the same message, the
+    /// same PBKDF2 work), and, after kFreeSignInFailures failures in a row, for every try
+    /// within the back-off window (saying how long to wait, checking no password).
     Viewer asTrainer(const std::string& name, const std::string& password);
     bool hasTrainers();
     /// Adds a trainer. The first trainer may be added by anyone; later ones only by a trainer.
@@ -191,6 +205,8 @@ class Records {
     std::string pseudonymSalt(const Viewer& viewer);
 
   private:
+    std::pair<int, double> signInFailures();  ///< in a row, and the last one's Unix time
+    void setSignInFailures(int failures, double when);
     struct Impl;
     explicit Records(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;

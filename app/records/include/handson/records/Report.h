@@ -13,7 +13,8 @@
 namespace handson::records {
 
 struct ReportInfo {
-    std::string command;  ///< the command line that produced it
+    std::string command;  ///< the command line that produced it (written with secrets redacted)
+    std::vector<Trainee> trainees;  ///< the trials' trainees: their names go into trials.csv
     unsigned seed = 0;
     std::string plan;         ///< "2 trainees x 1 trial x workbench/place-all x ours, ..."
     std::string database;     ///< redacted URL
