@@ -20,12 +20,14 @@ handson_add_test(core_tests
     core/OpenXrHandTest.cpp
     core/PartShapeTest.cpp
     core/PhysicsWorldTest.cpp
+    core/PrintableTextTest.cpp
     core/SkeletonTest.cpp
     core/SkinMeshTest.cpp
     core/SkinParticlesTest.cpp
     core/SkinningTest.cpp
     core/SurfaceIndexTest.cpp
     core/TaskRunnerTest.cpp
+    core/TimestampGuardTest.cpp
   LIBS handson::core)
 
 handson_add_test(devices_tests

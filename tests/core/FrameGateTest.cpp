@@ -85,5 +85,39 @@ TEST(FrameGate, RejectsFramesOutOfOrder) {
     EXPECT_TRUE(gate.admit(f).empty());
 }
 
+TEST(FrameGate, AFirstFrameFarAwayIsRejectedAndTheGoodFramesAfterItPass) {
+    // a palm at 1e308 mm (1e305 m), and farther than any hand can be from the scene
+    for (const double far : {1e305, 1e6, 25.0}) {
+        SCOPED_TRACE(far);
+        FrameGate gate;
+        HandFrame f = frameAt(0.0, Vec3(0, 0.2, 0));
+        f.right = transformed(*f.right, Transform(Eigen::Translation3d(far, 0.0, 0.0)));
+        EXPECT_EQ(gate.admit(f), std::vector<RejectReason>{RejectReason::PositionOutOfRange});
+        EXPECT_FALSE(f.right.has_value());
+        for (int i = 1; i <= 28; ++i) {
+            HandFrame good = frameAt(i / 90.0, Vec3(0, 0.2, 0));
+            EXPECT_TRUE(gate.admit(good).empty()) << "frame " << i;
+        }
+    }
+}
+
+TEST(FrameGate, ATimestampJumpLosesThatFrameOnlyAndSaysWhy) {
+    FrameGate gate;
+    for (int i = 0; i < 10; ++i) {
+        HandFrame f = frameAt(i / 90.0, Vec3(0, 0.2, 0));
+        EXPECT_TRUE(gate.admit(f).empty());
+    }
+    HandFrame jump = frameAt(86400.0, Vec3(0, 0.2, 0));
+    EXPECT_EQ(gate.admit(jump), std::vector<RejectReason>{RejectReason::TimestampJump});
+    EXPECT_FALSE(gate.timeUsable());
+    HandFrame handless;
+    handless.timestamp = 9e12;
+    EXPECT_EQ(gate.admit(handless), std::vector<RejectReason>{RejectReason::TimestampJump})
+        << "a frame without hands says why too";
+    HandFrame next = frameAt(10 / 90.0, Vec3(0, 0.2, 0));
+    EXPECT_TRUE(gate.admit(next).empty());
+    EXPECT_TRUE(gate.timeUsable());
+}
+
 }  // namespace
 }  // namespace handson

@@ -126,3 +126,50 @@ TEST(HandSimulatorCalibration, BuildsEachHandFromItsFirstTrackedFrame) {
 
 }  // namespace
 }  // namespace handson
+
+namespace handson {
+namespace {
+
+TEST(HandSimulatorGaps, APauseIsNotSimulatedTheHandsRestartWhereTheyAre) {
+    HandSimulator sim;
+    for (Side s : kSides)
+        sim.setModel(test::defaultModel(s));
+    const auto frames = closingHands(20, 90.0);
+    for (const HandFrame& f : frames)
+        sim.push(f);
+    const long before = sim.stats().substeps;
+    const long activations = sim.stats().activations[sideIndex(Side::Right)];
+    // an hour later (the tracker was paused), somewhere else
+    HandFrame later = frameAt(frames.back().timestamp + 3600.0, Vec3(-0.2, 0.3, 0.0), 0.0, true,
+                              true);
+    EXPECT_EQ(sim.push(later), 0) << "nothing is walked through the pause";
+    EXPECT_EQ(sim.stats().substeps, before);
+    EXPECT_EQ(sim.stats().gaps, 1);
+    EXPECT_EQ(sim.stats().activations[sideIndex(Side::Right)], activations + 1);
+    EXPECT_TRUE(sim.hand(Side::Right).active);
+    EXPECT_LT((sim.hand(Side::Right).pose.bones[kPalmBone].position - later.right->palm.position)
+                  .norm(),
+              1e-9)
+        << "the hand restarts where the frame puts it";
+    // and goes on at its normal cadence
+    HandFrame next = later;
+    next.timestamp += 1.0 / 90.0;
+    EXPECT_GT(sim.push(next), 0);
+    EXPECT_LE(sim.push(next), 0);
+}
+
+TEST(HandSimulatorGaps, NoSpanMakesMoreThanAPausesWorthOfSubsteps) {
+    HandSimulator sim;
+    sim.setModel(test::defaultModel(Side::Right));
+    const HandSettings& s = sim.settings();
+    const int most = static_cast<int>(std::ceil(s.timing.maxFrameGap / s.substep)) + 1;
+    double t = 0.0;
+    for (const double step : {0.01, s.timing.maxFrameGap, 1e6, 1e9, 0.01}) {
+        t += step;
+        const int n = sim.push(frameAt(t, Vec3(0.1, 0.2, 0.1), 0.0, false, true));
+        EXPECT_LE(n, most) << step;
+    }
+}
+
+}  // namespace
+}  // namespace handson

@@ -120,5 +120,28 @@ TEST(PhysicsWorld, SameInputsGiveBitIdenticalTrajectories) {
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
 }
 
+TEST(PhysicsWorld, AFullWorldRefusesTheNextPartInsteadOfCrashing) {
+    // Bullet's sweep-and-prune holds 16,384 handles and crashes beyond them
+    PhysicsWorld w;
+    const auto shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3::Constant(0.01)}});
+    int added = 0;
+    try {
+        for (; added < PhysicsWorld::kMaxBodies + 10; ++added) {
+            PartDescription d;
+            d.name = "p" + std::to_string(added);
+            d.shape = shape;
+            d.mass = 0.01;
+            d.pose.position = Vec3(0.03 * (added % 200) - 3.0, 0.01, 0.03 * (added / 200) - 3.0);
+            w.addPart(d);
+        }
+        FAIL() << "no part was refused";
+    } catch (const std::length_error& e) {
+        EXPECT_NE(std::string(e.what()).find("full"), std::string::npos) << e.what();
+    }
+    EXPECT_GE(added, PhysicsWorld::kMaxBodies - 2);
+    EXPECT_LT(added, PhysicsWorld::kMaxBodies);
+    w.step(1.0 / 240.0);  // and the world still steps
+}
+
 }  // namespace
 }  // namespace handson

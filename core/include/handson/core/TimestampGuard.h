@@ -21,7 +21,8 @@ struct TimestampSettings {
     /// s; no tracker clock reads more than this (317 years); beyond it a time is garbage
     double maxMagnitude = 1e10;
     /// s; frames farther apart than this are a pause: the hands restart, the gap is not simulated
-    double maxFrameGap = 1.0;
+    /// (sources down to 1 Hz, with jitter, stay below it)
+    double maxFrameGap = 2.0;
     /// a step beyond this many times the recent median frame interval (and beyond maxFrameGap)
     /// is a jump
     double cadenceFactor = 20.0;
