@@ -71,8 +71,11 @@ SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& 
     auto addLocated = [&](const SceneObject& o) {
         try {
             add(o);
-        } catch (const SceneError&) {
-            throw;
+        } catch (const SceneError& e) {
+            // a mesh file's own error: said where the scene names that mesh
+            if (e.file() == scene.file) throw;
+            throw SceneError(scene.file, o.line, o.column, o.field.empty() ? o.id : o.field,
+                             std::string("cannot be built: ") + e.what());
         } catch (const std::exception& e) {
             throw SceneError(scene.file, o.line, o.column, o.field.empty() ? o.id : o.field,
                              std::string("cannot be built: ") + e.what());

@@ -221,12 +221,12 @@ TrialInput scriptTrialInput(const std::string& scriptText, const std::string& fi
                             const SceneDescription& scene, InteractionMethod method,
                             std::optional<unsigned> seed, const std::string& taskId) {
     const TaskScriptFile script = parseTaskScript(scriptText, file);
+    CompiledScript compiled = compileTaskScript(script, scene, method);  // checks the scene first
     if (!taskId.empty() && !script.task.empty() && script.task != taskId) {
         throw SceneError(
             file, script.taskAt[0], script.taskAt[1], "task",
             "the script is written for task \"" + script.task + "\", not for \"" + taskId + "\"");
     }
-    CompiledScript compiled = compileTaskScript(script, scene, method);
     if (seed) compiled = syntheticTrainee(compiled, *seed);
     // no trial outlasts its task's time limit: frames past it are never made (the longest
     // limit of the scene's tasks when the script names none)

@@ -5,6 +5,8 @@
 
 #include <sys/wait.h>
 
+#include <vector>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -294,6 +296,233 @@ TEST(CliRun, RecordingsRunAndMistakesExitWithTheirReason) {
             .status,
         2);
     EXPECT_EQ(cli("run --scene workbench", dir).status, 2);
+}
+
+// A real recording in HandsOn's own format, its times made hostile at a few frames.
+std::filesystem::path hostileTimes(const test::TempDir& dir) {
+    std::ifstream in(test::recordingsDir() / "pinch-57fps.jsonl");
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) {
+        if (l.empty()) continue;
+        auto j = nlohmann::json::parse(l);
+        const std::size_t i = lines.size();
+        if (i == 30) j["timestamp"] = j["timestamp"].get<double>() + 86400e6;
+        if (i == 60) j["timestamp"] = 9e18;
+        if (i == 90) j["timestamp"] = -9e18;
+        lines.push_back(j.dump());
+    }
+    return dir.file("hostile.jsonl", lines);
+}
+
+TEST(CliReplay, ExtremeTimestampsFinishAndTheJsonNamesTheRejectedLines) {
+    test::TempDir dir;
+    const auto file = hostileTimes(dir);
+    const CliRun r = cli("replay --json --input " + file.string(), dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["rejected_by_reason"]["timestamp_jump"], 3);
+    std::vector<long> lines;
+    for (const auto& f : j["rejected_frames"]) {
+        EXPECT_EQ(f["reason"], "timestamp_jump");
+        lines.push_back(f["line"].get<long>());
+    }
+    EXPECT_EQ(lines, (std::vector<long>{31, 61, 91}));
+    EXPECT_TRUE(j["rejected_frames_listed_all"].get<bool>());
+    EXPECT_EQ(j["first_problem"].get<std::string>().rfind("line 31: timestamp_jump", 0), 0u);
+    EXPECT_LT(j["substeps"].get<long>(), 240 * 5);
+}
+
+TEST(CliRun, ExtremeTimestampsInARecordingFinishInSeconds) {
+    test::TempDir dir;
+    const auto file = hostileTimes(dir);
+    const auto clean = test::recordingsDir() / "pinch-57fps.jsonl";
+    for (const char* method : {"ours", "controller"}) {
+        auto frames = [&](const std::string& input) {
+            const CliRun r = cli("run --scene workbench --task place-all --json --method " +
+                                     std::string(method) + " --input " + input,
+                                 dir);
+            EXPECT_EQ(r.status, 0) << method << r.err;
+            return nlohmann::json::parse(r.out)["frames"].get<long>();
+        };
+        EXPECT_EQ(frames(file.string()), frames(clean.string()) - 3) << method;
+    }
+}
+
+TEST(CliRun, AHandScriptOutOfRangeIsALocatedErrorAndALongOneIsBoundedByTheTimeLimit) {
+    test::TempDir dir;
+    auto script = [&](const std::string& name, const std::string& rate, const std::string& wait,
+                      const std::string& scene = "workbench",
+                      const std::string& task = "place-all") {
+        return dir.file(name,
+                        {"{", "\"format\": \"handson-script\", \"version\": 1,",
+                         "\"scene\": \"" + scene + "\", \"task\": \"" + task + "\",",
+                         "\"rate_hz\": " + rate + ",",
+                         "\"actions\": [{\"do\": \"wait\", \"seconds\": " + wait + "}]", "}"});
+    };
+    CliRun r = cli("run --scene workbench --task place-all --input " +
+                       script("wait.json", "90", "1e9").string(),
+                   dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("wait.json:5:39: actions[0].seconds: expected at most 3600 s, got 1e+09"),
+              std::string::npos)
+        << r.err;
+    r = cli("run --scene workbench --task place-all --input " +
+                script("rate.json", "1e7", "1").string(),
+            dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("rate.json:4:12: rate_hz: expected 1 to 1000 Hz, got 1e+07"),
+              std::string::npos)
+        << r.err;
+    // an hour of waiting at 1000 Hz: the trial stops at the task's limit (180 s), and no more
+    // frames than that are ever made
+    r = cli("run --json --scene workbench --task place-all --input " +
+                script("long.json", "1000", "3600").string(),
+            dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j["success"].get<bool>());
+    EXPECT_LE(j["frames"].get<long>(), 181 * 1000 + 1);
+    // a script for another scene, or for another task, is refused
+    r = cli("run --scene workbench --task place-all --input " +
+                script("other.json", "90", "1", "race-car", "front-hubs-and-wing").string(),
+            dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("other.json:3:10: scene: the script is written for scene \"race-car\""),
+              std::string::npos)
+        << r.err;
+    r = cli("run --scene workbench --task place-all --input " +
+                script("task.json", "90", "1", "workbench", "sort-parts").string(),
+            dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("task.json:3:31: task: the script is written for task \"sort-parts\""),
+              std::string::npos)
+        << r.err;
+}
+
+TEST(CliValidate, HandScriptsAreValidatedAgainstTheirScene) {
+    test::TempDir dir;
+    const std::string scripts = std::string(HANDSON_SOURCE_DIR) + "/resources/scripts/";
+    std::string all;
+    for (const auto& e : std::filesystem::directory_iterator(scripts))
+        all += " " + e.path().string();
+    CliRun r = cli("validate" + all, dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("workbench-place-all.json: ok: hand script for scene \"workbench\", "
+                         "task \"place-all\""),
+              std::string::npos)
+        << r.out;
+    const auto unknownTask = dir.file(
+        "s.json", {"{\"format\": \"handson-script\", \"version\": 1, \"scene\": \"workbench\",",
+                   " \"task\": \"juggle\", \"actions\": [{\"do\": \"wait\", \"seconds\": 1}]}"});
+    r = cli("validate " + unknownTask.string(), dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, unknownTask.string() +
+                         ":2:10: task: scene workbench has no task \"juggle\" (it has: "
+                         "place-all)\n");
+    const auto unknownPart = dir.file(
+        "p.json", {"{\"format\": \"handson-script\", \"version\": 1, \"scene\": \"workbench\",",
+                   " \"actions\": [{\"do\": \"reach\", \"part\": \"unicorn\"}]}"});
+    r = cli("validate " + unknownPart.string(), dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("reach: no part \"unicorn\""), std::string::npos) << r.err;
+}
+
+TEST(CliValidate, MeshPathsStayInsideTheScenesFolderAndMustBeMeshes) {
+    test::TempDir dir;
+    std::filesystem::create_directories(dir.path() / "scenes");
+    auto scene = [&](const std::string& name, const std::string& file) {
+        return dir.file("scenes/" + name,
+                        {"{\"format\": \"handson-scene\", \"version\": 1, \"name\": \"m\",",
+                         "\"parts\": [{\"id\": \"p\", \"mass\": 0.1, \"shape\": {\"type\": "
+                         "\"mesh\", \"file\": \"" +
+                             file + "\"}}]}"});
+    };
+    for (const std::string& path : {std::string("../../etc/passwd"), std::string("/etc/passwd"),
+                                    std::string("../outside.stl")}) {
+        SCOPED_TRACE(path);
+        dir.file("outside.stl", {"solid x", "endsolid x"});
+        const auto s = scene("escape.json", path);
+        const CliRun r = cli("validate " + s.string(), dir);
+        EXPECT_EQ(r.status, 1);
+        EXPECT_NE(r.err.find(s.string() + ":2:"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("parts[0].shape.file: the mesh file \"" + path +
+                             "\" lies outside the scene's folder"),
+                  std::string::npos)
+            << r.err;
+    }
+    // a link inside the folder that points outside is outside too
+    std::filesystem::create_symlink("/etc/passwd", dir.path() / "scenes" / "link.stl");
+    CliRun r = cli("validate " + scene("link.json", "link.stl").string(), dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("lies outside the scene's folder"), std::string::npos) << r.err;
+    // a text file named .stl inside the folder: refused where the part is defined
+    dir.file("scenes/text.stl", {"this is not a mesh, just text"});
+    const auto textScene = scene("text.json", "text.stl");
+    r = cli("validate " + textScene.string(), dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find(textScene.string() + ":2:11: parts[0]: cannot be built: "),
+              std::string::npos)
+        << r.err;
+    // a library folder named in HANDSON_MESH_PATH may hold meshes
+    r = cli("validate " + scene("lib.json", (dir.path() / "outside.stl").string()).string(), dir,
+            "HANDSON_MESH_PATH=" + dir.path().string());
+    EXPECT_EQ(r.err.find("lies outside"), std::string::npos) << r.err;
+}
+
+TEST(CliValidate, NumbersThatValidateMustAlsoRun) {
+    test::TempDir dir;
+    auto scene = [&](const std::string& name, const std::string& part) {
+        return dir.file(name,
+                        {"{\"format\": \"handson-scene\", \"version\": 1, \"name\": \"n\",",
+                         "\"fixtures\": [" + part + "],",
+                         R"("parts": [{"id": "a", "shape": {"type": "box"}, "mass": 0.1}],)",
+                         R"("targets": [{"id": "t", "pose": {}, "tolerance_mm": 5}],)",
+                         R"("tasks": [{"id": "x", "time_limit_s": 10, "steps": [)",
+                         R"({"id": "s", "instruction": "i", "part": "a", "target": "t"}]}]})"});
+    };
+    struct Case {
+        std::string part, expected;
+    };
+    for (const Case& c : std::vector<Case>{
+             {R"({"id": "w", "shape": {"type": "box", "width": 1e308}})",
+              "fixtures[0].shape.width: expected at most 10 m"},
+             {R"({"id": "w", "shape": {"type": "box"}, "pose": {"position": [1e308, 0, 0]}})",
+              "pose.position[0]: expected a number from -50 to 50 (m), got 1e+308"},
+             {R"({"id": "w", "shape": {"type": "box"}, "mass": 1e308})",
+              "mass: expected 0.0001 to 10000 kg, got 1e+308"},
+             // 20 m: a number the loader takes, but no surface sampling can cover it
+             {R"({"id": "w", "shape": {"type": "cylinder", "radius": 9.9, "height": 9.9}})",
+              "fixtures[0]: cannot be built: "}}) {
+        SCOPED_TRACE(c.part);
+        const auto s = scene("n.json", c.part);
+        const CliRun r = cli("validate " + s.string(), dir);
+        EXPECT_EQ(r.status, 1);
+        EXPECT_NE(r.err.find(s.string() + ":2:"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+        // and run says the same
+        const CliRun run = cli("run --scene " + s.string() + " --task x --input " +
+                                   (test::recordingsDir() / "wave.jsonl").string(),
+                               dir);
+        EXPECT_EQ(run.status, 1);
+        EXPECT_NE(run.err.find(c.expected), std::string::npos) << run.err;
+    }
+}
+
+TEST(CliRun, AnEmptyOrUntrimmedTraineeNameIsAnError) {
+    test::TempDir dir;
+    const std::string db = "--db sqlite:" + (dir.path() / "r.sqlite").string();
+    // (the shell that runs it is sh: printf makes the control characters)
+    for (const std::string& name :
+         {std::string("''"), std::string("' Ann'"), std::string("\"$(printf '\\t=1+1')\""),
+          std::string("\"$(printf 'Ann\\r')\"")}) {
+        SCOPED_TRACE(name);
+        const CliRun r = cli(
+            "run --scene workbench --task place-all --input reference " + db + " --trainee " + name,
+            dir);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find("--trainee: a trainee"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "r.sqlite")) << "nothing was saved";
 }
 
 TEST(CliRecords, ATrialIsSavedAndOnlyATrainerWithThePasswordExportsIt) {

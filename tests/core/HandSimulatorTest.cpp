@@ -140,16 +140,16 @@ TEST(HandSimulatorGaps, APauseIsNotSimulatedTheHandsRestartWhereTheyAre) {
     const long before = sim.stats().substeps;
     const long activations = sim.stats().activations[sideIndex(Side::Right)];
     // an hour later (the tracker was paused), somewhere else
-    HandFrame later = frameAt(frames.back().timestamp + 3600.0, Vec3(-0.2, 0.3, 0.0), 0.0, true,
-                              true);
+    HandFrame later =
+        frameAt(frames.back().timestamp + 3600.0, Vec3(-0.2, 0.3, 0.0), 0.0, true, true);
     EXPECT_EQ(sim.push(later), 0) << "nothing is walked through the pause";
     EXPECT_EQ(sim.stats().substeps, before);
     EXPECT_EQ(sim.stats().gaps, 1);
     EXPECT_EQ(sim.stats().activations[sideIndex(Side::Right)], activations + 1);
     EXPECT_TRUE(sim.hand(Side::Right).active);
-    EXPECT_LT((sim.hand(Side::Right).pose.bones[kPalmBone].position - later.right->palm.position)
-                  .norm(),
-              1e-9)
+    EXPECT_LT(
+        (sim.hand(Side::Right).pose.bones[kPalmBone].position - later.right->palm.position).norm(),
+        1e-9)
         << "the hand restarts where the frame puts it";
     // and goes on at its normal cadence
     HandFrame next = later;

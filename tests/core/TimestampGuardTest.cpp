@@ -57,7 +57,7 @@ TEST(TimestampGuard, OneFrameFarInTheFutureLosesThatFrameOnly) {
 
 TEST(TimestampGuard, AClockThatRestartsIsFollowedAfterAFewFramesAndTimeKeepsIncreasing) {
     TimestampGuard guard;
-    std::vector<double> times = stream(100, 5000.0);  // a service up for a while ...
+    std::vector<double> times = stream(100, 5000.0);         // a service up for a while ...
     const std::vector<double> restarted = stream(100, 0.0);  // ... restarts its clock
     times.insert(times.end(), restarted.begin(), restarted.end());
     std::vector<double> used;
@@ -71,7 +71,8 @@ TEST(TimestampGuard, AClockThatRestartsIsFollowedAfterAFewFramesAndTimeKeepsIncr
         ASSERT_GT(used[i], used[i - 1]) << "accepted times increase, frame " << i;
     // the new timeline continues after a marked pause, at the new clock's cadence
     EXPECT_GT(used[100] - used[99], guard.settings().maxFrameGap);
-    EXPECT_NEAR(used.back() - used[100], restarted.back() - restarted[static_cast<std::size_t>(reanchor)], 1e-9);
+    EXPECT_NEAR(used.back() - used[100],
+                restarted.back() - restarted[static_cast<std::size_t>(reanchor)], 1e-9);
 }
 
 TEST(TimestampGuard, AFileReadAheadKeepsARealPauseAtOnce) {

@@ -1,4 +1,5 @@
 #include <handson/devices/LeapRecording.h>
+#include <handson/devices/Recording.h>
 #include <handson/devices/Replay.h>
 
 #include <gtest/gtest.h>
@@ -120,6 +121,91 @@ TEST(LeapRecording, GarbageLinesAreCountedByReasonAndTheStreamGoesOn) {
     EXPECT_EQ(r.firstRejection, "line 3: non_finite_value (hand 12, field palmNormal)");
     EXPECT_TRUE(r.handsSeen[sideIndex(Side::Right)]);
     EXPECT_TRUE(sim.hand(Side::Right).active);
+}
+
+// A real recording's lines.
+std::vector<std::string> realLines(const std::string& name) {
+    std::ifstream in(test::recordingsDir() / name);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) {
+        if (!l.empty()) lines.push_back(l);
+    }
+    return lines;
+}
+
+TEST(LeapRecording, GarbageLinesBeforeTheFramesAreSkippedAndCountedNotAReasonToLoseThem) {
+    std::vector<std::string> lines = {
+        "garbage", "\x01\x02\xff binary", "{\"half\": ", R"({"version":6})", "[1,2,3]", "", "NaN",
+        "{}"};
+    const std::vector<std::string> real = realLines("confidence-74fps.jsonl");
+    lines.insert(lines.end(), real.begin(), real.end());
+    lines.push_back("a trailing line of text");
+    test::TempDir dir;
+    const auto path = dir.file("late.jsonl", lines);
+    LeapJsonlRecording recording(path.string());
+    HandSimulator sim;
+    const ReplayReport r = replay(recording, sim);
+    EXPECT_EQ(r.framesUsed + r.frameRejections[RejectReason::NoHands],
+              static_cast<long>(real.size()))
+        << "every real frame is read";
+    EXPECT_EQ(r.framesRead, static_cast<long>(lines.size()) - 1);  // the empty line is no item
+    EXPECT_EQ(r.framesRejected - r.frameRejections[RejectReason::NoHands], 8);
+    EXPECT_EQ(r.firstRejection.rfind("line 1: ", 0), 0u) << r.firstRejection;
+    ASSERT_FALSE(r.rejectedFrames.empty());
+    EXPECT_EQ(r.rejectedFrames.front().line, 1);
+    EXPECT_EQ(r.rejectedFrames.back().line, static_cast<long>(lines.size()));
+    // only a file without any frame is refused
+    const auto none = dir.file("none.jsonl", std::vector<std::string>(200, "{\"no\":1}"));
+    const std::string e = errorOf(none.string());
+    EXPECT_NE(e.find("none of its 200 lines is a frame"), std::string::npos) << e;
+}
+
+TEST(LeapRecording, ExtremeTimestampsLoseOnlyTheirFramesAndTheReplayFinishes) {
+    const std::vector<std::string> real = realLines("pinch-57fps.jsonl");
+    std::vector<std::string> lines = real;
+    auto at = [&](std::size_t i, double us) {
+        json j = json::parse(real[i]);
+        j["timestamp"] = us;
+        lines[i] = j.dump();
+    };
+    const double first = json::parse(real[0])["timestamp"].get<double>();
+    at(20, first + 3600e6);   // +1 h
+    at(40, first + 86400e6);  // +1 day
+    at(60, first + 3.15e13);  // +1 year
+    at(80, 9e18);             // beyond any clock
+    at(100, -9e18);
+    test::TempDir dir;
+    const auto path = dir.file("jumps.jsonl", lines);
+    LeapJsonlRecording recording(path.string());
+    HandSimulator sim;
+    const ReplayReport r = replay(recording, sim);
+    EXPECT_EQ(r.frameRejections[RejectReason::TimestampJump], 5);
+    EXPECT_EQ(r.framesRejected, 5);
+    EXPECT_EQ(r.framesUsed, static_cast<long>(real.size()) - 5);
+    EXPECT_EQ(r.gaps, 0);
+    // the substeps cover the recording's real length, nothing more
+    EXPECT_LT(r.substeps, static_cast<long>(r.durationSeconds * 240.0) + 2);
+    std::vector<long> where;
+    for (const RejectedFrame& f : r.rejectedFrames)
+        where.push_back(f.line);
+    EXPECT_EQ(where, (std::vector<long>{21, 41, 61, 81, 101}));
+}
+
+TEST(LeapRecording, AFirstFrameADayAheadCostsOnlyItself) {
+    std::vector<std::string> lines = realLines("pinch-57fps.jsonl");
+    json j = json::parse(lines[0]);
+    j["timestamp"] = j["timestamp"].get<double>() + 86400e6;
+    lines.insert(lines.begin(), j.dump());
+    test::TempDir dir;
+    const auto path = dir.file("first.jsonl", lines);
+    LeapJsonlRecording recording(path.string());
+    HandSimulator sim;
+    const ReplayReport r = replay(recording, sim);
+    // the first frame anchors the file's clock; the next frames, a day "earlier", re-anchor at
+    // once (read ahead): what is lost is the first frame's hand time, not the recording
+    EXPECT_GE(r.framesUsed, static_cast<long>(lines.size()) - 1);
+    EXPECT_EQ(r.gaps, 1);
+    EXPECT_LT(r.substeps, 240L * 10);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <QElapsedTimer>
 #include <QProcess>
 #include <nlohmann/json.hpp>
 
@@ -243,6 +244,90 @@ TEST(LeapServiceTracker, ReconnectsWhenTheServiceComesBackAndMissesNoFrameAfterI
     EXPECT_EQ(s.reconnects, 1);
     EXPECT_EQ(s.state, TrackerState::Streaming);
     expectSameFrames(tracker.takeFrames(), d.frames);
+}
+
+// A line of `d` with its timestamp replaced.
+std::string withTimestamp(const std::string& line, std::int64_t us) {
+    json j = json::parse(line);
+    j["timestamp"] = us;
+    return j.dump();
+}
+
+TEST(LeapServiceTracker, OneFrameADayAheadLosesThatFrameOnly) {
+    RecordingData d = load("pinch-57fps.jsonl");
+    const std::size_t bad = d.lines.size() / 2;
+    d.lines[bad] = withTimestamp(d.lines[bad], d.timestampsUs[bad] + 86400LL * 1000000LL);
+    test::LeapServer server;
+    LeapServiceTracker tracker(optionsFor(server));
+    tracker.start();
+    ASSERT_TRUE(test::spinUntil([&] { return server.hasClient(); }, 3000));
+    server.send(R"({"serviceVersion":"2.0.0+15368","version":6})");
+    streamAtRecordedRate(server, d, 0, d.lines.size());
+    ASSERT_TRUE(test::spinUntil(
+        [&] { return tracker.status().framesReceived == static_cast<long>(d.lines.size() - 1); },
+        3000));
+    test::spin(50);
+    const TrackerStatus s = tracker.status();
+    EXPECT_EQ(s.framesReceived, static_cast<long>(d.lines.size() - 1));
+    EXPECT_EQ(s.rejectedByReason.at("timestamp_jump"), 1);
+    EXPECT_EQ(s.rejectedByReason.count("out_of_order"), 0u) << "the stream is not dead after it";
+    std::vector<HandFrame> want = d.frames;
+    want.erase(want.begin() + static_cast<std::ptrdiff_t>(bad));
+    expectSameFrames(tracker.takeFrames(), want);
+}
+
+TEST(LeapServiceTracker, AServiceThatRestartsItsClockLeavesTheOutageVisible) {
+    const RecordingData d = load("pinch-57fps.jsonl");
+    const std::size_t half = d.lines.size() / 2;
+    test::LeapServer server;
+    const quint16 port = server.port();
+    LeapServiceTracker tracker(optionsFor(server));
+    tracker.start();
+    ASSERT_TRUE(test::spinUntil([&] { return server.hasClient(); }, 3000));
+    streamAtRecordedRate(server, d, 0, half);
+    ASSERT_TRUE(test::spinUntil(
+        [&] { return tracker.status().framesReceived == static_cast<long>(half); }, 3000));
+    server.close();
+    QElapsedTimer outage;
+    outage.start();
+    test::spin(700);
+    ASSERT_TRUE(server.listen(port));
+    ASSERT_TRUE(test::spinUntil([&] { return tracker.status().reconnects == 1; }, 3000));
+    // the restarted service counts from a small number again
+    RecordingData again = d;
+    for (std::size_t i = half; i < again.lines.size(); ++i) {
+        again.timestampsUs[i] = 1000 + (d.timestampsUs[i] - d.timestampsUs[half]);
+        again.lines[i] = withTimestamp(d.lines[i], again.timestampsUs[i]);
+    }
+    streamAtRecordedRate(server, again, half, again.lines.size());
+    ASSERT_TRUE(test::spinUntil(
+        [&] { return tracker.status().framesReceived == static_cast<long>(d.lines.size()); },
+        3000));
+    const double outageSeconds = static_cast<double>(outage.elapsed()) * 1e-3;
+    const std::vector<HandFrame> got = tracker.takeFrames();
+    ASSERT_EQ(got.size(), d.lines.size());
+    const double step = got[half].timestamp - got[half - 1].timestamp;
+    EXPECT_GT(step, 0.6) << "the outage shows in the times, not hidden as +1 ms";
+    EXPECT_LT(step, outageSeconds + 0.5);
+    for (std::size_t i = 1; i < got.size(); ++i)
+        ASSERT_GT(got[i].timestamp, got[i - 1].timestamp) << i;
+}
+
+TEST(LeapServiceTracker, AHostileGreetingIsShownEscapedAndShort) {
+    test::LeapServer server;
+    LeapServiceTracker tracker(optionsFor(server));
+    tracker.start();
+    ASSERT_TRUE(test::spinUntil([&] { return server.hasClient(); }, 3000));
+    // a terminal escape that clears the screen and turns the text red, then a flood
+    json greeting{{"version", 6},
+                  {"serviceVersion", "\x1b[2J\x1b[31mEVIL\a" + std::string(5000, 'A')}};
+    server.send(greeting.dump());
+    ASSERT_TRUE(test::spinUntil([&] { return !tracker.status().device.empty(); }, 3000));
+    const std::string device = tracker.status().device;
+    EXPECT_EQ(device.find('\x1b'), std::string::npos) << device;
+    EXPECT_EQ(device.find('\a'), std::string::npos) << device;
+    EXPECT_NE(device.find("\\x1B[2J"), std::string::npos) << device;
+    EXPECT_LT(device.size(), 120u);
 }
 
 TEST(LeapServiceTracker, NoServiceIsAStateWithItsReasonNotACrash) {
