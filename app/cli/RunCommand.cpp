@@ -199,11 +199,15 @@ int runCommand(const std::vector<std::string>& args) {
             }
         }
         if (!trainee.empty() && stored.format.empty()) stored = records::storeFrames(trial);
+        // the records first: a database that cannot even be opened stops the run before the
+        // trainee's time is spent on a trial that could not be kept
+        std::unique_ptr<records::Records> db;
+        if (!trainee.empty())
+            db = records::Records::open(dbUrl.empty() ? records::defaultDatabaseUrl() : dbUrl);
         const std::string startedAt = records::utcNow();
         const TrialReport r = runTrial(scene, taskId, trial, method);
         std::string savedAs;
-        if (!trainee.empty()) {
-            auto db = records::Records::open(dbUrl.empty() ? records::defaultDatabaseUrl() : dbUrl);
+        if (db) {
             const records::Trainee who = db->ensureTrainee(trainee);
             const records::Session session = db->startSession(who.id, records::workstationName());
             records::TrialRecord record =

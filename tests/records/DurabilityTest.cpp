@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -94,6 +95,73 @@ TEST_P(Durability, AWriterKilledAtRandomMomentsLosesNoCommittedTrial) {
 INSTANTIATE_TEST_SUITE_P(Backends, Durability,
                          ::testing::Values(Backend::Sqlite, Backend::Postgres), test::backendName);
 
+// --- a full disk ----------------------------------------------------------------------------
+
+bool ownerOnly(const std::filesystem::path& p) {
+    using std::filesystem::perms;
+    const perms mode = std::filesystem::status(p).permissions();
+    return (mode & (perms::group_all | perms::others_all)) == perms::none;
+}
+
+TEST(FullDisk, ATrialThatCannotBeStoredSaysWhetherItWasQueuedOrLostAndWhy) {
+    // the writer's files may not grow past 512 KiB (as on a disk that is full): the database
+    // fills first, then each run queues one trial in the outbox, until that is full too
+    test::TempDir dir;
+    const auto db = dir.path() / "records.sqlite";
+    const auto outbox = dir.path() / "outbox.sqlite";
+    const auto log = dir.path() / "committed.log";
+    const auto err = dir.path() / "err.txt";
+    std::vector<std::string> messages;
+    for (int run = 0; run < 40; ++run) {
+        const std::string command = "bash -c \"trap '' XFSZ; ulimit -f 512; exec " +
+                                    std::string(RECORDS_WRITER) + " sqlite:" + db.string() + " " +
+                                    outbox.string() + " " + log.string() + " 'Full Disk'\" 2>" +
+                                    err.string();
+        const int status = std::system(command.c_str());
+        ASSERT_TRUE(WIFEXITED(status)) << command;
+        std::string text;
+        for (const std::string& l : lines(err))
+            text += l + "\n";
+        messages.push_back(text);
+        if (text.find("is lost") != std::string::npos) break;
+        ASSERT_EQ(WEXITSTATUS(status), 4) << text;
+    }
+    ASSERT_GE(messages.size(), 2u);
+    // queued: where, and why the database would not take it
+    EXPECT_NE(messages.front().find("records_writer: queued: queued in the outbox " +
+                                    outbox.string() + ", to be sent on the next save or start: "),
+              std::string::npos)
+        << messages.front();
+    EXPECT_NE(messages.front().find("records database sqlite:" + db.string()), std::string::npos)
+        << messages.front();
+    // lost: said so, with both reasons
+    const std::string& last = messages.back();
+    EXPECT_NE(last.find("is lost: it could not be stored (records database sqlite:" + db.string()),
+              std::string::npos)
+        << last;
+    EXPECT_NE(last.find(") nor queued in the outbox " + outbox.string() + " ("), std::string::npos)
+        << last;
+    // nothing whose commit returned is lost, and the queued trials wait in the outbox
+    auto records = records::Records::open("sqlite:" + db.string(), [&] {
+        records::OpenOptions o;
+        o.outboxPath = (dir.path() / "other-outbox.sqlite").string();
+        return o;
+    }());
+    std::set<std::string> stored;
+    for (const auto& row : rawQuery("sqlite:" + db.string(), "SELECT id FROM trials"))
+        stored.insert(row[0]);
+    for (const std::string& id : lines(log))
+        EXPECT_TRUE(stored.count(id)) << id;
+    // every queued trial is in the outbox, or was sent from it by a later run
+    const std::size_t waiting = std::stoul(
+        rawQuery("sqlite:" + outbox.string(), "SELECT COUNT(*) FROM outbox").at(0).at(0));
+    EXPECT_GE(waiting, 1u);
+    EXPECT_EQ(stored.size() + waiting, lines(log).size() + messages.size() - 1);
+    // personal data: readable by the owner only
+    EXPECT_TRUE(ownerOnly(db));
+    EXPECT_TRUE(ownerOnly(outbox));
+}
+
 // --- a server that goes away -----------------------------------------------------------------
 
 TEST(ServerOutage, EveryTrialOfARunArrivesExactlyOnceWhenTheServerComesBack) {
@@ -123,6 +191,7 @@ TEST(ServerOutage, EveryTrialOfARunArrivesExactlyOnceWhenTheServerComesBack) {
     for (int i = 5; i < 12; ++i)
         EXPECT_EQ(save(i), records::SaveResult::Where::Queued);
     EXPECT_EQ(db->outboxSize(), 7);
+    EXPECT_TRUE(ownerOnly(dir.path() / "outbox.sqlite")) << "personal data: the owner only";
     EXPECT_THROW(db->trials(db->asTrainee(trainee.id)), records::DatabaseError);
 
     // the outbox survives the program: a new process finds it

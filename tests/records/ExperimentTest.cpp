@@ -3,6 +3,7 @@
 // charts, and a stored trial replayed from its stored input to the same result.
 
 #include <gtest/gtest.h>
+#include <handson/records/Export.h>
 #include <handson/records/Records.h>
 #include <handson/records/TrialData.h>
 #include <handson/scenes/Resources.h>
@@ -10,12 +11,15 @@
 
 #include <QColor>
 #include <QImage>
+#include <QUrl>
 
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <numeric>
@@ -138,6 +142,32 @@ TEST_P(Experiment, TheReportSaysWhatTheDatabaseHolds) {
     EXPECT_NE(html.find("seed 7"), std::string::npos);
     EXPECT_NE(html.find("come only from real trainees"), std::string::npos);
     EXPECT_EQ(html.find(test::PostgresServer::kPassword), std::string::npos);
+
+    // the secret, raw or as the URL encodes it, is in no file and no stream
+    const std::string encoded =
+        QUrl::toPercentEncoding(test::PostgresServer::kPassword).toStdString();
+    std::vector<std::pair<std::string, std::string>> outputs = {
+        {"stdout", out}, {"stderr", slurp(dir().path() / "err.txt")}};
+    for (const auto& e : std::filesystem::recursive_directory_iterator(report)) {
+        if (e.is_regular_file()) outputs.emplace_back(e.path().string(), slurp(e.path()));
+    }
+    EXPECT_GT(outputs.size(), 8u);
+    for (const auto& [what, text] : outputs) {
+        EXPECT_EQ(text.find(test::PostgresServer::kPassword), std::string::npos) << what;
+        EXPECT_EQ(text.find(encoded), std::string::npos) << what;
+    }
+    if (postgres()) {
+        EXPECT_NE(summary.at("command").get<std::string>().find(":***@"), std::string::npos)
+            << summary.at("command");
+    }
+    // every trial of the report names its trainee
+    const auto trialRows = records::parseCsv(slurp(report / "trials.csv"));
+    ASSERT_EQ(trialRows.size(), 9u);
+    const auto nameColumn = static_cast<std::size_t>(
+        std::find(trialRows[0].begin(), trialRows[0].end(), "trainee_name") - trialRows[0].begin());
+    ASSERT_LT(nameColumn, trialRows[0].size());
+    for (std::size_t i = 1; i < trialRows.size(); ++i)
+        EXPECT_FALSE(trialRows[i][nameColumn].empty()) << "row " << i;
 
     // the charts: real images with the methods' colours in them
     for (const char* chart :

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "../support/Files.h"
@@ -41,12 +42,14 @@ std::vector<std::map<std::string, std::string>> csvRows(const std::filesystem::p
 }
 
 const std::vector<std::string>& trickyNames() {
+    // (names with line breaks or tabs are refused: see Records.TraineeNames...; the comments
+    // below carry them)
     static const std::vector<std::string> names = {
         "O'Brien, \"Bob\"",
-        "line one\nline two\r\nline three",
+        "line one, \"line\" two",
         "Robert'); DROP TABLE trainees;--",
         "张伟（王）· 测试",
-        "semi;colon % _ \\ back\\slash \t tab",
+        "semi;colon % _ \\ back\\slash  two spaces",
     };
     return names;
 }
@@ -61,7 +64,8 @@ TEST_P(Export, TrickyTextIsStoredAndExportedUnchangedAndTheCsvParsesBack) {
         const auto t = db->ensureTrainee(name);
         EXPECT_EQ(t.name, name);
         auto trial = sampleTrial(t.id, 0);
-        const std::string comment = " edge space, " + name + ", \"quoted\"\n' OR 1=1; -- 🔧 ";
+        const std::string comment =
+            " edge space, " + name + ", \"quoted\"\n' OR 1=1; -- 🔧 \r\nline three\t tab ";
         trial.questionnaire->comment = comment;
         trial.events[2].detail = name;
         db->saveTrial(trial);
@@ -165,6 +169,69 @@ INSTANTIATE_TEST_SUITE_P(Backends, Export, ::testing::Values(Backend::Sqlite, Ba
                          test::backendName);
 
 // --- what does not depend on the backend ------------------------------------------------
+
+TEST_P(Export, CellsThatASpreadsheetWouldRunAreNeutralisedInCsvAndExactInJson) {
+    auto db = open();
+    db->addTrainer("Ms Li", "trainer password");
+    const auto trainer = db->asTrainer("Ms Li", "trainer password");
+    const std::vector<std::string> formulas = {"=HYPERLINK(\"http://evil\",\"x\")", "+1+1", "-2+3",
+                                               "@SUM(A1)"};
+    for (const std::string& name : formulas) {
+        const auto t = db->ensureTrainee(name);
+        auto trial = sampleTrial(t.id, 0);
+        trial.questionnaire->comment = "\t=cmd|' /C calc'!A0";
+        trial.events[2].detail = "\r=1+1";
+        db->saveTrial(trial);
+    }
+    const auto csvDir = dir().path() / "csv";
+    records::exportRecords(*db, trainer, csvDir.string(), records::ExportFormat::Csv, false);
+    std::set<std::string> names;
+    for (const auto& row : csvRows(csvDir / "trials.csv")) {
+        names.insert(row.at("trainee_name"));
+        EXPECT_EQ(row.at("q_comment"), "'\t=cmd|' /C calc'!A0");
+        EXPECT_EQ(row.at("success"), "1");  // numbers are numbers
+    }
+    for (const std::string& name : formulas)
+        EXPECT_TRUE(names.count("'" + name)) << name;
+    for (const auto& row : csvRows(csvDir / "events.csv")) {
+        if (row.at("detail").find("=1+1") != std::string::npos) {
+            EXPECT_EQ(row.at("detail"), "'\r=1+1");
+        }
+    }
+    EXPECT_TRUE(nlohmann::json::parse(slurp(csvDir / "export.json"))
+                    .at("csv_formulas_neutralised")
+                    .get<bool>());
+    // raw on request, and JSON always exact
+    const auto rawDir = dir().path() / "raw";
+    records::exportRecords(*db, trainer, rawDir.string(), records::ExportFormat::Csv, false,
+                           records::CsvCells::Raw);
+    names.clear();
+    for (const auto& row : csvRows(rawDir / "trials.csv"))
+        names.insert(row.at("trainee_name"));
+    for (const std::string& name : formulas)
+        EXPECT_TRUE(names.count(name)) << name;
+    const auto jsonDir = dir().path() / "json";
+    records::exportRecords(*db, trainer, jsonDir.string(), records::ExportFormat::Json, false);
+    names.clear();
+    for (const auto& t : nlohmann::json::parse(slurp(jsonDir / "trials.json")))
+        names.insert(t.at("trainee_name").get<std::string>());
+    for (const std::string& name : formulas)
+        EXPECT_TRUE(names.count(name)) << name;
+}
+
+TEST(Csv, NegativeNumbersStayNumbersAndOnlyTextIsNeutralised) {
+    records::Table t;
+    t.name = "t";
+    t.columns = {"text", "number"};
+    t.rows.push_back({std::string("-5"), -5.0});
+    t.rows.push_back({std::string("safe"), 1LL});
+    const auto rows = records::parseCsv(records::toCsv(t));
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_EQ(rows[1], (std::vector<std::string>{"'-5", "-5.0"}));
+    EXPECT_EQ(rows[2], (std::vector<std::string>{"safe", "1"}));
+    EXPECT_EQ(records::parseCsv(records::toCsv(t, records::CsvCells::Raw))[1],
+              (std::vector<std::string>{"-5", "-5.0"}));
+}
 
 TEST(Summary, MeansStandardDeviationsAndRatesPerTaskAndMethod) {
     std::vector<records::TrialRecord> trials;

@@ -6,7 +6,9 @@
 #include <handson/records/Password.h>
 #include <handson/records/Records.h>
 
+#include <chrono>
 #include <set>
+#include <thread>
 
 #include "../support/RecordsBackends.h"
 #include "../support/SampleTrials.h"
@@ -134,14 +136,21 @@ TEST_P(Records, TrialNumbersCountPerTraineeTaskAndMethod) {
     EXPECT_EQ(db->nextTrialNumber(a.id, "workbench", "place-all", "ours"), 4);
 }
 
-TEST_P(Records, TraineeNamesAreUniqueTrimmedAndNeverEmpty) {
+TEST_P(Records, TraineeNamesAreUniqueStoredAsGivenAndNeverEmpty) {
     auto db = open();
-    const auto a = db->ensureTrainee("  Ada Lovelace ");
+    const auto a = db->ensureTrainee("Ada Lovelace");
     EXPECT_EQ(a.name, "Ada Lovelace");
     EXPECT_EQ(db->ensureTrainee("Ada Lovelace").id, a.id);
     EXPECT_NE(db->ensureTrainee("Ada").id, a.id);
-    EXPECT_THROW(db->ensureTrainee("   "), std::invalid_argument);
-    EXPECT_EQ(db->trainees().size(), 2u);
+    // refused, never trimmed into another name: empty, edge spaces, control characters
+    for (const std::string& bad :
+         {std::string(""), std::string("   "), std::string("  Ada"), std::string("Ada "),
+          std::string("\t=1+1"), std::string("Ada\nLovelace"), std::string("Ada\r")}) {
+        EXPECT_THROW(db->ensureTrainee(bad), std::invalid_argument) << bad;
+    }
+    // a name that looks like a formula is a name (exports neutralise it, see Export)
+    EXPECT_EQ(db->ensureTrainee("=Ada").name, "=Ada");
+    EXPECT_EQ(db->trainees().size(), 3u);
     EXPECT_EQ(db->traineeByName("Ada Lovelace")->id, a.id);
     EXPECT_FALSE(db->traineeByName("nobody"));
 }
@@ -229,6 +238,47 @@ TEST_P(Records, TrainerPasswordsAreSaltedHashedAndChecked) {
     EXPECT_THROW(db->asTrainer("Ms Li", password), AccessDenied);
     EXPECT_TRUE(db->asTrainer("Ms Li", "a new long password").isTrainer());
     EXPECT_THROW(db->setTrainerPassword(db->asTrainee("x"), "whatever long"), AccessDenied);
+}
+
+TEST_P(Records, AnUnknownTrainerCostsTheSameWorkAsAWrongPassword) {
+    auto db = open();
+    db->addTrainer("Ms Li", "correct horse battery");
+    auto work = [&](const std::string& name, const std::string& password) {
+        const long long before = records::passwordWork();
+        EXPECT_THROW(db->asTrainer(name, password), AccessDenied);
+        return records::passwordWork() - before;
+    };
+    (void)work("warm-up", "x");  // the stand-in hash is made once
+    const long long wrong = work("Ms Li", "wrong password");
+    const long long unknown = work("nobody", "wrong password");
+    EXPECT_EQ(wrong, 2000) << "one PBKDF2 check of the stored hash's iterations";
+    EXPECT_EQ(unknown, wrong) << "trainer names cannot be found by timing";
+}
+
+TEST_P(Records, RepeatedFailedSignInsMakeTheNextWaitAcrossProcesses) {
+    records::OpenOptions o = options();
+    o.signInBackoffSeconds = 0.4;
+    auto db = records::Records::open(url(), o);
+    db->addTrainer("Ms Li", "correct horse battery");
+    for (int i = 0; i < records::kFreeSignInFailures; ++i)
+        EXPECT_THROW(db->asTrainer("Ms Li", "guess " + std::to_string(i)), AccessDenied);
+    // the next try waits, even with the right password, and even from another "process"
+    auto other = records::Records::open(url(), o);
+    const long long before = records::passwordWork();
+    try {
+        other->asTrainer("Ms Li", "correct horse battery");
+        FAIL() << "no back-off";
+    } catch (const AccessDenied& e) {
+        EXPECT_NE(std::string(e.what()).find("failed trainer sign-ins in a row: try again in"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(records::passwordWork(), before) << "no password is checked while waiting";
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    EXPECT_TRUE(other->asTrainer("Ms Li", "correct horse battery").isTrainer());
+    // a success starts the count again
+    EXPECT_THROW(db->asTrainer("Ms Li", "wrong"), AccessDenied);
+    EXPECT_TRUE(db->asTrainer("Ms Li", "correct horse battery").isTrainer());
 }
 
 TEST_P(Records, ATrainerSeesEveryoneAndDeletesWholeTrials) {

@@ -1,5 +1,6 @@
 // A process that writes trials in a loop, for the crash test: after each trial whose commit
-// returned, its id goes to LOG (one line, fsync'd). Usage: records_writer URL OUTBOX LOG
+// returned, its id goes to LOG (one line, fsync'd). Usage: records_writer URL OUTBOX LOG [NAME]
+// (NAME: the trainee's, else one per process). It stops at the first trial that is not stored.
 
 #include <handson/records/Records.h>
 
@@ -15,15 +16,16 @@
 
 int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
-    if (argc != 4) {
-        std::fprintf(stderr, "usage: records_writer URL OUTBOX LOG\n");
+    if (argc != 4 && argc != 5) {
+        std::fprintf(stderr, "usage: records_writer URL OUTBOX LOG [NAME]\n");
         return 2;
     }
     try {
         handson::records::OpenOptions o;
         o.outboxPath = argv[2];
         auto db = handson::records::Records::open(argv[1], o);
-        const auto trainee = db->ensureTrainee("writer " + std::to_string(::getpid()));
+        const auto trainee =
+            db->ensureTrainee(argc == 5 ? argv[4] : "writer " + std::to_string(::getpid()));
         const int log = ::open(argv[3], O_WRONLY | O_APPEND | O_CREAT, 0644);
         if (log < 0) return 3;
         for (int i = 0;; ++i) {

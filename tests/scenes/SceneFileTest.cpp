@@ -161,6 +161,78 @@ TEST(SceneFile, EveryKindOfMistakeHasItsOwnMessageAndLocation) {
     EXPECT_GE(messages.size(), 12u);
 }
 
+TEST(SceneFile, AByteOrderMarkIsAcceptedAndBadUtf8IsLocated) {
+    const std::string s = kScene;
+    EXPECT_EQ(errorOf("\xEF\xBB\xBF" + s), "") << "editors write a BOM: it is accepted";
+    EXPECT_EQ(parseScene("\xEF\xBB\xBF" + s, "scene.json").name, "test-bench");
+    struct Case {
+        const char* what;
+        std::string text, expected;
+    };
+    const std::vector<Case> cases = {
+        {"a BOM inside", replaced(s, "\"version\": 1", "\"version\": \xEF\xBB\xBF 1"),
+         "scene.json:3:14: a UTF-8 byte-order mark inside the document (only its very start may "
+         "have one)"},
+        {"a lone continuation byte", replaced(s, "\"Test bench\"", "\"Test \x80 bench\""),
+         "scene.json:5:18: invalid UTF-8 in a string (byte \\x80)"},
+        {"a character cut short", replaced(s, "\"Test bench\"", "\"Test \xC3 bench\""),
+         "scene.json:5:18: invalid UTF-8 in a string (a character cut short)"},
+        {"an overlong slash", replaced(s, "\"Test bench\"", "\"Test \xE0\x80\xAF bench\""),
+         "scene.json:5:18: invalid UTF-8 in a string (an overlong form or a surrogate)"},
+        {"an encoded surrogate", replaced(s, "\"Test bench\"", "\"Test \xED\xA0\x80 bench\""),
+         "scene.json:5:18: invalid UTF-8 in a string (an overlong form or a surrogate)"},
+        {"a lone surrogate escape", replaced(s, "\"Test bench\"", "\"Test \\uD800 bench\""),
+         "scene.json:5:24: a high surrogate \\u escape without its low half"},
+        {"a lone low surrogate escape", replaced(s, "\"Test bench\"", "\"Test \\uDC00\""),
+         "scene.json:5:24: a \\u escape of a lone low surrogate is not a character"},
+        {"a backslash at the very end", "{\"name\": \"abc\\",
+         "scene.json:1:15: the file ends inside a string, after a backslash"},
+        {"a raw byte where a value belongs", replaced(s, "\"version\": 1", "\"version\": \xFF"),
+         "scene.json:3:14: expected a value, found '\\xFF'"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.what);
+        EXPECT_EQ(errorOf(c.text), c.expected);
+    }
+    // good UTF-8 (Chinese, an emoji, an escaped pair) is kept as it is
+    const SceneDescription ok =
+        parseScene(replaced(s, "\"Test bench\"",
+                            "\"\xE8\xA3\x85\xE9\x85\x8D \xF0\x9F\x94\xA7 \\uD83D\\uDD27\""),
+                   "scene.json");
+    EXPECT_EQ(ok.title, "\xE8\xA3\x85\xE9\x85\x8D \xF0\x9F\x94\xA7 \xF0\x9F\x94\xA7");
+}
+
+TEST(SceneFile, MillionsOfKeysAreCheckedForDuplicatesInLinearTime) {
+    // 3.7 M keys in one object (about 50 MB): the duplicate at the very end is found, located.
+    // A quadratic check would take hours here; the test's time limit is what catches it.
+    constexpr int kKeys = 3'700'000;
+    std::string text =
+        "{\"format\": \"handson-scene\", \"version\": 1, \"name\": \"big\",\n"
+        "\"description\": \"x\", \"junk\": {";
+    text.reserve(52'000'000);
+    for (int i = 0; i < kKeys; ++i) {
+        text += "\"k";
+        text += std::to_string(i);
+        text += "\": 1,";
+    }
+    text += "\n\"k17\": 2}}";
+    EXPECT_GT(text.size(), 45'000'000u);
+    EXPECT_EQ(errorOf(text), "scene.json:3:1: k17: the key appears twice in this object");
+}
+
+TEST(SceneFile, TooManyPartsForThePhysicsAreRefusedWhereTheyAreListed) {
+    std::string text =
+        "{\"format\": \"handson-scene\", \"version\": 1, \"name\": \"crowd\",\n\"parts\": [";
+    for (int i = 0; i < 16400; ++i) {
+        text += std::string(i ? "," : "") + "{\"id\": \"p" + std::to_string(i) +
+                "\", \"shape\": {\"type\": \"box\"}, \"mass\": 0.1}";
+    }
+    text += "]}";
+    EXPECT_EQ(errorOf(text),
+              "scene.json:2:10: parts: a scene holds at most 10000 parts and "
+              "fixtures together; this one has 16400");
+}
+
 TEST(SceneFile, FilesThatCannotBeReadSaySo) {
     test::TempDir dir;
     const std::string missing = (dir.path() / "none.json").string();

@@ -531,7 +531,14 @@ SaveResult Records::saveTrial(TrialRecord t) {
     SaveResult result;
     result.trialId = t.id;
     if (impl_->ensureConnected(false)) {
-        if (impl_->outboxExists()) flushOutbox();
+        if (impl_->outboxExists()) {
+            // what waits goes first; if that fails (the outbox unreadable), this trial is
+            // still saved or queued below
+            try {
+                flushOutbox();
+            } catch (const DatabaseError&) {
+            }
+        }
         for (int attempt = 0; attempt < 2; ++attempt) {
             try {
                 TrialRecord copy = t;
@@ -587,20 +594,27 @@ int Records::flushOutbox() {
             pending.emplace_back(s(r.value(0)), s(r.value(1)));
     }
     int sent = 0;
+    // the count of attempts is bookkeeping: when even that cannot be written (a full disk),
+    // the entry simply stays as it was
+    const auto note = [&](const std::string& id, const std::string& why) {
+        try {
+            b.exec("UPDATE outbox SET attempts = attempts + 1, last_error = ? WHERE trial_id = ?",
+                   {q(why), q(id)});
+        } catch (const DatabaseError&) {
+        }
+    };
     for (const auto& [id, payload] : pending) {
         Queued item;
         try {
             item = fromJson(nlohmann::json::parse(payload));
         } catch (const std::exception& e) {
-            b.exec("UPDATE outbox SET attempts = attempts + 1, last_error = ? WHERE trial_id = ?",
-                   {q(std::string("unreadable entry: ") + e.what()), q(id)});
+            note(id, std::string("unreadable entry: ") + e.what());
             continue;
         }
         try {
             impl_->writeTrial(item.trial, item.traineeName, item.session);
         } catch (const DatabaseError& e) {
-            b.exec("UPDATE outbox SET attempts = attempts + 1, last_error = ? WHERE trial_id = ?",
-                   {q(e.what()), q(id)});
+            note(id, e.what());
             if (!impl_->sqlite() && !impl_->probe()) break;  // gone again: later
             continue;
         }

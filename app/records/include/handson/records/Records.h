@@ -138,7 +138,7 @@ struct OpenOptions {
 };
 
 /// Failed trainer sign-ins in a row that cost no waiting.
-constexpr int kFreeSignInFailures = 3;
+constexpr int kFreeSignInFailures = 5;
 
 /// Why `name` cannot be a trainee's name, or nothing. Names are stored exactly as given: an
 /// empty name, one with a control character (a tab or line break) or with a space at either
