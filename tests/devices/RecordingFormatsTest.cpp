@@ -4,6 +4,7 @@
 #include <handson/devices/DemoMotion.h>
 #include <handson/devices/LeapPlayback.h>
 #include <handson/devices/LzString.h>
+#include <handson/devices/PlaybackTracker.h>
 #include <handson/devices/Recording.h>
 
 #include <gtest/gtest.h>
@@ -198,6 +199,42 @@ TEST(Recording, AFileThatCannotBeCreatedIsAClearError) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent-folder/take.jsonl: cannot create"),
                   std::string::npos);
     }
+}
+
+TEST(RecordingTimeline, JumpsInAHandsOnRecordingAreSkippedAndARestartedClockIsFollowed) {
+    test::TempDir dir;
+    std::vector<HandFrame> frames = demoMotion();
+    ASSERT_GT(frames.size(), 300u);
+    const std::size_t n = frames.size();
+    frames[50].timestamp += 86400.0;  // a day ahead
+    frames[80].timestamp = 9e12;      // beyond any clock
+    frames[81].timestamp = -9e12;
+    // and a second take appended whose clock starts at 0 again
+    std::vector<HandFrame> second = demoMotion();
+    second.resize(100);
+    frames.insert(frames.end(), second.begin(), second.end());
+    const auto path = (dir.path() / "jumps.jsonl").string();
+    {
+        RecordingWriter writer(path, testHeader());
+        for (const HandFrame& f : frames)
+            writer.write(f);
+        writer.close();
+    }
+    auto source = openRecording(path);
+    long skipped = -1;
+    const std::vector<HandFrame> back = readAllFrames(*source, &skipped);
+    EXPECT_EQ(skipped, 3);
+    ASSERT_EQ(back.size(), n - 3 + 100);
+    for (std::size_t i = 1; i < back.size(); ++i)
+        ASSERT_GT(back[i].timestamp, back[i - 1].timestamp) << "frame " << i;
+    // the second take follows after a marked pause, at its own cadence
+    const double pause = back[n - 3].timestamp - back[n - 4].timestamp;
+    EXPECT_GT(pause, TimestampSettings{}.maxFrameGap);
+    EXPECT_NEAR(back.back().timestamp - back[n - 3].timestamp,
+                second.back().timestamp - second.front().timestamp, 1e-9);
+    // and playback of it finishes
+    auto playback = PlaybackTracker::open(path);
+    EXPECT_NEAR(playback->duration(), back.back().timestamp - back.front().timestamp, 1e-9);
 }
 
 }  // namespace
