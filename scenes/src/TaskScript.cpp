@@ -460,6 +460,28 @@ CompiledScript syntheticTrainee(const CompiledScript& reference, unsigned seed) 
     return out;
 }
 
+namespace {
+
+// The wand held in the hand of `frame`: its tip a fixed point under the palm (where a pinch of
+// a few centimetres would be), pointing where the fingers point, its trigger pulled while the
+// script holds a part. `key` is the script's key at or before the frame (advanced here).
+ControllerFrame wandAt(const CompiledScript& script, std::size_t& key, const Vec3& wandTip,
+                       const HandFrame& frame) {
+    while (key + 1 < script.keys.size() && script.keys[key + 1].time <= frame.timestamp)
+        ++key;
+    ControllerFrame c;
+    if (const auto& hand = frame.hand(script.side)) {
+        ControllerState s;
+        s.pose.position = hand->palm.position + hand->palm.rotation * wandTip;
+        s.pose.rotation = hand->palm.rotation * Quat(Eigen::AngleAxisd(kPi, Vec3::UnitY()));
+        s.trigger = script.keys[key].holding ? 1.0 : 0.0;
+        c.controllers[static_cast<std::size_t>(sideIndex(script.side))] = s;
+    }
+    return c;
+}
+
+}  // namespace
+
 ScriptFrameStream::ScriptFrameStream(const CompiledScript& script, double endTime,
                                      const HandDimensions& dims)
     : script_(script), hand_(script.side, dims) {
@@ -512,19 +534,7 @@ bool ScriptFrameStream::next(HandFrame& f, ControllerFrame& wands) {
 }
 
 ControllerFrame ScriptFrameStream::wandsFor(const HandFrame& f) {
-    while (key_ + 1 < script_.keys.size() && script_.keys[key_ + 1].time <= f.timestamp)
-        ++key_;
-    ControllerFrame c;
-    if (const auto& hand = f.hand(script_.side)) {
-        ControllerState s;
-        // the wand held in the hand: its tip a fixed point under the palm (where a pinch of
-        // a few centimetres would be), pointing where the fingers point
-        s.pose.position = hand->palm.position + hand->palm.rotation * wandTip_;
-        s.pose.rotation = hand->palm.rotation * Quat(Eigen::AngleAxisd(kPi, Vec3::UnitY()));
-        s.trigger = script_.keys[key_].holding ? 1.0 : 0.0;
-        c.controllers[static_cast<std::size_t>(sideIndex(script_.side))] = s;
-    }
-    return c;
+    return wandAt(script_, key_, wandTip_, f);
 }
 
 std::vector<HandFrame> scriptMotionFrames(const CompiledScript& script,
@@ -544,22 +554,9 @@ std::vector<ControllerFrame> scriptControllerFrames(const CompiledScript& script
     std::vector<ControllerFrame> out;
     out.reserve(frames.size());
     const Vec3 wandTip = pinchGripFor(HandDimensions::defaultAdult(), script.side, 0.04).centre;
-    std::size_t k = 0;
-    for (const HandFrame& f : frames) {
-        while (k + 1 < script.keys.size() && script.keys[k + 1].time <= f.timestamp)
-            ++k;
-        ControllerFrame c;
-        if (const auto& hand = f.hand(script.side)) {
-            ControllerState s;
-            // the wand held in the hand: its tip a fixed point under the palm (where a pinch of
-            // a few centimetres would be), pointing where the fingers point
-            s.pose.position = hand->palm.position + hand->palm.rotation * wandTip;
-            s.pose.rotation = hand->palm.rotation * Quat(Eigen::AngleAxisd(kPi, Vec3::UnitY()));
-            s.trigger = script.keys[k].holding ? 1.0 : 0.0;
-            c.controllers[static_cast<std::size_t>(sideIndex(script.side))] = s;
-        }
-        out.push_back(c);
-    }
+    std::size_t key = 0;
+    for (const HandFrame& f : frames)
+        out.push_back(wandAt(script, key, wandTip, f));
     return out;
 }
 
