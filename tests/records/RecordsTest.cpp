@@ -2,6 +2,7 @@
 // behaviour. (Crashes, outages and the export: their own suites.)
 
 #include <gtest/gtest.h>
+#include <handson/records/Database.h>
 #include <handson/records/Export.h>
 #include <handson/records/Password.h>
 #include <handson/records/Records.h>
@@ -398,6 +399,26 @@ TEST(Password, HashesAreSaltedAndVerifyOnlyTheirPassword) {
     EXPECT_FALSE(records::verifyPassword("open sesame", "open sesame"));
     EXPECT_FALSE(records::verifyPassword("open sesame", "pbkdf2-sha256$x$y$z"));
     EXPECT_EQ(a.find("open sesame"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace handson
+
+namespace handson {
+namespace {
+
+TEST(RedactSecrets, EveryPasswordInACommandLineIsReplaced) {
+    using records::redactSecrets;
+    EXPECT_EQ(redactSecrets("experiment --db 'postgresql://alice:pg%40s3cr3t@127.0.0.1:5432/db'"),
+              "experiment --db 'postgresql://alice:***@127.0.0.1:5432/db'");
+    EXPECT_EQ(redactSecrets("postgres://u:p@ss@h/db"), "postgres://u:***@h/db")
+        << "a raw '@' in the password";
+    EXPECT_EQ(redactSecrets("postgresql://u@h/db?Password=abc&x=1"),
+              "postgresql://u@h/db?Password=***&x=1");
+    EXPECT_EQ(redactSecrets("https://key:secret@lrs.example/xAPI/ and http://a:b@c"),
+              "https://key:***@lrs.example/xAPI/ and http://a:***@c");
+    EXPECT_EQ(redactSecrets("postgresql://u@h:5432/db"), "postgresql://u@h:5432/db");
+    EXPECT_EQ(redactSecrets("no url, no secret"), "no url, no secret");
 }
 
 }  // namespace

@@ -7,8 +7,9 @@
 #include <QUrl>
 #include <QUrlQuery>
 
+#include <cctype>
 #include <cstdlib>
-#include <regex>
+#include <cstring>
 
 namespace handson::records {
 
@@ -25,14 +26,42 @@ std::string DatabaseUrl::redacted() const {
 }
 
 std::string redactSecrets(const std::string& text) {
+    const auto stop = [](char c) {
+        return c == '/' || c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\'' || c == '"';
+    };
+    std::string out = text;
     // SCHEME://USER:PASSWORD@ -> SCHEME://USER:***@ (up to the last '@' before the path: a
     // password may hold a raw '@')
-    static const std::regex userinfo(R"(([A-Za-z][A-Za-z0-9+.\-]*://[^/\s:@]*):[^\s/]*@)");
-    // password=... in a query or a key=value list
-    static const std::regex option(R"(((?:password|passwd|pwd|secret)=)[^&;\s']*)",
-                                   std::regex::icase);
-    std::string out = std::regex_replace(text, userinfo, "$1:***@");
-    return std::regex_replace(out, option, "$1***");
+    for (std::size_t at = out.find("://"); at != std::string::npos; at = out.find("://", at + 3)) {
+        const std::size_t begin = at + 3;
+        std::size_t end = begin;
+        while (end < out.size() && !stop(out[end]))
+            ++end;
+        const std::size_t atSign = out.rfind('@', end == 0 ? 0 : end - 1);
+        if (atSign == std::string::npos || atSign < begin) continue;
+        const std::size_t colon = out.find(':', begin);
+        if (colon == std::string::npos || colon > atSign) continue;
+        out.replace(colon + 1, atSign - colon - 1, "***");
+        at = colon;
+    }
+    // password=... (and its kin) in a query or a key=value list
+    std::string lower = out;
+    for (char& c : lower)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* key : {"password=", "passwd=", "pwd=", "secret="}) {
+        const std::size_t n = std::strlen(key);
+        for (std::size_t at = lower.find(key); at != std::string::npos;
+             at = lower.find(key, at + n)) {
+            if (at > 0 && std::isalnum(static_cast<unsigned char>(lower[at - 1]))) continue;
+            std::size_t end = at + n;
+            while (end < out.size() && out[end] != '&' && out[end] != ';' && !stop(out[end]) &&
+                   out[end] != '/')
+                ++end;
+            out.replace(at + n, end - at - n, "***");
+            lower.replace(at + n, end - at - n, "***");
+        }
+    }
+    return out;
 }
 
 DatabaseUrl parseDatabaseUrl(const std::string& text) {
