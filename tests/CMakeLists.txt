@@ -64,6 +64,39 @@ handson_add_test(simulation_tests
     core/SimulationTest.cpp
   LIBS handson::devices)
 
+# a real OpenXR runtime: Monado, built once from ../shared/openxr-runtime into the build tree
+# (about 70 s; its Debian packages come from scripts/setup-debian.sh), in-process, headless,
+# driven over its remote driver's socket by the tests
+set(HANDSON_OPENXR_RUNTIME_DIR "${PROJECT_SOURCE_DIR}/../shared/openxr-runtime"
+    CACHE PATH "Monado's source archive and build script (../shared/openxr-runtime)")
+set(HANDSON_MONADO_DIR "${CMAKE_BINARY_DIR}/monado")
+set(HANDSON_MONADO_MANIFEST "${HANDSON_MONADO_DIR}/openxr_monado-dev.json")
+if(EXISTS "${HANDSON_OPENXR_RUNTIME_DIR}/build-monado.sh")
+  file(GLOB HANDSON_MONADO_ARCHIVE "${HANDSON_OPENXR_RUNTIME_DIR}/monado-*.tar.gz")
+  add_custom_command(OUTPUT "${HANDSON_MONADO_MANIFEST}"
+    COMMAND sh "${HANDSON_OPENXR_RUNTIME_DIR}/build-monado.sh" "${HANDSON_MONADO_DIR}"
+    DEPENDS "${HANDSON_OPENXR_RUNTIME_DIR}/build-monado.sh" ${HANDSON_MONADO_ARCHIVE}
+    COMMENT "Building Monado, the OpenXR runtime the tests run against"
+    USES_TERMINAL VERBATIM)
+  add_custom_target(monado_runtime ALL DEPENDS "${HANDSON_MONADO_MANIFEST}")
+else()
+  message(WARNING "no ${HANDSON_OPENXR_RUNTIME_DIR}/build-monado.sh: the OpenXR runtime tests "
+                  "will fail saying so")
+  add_custom_target(monado_runtime)
+endif()
+add_executable(openxr_runtime_tests support/QtTestMain.cpp devices/OpenXrRuntimeTest.cpp)
+target_link_libraries(openxr_runtime_tests PRIVATE handson::scenes handson::devices Qt5::Core
+                      GTest::gtest)
+target_compile_definitions(openxr_runtime_tests PRIVATE
+  MONADO_MANIFEST="${HANDSON_MONADO_MANIFEST}" HANDSON_CLI="$<TARGET_FILE:handson-cli>")
+add_dependencies(openxr_runtime_tests handson-cli monado_runtime)
+handson_target_defaults(openxr_runtime_tests)
+# one process per test (each sets the runtime's environment), never two at once: each test
+# has a port of its own, but Monado's in-process runtime uses the machine's Vulkan software
+# device, and two of them at once only slow each other down
+gtest_discover_tests(openxr_runtime_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+
 # trackers that need a Qt event loop: one QCoreApplication for the process
 add_executable(tracker_tests
   support/QtTestMain.cpp

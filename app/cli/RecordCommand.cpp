@@ -237,6 +237,7 @@ int recordCommand(const std::vector<std::string>& args) {
                  seconds > 0.0 ? "" : " (Ctrl-C stops)");
 
     const auto start = std::chrono::steady_clock::now();
+    long withHands = 0;  // frames with at least one hand
     // piped keys: one tap at a time, 0.1 s each
     std::deque<DesktopKey> taps;
     bool tapping = false;
@@ -264,8 +265,10 @@ int recordCommand(const std::vector<std::string>& args) {
         }
         spinEvents(10);
         try {
-            for (const HandFrame& f : tracker->takeFrames())
+            for (const HandFrame& f : tracker->takeFrames()) {
                 writer->write(f);
+                if (f.handCount() > 0) ++withHands;
+            }
         } catch (const RecordingError& e) {
             std::fprintf(stderr, "handson-cli record: %s\n", e.what());
             return kExitInputError;
@@ -279,8 +282,10 @@ int recordCommand(const std::vector<std::string>& args) {
         }
         if (s.state == TrackerState::Error) break;
     }
-    for (const HandFrame& f : tracker->takeFrames())
+    for (const HandFrame& f : tracker->takeFrames()) {
         writer->write(f);
+        if (f.handCount() > 0) ++withHands;
+    }
     const TrackerStatus s = tracker->status();
     tracker->stop();
     writer->close();
@@ -293,6 +298,17 @@ int recordCommand(const std::vector<std::string>& args) {
         std::printf("\n");
     }
     if (s.reconnects > 0) std::printf("reconnected %d times\n", s.reconnects);
+    if (writer->framesWritten() > 0 && withHands == 0) {
+        // frames without any hand are no recording of hands: say why, keep nothing
+        std::remove(out.c_str());
+        std::fprintf(
+            stderr,
+            "handson-cli record: %ld frames but no hand in any of them, %s not written: "
+            "%s\n",
+            writer->framesWritten(), out.c_str(),
+            s.detail.empty() ? std::string(trackerStateName(s.state)).c_str() : s.detail.c_str());
+        return kExitInputError;
+    }
     if (writer->framesWritten() == 0) {
         std::remove(out.c_str());  // a header alone is no recording
         std::fprintf(

@@ -1,8 +1,16 @@
 #include <handson/core/OpenXrHand.h>
 #include <handson/devices/OpenXrTracker.h>
 
-#include <openxr/openxr.h>
+#include <time.h>
 
+#define XR_USE_TIMESPEC
+#include <openxr/openxr.h>
+#include <openxr/openxr_platform.h>
+
+#include <chrono>
+#include <thread>
+
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -84,6 +92,25 @@ struct OpenXrTracker::Session {
     bool running = false;
     std::string runtimeName;
     std::optional<XrTime> firstTime;
+    XrTime lastTime = 0;
+    bool frameCalls = true;  ///< xrBeginFrame/xrEndFrame (a headless session may refuse them)
+    PFN_xrConvertTimespecTimeToTimeKHR convertTime = nullptr;
+    std::string profiles;  ///< the interaction profiles the runtime took our bindings for
+    // the hands and wands of the last frame, and when they last changed (a tracking source that
+    // stopped leaves the runtime repeating its last state)
+    std::optional<HandFrame> previous;
+    ControllerFrame previousControllers;
+    std::chrono::steady_clock::time_point changedAt = std::chrono::steady_clock::now();
+    bool frozen = false;
+
+    /// The runtime's time now (0 without XR_KHR_convert_timespec_time).
+    XrTime now() const {
+        if (!convertTime) return 0;
+        timespec ts{};
+        ::clock_gettime(CLOCK_MONOTONIC, &ts);
+        XrTime t = 0;
+        return XR_SUCCEEDED(convertTime(instance, &ts, &t)) ? t : 0;
+    }
 
     ~Session() {
         for (XrSpace s : controllerSpaces)
@@ -107,6 +134,8 @@ struct OpenXrTracker::Session {
         handTracking = options.handTracking && has(extensions, XR_EXT_HAND_TRACKING_EXTENSION_NAME);
         if (headless) enable.push_back(XR_MND_HEADLESS_EXTENSION_NAME);
         if (handTracking) enable.push_back(XR_EXT_HAND_TRACKING_EXTENSION_NAME);
+        const bool timespec = has(extensions, XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME);
+        if (timespec) enable.push_back(XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME);
         if (!handTracking && !options.controllers) {
             return "the OpenXR runtime does not offer XR_EXT_hand_tracking, and controllers are "
                    "switched off";
@@ -126,6 +155,10 @@ struct OpenXrTracker::Session {
             return "cannot create an OpenXR instance: " + resultName(XR_NULL_HANDLE, r);
         XrInstanceProperties ip{XR_TYPE_INSTANCE_PROPERTIES};
         if (XR_SUCCEEDED(xrGetInstanceProperties(instance, &ip))) runtimeName = ip.runtimeName;
+        if (timespec) {
+            xrGetInstanceProcAddr(instance, "xrConvertTimespecTimeToTimeKHR",
+                                  reinterpret_cast<PFN_xrVoidFunction*>(&convertTime));
+        }
 
         XrSystemGetInfo sys{XR_TYPE_SYSTEM_GET_INFO};
         sys.formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY;
@@ -209,21 +242,38 @@ struct OpenXrTracker::Session {
             xrStringToPath(instance, p, &out);
             return out;
         };
-        const std::vector<XrActionSuggestedBinding> vive = {
-            {poseAction, path("/user/hand/left/input/grip/pose")},
-            {poseAction, path("/user/hand/right/input/grip/pose")},
-            {triggerAction, path("/user/hand/left/input/trigger/value")},
-            {triggerAction, path("/user/hand/right/input/trigger/value")},
-            {gripAction, path("/user/hand/left/input/squeeze/click")},
-            {gripAction, path("/user/hand/right/input/squeeze/click")},
+        // one set of bindings per controller the runtime may have: it takes those it knows
+        struct Profile {
+            const char* path;
+            const char* trigger;  ///< .../input/<trigger>
+            const char* squeeze;  ///< .../input/<squeeze>, or nullptr
         };
-        XrInteractionProfileSuggestedBinding sb{XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING};
-        sb.interactionProfile = path("/interaction_profiles/htc/vive_controller");
-        sb.countSuggestedBindings = static_cast<std::uint32_t>(vive.size());
-        sb.suggestedBindings = vive.data();
-        r = xrSuggestInteractionProfileBindings(instance, &sb);
-        if (XR_FAILED(r))
-            return "the runtime refused the Vive bindings: " + resultName(instance, r);
+        const Profile profilesOffered[] = {
+            {"/interaction_profiles/htc/vive_controller", "trigger/value", "squeeze/click"},
+            {"/interaction_profiles/valve/index_controller", "trigger/value", "squeeze/value"},
+            {"/interaction_profiles/oculus/touch_controller", "trigger/value", "squeeze/value"},
+            {"/interaction_profiles/khr/simple_controller", "select/click", nullptr},
+        };
+        for (const Profile& p : profilesOffered) {
+            std::vector<XrActionSuggestedBinding> bindings;
+            for (const char* hand : {"/user/hand/left/input/", "/user/hand/right/input/"}) {
+                const std::string h = hand;
+                bindings.push_back({poseAction, path((h + "grip/pose").c_str())});
+                bindings.push_back({triggerAction, path((h + p.trigger).c_str())});
+                if (p.squeeze) bindings.push_back({gripAction, path((h + p.squeeze).c_str())});
+            }
+            XrInteractionProfileSuggestedBinding sb{XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING};
+            sb.interactionProfile = path(p.path);
+            sb.countSuggestedBindings = static_cast<std::uint32_t>(bindings.size());
+            sb.suggestedBindings = bindings.data();
+            if (XR_SUCCEEDED(xrSuggestInteractionProfileBindings(instance, &sb))) {
+                profiles += (profiles.empty() ? "" : ", ") + std::string(p.path);
+            }
+        }
+        if (profiles.empty()) {
+            return "the OpenXR runtime " + runtimeName +
+                   " took none of the controller bindings (Vive, Index, Touch, simple)";
+        }
         XrSessionActionSetsAttachInfo attach{XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO};
         attach.countActionSets = 1;
         attach.actionSets = &actionSet;
@@ -268,7 +318,10 @@ void OpenXrTracker::start() {
         return;
     }
     setDevice("OpenXR " + session->runtimeName);
-    setState(TrackerState::Searching, "waiting for the OpenXR session to become ready");
+    setState(TrackerState::Searching,
+             "waiting for the OpenXR session to become ready" +
+                 (session->profiles.empty() ? std::string()
+                                            : "; controller bindings for " + session->profiles));
     session_ = std::move(session);
     stop_ = false;
     thread_ = std::thread([this] { run(); });
@@ -326,11 +379,33 @@ void OpenXrTracker::run() {
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
             continue;
         }
+        const auto tickStart = std::chrono::steady_clock::now();
         XrFrameState frameState{XR_TYPE_FRAME_STATE};
-        if (XR_FAILED(xrWaitFrame(s.session, nullptr, &frameState))) continue;
-        xrBeginFrame(s.session, nullptr);
-        const XrTime when = frameState.predictedDisplayTime;
-        if (!s.firstTime) s.firstTime = when;
+        const bool waited = XR_SUCCEEDED(xrWaitFrame(s.session, nullptr, &frameState));
+        bool began = false;
+        if (waited && s.frameCalls) {
+            // a headless session may refuse frames (Monado: XR_ERROR_CALL_ORDER_INVALID): no
+            // error, the frame calls are left out from then on
+            began = XR_SUCCEEDED(xrBeginFrame(s.session, nullptr));
+            if (!began) s.frameCalls = false;
+        }
+        // the predicted display time when it advances; else the runtime's time now
+        XrTime when = waited ? frameState.predictedDisplayTime : 0;
+        const bool paced = when > s.lastTime;
+        if (!paced) when = s.now();
+        if (when <= s.lastTime) {
+            if (began) endFrame(s, frameState.predictedDisplayTime);
+            if (!s.convertTime) {
+                setState(TrackerState::Error,
+                         "the OpenXR runtime " + s.runtimeName +
+                             " gives no usable time: its predicted display time is 0 and it "
+                             "offers no XR_KHR_convert_timespec_time");
+                return;
+            }
+            pace(tickStart, options_.rateHz);
+            continue;
+        }
+        s.lastTime = when;
         HandFrame frame;
         frame.timestamp = static_cast<double>(when - *s.firstTime) * 1e-9;
         for (std::size_t i = 0; i < 2 && s.handTracking && s.locateHandJoints; ++i) {
@@ -400,12 +475,82 @@ void OpenXrTracker::run() {
             std::lock_guard<std::mutex> lock(controllerMutex_);
             controllers_ = controllers;
         }
-        XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};
-        end.displayTime = when;
-        end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
-        xrEndFrame(s.session, &end);
+        if (began) endFrame(s, frameState.predictedDisplayTime);
         deliver(frame);
+        noteChanges(s, frame);
+        // never faster than the runtime paces, nor than rateHz when it does not pace
+        pace(tickStart, paced ? OpenXrOptions::kMaxRateHz : options_.rateHz);
     }
+}
+
+namespace {
+
+bool sameHands(const HandFrame& a, const HandFrame& b) {
+    for (Side side : kSides) {
+        const auto& x = a.hand(side);
+        const auto& y = b.hand(side);
+        if (x.has_value() != y.has_value()) return false;
+        if (!x) continue;
+        if (x->palm.position != y->palm.position || x->wrist != y->wrist) return false;
+        for (std::size_t f = 0; f < x->fingers.size(); ++f)
+            for (std::size_t j = 0; j < x->fingers[f].joints.size(); ++j)
+                if (x->fingers[f].joints[j] != y->fingers[f].joints[j]) return false;
+    }
+    return true;
+}
+
+bool sameControllers(const ControllerFrame& a, const ControllerFrame& b) {
+    for (std::size_t i = 0; i < 2; ++i) {
+        const auto& x = a.controllers[i];
+        const auto& y = b.controllers[i];
+        if (x.has_value() != y.has_value()) return false;
+        if (x && (x->pose.position != y->pose.position || x->trigger != y->trigger)) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+void OpenXrTracker::noteChanges(Session& s, const HandFrame& frame) {
+    // real tracking is never bit-still: hands and wands that repeat exactly for a second are a
+    // source that stopped (Monado's remote driver keeps its last state when its client goes)
+    const ControllerFrame wands = latestControllers();
+    const auto now = std::chrono::steady_clock::now();
+    const bool moved = !s.previous || !sameHands(*s.previous, frame) ||
+                       !sameControllers(s.previousControllers, wands);
+    s.previous = frame;
+    s.previousControllers = wands;
+    if (moved || frame.handCount() == 0) {
+        s.changedAt = now;
+        if (s.frozen) {
+            s.frozen = false;
+            setStale("");
+        }
+        return;
+    }
+    const double still = std::chrono::duration<double>(now - s.changedAt).count();
+    if (still >= kFrozenSeconds) {
+        s.frozen = true;
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "the OpenXR runtime has repeated the same hands for %.1f s: its tracking "
+                      "source seems to have stopped",
+                      still);
+        setStale(text);
+    }
+}
+
+void OpenXrTracker::endFrame(Session& s, std::int64_t displayTime) {
+    XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};
+    end.displayTime = displayTime;
+    end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
+    if (XR_FAILED(xrEndFrame(s.session, &end))) s.frameCalls = false;
+}
+
+void OpenXrTracker::pace(std::chrono::steady_clock::time_point since, double rateHz) {
+    const auto period = std::chrono::duration<double>(1.0 / std::max(1.0, rateHz));
+    std::this_thread::sleep_until(
+        since + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period));
 }
 
 }  // namespace handson

@@ -60,6 +60,11 @@ TrackerStatus TrackerBase::status() const {
         s.confidence = 0.0;
     }
     if (clock_() - lastFrameWall_ > 1.0) s.frameRate = 0.0;
+    if (!stale_.empty() && s.state == TrackerState::Streaming) {
+        s.state = TrackerState::HandsLost;
+        s.detail = stale_;
+        s.confidence = 0.0;
+    }
     return s;
 }
 
@@ -158,6 +163,11 @@ void TrackerBase::resetTimeline() {
     time_.reset();
     recentFrameTimes_.clear();
     hold_.reset();
+}
+
+void TrackerBase::setStale(const std::string& reason) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stale_ = reason;
 }
 
 void TrackerBase::expectTimeJump() {

@@ -7,10 +7,19 @@
 // tracker in the Error state with a message that names what is missing; nothing crashes.
 // The session runs headless (XR_MND_headless): runtimes that insist on a graphics binding are
 // reported as such (the GUI's OpenXR rendering is not part of this source).
+//
+// Frame timing: the predicted display time of xrWaitFrame when it advances; when it is 0 or
+// stands still (headless sessions), the current time through XR_KHR_convert_timespec_time, the
+// loop paced at OpenXrOptions::rateHz. A runtime that refuses xrBeginFrame in a headless
+// session is no error: the frame calls are left out from then on. The loop never spins.
+// Controllers: suggested bindings for the Vive wand, the Index controller, the Touch
+// controller and the simple controller; the runtime picks what it has.
 
 #include <handson/devices/Tracker.h>
 
 #include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <memory>
 #include <thread>
 
@@ -21,6 +30,11 @@ struct OpenXrOptions {
     double holdSeconds = 0.15;
     bool handTracking = true;  ///< locate hand joints (when the runtime offers it)
     bool controllers = true;   ///< read the controllers' pose, trigger and grip
+    /// Hz; the loop's pace when the runtime gives none (a headless session's xrWaitFrame may
+    /// return at once with a predicted time of 0); a runtime that paces is followed up to
+    /// kMaxRateHz
+    double rateHz = 90.0;
+    static constexpr double kMaxRateHz = 500.0;
 };
 
 class OpenXrTracker : public TrackerBase {
@@ -42,6 +56,11 @@ class OpenXrTracker : public TrackerBase {
   private:
     struct Session;
     void run();
+    static void endFrame(Session& s, std::int64_t displayTime);
+    void noteChanges(Session& s, const HandFrame& frame);
+    /// s; hands and wands repeated bit for bit this long: the source stopped (hands lost)
+    static constexpr double kFrozenSeconds = 1.0;
+    static void pace(std::chrono::steady_clock::time_point since, double rateHz);
     OpenXrOptions options_;
     std::unique_ptr<Session> session_;
     std::atomic<bool> stop_{false};

@@ -118,6 +118,9 @@ class TrackerBase : public Tracker {
     void resetTimeline();
     /// The next frame may lie any time ahead (a forward seek): it is taken as a pause.
     void expectTimeJump();
+    /// Frames arrive but carry nothing new (`reason`; "" when they move again): while set, a
+    /// streaming tracker reports HandsLost with that reason.
+    void setStale(const std::string& reason);
     double now() const { return clock_(); }
     /// Tracker time of the last accepted frame (0 before any).
     double lastFrameTime() const;
@@ -135,6 +138,7 @@ class TrackerBase : public Tracker {
     double lastFrameWall_ = 0.0;           ///< clock time of the latest accepted frame
     double lastHandWall_ = 0.0;            ///< clock time of the latest frame with a hand
     std::deque<double> recentFrameTimes_;  ///< tracker times of the last second's frames
+    std::string stale_;                    ///< see setStale()
 };
 
 }  // namespace handson
