@@ -22,6 +22,9 @@ packages=(
   fonts-wqy-microhei
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the OpenXR runtime the tests run against (Monado, built from ../shared/openxr-runtime into
+  # the build tree): its build, and Mesa's software Vulkan that its null compositor opens
+  libvulkan-dev glslang-tools libudev-dev libbsd-dev libcjson-dev zlib1g-dev mesa-vulkan-drivers
   # the formatting check that runs with the tests
   clang-format-14
 )

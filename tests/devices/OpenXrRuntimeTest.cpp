@@ -17,6 +17,7 @@
 #include <fstream>
 
 #include "../support/MonadoRuntime.h"
+#include "../support/TempDir.h"
 
 namespace handson {
 namespace {
@@ -171,7 +172,9 @@ TEST_F(OpenXrRuntime, TheTriggerBindsAndReleasesAPartWithTheControllerMethod) {
                  "steps": [{"id": "s", "instruction": "move it", "part": "box", "target": "spot"}]}]
     })",
                                               "xr.json");
-    OpenXrTracker tracker;
+    OpenXrOptions identity;
+    identity.mount = MountTransform::openXr();
+    OpenXrTracker tracker(identity);
     start(tracker);
     TrialRun run(scene, "move", InteractionMethod::Controller, "openxr");
     const PartId box = run.instance().part("box").simId;

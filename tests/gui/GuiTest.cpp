@@ -4,6 +4,8 @@
 #include <handson/display/Display.h>
 #include <handson/records/Records.h>
 #include <handson/scenes/Resources.h>
+#include <handson/scenes/SceneInstance.h>
+#include <handson/scenes/Trial.h>
 #include <handson/view/SceneView.h>
 
 #include <QVTKOpenGLNativeWidget.h>
@@ -22,8 +24,10 @@
 #include <QTimer>
 #include <QtTest/QtTest>
 
+#include <cmath>
 #include <fstream>
 
+#include "../support/MonadoRuntime.h"
 #include "Dialogs.h"
 #include "MainWindow.h"
 #include "TrialController.h"
@@ -66,6 +70,7 @@ class GuiTest : public QObject {
     void theLanguageSwitchesToChineseAndBack();
     void overlaysAndCamerasFollowTheMenu();
     void theProgramStartsShowsItsWindowAndFallsBackWithoutADisplay();
+    void theOpenXrInputShowsARealRuntimesHandsRateAndConfidence();
 
   private:
     void waitLoaded();
@@ -370,6 +375,48 @@ void GuiTest::theProgramStartsShowsItsWindowAndFallsBackWithoutADisplay() {
     QCOMPARE(headless.exitCode(), 0);
     QVERIFY(QString(headless.readAllStandardError()).contains("no display"));
     QVERIFY(QString(headless.readAllStandardOutput()).contains("frames read"));
+}
+
+void GuiTest::theOpenXrInputShowsARealRuntimesHandsRateAndConfidence() {
+    // Monado (in-process, headless), the test's hands arriving over its remote driver
+    handson::test::MonadoRuntime runtime;
+    QVERIFY2(runtime.available(), "Monado is not built (target monado_runtime)");
+    auto* inputs = child<QComboBox>(window_.get(), "inputBox");
+    choose(inputs, "openxr");
+    handson::test::MonadoRemote remote;
+    QVERIFY2(remote.connect(runtime.port()), "no remote driver listening");
+    auto* device = child<QLabel>(window_.get(), "device");
+    int i = 0;
+    auto sway = [&] {  // tracked hands never stand still
+        const float x = 0.02f * std::sin(0.2f * static_cast<float>(++i));
+        remote.set(true, {-0.2f + x, 1.3f, -0.5f}, 0.2f);
+        remote.set(false, {0.2f + x, 1.3f, -0.5f}, 0.2f);
+        remote.send();
+    };
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < 3000) {
+        sway();
+        QTest::qWait(16);
+    }
+    const auto status = window_->controller().trackerStatus();
+    QVERIFY(status.has_value());
+    QCOMPARE(status->state, handson::TrackerState::Streaming);
+    QVERIFY2(status->frameRate > 60.0 && status->frameRate < 100.0,
+             qPrintable(QString::number(status->frameRate)));
+    QVERIFY(status->confidence > 0.5);
+    const QString text = device->text();
+    QVERIFY2(text.contains("streaming") && text.contains("Hz") && text.contains("confidence"),
+             qPrintable(text));
+    // both hands are in the simulation
+    const handson::TrialRun* run = window_->controller().run();
+    QVERIFY(run != nullptr);
+    const handson::Simulation& sim = run->instance().simulation();
+    QVERIFY(sim.hands().hand(handson::Side::Left).active);
+    QVERIFY(sim.hands().hand(handson::Side::Right).active);
+    window_->grab().save(dir_.filePath("openxr.png"));
+    remote.close();
+    choose(inputs, "desktop");
 }
 
 int main(int argc, char** argv) {

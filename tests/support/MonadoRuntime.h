@@ -21,8 +21,6 @@
 #include <string>
 #include <thread>
 
-#include "TempDir.h"
-
 namespace handson::test {
 
 /// A loopback TCP port nothing listens on right now.
@@ -43,13 +41,17 @@ inline int freePort() {
 class MonadoRuntime {
   public:
     MonadoRuntime() {
+        // a config folder of this process's own (the runtime reads and writes its config there)
+        std::string pattern =
+            (std::filesystem::temp_directory_path() / "handson-monado-XXXXXX").string();
+        if (::mkdtemp(pattern.data())) dir_ = pattern;
         const std::filesystem::path manifest = MONADO_MANIFEST;
         available_ = std::filesystem::exists(manifest);
         newPort();
         ::setenv("XR_RUNTIME_JSON", manifest.c_str(), 1);
         ::setenv("XRT_COMPOSITOR_NULL", "1", 1);
         ::setenv("P_OVERRIDE_ACTIVE_CONFIG", "remote", 1);
-        ::setenv("XDG_CONFIG_HOME", dir_.path().c_str(), 1);
+        ::setenv("XDG_CONFIG_HOME", dir_.c_str(), 1);
         ::setenv("XRT_LOG", "warning", 1);
     }
     bool available() const { return available_; }
@@ -57,13 +59,20 @@ class MonadoRuntime {
     /// Another free port for the next runtime (a port just closed may wait in TIME_WAIT).
     void newPort() {
         port_ = freePort();
-        std::filesystem::create_directories(dir_.path() / "monado");
-        std::ofstream(dir_.path() / "monado" / "config_v0.json")
+        std::filesystem::create_directories(dir_ / "monado");
+        std::ofstream(dir_ / "monado" / "config_v0.json")
             << R"({"remote": {"version": 0, "port": )" << port_ << R"(, "view_count": 1}})";
     }
 
+    ~MonadoRuntime() {
+        std::error_code ec;
+        if (!dir_.empty()) std::filesystem::remove_all(dir_, ec);
+    }
+    MonadoRuntime(const MonadoRuntime&) = delete;
+    MonadoRuntime& operator=(const MonadoRuntime&) = delete;
+
   private:
-    TempDir dir_;
+    std::filesystem::path dir_;
     int port_ = 0;
     bool available_ = false;
 };
