@@ -381,6 +381,7 @@ void GuiTest::theOpenXrInputShowsARealRuntimesHandsRateAndConfidence() {
     // Monado (in-process, headless), the test's hands arriving over its remote driver
     handson::test::MonadoRuntime runtime;
     QVERIFY2(runtime.available(), "Monado is not built (target monado_runtime)");
+    choose(child<QComboBox>(window_.get(), "methodBox"), "ours");  // hands, not wands
     auto* inputs = child<QComboBox>(window_.get(), "inputBox");
     choose(inputs, "openxr");
     handson::test::MonadoRemote remote;
