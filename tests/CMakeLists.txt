@@ -124,6 +124,16 @@ handson_add_test(builtin_scenes_tests
   SOURCES scenes/BuiltInScenesTest.cpp
   LIBS handson::scenes)
 
+# pinned hashes of whole trials (the constants hold for the optimised build)
+handson_add_test(trial_hash_tests
+  SOURCES scenes/TrialHashTest.cpp
+  LIBS handson::scenes)
+if(HANDSON_SANITIZE)
+  target_compile_definitions(trial_hash_tests PRIVATE HANDSON_SANITIZED=1)
+else()
+  target_compile_definitions(trial_hash_tests PRIVATE HANDSON_SANITIZED=0)
+endif()
+
 # the records: every suite against a real SQLite file and a real PostgreSQL server that the
 # tests start themselves (tests/support/PostgresServer.h)
 function(handson_add_records_test name)

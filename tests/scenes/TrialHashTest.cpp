@@ -1,0 +1,159 @@
+// Pinned hashes of whole trials: every built-in task's reference script with each method, and a
+// real recording driving a scene. Per frame: every part's pose, grasp state and holders; at the
+// end, every event. A change of behaviour anywhere in the simulation shows here; one made on
+// purpose updates the constants in its own commit, saying why.
+//
+// The constants hold for the optimised build of this toolchain (the `default` and `ci`
+// presets); sanitizer builds, whose floating point is compiled differently, check only that two
+// runs agree.
+
+#include <handson/devices/Recording.h>
+#include <handson/scenes/Resources.h>
+#include <handson/scenes/SceneInstance.h>
+#include <handson/scenes/Trial.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "../support/Hash.h"
+#include "../support/Recordings.h"
+
+namespace handson {
+namespace {
+
+struct Case {
+    const char* scene;
+    const char* task;
+    InteractionMethod method;
+    std::uint64_t pinned;
+};
+
+std::string caseName(const ::testing::TestParamInfo<Case>& info) {
+    std::string n = std::string(info.param.scene) + "_" + info.param.task + "_" +
+                    std::string(methodName(info.param.method));
+    for (char& c : n)
+        if (c == '-') c = '_';
+    return n;
+}
+
+// Hashes a trial frame by frame.
+class TrialHash {
+  public:
+    void frame(const SceneInstance& instance) {
+        const Simulation& sim = instance.simulation();
+        for (const auto& [id, part] : instance.movableParts()) {
+            const Pose p = sim.physics().pose(part);
+            const double pose[7] = {p.position.x(), p.position.y(), p.position.z(), p.rotation.w(),
+                                    p.rotation.x(), p.rotation.y(), p.rotation.z()};
+            h_ = test::fnv1a(id.data(), id.size(), h_);
+            h_ = test::fnv1a(pose, sizeof pose, h_);
+            const PartStatus& s = sim.status(part);
+            const int state[3] = {static_cast<int>(s.state), s.heldBy[0] ? 1 : 0,
+                                  s.heldBy[1] ? 1 : 0};
+            h_ = test::fnv1a(state, sizeof state, h_);
+        }
+        ++frames_;
+    }
+    void events(const std::vector<TaskEvent>& events) {
+        for (const TaskEvent& e : events) {
+            std::ostringstream text;
+            text.precision(17);
+            text << taskEventName(e.kind) << '|' << e.time << '|' << e.step << '|' << e.part << '|'
+                 << e.detail << '\n';
+            const std::string t = text.str();
+            h_ = test::fnv1a(t.data(), t.size(), h_);
+        }
+    }
+    std::uint64_t value() const { return h_; }
+    long frames() const { return frames_; }
+
+  private:
+    std::uint64_t h_ = test::kFnvOffset;
+    long frames_ = 0;
+};
+
+std::uint64_t trialHash(const SceneDescription& scene, const std::string& task,
+                        const TrialInput& input, InteractionMethod method, long* frames) {
+    TrialHash hash;
+    const TrialReport r =
+        runTrial(scene, task, input, method,
+                 [&](const SceneInstance& instance, const TaskRunner&) { hash.frame(instance); });
+    hash.events(r.events);
+    if (frames) *frames = hash.frames();
+    return hash.value();
+}
+
+void expectPinned(std::uint64_t got, std::uint64_t again, std::uint64_t pinned, long frames) {
+    EXPECT_EQ(got, again) << "the same input gives the same trial, bit for bit";
+    EXPECT_GT(frames, 100);
+#if !HANDSON_SANITIZED
+    EXPECT_EQ(got, pinned) << "trial hash is 0x" << std::hex << got
+                           << " (a behaviour change: update the constant on purpose, saying why)";
+#else
+    (void)pinned;
+#endif
+}
+
+class ReferenceTrial : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ReferenceTrial, MatchesItsPinnedHash) {
+    const Case& c = GetParam();
+    const SceneDescription scene = findScene(c.scene);
+    const std::string file = referenceScript(c.scene, c.task);
+    ASSERT_FALSE(file.empty());
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    const TrialInput input = scriptTrialInput(text.str(), file, scene, c.method, std::nullopt);
+    long frames = 0;
+    const std::uint64_t h = trialHash(scene, c.task, input, c.method, &frames);
+    const std::uint64_t again = trialHash(scene, c.task, input, c.method, nullptr);
+    std::printf("[ pinned ] %s/%s %s: 0x%016llxull, %ld frames\n", c.scene, c.task,
+                std::string(methodName(c.method)).c_str(), static_cast<unsigned long long>(h),
+                frames);
+    expectPinned(h, again, c.pinned, frames);
+}
+
+using M = InteractionMethod;
+INSTANTIATE_TEST_SUITE_P(
+    BuiltIn, ReferenceTrial,
+    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x800e38875fbdc087ull},
+                      Case{"workbench", "place-all", M::Physics, 0x1671e54b2f25e7f5ull},
+                      Case{"workbench", "place-all", M::Gesture, 0xb5dfa2b894f7d63aull},
+                      Case{"workbench", "place-all", M::Controller, 0x82ba3246cf9df61cull},
+                      Case{"a320-engine", "igniter-plug", M::Ours, 0x9633f467a018dd67ull},
+                      Case{"a320-engine", "igniter-plug", M::Physics, 0xcba0088bde76ebfaull},
+                      Case{"a320-engine", "igniter-plug", M::Gesture, 0x1567aeec62c8f914ull},
+                      Case{"a320-engine", "igniter-plug", M::Controller, 0x46b26e4aa3557220ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Ours, 0x176ed15a6935e1a5ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Physics, 0xf199a8912259ba1full},
+                      Case{"a320-engine", "oil-filter-cover", M::Gesture, 0x901569ffd54dfae6ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Controller, 0x88e57735c64c9d1aull},
+                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0x5a314d82504cedf5ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0x8efd9dc3fbfbdb9full},
+                      Case{"race-car", "front-hubs-and-wing", M::Gesture, 0x3d9f3f02660c5432ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Controller,
+                           0xba51200fb9f50a3full}),
+    caseName);
+
+TEST(RecordedTrial, ARealRecordingDrivingTheWorkbenchMatchesItsPinnedHash) {
+    const SceneDescription scene = findScene("workbench");
+    auto source = openRecording((test::recordingsDir() / "grab.jsonl").string());
+    TrialInput input;
+    input.frames = readAllFrames(*source);
+    input.description = source->description();
+    long frames = 0;
+    const std::uint64_t h = trialHash(scene, "place-all", input, InteractionMethod::Ours, &frames);
+    const std::uint64_t again =
+        trialHash(scene, "place-all", input, InteractionMethod::Ours, nullptr);
+    std::printf("[ pinned ] grab.jsonl on workbench: 0x%016llxull, %ld frames\n",
+                static_cast<unsigned long long>(h), frames);
+    expectPinned(h, again, 0x7b6e65a8837ba84dull, frames);
+}
+
+}  // namespace
+}  // namespace handson
