@@ -17,6 +17,12 @@ target_compile_definitions(devices_bench PRIVATE
   HANDSON_LEAP_RECORDINGS_DIR="${HANDSON_LEAP_RECORDINGS_DIR}")
 handson_target_defaults(devices_bench)
 
+# scene files: parsing a JSON object of 10^3 .. 10^6 keys (the duplicate check linear)
+add_executable(scene_file_bench SceneFileBenchmark.cpp)
+target_link_libraries(scene_file_bench PRIVATE handson::scenes benchmark::benchmark
+                                               benchmark::benchmark_main)
+handson_target_defaults(scene_file_bench)
+
 # frames a second of each built-in scene with the hand moving, drawn offscreen (needs X: Xvfb)
 add_executable(render_bench RenderBenchmark.cpp)
 target_link_libraries(render_bench PRIVATE handson::view handson::display Qt5::Core
@@ -30,6 +36,8 @@ if(HANDSON_BUILD_TESTS)
   add_test(NAME step_bench_smoke
            COMMAND step_bench --benchmark_min_time=0.01 --benchmark_filter=WholeStep/particles:1088/parts:10/)
   add_test(NAME devices_bench_smoke COMMAND devices_bench --benchmark_min_time=0.01)
+  add_test(NAME scene_file_bench_smoke
+           COMMAND scene_file_bench --benchmark_min_time=0.01 --benchmark_filter=/1000$)
   add_test(NAME render_bench_smoke
            COMMAND render_bench --benchmark_min_time=0.01 --benchmark_filter=workbench$)
 endif()
