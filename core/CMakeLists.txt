@@ -4,6 +4,7 @@
 # No Qt, no VTK, no I/O.
 add_library(handson_core
   src/FrameGate.cpp
+  src/GraspTest.cpp
   src/HandDimensions.cpp
   src/HandFrame.cpp
   src/HandModel.cpp

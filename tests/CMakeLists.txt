@@ -14,6 +14,7 @@ endfunction()
 handson_add_test(core_tests
   SOURCES
     core/FrameGateTest.cpp
+    core/GraspTestTest.cpp
     core/HandPoserTest.cpp
     core/HandSimulatorTest.cpp
     core/LeapFrameTest.cpp

@@ -390,47 +390,24 @@ void Simulation::updateGrasp(Part& part, double time) {
     part.opposing = false;
     part.opposingHands = {};
     st.opposition.reset();
-    double bestOpposition = -1.0;
     if (settings_.method == InteractionMethod::Ours && contact) {
-        struct Entry {
-            int side, finger;
-            Vec3 point, normal;
-        };
-        std::array<Entry, 2 * kBoneCount> entries{};
+        std::array<BoneContactSum, 2 * kBoneCount> sums{};
         int count = 0;
         for (int s = 0; s < 2; ++s) {
             for (int b = 0; b < kBoneCount; ++b) {
                 const BoneContact& c = part.bones[s][b];
                 if (c.weight <= 0.0) continue;
-                entries[count++] = {s, boneFinger(b), c.point / c.weight, c.normal.normalized()};
+                sums[count++] = {s, boneFinger(b), c.point / c.weight, c.normal.normalized()};
             }
         }
         // hysteresis: a held part keeps its grasp over a wider cone than it takes to grasp it
         const bool held = st.state == GraspState::Grasped || st.state == GraspState::Bound;
         const double cosPhi =
             std::cos(degToRad(held ? settings_.keepAngleDeg : settings_.graspAngleDeg));
-
-        for (int k = 0; k < count; ++k) {
-            for (int l = k + 1; l < count; ++l) {
-                const Entry& a = entries[k];
-                const Entry& b = entries[l];
-                if (a.side == b.side && a.finger == b.finger) continue;
-                const Vec3 d = b.point - a.point;
-                const double len = d.norm();
-                if (len < 1e-3) continue;
-                const Vec3 u = d / len;
-                if (a.normal.dot(u) < -cosPhi && b.normal.dot(-u) < -cosPhi) {
-                    part.opposing = true;
-                    part.opposingHands[a.side] = part.opposingHands[b.side] = true;
-                    const double how = std::min(-a.normal.dot(u), -b.normal.dot(-u));
-                    if (how > bestOpposition) {
-                        bestOpposition = how;
-                        st.opposition =
-                            PartStatus::Opposition{a.point, a.normal, b.point, b.normal};
-                    }
-                }
-            }
-        }
+        const GraspTestResult test = graspTest(sums.data(), count, cosPhi);
+        part.opposing = test.opposing;
+        part.opposingHands = test.hands;
+        st.opposition = test.best;
     }
 
     switch (st.state) {

@@ -7,6 +7,7 @@
 // penalty and friction forces into Bullet, particles pushed out -> grasp state per part
 // (eq. 3 opposition, eq. 4 follow, binding above gamma) -> Bullet step -> measures.
 
+#include <handson/core/GraspTest.h>
 #include <handson/core/HandSimulator.h>
 #include <handson/core/PhysicsWorld.h>
 #include <handson/core/SurfaceIndex.h>
@@ -67,10 +68,7 @@ struct PartStatus {
     int contacts = 0;              ///< particle and bone contacts in the last substep
     /// The pair of contacts (summed per bone) that opposes best (eq. 3, method ours), in the
     /// last substep: what makes or keeps the grasp, for the overlays. Empty when none opposes.
-    struct Opposition {
-        Vec3 pointA = Vec3::Zero(), normalA = Vec3::Zero();
-        Vec3 pointB = Vec3::Zero(), normalB = Vec3::Zero();
-    };
+    using Opposition = handson::Opposition;  ///< see GraspTest.h
     std::optional<Opposition> opposition;
 };
 

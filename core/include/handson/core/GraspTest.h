@@ -1,0 +1,40 @@
+#pragma once
+// The paper's grasp test (eq. 3), on contacts summed per bone: two bones of different fingers
+// (or a finger and the palm, or two hands) hold a part when their contact normals oppose along
+// the line between their contact points, each within the friction cone of half-angle phi. A
+// pure function of the contact sums: the simulation calls it every substep for each touched
+// part, tests call it directly.
+
+#include <handson/core/Math.h>
+
+#include <array>
+#include <optional>
+
+namespace handson {
+
+/// One bone's contacts on a part, summed (what eq. 3 looks at).
+struct BoneContactSum {
+    int side = 0;                ///< 0 left, 1 right
+    int finger = 0;              ///< the bone's finger (boneFinger()), the palm its own
+    Vec3 point = Vec3::Zero();   ///< m, the contacts' mean point
+    Vec3 normal = Vec3::Zero();  ///< unit, the contacts' mean normal (out of the part)
+};
+
+/// The pair that opposes best: its points and normals (for the overlays).
+struct Opposition {
+    Vec3 pointA = Vec3::Zero(), normalA = Vec3::Zero();
+    Vec3 pointB = Vec3::Zero(), normalB = Vec3::Zero();
+};
+
+struct GraspTestResult {
+    bool opposing = false;           ///< some pair opposes
+    std::array<bool, 2> hands{};     ///< the hands (left, right) in an opposing pair
+    std::optional<Opposition> best;  ///< the pair whose worse angle is the smallest
+};
+
+/// eq. 3 over `count` bone sums: a pair (a, b), not of one finger of one hand, at least 1 mm
+/// apart, opposes when n_a . u < -cos(phi) and n_b . (-u) < -cos(phi), u the unit vector from a
+/// to b. `cosPhi` is cos of the grasp angle (or of the wider keep angle for a held part).
+GraspTestResult graspTest(const BoneContactSum* sums, int count, double cosPhi);
+
+}  // namespace handson

@@ -1,0 +1,85 @@
+// eq. 3 on its own: which pairs of bone contact sums hold a part.
+
+#include <handson/core/GraspTest.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace handson {
+namespace {
+
+constexpr int kRight = 1, kThumb = 0, kIndex = 1, kMiddle = 2;
+
+BoneContactSum at(int side, int finger, const Vec3& point, const Vec3& normal) {
+    return {side, finger, point, normal.normalized()};
+}
+
+double cosDeg(double deg) {
+    return std::cos(deg * 3.14159265358979323846 / 180.0);
+}
+
+TEST(GraspTest, ThumbAndIndexOnOppositeFacesHold) {
+    // a 2 cm cube between thumb (-x face) and index (+x face): normals point out of the part
+    const std::vector<BoneContactSum> sums = {at(kRight, kThumb, Vec3(-0.01, 0, 0), Vec3(-1, 0, 0)),
+                                              at(kRight, kIndex, Vec3(0.01, 0, 0), Vec3(1, 0, 0))};
+    const GraspTestResult r = graspTest(sums.data(), 2, cosDeg(35));
+    EXPECT_TRUE(r.opposing);
+    EXPECT_FALSE(r.hands[0]);
+    EXPECT_TRUE(r.hands[1]);
+    ASSERT_TRUE(r.best.has_value());
+    EXPECT_EQ(r.best->pointA, sums[0].point);
+    EXPECT_EQ(r.best->normalB, sums[1].normal);
+}
+
+TEST(GraspTest, TheFrictionConeDecidesAndAHeldPartKeepsAWiderOne) {
+    // the index's normal tilted 40 degrees off the line between the contacts
+    const double t = 40.0 * 3.14159265358979323846 / 180.0;
+    const std::vector<BoneContactSum> sums = {
+        at(kRight, kThumb, Vec3(-0.01, 0, 0), Vec3(-1, 0, 0)),
+        at(kRight, kIndex, Vec3(0.01, 0, 0), Vec3(std::cos(t), std::sin(t), 0))};
+    EXPECT_FALSE(graspTest(sums.data(), 2, cosDeg(35)).opposing) << "outside 35 degrees";
+    EXPECT_TRUE(graspTest(sums.data(), 2, cosDeg(45)).opposing) << "inside the keep angle";
+}
+
+TEST(GraspTest, OneFingerAloneNeverHoldsButTwoHandsDo) {
+    // two bones of the same finger on opposite faces: no grasp
+    const std::vector<BoneContactSum> same = {at(kRight, kIndex, Vec3(-0.01, 0, 0), Vec3(-1, 0, 0)),
+                                              at(kRight, kIndex, Vec3(0.01, 0, 0), Vec3(1, 0, 0))};
+    EXPECT_FALSE(graspTest(same.data(), 2, cosDeg(35)).opposing);
+    // the same finger of each hand: a two-hand hold
+    const std::vector<BoneContactSum> hands = {at(0, kIndex, Vec3(-0.2, 0, 0), Vec3(-1, 0, 0)),
+                                               at(1, kIndex, Vec3(0.2, 0, 0), Vec3(1, 0, 0))};
+    const GraspTestResult r = graspTest(hands.data(), 2, cosDeg(35));
+    EXPECT_TRUE(r.opposing);
+    EXPECT_TRUE(r.hands[0] && r.hands[1]);
+}
+
+TEST(GraspTest, ContactsOnOneSideOrAtOnePointDoNotHold) {
+    // both pushing on the same face (a press, not a pinch)
+    const std::vector<BoneContactSum> press = {
+        at(kRight, kIndex, Vec3(0, 0.01, -0.005), Vec3(0, 1, 0)),
+        at(kRight, kMiddle, Vec3(0, 0.01, 0.005), Vec3(0, 1, 0))};
+    EXPECT_FALSE(graspTest(press.data(), 2, cosDeg(35)).opposing);
+    // closer than a millimetre: no line between them to oppose along
+    const std::vector<BoneContactSum> point = {
+        at(kRight, kThumb, Vec3(0, 0, 0), Vec3(-1, 0, 0)),
+        at(kRight, kIndex, Vec3(0.0005, 0, 0), Vec3(1, 0, 0))};
+    EXPECT_FALSE(graspTest(point.data(), 2, cosDeg(35)).opposing);
+    EXPECT_FALSE(graspTest(nullptr, 0, cosDeg(35)).opposing);
+}
+
+TEST(GraspTest, TheBestPairIsTheOneWhoseWorseAngleIsSmallest) {
+    const double t = 20.0 * 3.14159265358979323846 / 180.0;
+    const std::vector<BoneContactSum> sums = {
+        at(kRight, kThumb, Vec3(-0.01, 0, 0), Vec3(-1, 0, 0)),
+        at(kRight, kIndex, Vec3(0.01, 0, 0), Vec3(std::cos(t), std::sin(t), 0)),  // 20 degrees
+        at(kRight, kMiddle, Vec3(0.01, -0.002, 0), Vec3(1, 0, 0))};               // straight
+    const GraspTestResult r = graspTest(sums.data(), 3, cosDeg(35));
+    ASSERT_TRUE(r.best.has_value());
+    EXPECT_EQ(r.best->pointB, sums[2].point);
+}
+
+}  // namespace
+}  // namespace handson
