@@ -39,7 +39,6 @@ std::vector<RejectReason> FrameGate::admit(HandFrame& frame, std::optional<doubl
     std::vector<RejectReason> rejected;
     const TimeVerdict verdict = time_.check(frame.timestamp, std::nullopt, nextTimestamp);
     timeUsable_ = verdict == TimeVerdict::Accepted || verdict == TimeVerdict::AfterGap;
-    afterGap_ = verdict == TimeVerdict::AfterGap;
     if (!timeUsable_) {
         const RejectReason why = verdict == TimeVerdict::NonFinite ? RejectReason::NonFiniteValue
                                  : verdict == TimeVerdict::Jump
@@ -53,7 +52,7 @@ std::vector<RejectReason> FrameGate::admit(HandFrame& frame, std::optional<doubl
         return rejected;
     }
     // after a pause the palms start afresh: nothing to compare their positions with
-    if (afterGap_) last_ = {};
+    if (verdict == TimeVerdict::AfterGap) last_ = {};
     for (Side s : kSides) {
         std::optional<TrackedHand>& hand = frame.hand(s);
         if (!hand) continue;
@@ -81,7 +80,6 @@ std::vector<RejectReason> FrameGate::admit(HandFrame& frame, std::optional<doubl
 void FrameGate::reset() {
     time_.reset();
     timeUsable_ = false;
-    afterGap_ = false;
     last_ = {};
 }
 

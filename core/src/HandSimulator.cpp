@@ -53,16 +53,20 @@ void HandSimulator::step(HandState& h) {
     ++stats_.handSubsteps;
 }
 
+void HandSimulator::restartAt(const HandFrame& frame) {
+    simTime_ = frame.timestamp;
+    frameTime_ = frame.timestamp;
+    for (Side s : kSides) {
+        if (frame.hand(s)) activate(hands_[sideIndex(s)], *frame.hand(s), frame.timestamp);
+    }
+}
+
 int HandSimulator::push(const HandFrame& frame, const SubstepHook& afterSubstep) {
     ++stats_.frames;
     const double t1 = frame.timestamp;
     if (!started_) {
         started_ = true;
-        simTime_ = t1;
-        frameTime_ = t1;
-        for (Side s : kSides) {
-            if (frame.hand(s)) activate(hands_[sideIndex(s)], *frame.hand(s), t1);
-        }
+        restartAt(frame);
         return 0;
     }
     if (!(t1 > frameTime_)) return 0;
@@ -71,11 +75,7 @@ int HandSimulator::push(const HandFrame& frame, const SubstepHook& afterSubstep)
         // frame puts them (and whatever they held is let go)
         for (HandState& h : hands_)
             h.active = false;
-        simTime_ = t1;
-        frameTime_ = t1;
-        for (Side s : kSides) {
-            if (frame.hand(s)) activate(hands_[sideIndex(s)], *frame.hand(s), t1);
-        }
+        restartAt(frame);
         ++stats_.gaps;
         return 0;
     }

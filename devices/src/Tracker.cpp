@@ -76,11 +76,18 @@ std::vector<HandFrame> TrackerBase::takeFrames() {
     return out;
 }
 
+std::optional<double> TrackerBase::trackerTimeNowLocked() const {
+    const std::optional<double> last = time_.last();
+    // the last frame's time plus the wall time since it came
+    if (!last) return std::nullopt;
+    return *last + (clock_() - lastFrameWall_);
+}
+
 std::optional<HandFrame> TrackerBase::latest() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!lastTimestamp_) return std::nullopt;
-    // tracker time now: the last frame's time plus the wall time since it came
-    return hold_.at(*lastTimestamp_ + (clock_() - lastFrameWall_));
+    const std::optional<double> now = trackerTimeNowLocked();
+    if (!now) return std::nullopt;
+    return hold_.at(*now);
 }
 
 bool TrackerBase::deliver(const HandFrame& input) {
@@ -96,7 +103,6 @@ bool TrackerBase::deliver(const HandFrame& input) {
         return false;
     }
     if (verdict == TimeVerdict::AfterGap) ++status_.gaps;
-    lastTimestamp_ = frame.timestamp;
     lastFrameWall_ = wall;
     hold_.apply(frame);
     queue_.push_back(frame);
@@ -159,7 +165,6 @@ void TrackerBase::countReconnect() {
 
 void TrackerBase::resetTimeline() {
     std::lock_guard<std::mutex> lock(mutex_);
-    lastTimestamp_.reset();
     time_.reset();
     recentFrameTimes_.clear();
     hold_.reset();
@@ -177,13 +182,12 @@ void TrackerBase::expectTimeJump() {
 
 double TrackerBase::lastFrameTime() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    return lastTimestamp_.value_or(0.0);
+    return time_.last().value_or(0.0);
 }
 
 double TrackerBase::trackerTimeNow() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!lastTimestamp_) return 0.0;
-    return *lastTimestamp_ + (clock_() - lastFrameWall_);
+    return trackerTimeNowLocked().value_or(0.0);
 }
 
 }  // namespace handson

@@ -21,21 +21,9 @@
 #include <string>
 #include <thread>
 
-namespace handson::test {
+#include "Ports.h"
 
-/// A loopback TCP port nothing listens on right now.
-inline int freePort() {
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    a.sin_port = 0;
-    ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-    socklen_t n = sizeof a;
-    ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
-    ::close(fd);
-    return ntohs(a.sin_port);
-}
+namespace handson::test {
 
 /// The environment of the README of ../shared/openxr-runtime, with a port of this process's own.
 class MonadoRuntime {
@@ -58,7 +46,7 @@ class MonadoRuntime {
     int port() const { return port_; }
     /// Another free port for the next runtime (a port just closed may wait in TIME_WAIT).
     void newPort() {
-        port_ = freePort();
+        port_ = freeLoopbackPort();
         std::filesystem::create_directories(dir_ / "monado");
         std::ofstream(dir_ / "monado" / "config_v0.json")
             << R"({"remote": {"version": 0, "port": )" << port_ << R"(, "view_count": 1}})";

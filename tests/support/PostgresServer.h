@@ -25,6 +25,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "Ports.h"
+
 namespace handson::test {
 
 class PostgresServer {
@@ -37,7 +39,7 @@ class PostgresServer {
         char tmpl[] = "/tmp/handson-pg-XXXXXX";
         if (!::mkdtemp(tmpl)) throw std::runtime_error("postgres: cannot make a temporary folder");
         root_ = tmpl;
-        port_ = freePort();
+        port_ = freeLoopbackPort();
         const std::string data = root_ + "/data";
         {
             std::ofstream pw(root_ + "/pw");
@@ -133,20 +135,6 @@ class PostgresServer {
         throw std::runtime_error(
             "postgres: no initdb under /usr/lib/postgresql/*/bin (apt-get "
             "install postgresql-15, or set HANDSON_PG_BIN)");
-    }
-    static int freePort() {
-        const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-        sockaddr_in a{};
-        a.sin_family = AF_INET;
-        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        a.sin_port = 0;
-        socklen_t len = sizeof a;
-        if (fd < 0 || ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
-            ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0)
-            throw std::runtime_error("postgres: cannot find a free port");
-        const int port = ntohs(a.sin_port);
-        ::close(fd);
-        return port;
     }
     void chownAll(const std::string& path) const {
         if (::chown(path.c_str(), static_cast<uid_t>(uid_), static_cast<gid_t>(gid_)) != 0)

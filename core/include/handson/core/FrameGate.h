@@ -33,8 +33,6 @@ class FrameGate {
                                     std::optional<double> nextTimestamp = std::nullopt);
     /// Whether the last admitted frame's time may advance the simulation.
     bool timeUsable() const { return timeUsable_; }
-    /// Whether the last admitted frame came after a pause or a re-anchor (hands restart).
-    bool afterGap() const { return afterGap_; }
 
     void reset();
 
@@ -46,7 +44,6 @@ class FrameGate {
     HandSettings settings_;
     TimestampGuard time_{settings_.timing};
     bool timeUsable_ = false;
-    bool afterGap_ = false;
     std::array<std::optional<LastAccepted>, 2> last_{};
 };
 

@@ -69,6 +69,8 @@ class HandSimulator {
 
   private:
     void activate(HandState& h, const TrackedHand& tracked, double time);
+    /// The simulation's time set to `frame`'s, its hands tracked anew where it puts them.
+    void restartAt(const HandFrame& frame);
     void step(HandState& h);
 
     HandSettings settings_;

@@ -128,13 +128,13 @@ class TrackerBase : public Tracker {
     double trackerTimeNow() const;
 
   private:
+    std::optional<double> trackerTimeNowLocked() const;  ///< mutex_ held
     mutable std::mutex mutex_;
     Clock clock_;
     DropoutHold hold_;
     TrackerStatus status_;
     std::deque<HandFrame> queue_;
-    std::optional<double> lastTimestamp_;
-    TimestampGuard time_;
+    TimestampGuard time_;  ///< the stream's timeline; its last() is the last accepted frame's time
     double lastFrameWall_ = 0.0;           ///< clock time of the latest accepted frame
     double lastHandWall_ = 0.0;            ///< clock time of the latest frame with a hand
     std::deque<double> recentFrameTimes_;  ///< tracker times of the last second's frames
