@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is enabled because Debian's VTK config (used by the GUI, a later issue) needs MPI::MPI_C.
+# C is enabled because Debian's VTK config (the GUI, the view, the report) needs MPI::MPI_C.
 project(HandsOn VERSION 0.1.0 DESCRIPTION "Assembly training with a physics-based virtual hand"
         LANGUAGES C CXX)
 

@@ -5,15 +5,20 @@ target_include_directories(handson_display PUBLIC display/include)
 target_link_libraries(handson_display PRIVATE Qt5::Core)
 handson_target_defaults(handson_display)
 
-# handson_records: trainee records (Qt SQL: SQLite or PostgreSQL), export and the experiment
+# handson_snapshot: a VTK render window's pixels into a PNG (the scene view's and the charts')
+add_library(handson_snapshot snapshot/src/WindowPng.cpp)
+add_library(handson::snapshot ALIAS handson_snapshot)
+target_include_directories(handson_snapshot PUBLIC snapshot/include)
+target_link_libraries(handson_snapshot PRIVATE VTK::RenderingCore VTK::IOImage)
+handson_target_defaults(handson_snapshot)
+# handson_records: trainee records (Qt SQL: SQLite or PostgreSQL), export, accounts and the
+# experiment. No VTK, no X server.
 add_library(handson_records
-  records/src/Charts.cpp
   records/src/Database.cpp
   records/src/Experiment.cpp
   records/src/Export.cpp
   records/src/Password.cpp
   records/src/Records.cpp
-  records/src/Report.cpp
   records/src/Schema.cpp
   records/src/TrialData.cpp
 )
@@ -21,14 +26,22 @@ add_library(handson::records ALIAS handson_records)
 target_include_directories(handson_records PUBLIC records/include)
 target_link_libraries(handson_records
   PUBLIC handson::scenes handson::devices
-  PRIVATE handson::display nlohmann_json::nlohmann_json Qt5::Core Qt5::Network Qt5::Sql
-          VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2
-          VTK::RenderingFreeType VTK::IOImage VTK::InteractionStyle)
-# VTK's object factories (OpenGL, FreeType) register only where this runs over the sources
-vtk_module_autoinit(TARGETS handson_records MODULES VTK::RenderingContextOpenGL2
-                    VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+  PRIVATE nlohmann_json::nlohmann_json Qt5::Core Qt5::Network Qt5::Sql)
 target_compile_definitions(handson_records PRIVATE HANDSON_VERSION="${PROJECT_VERSION}")
 handson_target_defaults(handson_records)
+# handson_report: the experiment's report (HTML, summary.json, CSV) and its charts (VTK)
+add_library(handson_report report/src/Charts.cpp report/src/Report.cpp)
+add_library(handson::report ALIAS handson_report)
+target_include_directories(handson_report PUBLIC report/include)
+target_link_libraries(handson_report
+  PUBLIC handson::records
+  PRIVATE handson::display handson::snapshot nlohmann_json::nlohmann_json Qt5::Core
+          VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2
+          VTK::RenderingFreeType VTK::InteractionStyle)
+# VTK's object factories (OpenGL, FreeType) register only where this runs over the sources
+vtk_module_autoinit(TARGETS handson_report MODULES VTK::RenderingContextOpenGL2
+                    VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+handson_target_defaults(handson_report)
 
 # handson_view: the 3-D view of a scene (VTK), for the GUI and handson-cli render
 add_library(handson_view view/src/RenderScene.cpp view/src/SceneView.cpp)
@@ -36,13 +49,13 @@ add_library(handson::view ALIAS handson_view)
 target_include_directories(handson_view PUBLIC view/include)
 target_link_libraries(handson_view
   PUBLIC handson::scenes
-  PRIVATE VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::FiltersCore
-          VTK::FiltersSources VTK::IOImage VTK::InteractionStyle)
+  PRIVATE handson::snapshot VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
+          VTK::FiltersCore VTK::FiltersSources VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS handson_view MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
                     VTK::InteractionStyle)
 handson_target_defaults(handson_view)
 
-# handson-cli: the command-line tool. (The Qt + VTK GUI: a later issue.)
+# handson-cli: the command-line tool
 add_executable(handson-cli
   cli/main.cpp
   cli/DevicesCommand.cpp
@@ -54,7 +67,7 @@ add_executable(handson-cli
   cli/ValidateCommand.cpp
 )
 target_link_libraries(handson-cli PRIVATE handson::devices handson::scenes handson::records
-                      handson::view handson::display
+                      handson::report handson::view handson::display
                       nlohmann_json::nlohmann_json Qt5::Core)
 handson_target_defaults(handson-cli)
 install(TARGETS handson-cli RUNTIME DESTINATION bin)
@@ -76,7 +89,7 @@ add_library(handson_gui STATIC
 add_library(handson::gui ALIAS handson_gui)
 target_include_directories(handson_gui PUBLIC gui)
 target_link_libraries(handson_gui
-  PUBLIC handson::records handson::view handson::devices Qt5::Widgets
+  PUBLIC handson::records handson::report handson::view handson::devices Qt5::Widgets
   PRIVATE handson::display Qt5::Concurrent VTK::GUISupportQt VTK::RenderingOpenGL2
           VTK::CommonCore)
 vtk_module_autoinit(TARGETS handson_gui MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt)

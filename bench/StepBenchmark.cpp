@@ -4,8 +4,8 @@
 // Targets: under 0.5 ms a step with 1,088 particles touching and 100 parts, and at least 5x
 // faster than the baseline. Arguments: particles, parts, samples per part.
 
+#include <handson/core/HandScript.h>
 #include <handson/core/Simulation.h>
-#include <handson/devices/HandScript.h>
 
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
@@ -75,7 +75,7 @@ Scene buildScene(int particles, int parts, int samples) {
     Scene scene;
     scene.sim = std::make_unique<Simulation>(settings);
     scene.sim->setHandModel(model(particles));
-    PartDescription pressed;
+    BodyDescription pressed;
     pressed.name = "pressed";
     pressed.shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3::Constant(kPressed)}});
     pressed.mass = 200.0;  // an engine block: the hand does not shove it away
@@ -84,7 +84,7 @@ Scene buildScene(int particles, int parts, int samples) {
     // the others: small boxes in rows on the bench, asleep once settled, one shared shape
     auto small = std::make_shared<PartShape>(PartShape{BoxShape{Vec3::Constant(0.02)}});
     for (int i = 1; i < parts; ++i) {
-        PartDescription d;
+        BodyDescription d;
         d.name = "part";
         d.shape = small;
         d.mass = 0.2;
@@ -196,12 +196,15 @@ void BM_BulletSphereParticlesBaseline(benchmark::State& state) {
     hands.setModel(model(particles));
     double t = 0.0;
     auto frame = [&] {
-        hands.push(pressingHand(t += kDt), [&](HandSimulator& h, double) {
-            const HandState& s = h.hand(Side::Right);
+        const HandFrame f = pressingHand(t += kDt);
+        if (!hands.beginFrame(f)) return;
+        while (hands.substepDue()) {
+            hands.substep();
+            const HandState& s = hands.hand(Side::Right);
             const auto& vertexOf = s.model->particleVertices;
             const double beta = s.stiffness;
             for (int i = 0; i < particles; ++i) {
-                const Vec3& p = s.skin[vertexOf[i]];
+                const Vec3& p = s.particleSkin[vertexOf[i]];
                 const btVector3 x = spheres[i]->getCenterOfMassPosition();
                 const btVector3 v = spheres[i]->getLinearVelocity();
                 const btVector3 pull = btVector3(p.x(), p.y(), p.z()) - x;
@@ -209,7 +212,8 @@ void BM_BulletSphereParticlesBaseline(benchmark::State& state) {
                                               beta / kDt * pull);
             }
             world.stepSimulation(kDt, 0, kDt);
-        });
+        }
+        hands.endFrame();
     };
     for (int i = 0; i < 1200; ++i)
         frame();

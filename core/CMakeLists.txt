@@ -3,19 +3,31 @@
 # Depends on Eigen, Bullet and FLANN (both private: their types never reach a public header).
 # No Qt, no VTK, no I/O.
 add_library(handson_core
+  src/AssistedGrasp.cpp
+  src/Contacts.cpp
+  src/DropoutHold.cpp
+  src/ControllerBinding.cpp
+  src/Effectors.cpp
+  src/Follow.cpp
   src/FrameGate.cpp
+  src/GestureBinding.cpp
   src/GraspTest.cpp
   src/HandDimensions.cpp
   src/HandFrame.cpp
   src/HandModel.cpp
   src/HandPoser.cpp
+  src/HandScript.cpp
   src/HandSimulator.cpp
+  src/Hold.cpp
+  src/Interaction.cpp
   src/LeapFrame.cpp
+  src/Measures.cpp
   src/MountTransform.cpp
   src/OpenXrHand.cpp
-  src/PrintableText.cpp
   src/PartShape.cpp
+  src/PartState.cpp
   src/PhysicsWorld.cpp
+  src/PrintableText.cpp
   src/Simulation.cpp
   src/Skeleton.cpp
   src/SkinMeshGenerator.cpp

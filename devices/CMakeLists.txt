@@ -5,7 +5,6 @@ add_library(handson_devices
   src/DemoMotion.cpp
   src/DesktopHand.cpp
   src/FrameSource.cpp
-  src/HandScript.cpp
   src/LeapJson.cpp
   src/LeapServiceTracker.cpp
   src/LeapPlayback.cpp

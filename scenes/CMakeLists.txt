@@ -1,5 +1,5 @@
 # handson::scenes — scene and task files, the procedural part library, CAD import, the built-in
-# scenes. Depends on core; no Qt, no VTK.
+# scenes. Depends on core only (never on devices); no Qt, no VTK.
 add_library(handson_scenes
   src/Json.cpp
   src/MeshImport.cpp
@@ -12,7 +12,7 @@ add_library(handson_scenes
 )
 add_library(handson::scenes ALIAS handson_scenes)
 target_include_directories(handson_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(handson_scenes PUBLIC handson::core handson::devices)
+target_link_libraries(handson_scenes PUBLIC handson::core)
 # PCL only where it is used (MeshImport.cpp), and only the components it needs
 target_include_directories(handson_scenes SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(handson_scenes PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES}

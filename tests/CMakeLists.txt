@@ -16,6 +16,7 @@ handson_add_test(core_tests
     core/FrameGateTest.cpp
     core/GraspTestTest.cpp
     core/HandPoserTest.cpp
+    core/HandScriptTest.cpp
     core/HandSimulatorTest.cpp
     core/LeapFrameTest.cpp
     core/OpenXrHandTest.cpp
@@ -35,7 +36,6 @@ handson_add_test(devices_tests
   SOURCES
     devices/DemoMotionTest.cpp
     devices/DesktopHandTest.cpp
-    devices/HandScriptTest.cpp
     devices/LeapJsonTest.cpp
     devices/LeapRecordingTest.cpp
     devices/OpenXrTrackerTest.cpp
@@ -119,7 +119,7 @@ handson_add_test(scenes_tests
     scenes/PartLibraryTest.cpp
     scenes/SceneFileTest.cpp
     scenes/TaskScriptTest.cpp
-  LIBS handson::scenes)
+  LIBS handson::scenes handson::devices)  # the tests read recordings; scenes never link devices
 
 handson_add_test(builtin_scenes_tests
   SOURCES scenes/BuiltInScenesTest.cpp
@@ -128,7 +128,7 @@ handson_add_test(builtin_scenes_tests
 # pinned hashes of whole trials (the constants hold for the optimised build)
 handson_add_test(trial_hash_tests
   SOURCES scenes/TrialHashTest.cpp
-  LIBS handson::scenes)
+  LIBS handson::scenes handson::devices)
 if(HANDSON_SANITIZE)
   target_compile_definitions(trial_hash_tests PRIVATE HANDSON_SANITIZED=1)
 else()

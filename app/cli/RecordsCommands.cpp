@@ -3,8 +3,8 @@
 #include <handson/records/Experiment.h>
 #include <handson/records/Export.h>
 #include <handson/records/Records.h>
-#include <handson/records/Report.h>
 #include <handson/records/TrialData.h>
+#include <handson/report/Report.h>
 #include <handson/scenes/Trial.h>
 
 #include <termios.h>
@@ -244,14 +244,14 @@ int experimentCommand(const std::vector<std::string>& args) {
                      run.queued, run.trialIds.size(), recordsDb->url().redacted().c_str());
         return kExitInputError;
     }
-    records::ReportInfo info;
+    report::ReportInfo info;
     info.command = command;
     info.trainees = reported;
     info.seed = plan.seed;
     info.plan = planText;
     info.database = recordsDb->url().redacted();
     info.version = records::appVersion();
-    const records::ReportResult report = records::writeReport(reportDir, stored, info);
+    const report::ReportResult report = report::writeReport(reportDir, stored, info);
     std::printf("experiment: %zu trials in %s (%s)\nreport: %s\n", stored.size(),
                 clock(run.elapsedS).c_str(), recordsDb->url().redacted().c_str(),
                 report.files.front().c_str());

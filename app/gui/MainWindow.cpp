@@ -3,8 +3,8 @@
 #include <handson/devices/DesktopHand.h>
 #include <handson/devices/UsbDiscovery.h>
 #include <handson/records/Export.h>
-#include <handson/records/Report.h>
 #include <handson/records/TrialData.h>
+#include <handson/report/Report.h>
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/SceneInstance.h>
 #include <handson/view/SceneView.h>
@@ -740,7 +740,7 @@ bool MainWindow::importPartFile(const QString& file, double unit) {
     const std::string path = QFileInfo(file).absoluteFilePath().toStdString();
     const QString stem = QFileInfo(file).completeBaseName();
     // holds the imported model until the background run has it (the model cache is weak)
-    auto keep = std::make_shared<std::shared_ptr<const PartModel>>();
+    auto keep = std::make_shared<std::shared_ptr<const PartAsset>>();
     return startLoad(
         [scene, path, unit, stem, keep]() mutable {
             SceneObject part;
@@ -755,7 +755,7 @@ bool MainWindow::importPartFile(const QString& file, double unit) {
             part.density = 1200.0;  // a plastic print, until the user says otherwise
             part.colour = {0.85, 0.55, 0.2};
             // the mesh is read here (the slow part), then stands on the bench in front
-            *keep = partModel(part.geometry);
+            *keep = partAsset(part.geometry);
             const auto bounds = (*keep)->mesh.bounds();
             part.pose.position =
                 Vec3(0.0, 0.5 * (bounds.max().y() - bounds.min().y()) + 0.002, 0.2);
@@ -1112,12 +1112,12 @@ void MainWindow::refreshResults() {
     chartsKey_ = chartsKey;
     QTemporaryDir& charts = chartsDir_;
     try {
-        records::ReportInfo info;
+        report::ReportInfo info;
         info.command = "HandsOn results view";
         info.database = records_->url().redacted();
         info.version = records::appVersion();
-        const records::ReportResult r =
-            records::writeReport(charts.path().toStdString(), trials, info);
+        const report::ReportResult r =
+            report::writeReport(charts.path().toStdString(), trials, info);
         QPixmap a(charts.filePath("charts/completion_time.png"));
         QPixmap b(charts.filePath("charts/success_rate.png"));
         if (!a.isNull() && !b.isNull()) {

@@ -97,13 +97,14 @@ std::vector<Vec3> prism(double radius, double halfHeight) {
 
 struct PhysicsWorld::Impl {
     struct Part {
-        PartDescription description;
+        BodyDescription description;
         std::unique_ptr<btCollisionShape>
             shape;  // the body's shape (centred on the centre of mass)
         std::vector<std::unique_ptr<btCollisionShape>> children;
         std::unique_ptr<btDefaultMotionState> motion;
         std::unique_ptr<btRigidBody> body;
         btTransform partInBody;  // the part frame seen from the body (centre of mass) frame
+        bool locked = false;     // lock() put it into a target for good
     };
 
     PhysicsSettings settings;
@@ -191,7 +192,7 @@ PhysicsWorld::PhysicsWorld(const PhysicsSettings& settings) : impl_(std::make_un
 
 PhysicsWorld::~PhysicsWorld() = default;
 
-PartId PhysicsWorld::addPart(const PartDescription& d) {
+PartId PhysicsWorld::addPart(const BodyDescription& d) {
     if (!d.shape) throw std::invalid_argument("part '" + d.name + "' has no shape");
     // the sweep-and-prune broadphase has room for kMaxBodies handles; beyond, Bullet crashes
     if (impl_->world.getNumCollisionObjects() >= kMaxBodies) {
@@ -241,7 +242,7 @@ PartId PhysicsWorld::addPart(const PartDescription& d) {
 int PhysicsWorld::partCount() const {
     return static_cast<int>(impl_->parts.size());
 }
-const PartDescription& PhysicsWorld::description(PartId id) const {
+const BodyDescription& PhysicsWorld::description(PartId id) const {
     return impl_->at(id).description;
 }
 
@@ -268,6 +269,9 @@ double PhysicsWorld::mass(PartId id) const {
 }
 bool PhysicsWorld::isStatic(PartId id) const {
     return impl_->at(id).description.mass == 0.0 || impl_->at(id).body->getInvMass() == 0.0;
+}
+bool PhysicsWorld::isLocked(PartId id) const {
+    return impl_->at(id).locked;
 }
 bool PhysicsWorld::isAsleep(PartId id) const {
     return impl_->at(id).body->getActivationState() == ISLAND_SLEEPING;
@@ -313,6 +317,7 @@ void PhysicsWorld::setPose(PartId id, const Pose& pose) {
 void PhysicsWorld::lock(PartId id, const Pose& pose) {
     setPose(id, pose);
     Impl::Part& p = impl_->at(id);
+    p.locked = true;
     btRigidBody& b = *p.body;
     if (b.getInvMass() == 0.0) return;
     impl_->world.removeRigidBody(&b);

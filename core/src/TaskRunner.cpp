@@ -108,8 +108,8 @@ void TaskRunner::update(Simulation& sim) {
     for (const auto& [name, id] : parts_) {
         const GraspState now = sim.status(id).state;
         const GraspState before = lastState_[id];
-        const bool heldNow = now == GraspState::Grasped || now == GraspState::Bound;
-        const bool heldBefore = before == GraspState::Grasped || before == GraspState::Bound;
+        const bool heldNow = isHeld(now);
+        const bool heldBefore = isHeld(before);
         if (heldNow && !heldBefore) record({TaskEvent::Kind::Grasp, t, "", name, ""});
         if (!heldNow && heldBefore) record({TaskEvent::Kind::Release, t, "", name, ""});
         lastState_[id] = now;
@@ -124,7 +124,7 @@ void TaskRunner::update(Simulation& sim) {
         const PartId id = parts_.at(step.part);
         const Pose pose = sim.physics().pose(id);
         const GraspState state = sim.status(id).state;
-        const bool released = state != GraspState::Grasped && state != GraspState::Bound;
+        const bool released = !isHeld(state);
         bool goal = false;
         bool there = false;  // at the goal, held or not, moving or not
         if (step.action == StepAction::Remove) {
@@ -136,13 +136,14 @@ void TaskRunner::update(Simulation& sim) {
             // in place (contact jitter) is at rest too
             const bool atRest = sim.physics().linearVelocity(id).norm() < settings_.restSpeed;
             const bool in = inTolerance(pose, target);
-            there = in || locked_[id];
-            if (in && released && target.snap && !locked_[id] && available(i)) {
+            const bool locked = sim.physics().isLocked(id);
+            there = in || locked;
+            if (in && released && target.snap && !locked && available(i)) {
                 sim.physics().lock(id, target.pose);  // slides into the exact pose and stays
-                locked_[id] = true;
                 record({TaskEvent::Kind::Snap, t, step.id, step.part, "into " + target.id});
             }
-            goal = (in || locked_[id]) && released && (atRest || locked_[id]);
+            const bool lockedNow = sim.physics().isLocked(id);
+            goal = (in || lockedNow) && released && (atRest || lockedNow);
         }
         if (!there) wrongOrderLatched_[i] = false;  // it left: arriving again is a new attempt
         if (!goal) {

@@ -10,38 +10,6 @@ std::string_view trackerStateName(TrackerState s) {
     return names[static_cast<std::size_t>(s)];
 }
 
-HandFrame DropoutHold::apply(const HandFrame& frame) {
-    HandFrame out = frame;
-    for (Side s : kSides) {
-        const int i = sideIndex(s);
-        if (frame.hand(s)) {
-            lastHand_[i] = frame.hand(s);
-            lastSeen_[i] = frame.timestamp;
-        } else if (lastHand_[i] && frame.timestamp - lastSeen_[i] < hold_) {
-            out.hand(s) = lastHand_[i];
-        } else {
-            lastHand_[i].reset();
-        }
-    }
-    last_ = out;
-    return out;
-}
-
-std::optional<HandFrame> DropoutHold::at(double now) const {
-    if (!last_) return std::nullopt;
-    HandFrame out = *last_;
-    for (Side s : kSides) {
-        if (out.hand(s) && now - lastSeen_[sideIndex(s)] >= hold_) out.hand(s).reset();
-    }
-    return out;
-}
-
-void DropoutHold::reset() {
-    last_.reset();
-    lastHand_ = {};
-    lastSeen_ = {};
-}
-
 double TrackerBase::steadySeconds() {
     using namespace std::chrono;
     return duration<double>(steady_clock::now().time_since_epoch()).count();
@@ -55,7 +23,7 @@ TrackerStatus TrackerBase::status() const {
     TrackerStatus s = status_;
     // frames may simply have stopped: the hands are lost once the hold is over
     if (s.state == TrackerState::Streaming && s.framesReceived > 0 &&
-        clock_() - lastHandWall_ >= hold_.holdSeconds()) {
+        !withinDropoutHold(clock_() - lastHandWall_, hold_.holdSeconds())) {
         s.state = TrackerState::HandsLost;
         s.confidence = 0.0;
     }
@@ -128,7 +96,7 @@ bool TrackerBase::deliver(const HandFrame& input) {
         lastHandWall_ = wall;
         status_.state = TrackerState::Streaming;
         status_.detail.clear();
-    } else if (wall - lastHandWall_ >= hold_.holdSeconds() &&
+    } else if (!withinDropoutHold(wall - lastHandWall_, hold_.holdSeconds()) &&
                status_.state != TrackerState::Searching) {
         status_.state = TrackerState::HandsLost;
         status_.confidence = 0.0;

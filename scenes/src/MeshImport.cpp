@@ -182,7 +182,7 @@ std::pair<long, long> edgeCheck(const RenderMesh& m) {
 
 }  // namespace
 
-PartModel importMesh(const std::string& path, double unit, MeshImportInfo* info) {
+PartAsset importMesh(const std::string& path, double unit, MeshImportInfo* info) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) fail(path, "no such mesh file");
     if (!(unit > 0.0)) fail(path, "the unit must be positive");
@@ -253,7 +253,7 @@ PartModel importMesh(const std::string& path, double unit, MeshImportInfo* info)
     const Vec3 c = b.center();
     for (Vec3& v : mesh.vertices)
         v -= c;
-    PartModel model;
+    PartAsset model;
     try {
         model.collision = std::make_shared<const PartShape>(
             PartShape{ConvexHullShape::fromPoints(mesh.vertices)});

@@ -205,9 +205,9 @@ double param(const PartGeometry& g, const char* name) {
 }
 
 // Centres a model on the centre of its bounds (mesh and collision together).
-PartModel centred(RenderMesh mesh, std::shared_ptr<const PartShape> collision) {
+PartAsset centred(RenderMesh mesh, std::shared_ptr<const PartShape> collision) {
     const Vec3 c = mesh.bounds().center();
-    PartModel m;
+    PartAsset m;
     if (c.norm() > 1e-12) {
         for (Vec3& v : mesh.vertices)
             v -= c;
@@ -225,7 +225,7 @@ PartModel centred(RenderMesh mesh, std::shared_ptr<const PartShape> collision) {
 
 constexpr int kRound = 48;  // segments of a round part
 
-PartModel build(const PartGeometry& g) {
+PartAsset build(const PartGeometry& g) {
     const std::string& t = g.type;
     if (t == "box") {
         const Vec3 half(param(g, "width") / 2, param(g, "height") / 2, param(g, "depth") / 2);
@@ -725,7 +725,7 @@ std::optional<std::pair<std::string, std::string>> checkGeometry(const PartGeome
     return std::nullopt;
 }
 
-PartModel buildLibraryPart(const PartGeometry& geometry) {
+PartAsset buildLibraryPart(const PartGeometry& geometry) {
     const ShapeType* type = findShapeType(geometry.type);
     if (!type) throw std::invalid_argument("unknown shape \"" + geometry.type + "\"");
     PartGeometry g = geometry;

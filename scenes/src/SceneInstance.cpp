@@ -21,18 +21,18 @@ std::string cacheKey(const PartGeometry& g) {
 
 }  // namespace
 
-std::shared_ptr<const PartModel> partModel(const PartGeometry& geometry) {
+std::shared_ptr<const PartAsset> partAsset(const PartGeometry& geometry) {
     static std::mutex mutex;
-    static std::map<std::string, std::weak_ptr<const PartModel>> cache;
+    static std::map<std::string, std::weak_ptr<const PartAsset>> cache;
     const std::string key = cacheKey(geometry);
     {
         std::lock_guard<std::mutex> lock(mutex);
         if (auto hit = cache[key].lock()) return hit;
     }
-    std::shared_ptr<const PartModel> model =
+    std::shared_ptr<const PartAsset> model =
         geometry.type == "mesh"
-            ? std::make_shared<const PartModel>(importMesh(geometry.meshFile, geometry.meshUnit))
-            : std::make_shared<const PartModel>(buildLibraryPart(geometry));
+            ? std::make_shared<const PartAsset>(importMesh(geometry.meshFile, geometry.meshUnit))
+            : std::make_shared<const PartAsset>(buildLibraryPart(geometry));
     std::lock_guard<std::mutex> lock(mutex);
     cache[key] = model;
     return model;
@@ -48,20 +48,20 @@ SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& 
         ScenePart p;
         p.id = o.id;
         p.name = o.name;
-        p.model = partModel(o.geometry);
+        p.asset = partAsset(o.geometry);
         p.colour = o.colour;
         p.fixture = o.fixture;
-        p.mass = o.fixture ? 0.0 : (o.mass ? *o.mass : *o.density * p.model->volume);
-        PartDescription d;
+        p.mass = o.fixture ? 0.0 : (o.mass ? *o.mass : *o.density * p.asset->volume);
+        BodyDescription d;
         d.name = o.id;
-        d.shape = p.model->collision;
+        d.shape = p.asset->collision;
         d.mass = p.mass;
         d.friction = o.friction;
         d.pose = o.pose;
         // samples no farther apart than a particle's radius on parts the hand handles; fixtures
         // may be large (an engine), so theirs are coarser
         const double maxSpacing = o.fixture ? 0.012 : 0.004;
-        const double spacing = std::clamp(std::sqrt(p.model->mesh.area() / 60000.0),
+        const double spacing = std::clamp(std::sqrt(p.asset->mesh.area() / 60000.0),
                                           settings.sampleSpacing, maxSpacing);
         p.simId = simulation_->addPart(d, spacing);
         parts_.push_back(std::move(p));

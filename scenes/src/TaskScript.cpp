@@ -1,5 +1,5 @@
 #include <handson/core/HandPoser.h>
-#include <handson/devices/HandScript.h>
+#include <handson/core/HandScript.h>
 #include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
 
@@ -251,7 +251,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     fail(a, "reach: the hand still holds " + held + "; release it first");
                 const SceneObject* part = scene.part(a.part);
                 if (!part) fail(a, "reach: no part \"" + a.part + "\" in scene " + scene.name);
-                const auto model = partModel(part->geometry);
+                const auto model = partAsset(part->geometry);
                 const Eigen::AlignedBox3d b = worldBounds(*model->collision, parts[a.part]);
                 const Vec3 size = b.sizes();
                 // pinch across the narrower horizontal extent, unless the script says where

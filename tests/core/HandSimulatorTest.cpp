@@ -51,7 +51,7 @@ TEST_F(HandSimulatorTest, RunsFixedSubstepsDrivenByFrameTime) {
     for (Side s : kSides) {
         const HandState& h = sim.hand(s);
         ASSERT_TRUE(h.active);
-        EXPECT_EQ(h.skin.size(), h.model->skin.restVertices.size());
+        EXPECT_EQ(sim.skin(s).size(), h.model->skin.restVertices.size());
         EXPECT_EQ(h.particles.position.size(), 1088u);
     }
 }
@@ -86,7 +86,7 @@ TEST_F(HandSimulatorTest, HoldsAHandThatVanishesBrieflyAndDropsItAfterTheHoldTim
     EXPECT_TRUE(sim.hand(Side::Right).active);
     EXPECT_EQ(sim.stats().activations[sideIndex(Side::Right)], 2);
     const HandState& h = sim.hand(Side::Right);
-    EXPECT_LT(maxParticleOffset(h.model->particleVertices, h.skin, h.particles), 1e-15);
+    EXPECT_LT(maxParticleOffset(h.model->particleVertices, h.particleSkin, h.particles), 1e-15);
 }
 
 bool sameBits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
@@ -103,7 +103,7 @@ TEST(HandSimulatorDeterminism, SameFramesGiveBitIdenticalStates) {
     for (Side s : kSides) {
         EXPECT_TRUE(sameBits(a.hand(s).particles.position, b.hand(s).particles.position));
         EXPECT_TRUE(sameBits(a.hand(s).particles.velocity, b.hand(s).particles.velocity));
-        EXPECT_TRUE(sameBits(a.hand(s).skin, b.hand(s).skin));
+        EXPECT_TRUE(sameBits(a.skin(s), b.skin(s)));
     }
 }
 

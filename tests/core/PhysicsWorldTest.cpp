@@ -7,8 +7,8 @@
 namespace handson {
 namespace {
 
-PartDescription part(const std::string& name, PartShape shape, double mass, const Vec3& at) {
-    PartDescription d;
+BodyDescription part(const std::string& name, PartShape shape, double mass, const Vec3& at) {
+    BodyDescription d;
     d.name = name;
     d.shape = std::make_shared<PartShape>(std::move(shape));
     d.mass = mass;
@@ -29,7 +29,7 @@ TEST(PhysicsWorld, PartsFallAndRestOnTheBenchWithoutFloating) {
     const PartId ball =
         w.addPart(part("ball", PartShape{SphereShape{0.02}}, 0.1, Vec3(0.2, 0.05, 0.0)));
     // a bolt 8 mm across, 40 mm long, lying on its side
-    PartDescription boltDesc =
+    BodyDescription boltDesc =
         part("bolt", PartShape{CylinderShape{0.004, 0.02}}, 0.1, Vec3(-0.2, 0.02, 0.0));
     boltDesc.pose.rotation = Quat(Eigen::AngleAxisd(kPi / 2, Vec3::UnitZ()));
     const PartId bolt = w.addPart(boltDesc);
@@ -79,7 +79,7 @@ TEST(PhysicsWorld, ForcesVelocitiesAndGravity) {
     w.setGravityEnabled(p, true);
     w.step(1.0 / 240.0);
     EXPECT_LT(w.linearVelocity(p).y(), 0.3);
-    EXPECT_THROW(w.addPart(PartDescription{}), std::invalid_argument);
+    EXPECT_THROW(w.addPart(BodyDescription{}), std::invalid_argument);
 }
 
 TEST(PhysicsWorld, OffCentreShapesTurnAboutTheirCentreOfMass) {
@@ -127,7 +127,7 @@ TEST(PhysicsWorld, AFullWorldRefusesTheNextPartInsteadOfCrashing) {
     int added = 0;
     try {
         for (; added < PhysicsWorld::kMaxBodies + 10; ++added) {
-            PartDescription d;
+            BodyDescription d;
             d.name = "p" + std::to_string(added);
             d.shape = shape;
             d.mass = 0.01;

@@ -1,8 +1,8 @@
 // The physical world with hands in it: pinch, lift, hold, carry, place; push; bind by gesture
 // and controller; tracking dropouts; determinism. The hands are scripted (devices/HandScript).
 
+#include <handson/core/HandScript.h>
 #include <handson/core/Simulation.h>
-#include <handson/devices/HandScript.h>
 
 #include <gtest/gtest.h>
 
@@ -103,7 +103,7 @@ struct PushResult {
 
 PushResult push(double peakSpeed) {
     Simulation sim;
-    PartDescription box;
+    BodyDescription box;
     box.name = "box";
     box.shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3::Constant(0.03)}});
     box.mass = 0.3;
@@ -167,7 +167,7 @@ TurnResult turnInTheFingers(InteractionMethod method) {
     HandSettings settings;
     settings.method = method;
     Simulation sim(settings);
-    PartDescription d;
+    BodyDescription d;
     d.name = "dowel";
     d.mass = 0.05;
     d.shape = std::make_shared<PartShape>(PartShape{CylinderShape{0.005, 0.03}});
@@ -235,7 +235,7 @@ TEST(AssistedGrasp, FingersTurnAPinchedPartButAGestureBindingCannot) {
 
 TEST(AssistedGrasp, TwoHandsPressingOpposingFacesLiftACrateTogether) {
     Simulation sim;
-    PartDescription d;
+    BodyDescription d;
     d.name = "crate";
     d.mass = 1.0;
     d.shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3(0.1, 0.06, 0.08)}});
@@ -282,8 +282,8 @@ TEST(AssistedGrasp, TwoHandsPressingOpposingFacesLiftACrateTogether) {
     EXPECT_LT(sim.metrics().maxBonePenetration, kMaxBonePenetration);
 }
 
-PartDescription cubeAt(const Vec3& position, const std::string& name = "cube") {
-    PartDescription d;
+BodyDescription cubeAt(const Vec3& position, const std::string& name = "cube") {
+    BodyDescription d;
     d.name = name;
     d.shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3::Constant(0.025)}});
     d.mass = 0.2;

@@ -17,7 +17,7 @@ struct Bench {
     Bench() {
         auto cube = std::make_shared<PartShape>(PartShape{BoxShape{Vec3::Constant(0.02)}});
         for (const char* name : {"hub", "nut"}) {
-            PartDescription d;
+            BodyDescription d;
             d.name = name;
             d.shape = cube;
             d.mass = 0.2;

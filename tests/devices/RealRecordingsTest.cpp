@@ -54,7 +54,7 @@ TEST(RealRecordings, EveryFrameDrivesASaneHand) {
                     ASSERT_GT(length, 0.008) << fingerName(f) << " bone " << b;
                     ASSERT_LT(length, 0.07) << fingerName(f) << " bone " << b;
                 }
-                ASSERT_TRUE(finite(h.skin));
+                ASSERT_TRUE(finite(s.skin(side)));
                 ASSERT_TRUE(finite(h.particles.position));
                 ASSERT_TRUE(finite(h.particles.velocity));
                 ASSERT_GE(h.stiffness, 0.5);

@@ -93,7 +93,7 @@ TEST(MeshImport, StlObjAndPlyMeshesGiveTheRightBoundsVolumeAndMass) {
     for (const char* name : {"box.stl", "ascii.stl", "box.obj", "box.ply"}) {
         SCOPED_TRACE(name);
         MeshImportInfo info;
-        const PartModel m = importMesh((dir.path() / name).string(), 0.001, &info);  // mm
+        const PartAsset m = importMesh((dir.path() / name).string(), 0.001, &info);  // mm
         EXPECT_TRUE(info.closed);
         EXPECT_EQ(info.inputTriangles, 12u);
         EXPECT_TRUE(m.mesh.bounds().sizes().isApprox(Vec3(0.04, 0.02, 0.01), 1e-6));
@@ -126,7 +126,7 @@ TEST(MeshImport, PointCloudsAreDownsampledAndGetADisplayMesh) {
     }
     pcd.close();
     MeshImportInfo info;
-    const PartModel m = importMesh((dir.path() / "ball.pcd").string(), 0.001, &info);
+    const PartAsset m = importMesh((dir.path() / "ball.pcd").string(), 0.001, &info);
     EXPECT_EQ(info.inputPoints, 20000u);
     EXPECT_LT(m.mesh.vertices.size(), 10000u) << "downsampled";
     EXPECT_GT(m.mesh.triangles.size(), 100u) << "a display mesh";

@@ -38,7 +38,7 @@ TEST(PartLibrary, EveryShapeBuildsAClosedMeshACollisionShapeAndSamples) {
     ASSERT_GE(partLibrary().size(), 20u);
     for (const ShapeType& type : partLibrary()) {
         SCOPED_TRACE(type.name);
-        const PartModel m = buildLibraryPart(shape(type.name));
+        const PartAsset m = buildLibraryPart(shape(type.name));
         ASSERT_FALSE(m.mesh.triangles.empty());
         EXPECT_TRUE(closed(m.mesh)) << "the render mesh is closed";
         EXPECT_GT(m.volume, 0.0);
@@ -90,19 +90,19 @@ TEST(PartLibrary, VolumesAgreeWithTheFormulas) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.g.type);
-        const PartModel m = buildLibraryPart(c.g);
+        const PartAsset m = buildLibraryPart(c.g);
         EXPECT_NEAR(m.volume, c.volume, c.tolerance * c.volume + 1e-15);
     }
 }
 
 TEST(PartLibrary, SizesAreRealWorldAndParametersApply) {
-    const PartModel bolt = buildLibraryPart(shape("hex_bolt"));  // M8 x 40
+    const PartAsset bolt = buildLibraryPart(shape("hex_bolt"));  // M8 x 40
     const auto b = bolt.mesh.bounds();
     EXPECT_NEAR(b.sizes().y(), 0.04 + 0.0053, 1e-9);
     EXPECT_NEAR(b.sizes().x(), 0.013 / std::sqrt(3.0) * 2 * std::cos(kPi / 6) * 1.0, 0.002);
-    const PartModel gear = buildLibraryPart(shape("gear", {{"teeth", 30}, {"module", 0.003}}));
+    const PartAsset gear = buildLibraryPart(shape("gear", {{"teeth", 30}, {"module", 0.003}}));
     EXPECT_NEAR(gear.mesh.bounds().sizes().x(), 2 * (0.003 * 15 + 0.003), 0.001);
-    const PartModel wheel = buildLibraryPart(shape("wheel"));
+    const PartAsset wheel = buildLibraryPart(shape("wheel"));
     EXPECT_NEAR(wheel.mesh.bounds().sizes().x(), 0.6, 1e-6);
     EXPECT_NEAR(wheel.mesh.bounds().sizes().y(), 0.22, 1e-6);
 }

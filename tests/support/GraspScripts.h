@@ -3,8 +3,8 @@
 // lifts, holds, carries, places and lets go.
 
 #include <handson/core/FrameGate.h>
+#include <handson/core/HandScript.h>
 #include <handson/core/Simulation.h>
-#include <handson/devices/HandScript.h>
 
 #include <memory>
 
@@ -66,7 +66,7 @@ inline TrialResult pinchLiftCarryPlace(const TrialPart& part, const TrialOptions
     HandSettings settings;
     settings.method = o.method;
     Simulation sim(settings);
-    PartDescription d;
+    BodyDescription d;
     d.name = part.name;
     d.shape = std::make_shared<PartShape>(part.shape);
     d.mass = part.mass;

@@ -4,6 +4,7 @@
 #include <handson/core/Simulation.h>
 #include <handson/core/TaskRunner.h>
 #include <handson/scenes/SceneInstance.h>
+#include <handson/snapshot/WindowPng.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -12,7 +13,6 @@
 #include <vtkLightKit.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -23,7 +23,6 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <array>
@@ -299,8 +298,8 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
         v.bench->GetProperty()->SetAmbient(0.2);
         v.renderer->AddActor(v.bench);
     }
-    std::map<const PartModel*, Ptr<vtkPolyData>> polys;  // shared geometries, one poly each
-    const auto polyFor = [&](const PartModel& model) {
+    std::map<const PartAsset*, Ptr<vtkPolyData>> polys;  // shared geometries, one poly each
+    const auto polyFor = [&](const PartAsset& model) {
         auto& p = polys[&model];
         if (!p) p = polyOf(model.mesh);
         return p;
@@ -311,7 +310,7 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
         a.id = part.id;
         a.colour = part.colour;
         a.fixture = part.fixture;
-        a.actor = meshActor(polyFor(*part.model), part.colour);
+        a.actor = meshActor(polyFor(*part.asset), part.colour);
         setPose(a.actor, instance.simulation().physics().pose(part.simId));
         v.renderer->AddActor(a.actor);
         v.parts.push_back(a);
@@ -329,7 +328,7 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
             if (!part) continue;
             Ghost g;
             g.step = i;
-            g.actor = meshActor(polyFor(*part->model), kGhost);
+            g.actor = meshActor(polyFor(*part->asset), kGhost);
             g.actor->GetProperty()->SetOpacity(0.32);
             g.actor->GetProperty()->SetSpecular(0.0);
             setPose(g.actor, target->pose);
@@ -373,7 +372,7 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
     for (Side side : kSides) {
         const HandState& h = sim.hands().hand(side);
         HandActor& a = v.hands[static_cast<std::size_t>(side)];
-        const bool show = h.active && h.model && !h.skin.empty();
+        const bool show = h.active && h.model;
         if (show && a.model != h.model.get()) {
             if (a.actor) v.renderer->RemoveActor(a.actor);
             RenderMesh rest;
@@ -393,10 +392,11 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
         // see-through skin when what is under it is shown
         a.actor->GetProperty()->SetOpacity(
             o.particles || o.bones || o.contacts || o.graspPair ? 0.35 : 1.0);
+        const std::vector<Vec3>& skin = sim.hands().skin(side);  // every vertex, once a frame
         const auto n = static_cast<vtkIdType>(std::min<std::size_t>(
-            h.skin.size(), static_cast<std::size_t>(a.points->GetNumberOfPoints())));
+            skin.size(), static_cast<std::size_t>(a.points->GetNumberOfPoints())));
         for (vtkIdType i = 0; i < n; ++i) {
-            const Vec3& p = h.skin[static_cast<std::size_t>(i)];
+            const Vec3& p = skin[static_cast<std::size_t>(i)];
             a.points->SetPoint(i, p.x(), p.y(), p.z());
         }
         a.points->Modified();
@@ -493,16 +493,7 @@ void SceneView::renderOffscreen(int width, int height) {
 
 void SceneView::renderToPng(const std::string& file, int width, int height) {
     renderOffscreen(width, height);
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(impl_->offscreen);
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    vtkNew<vtkPNGWriter> png;
-    png->SetFileName(file.c_str());
-    png->SetInputConnection(grab->GetOutputPort());
-    png->Write();
-    if (png->GetErrorCode() != 0 || !std::filesystem::exists(file))
-        throw std::runtime_error("render: cannot write " + file);
+    writeWindowPng(impl_->offscreen, file, "render");
 }
 
 int SceneView::visibleActors() const {

@@ -2,6 +2,7 @@
 // Every tunable of the virtual hand, with the paper's defaults (DESIGN.md §1) and where each
 // comes from. One struct, passed by const reference; nothing here changes while simulating.
 
+#include <handson/core/DropoutHold.h>
 #include <handson/core/TimestampGuard.h>
 
 namespace handson {
@@ -37,8 +38,8 @@ struct HandSettings {
 
     // --- simulation stepping ---
     double substep = 1.0 / 240.0;  ///< s; fixed substep (stacks hold at 1/240 s, not at 1/90 s)
-    /// s; a hand that vanishes for less than this keeps its last pose (no drop of a held part)
-    double handLostHoldSeconds = 0.15;
+    /// s; a hand that vanishes for up to this keeps its last pose (no drop of a held part)
+    double handLostHoldSeconds = kDropoutHoldSeconds;
 
     // --- tracker frame validation ---
     double minBoneLength = 0.004;  ///< m; shorter phalanges are tracking garbage

@@ -1,6 +1,7 @@
 #pragma once
 // Drives both virtual hands from HandFrames: interpolates the skeleton between tracker frames,
-// and at every fixed substep skins the mesh (eq. 1) and steps the particles (eq. 2, 5).
+// and at every fixed substep skins the particles' vertices (eq. 1) and steps the particles
+// (eq. 2, 5). The whole skin (every vertex, for drawing) is skinned only when asked for: skin().
 // Time comes only from the frames' timestamps, never from the clock: the same frames give the
 // same states, bit for bit.
 
@@ -8,8 +9,8 @@
 #include <handson/core/SkinParticles.h>
 #include <handson/core/Skinning.h>
 
-#include <functional>
 #include <memory>
+#include <optional>
 
 namespace handson {
 
@@ -27,8 +28,11 @@ struct HandState {
     Vec3 previousPalm = Vec3::Zero();  ///< palm position at the previous substep
     double stiffness = 0.5;            ///< beta of eq. 5 at the current substep
     SkinMatrices skinMatrices{};
-    std::vector<Vec3> skin;  ///< skinned vertices at the current substep
+    /// Skinned vertices, one per skin vertex; at each substep only the particles' vertices are
+    /// skinned (what physics reads). Every vertex: HandSimulator::skin().
+    std::vector<Vec3> particleSkin;
     ParticleState particles;
+    long poseVersion = 0;  ///< counts the substeps (and activations) that moved this hand
 };
 
 struct SimulationStats {
@@ -50,19 +54,32 @@ class HandSimulator {
     /// Uses `model` for its side instead of building one on first sight.
     void setModel(std::shared_ptr<const HandModel> model);
 
-    /// Called after each substep's skin and particle update, with the substep's time: where the
-    /// contacts and the rigid bodies step (see Simulation).
-    using SubstepHook = std::function<void(HandSimulator&, double time)>;
+    /// Advances the hands to `frame.timestamp` in fixed substeps: beginFrame(), then substep()
+    /// while substepDue(), then endFrame(). The frame must have passed a FrameGate (finite,
+    /// increasing time). A span longer than settings().timing.maxFrameGap is a pause: it is not
+    /// simulated, the hands restart at this frame. Returns the number of substeps run (at most
+    /// maxFrameGap / substep).
+    int push(const HandFrame& frame);
 
-    /// Advances the simulation to `frame.timestamp` in fixed substeps. The frame must have passed
-    /// a FrameGate (finite, increasing time). A span longer than settings().timing.maxFrameGap
-    /// is a pause: it is not simulated, the hands restart at this frame. Returns the number of
-    /// substeps run (at most maxFrameGap / substep).
-    int push(const HandFrame& frame, const SubstepHook& afterSubstep = {});
+    /// The steps of push(), for a caller that runs its own passes after each substep (the
+    /// Simulation). False when the frame starts the hands anew (the first frame, a pause) or is
+    /// not later than the last: nothing is due, and no endFrame() is needed.
+    bool beginFrame(const HandFrame& frame);
+    /// Whether another substep is due before the frame's time.
+    bool substepDue() const;
+    /// Advances the hands one substep; returns its time (s).
+    double substep();
+    /// Completes the frame begun: the hands' new target poses, hands that re-appear.
+    void endFrame();
+
+    /// Contacts push a skin particle out of a part: by `depth` (m) along `normal`, and it stops
+    /// moving inward.
+    void pushOut(Side side, int particle, double depth, const Vec3& normal);
 
     const HandState& hand(Side s) const { return hands_[sideIndex(s)]; }
-    /// Mutable state, for contacts that push particles out of parts.
-    HandState& hand(Side s) { return hands_[sideIndex(s)]; }
+    /// Every skin vertex of `s` at the current substep (skinned on the first call after the
+    /// hand moved). Empty before the hand was first tracked.
+    const std::vector<Vec3>& skin(Side s) const;
     const HandSettings& settings() const { return settings_; }
     const SimulationStats& stats() const { return stats_; }
     double time() const { return simTime_; }
@@ -80,6 +97,17 @@ class HandSimulator {
     double frameTime_ = 0.0;  ///< timestamp of the latest frame
     double simTime_ = 0.0;
     SimulationStats stats_;
+    // the frame in progress (beginFrame .. endFrame)
+    bool inFrame_ = false;
+    double targetTime_ = 0.0;
+    std::array<std::optional<TrackedHand>, 2> appearing_{};  ///< hands that re-appear at its end
+    int frameSteps_ = 0;
+    // the whole skin, skinned when asked for
+    struct FullSkin {
+        std::vector<Vec3> vertices;
+        long version = -1;
+    };
+    mutable std::array<FullSkin, 2> fullSkin_{};
 };
 
 }  // namespace handson

@@ -12,7 +12,8 @@ namespace handson {
 
 using PartId = int;
 
-struct PartDescription {
+/// What PhysicsWorld makes a rigid body from: a part's collision shape, mass, friction and pose.
+struct BodyDescription {
     std::string name;
     std::shared_ptr<const PartShape> shape;
     double mass = 0.2;      ///< kg; 0 makes a static fixture
@@ -45,9 +46,9 @@ class PhysicsWorld {
 
     /// Adds a part; throws std::invalid_argument for a missing shape or a negative mass,
     /// std::length_error when the world already holds kMaxBodies.
-    PartId addPart(const PartDescription& part);
+    PartId addPart(const BodyDescription& part);
     int partCount() const;
-    const PartDescription& description(PartId id) const;
+    const BodyDescription& description(PartId id) const;
 
     /// Pose of the part's frame (not its centre of mass).
     Pose pose(PartId id) const;
@@ -69,6 +70,9 @@ class PhysicsWorld {
     void setPose(PartId id, const Pose& pose);
     /// Puts the part at `pose` and makes it static from now on (a target that snaps and locks).
     void lock(PartId id, const Pose& pose);
+    /// Whether lock() was called for the part (it is then static too). The one record of a
+    /// snapped part: the task runner reads it here.
+    bool isLocked(PartId id) const;
     /// Whether the world's gravity acts on the part (off while a hand holds it).
     void setGravityEnabled(PartId id, bool enabled);
 

@@ -2,84 +2,40 @@
 // One training scene in motion: both virtual hands (or controllers), the rigid parts, the
 // contacts between them and the grasp of each part, in fixed substeps driven by input time.
 //
-// Each substep: skin and particles (HandSimulator) -> contacts of particles and bones with the
-// parts whose bounds overlap the hand (FLANN radius queries in each part's frame) -> bounded
-// penalty and friction forces into Bullet, particles pushed out -> grasp state per part
-// (eq. 3 opposition, eq. 4 follow, binding above gamma) -> Bullet step -> measures.
+// The simulation owns the substep loop. Each substep: the hands advance (HandSimulator: the
+// skeleton interpolated, the particles' skin vertices skinned, eq. 1, and the particles stepped,
+// eq. 2 and 5) -> the contact pass (Contacts.h) -> the interaction method (Interaction.h: the
+// assisted grasp's state machine and eq. 3, or gesture or controller binding) -> the follow of
+// held parts (Follow.h, eq. 4) -> the rigid-body step (PhysicsWorld) -> the grasp offsets adapt
+// -> the measures (Measures.h). Each pass reads the constant PartModels and writes the
+// PartStates.
 
-#include <handson/core/GraspTest.h>
+#include <handson/core/Contacts.h>
+#include <handson/core/ControllerFrame.h>
+#include <handson/core/Effectors.h>
 #include <handson/core/HandSimulator.h>
+#include <handson/core/Interaction.h>
+#include <handson/core/Measures.h>
+#include <handson/core/PartModel.h>
+#include <handson/core/PartState.h>
 #include <handson/core/PhysicsWorld.h>
 #include <handson/core/SurfaceIndex.h>
 
-#include <array>
 #include <memory>
-#include <optional>
 #include <vector>
 
 namespace handson {
-
-/// An HTC Vive style wand: its pose (the wand points along its -z) and trigger.
-struct ControllerState {
-    Pose pose;
-    double trigger = 0.0;  ///< [0, 1]
-};
-
-/// Controllers at one instant, for InteractionMethod::Controller.
-struct ControllerFrame {
-    std::array<std::optional<ControllerState>, 2> controllers;  ///< left, right
-};
-
-enum class GraspState {
-    Free,      ///< nothing touches it
-    Touched,   ///< in contact, not held
-    Grasped,   ///< held by opposition (eq. 3), following the hand (eq. 4)
-    Bound,     ///< held rigidly: the hand is fast (ours), or gesture / controller binding
-    Released,  ///< just let go; back to Touched or Free once contact settles
-};
-std::string_view graspStateName(GraspState s);
-
-/// One contact between the skin (or a bone) and a part.
-struct Contact {
-    PartId part = -1;
-    Side side = Side::Right;
-    int particle = -1;           ///< -1 for a bone contact
-    int bone = 0;                ///< the particle's bone, or the colliding bone
-    Vec3 point = Vec3::Zero();   ///< world, on the part's surface
-    Vec3 normal = Vec3::Zero();  ///< world, out of the part
-    double depth = 0.0;          ///< m, how far the particle (or bone) was inside
-};
-
-struct SimulationMetrics {
-    long grasps = 0;
-    long releases = 0;
-    long drops = 0;        ///< a held part fell while the grip stayed closed
-    long flings = 0;       ///< a part left a contact faster than the hand, by the margin
-    double maxSlip = 0.0;  ///< m, drift of a held part relative to its hand
-    double maxParticlePenetration = 0.0;  ///< m, deepest particle before it was pushed out
-    double maxBonePenetration = 0.0;      ///< m, deepest a bone capsule went into a part
-    double maxExcessSpeed = 0.0;          ///< m/s, part speed over the hand's after a contact
-};
-
-/// What the simulation knows about one part beyond its rigid body.
-struct PartStatus {
-    GraspState state = GraspState::Free;
-    std::array<bool, 2> heldBy{};  ///< hands (or controllers) holding it: left, right
-    int contacts = 0;              ///< particle and bone contacts in the last substep
-    /// The pair of contacts (summed per bone) that opposes best (eq. 3, method ours), in the
-    /// last substep: what makes or keeps the grasp, for the overlays. Empty when none opposes.
-    using Opposition = handson::Opposition;  ///< see GraspTest.h
-    std::optional<Opposition> opposition;
-};
 
 class Simulation {
   public:
     explicit Simulation(const HandSettings& settings = {}, const PhysicsSettings& physics = {});
     ~Simulation();
+    Simulation(const Simulation&) = delete;
+    Simulation& operator=(const Simulation&) = delete;
 
     /// Adds a part and samples its surface (HandSettings::sampleSpacing unless `spacing` > 0).
     /// Parts given the same shape object share one set of samples and one kd-tree.
-    PartId addPart(const PartDescription& part, double spacing = 0.0);
+    PartId addPart(const BodyDescription& part, double spacing = 0.0);
     /// Uses `model` for its side instead of building one from the first tracked frame.
     void setHandModel(std::shared_ptr<const HandModel> model) { hands_.setModel(std::move(model)); }
 
@@ -93,52 +49,33 @@ class Simulation {
     const HandSettings& settings() const { return settings_; }
     /// Grasp state of a part; throws std::out_of_range for an unknown id.
     const PartStatus& status(PartId id) const;
+    /// The part's constant model (shape, surface samples, bounds); throws std::out_of_range.
+    const PartModel& model(PartId id) const;
     /// The part's surface samples and their kd-tree.
-    const SurfaceIndex& surface(PartId id) const;
+    const SurfaceIndex& surface(PartId id) const { return *model(id).surface; }
     /// Contacts of the last substep.
     const std::vector<Contact>& contacts() const { return contacts_; }
     const SimulationMetrics& metrics() const { return metrics_; }
     double time() const { return hands_.time(); }
 
-    /// How a hand (or controller) grips at one moment: compared later to tell whether it opened.
-    struct Grip {
-        double aperture = 0.0;  ///< m, thumb tip to index tip
-        double grab = 0.0;      ///< grab strength
-        double trigger = 0.0;   ///< controller trigger
-        long activation = -1;   ///< which tracking of the hand (HandState::activation) it was
-    };
-    Grip grip(Side side) const;
+    /// How a hand (or controller) grips now: compared later to tell whether it opened.
+    Grip grip(Side side) const { return effectors_.grip(side); }
     /// Whether the grip of `side` has opened since it was `then`.
-    bool opened(Side side, const Grip& then) const;
+    bool opened(Side side, const Grip& then) const { return effectors_.opened(side, then); }
 
   private:
-    struct Part;
     void substep(double time);
-    void touchParts(Side side);
-    void updateGrasp(Part& part, double time);
-    void updateGesture(double time);
-    void updateController(double time);
-    void follow(Part& part, double dt);
-    void afterStep(Part& part, double dt);
-    void measure(Part& part, double time);
-    void bind(Part& part, Side side, const Pose& anchor, GraspState state);
-    void grasp(Part& part, const std::array<bool, 2>& hands);
-    void release(Part& part, double time);
-    Pose anchor(Side side) const;
-    double handSpeed(Side side) const;
 
     HandSettings settings_;
     HandSimulator hands_;
     PhysicsWorld physics_;
-    std::vector<Part> parts_;
+    Effectors effectors_;
+    std::unique_ptr<Interaction> interaction_;
+    ContactPass contactPass_;
+    std::vector<PartModel> models_;
+    std::vector<PartState> parts_;
     std::vector<Contact> contacts_;
     SimulationMetrics metrics_;
-    ControllerFrame controllers_;
-    ControllerFrame previousControllers_;
-    std::array<double, 2> controllerSpeed_{};
-    double pushStart_ = 0.0;
-    double pushEnd_ = 0.0;
-    double substepTime_ = 0.0;
 };
 
 }  // namespace handson

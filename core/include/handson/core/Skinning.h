@@ -16,5 +16,10 @@ void skinningMatrices(const HandModel& model, const SkeletonPose& pose, SkinMatr
 
 /// Deformed positions of every skin vertex; `out` is resized to the vertex count.
 void skinVertices(const SkinMesh& skin, const SkinMatrices& matrices, std::vector<Vec3>& out);
+/// Deformed positions of the vertices `which` only (what a substep's physics reads: the
+/// particles' vertices); `out` is resized to the vertex count, the others are left as they were.
+/// Each vertex comes out as skinVertices() gives it, bit for bit.
+void skinVertices(const SkinMesh& skin, const SkinMatrices& matrices, const std::vector<int>& which,
+                  std::vector<Vec3>& out);
 
 }  // namespace handson

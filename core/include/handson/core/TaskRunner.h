@@ -81,7 +81,6 @@ class TaskRunner {
     std::vector<bool> wrongOrderLatched_;  ///< counted once per arrival
     std::map<PartId, Vec3> start_;         ///< where each part began
     std::map<PartId, GraspState> lastState_;
-    std::map<PartId, bool> locked_;
     double startTime_ = 0.0;
     double elapsed_ = 0.0;
     double completed_ = 0.0;

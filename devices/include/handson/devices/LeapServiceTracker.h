@@ -17,10 +17,10 @@ namespace handson {
 struct LeapServiceOptions {
     std::string url = "ws://127.0.0.1:6437/v6.json";
     MountTransform mount = MountTransform::leapOnDesk();
-    std::string mountName = "leap-on-desk";  ///< for the recording header
-    double holdSeconds = 0.15;               ///< short-dropout hold
-    double firstRetrySeconds = 0.25;         ///< reconnect backoff: first wait ...
-    double maxRetrySeconds = 5.0;            ///< ... doubling up to this
+    std::string mountName = "leap-on-desk";    ///< for the recording header
+    double holdSeconds = kDropoutHoldSeconds;  ///< short-dropout hold
+    double firstRetrySeconds = 0.25;           ///< reconnect backoff: first wait ...
+    double maxRetrySeconds = 5.0;              ///< ... doubling up to this
     /// Ask for frames while the window is in the background; optimizeHMD when on a headset.
     bool background = true;
     bool optimizeHmd = false;

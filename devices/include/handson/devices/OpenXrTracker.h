@@ -29,9 +29,9 @@ struct OpenXrOptions {
     /// stage space to the world: a technician standing at the bench, the stage's floor 0.9 m
     /// under the bench top and the bench's centre 0.45 m ahead (-z) of the stage's origin
     MountTransform mount = MountTransform::openXr(Transform(Eigen::Translation3d(0.0, -0.9, 0.45)));
-    double holdSeconds = 0.15;
-    bool handTracking = true;  ///< locate hand joints (when the runtime offers it)
-    bool controllers = true;   ///< read the controllers' pose, trigger and grip
+    double holdSeconds = kDropoutHoldSeconds;  ///< short-dropout hold
+    bool handTracking = true;                  ///< locate hand joints (when the runtime offers it)
+    bool controllers = true;                   ///< read the controllers' pose, trigger and grip
     /// Hz; the loop's pace when the runtime gives none (a headless session's xrWaitFrame may
     /// return at once with a predicted time of 0); a runtime that paces is followed up to
     /// kMaxRateHz

@@ -8,8 +8,9 @@
 // any thread. start() and stop() belong to the thread that created the tracker (for the Leap
 // tracker, the thread whose Qt event loop runs its socket).
 
+#include <handson/core/ControllerFrame.h>
+#include <handson/core/DropoutHold.h>
 #include <handson/core/HandFrame.h>
-#include <handson/core/Simulation.h>
 #include <handson/core/TimestampGuard.h>
 #include <handson/devices/Recording.h>
 
@@ -68,25 +69,6 @@ class Tracker {
     virtual RecordingHeader recordingHeader() const = 0;
 };
 
-/// Keeps a hand that vanished from the frames for less than `holdSeconds` (tracker time), so a
-/// held part is not dropped when the tracker loses the hand for a moment.
-class DropoutHold {
-  public:
-    explicit DropoutHold(double holdSeconds = 0.15) : hold_(holdSeconds) {}
-    /// `frame` with every missing hand that was seen within the hold time filled in.
-    HandFrame apply(const HandFrame& frame);
-    /// The latest held frame as of tracker time `now` (frames may have stopped coming).
-    std::optional<HandFrame> at(double now) const;
-    void reset();
-    double holdSeconds() const { return hold_; }
-
-  private:
-    double hold_;
-    std::optional<HandFrame> last_;
-    std::array<std::optional<TrackedHand>, 2> lastHand_{};
-    std::array<double, 2> lastSeen_{};
-};
-
 /// What every tracker shares: the frame queue, the hold, state and statistics, a mutex.
 /// Subclasses call deliver(), reject() and setState().
 class TrackerBase : public Tracker {
@@ -95,7 +77,7 @@ class TrackerBase : public Tracker {
     using Clock = std::function<double()>;
     static double steadySeconds();
 
-    explicit TrackerBase(double holdSeconds = 0.15, Clock clock = steadySeconds);
+    explicit TrackerBase(double holdSeconds = kDropoutHoldSeconds, Clock clock = steadySeconds);
     TrackerStatus status() const override;
     std::vector<HandFrame> takeFrames() override;
     std::optional<HandFrame> latest() const override;

@@ -2,6 +2,9 @@
 // A small JSON reader that remembers where every value is (line and column), so that a scene or
 // task file with a mistake can be refused with a message that points at it. Strict JSON
 // (RFC 8259): no comments, no trailing commas, no NaN; duplicate keys are an error.
+// Hand-written on purpose: Debian 12's nlohmann-json (3.11) parses into values that do not keep
+// where they came from, and its SAX interface gives byte offsets of tokens but not of the values
+// a scene's fields are read from, so it cannot say "scene.json:12:9: parts[3].mass: ...".
 
 #include <stdexcept>
 #include <string>

@@ -19,6 +19,6 @@ struct MeshImportInfo {
 
 /// Throws SceneError naming the file: missing or unreadable, an unknown extension, no
 /// geometry, non-manifold edges, or an absurd size (bounds under 1 mm or over 20 m).
-PartModel importMesh(const std::string& path, double unit = 1.0, MeshImportInfo* info = nullptr);
+PartAsset importMesh(const std::string& path, double unit = 1.0, MeshImportInfo* info = nullptr);
 
 }  // namespace handson

@@ -48,7 +48,10 @@ struct RenderMesh {
     std::vector<Vec3> vertexNormals() const;
 };
 
-struct PartModel {
+/// A part's built geometry (what the library or CAD import makes from a PartGeometry): the
+/// mesh drawn and the collision shape simulated. Not to be confused with core's PartModel, the
+/// simulation's constant model of a part in a running scene (shape, surface samples, bounds).
+struct PartAsset {
     RenderMesh mesh;
     std::shared_ptr<const PartShape> collision;
     double volume = 0.0;  ///< m^3, of the render mesh
@@ -60,6 +63,6 @@ std::optional<std::pair<std::string, std::string>> checkGeometry(const PartGeome
 
 /// Builds a library part. Throws std::invalid_argument for an unknown type or bad parameters.
 /// Mesh files are loaded by importMesh (CAD import), not here.
-PartModel buildLibraryPart(const PartGeometry& geometry);
+PartAsset buildLibraryPart(const PartGeometry& geometry);
 
 }  // namespace handson

@@ -46,6 +46,8 @@ struct PartGeometry {
     double meshUnit = 1.0;                 ///< for "mesh": file unit to metres (mm: 0.001)
 };
 
+/// One entry of a scene file's parts (or fixtures), as the file says it, located for messages.
+/// SceneInstance builds it into a ScenePart.
 struct SceneObject {
     std::string id;
     std::string name;  ///< what the trainee reads; the id when not given
@@ -61,7 +63,9 @@ struct SceneObject {
     std::string field;  ///< e.g. "parts[3]", for messages
 };
 
-struct CameraPreset {
+/// The scene file's camera: where a trainee stands and looks (the view's CameraPreset::Trainee
+/// uses it; the other presets are placed from it).
+struct SceneCamera {
     Vec3 eye{0.0, 0.55, 0.75};
     Vec3 target{0.0, 0.05, 0.0};
 };
@@ -71,7 +75,7 @@ struct SceneDescription {
     std::string name;   ///< id, e.g. "workbench"
     std::string title;  ///< what the trainee reads
     std::string description;
-    CameraPreset camera;
+    SceneCamera camera;
     bool bench = true;
     Vec3 benchSize{1.6, 0.04, 0.9};  ///< m, the bench's box; its top is y = 0
     std::vector<SceneObject> parts;

@@ -13,20 +13,22 @@
 
 namespace handson {
 
+/// One part of a running scene: the scene file's ids and looks joined to its asset and its id
+/// in the simulation.
 struct ScenePart {
     std::string id;
     std::string name;
     PartId simId = -1;
-    std::shared_ptr<const PartModel> model;
+    std::shared_ptr<const PartAsset> asset;  ///< its render mesh and collision shape
     std::array<double, 3> colour{};
     bool fixture = false;
     double mass = 0.0;  ///< kg (0 for fixtures)
 };
 
-/// Builds the model of a part: a library shape, or an imported mesh (CAD import). Identical
+/// Builds the asset of a part: a library shape, or an imported mesh (CAD import). Identical
 /// geometries are built once and shared (and so share their surface samples and kd-tree).
 /// Throws SceneError (for mesh import problems, naming the file) or std::invalid_argument.
-std::shared_ptr<const PartModel> partModel(const PartGeometry& geometry);
+std::shared_ptr<const PartAsset> partAsset(const PartGeometry& geometry);
 
 class SceneInstance {
   public:

@@ -6,9 +6,9 @@
 // variation: slower or faster, a path that wanders, and tremor with the amplitude and spectrum
 // measured from the real Leap recordings.
 
+#include <handson/core/HandScript.h>
 #include <handson/core/HandSettings.h>
 #include <handson/core/Simulation.h>
-#include <handson/devices/HandScript.h>
 #include <handson/scenes/Scene.h>
 #include <handson/scenes/Trial.h>
 

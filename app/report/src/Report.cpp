@@ -1,4 +1,4 @@
-#include <handson/records/Report.h>
+#include <handson/report/Report.h>
 
 #include <handson/display/Display.h>
 #include <handson/records/Database.h>
@@ -15,10 +15,28 @@
 #include <stdexcept>
 
 #include "Charts.h"
-#include "QtSupport.h"
 
-namespace handson::records {
+namespace handson::report {
+
+using namespace records;
+
 namespace {
+
+QString q(const std::string& text) {
+    return QString::fromStdString(text);
+}
+
+// the whole file or nothing (QSaveFile), or an error naming it
+void writeWhole(const char* what, const QString& path, const std::string& content) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(content.data(), static_cast<qint64>(content.size())) !=
+            static_cast<qint64>(content.size()) ||
+        !file.commit()) {
+        throw std::runtime_error(std::string(what) + ": cannot write " + path.toStdString() + ": " +
+                                 file.errorString().toStdString());
+    }
+}
 
 struct Metric {
     const char* name;
@@ -265,4 +283,4 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
     return result;
 }
 
-}  // namespace handson::records
+}  // namespace handson::report

@@ -1,11 +1,11 @@
 #pragma once
 // Bar charts with error bars, drawn offscreen with VTK's charts into PNG files. Private to the
-// records library; VTK's headers stay in Charts.cpp.
+// report library; VTK's headers stay in Charts.cpp.
 
 #include <string>
 #include <vector>
 
-namespace handson::records {
+namespace handson::report {
 
 struct ChartBar {
     std::string label;  ///< under the bar
@@ -27,4 +27,4 @@ struct ChartSpec {
 /// a PNG cannot be written.
 void renderCharts(const std::vector<std::pair<ChartSpec, std::string>>& charts);
 
-}  // namespace handson::records
+}  // namespace handson::report

@@ -1,4 +1,4 @@
-#include <handson/devices/HandScript.h>
+#include <handson/core/HandScript.h>
 
 #include <gtest/gtest.h>
 

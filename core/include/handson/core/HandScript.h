@@ -3,8 +3,8 @@
 // HandFrame stream, for tests, demonstrations and synthetic trainees. Between keys the hand
 // eases in and out (smoothstep: the peak speed is 1.5 times the mean), the palm by position
 // lerp and rotation slerp, the fingers by their angles.
-// The task scripting of the scenes issue grows from this: its object-relative actions (reach,
-// grasp, carry, release) compile to these keys.
+// Task scripts (scenes/TaskScript.h) compile their object-relative actions (reach, grasp,
+// carry, release) to these keys. In core, not devices: it is no tracker, and scenes use it.
 
 #include <handson/core/HandPoser.h>
 

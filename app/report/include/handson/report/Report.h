@@ -4,13 +4,18 @@
 // summary.json with the exact numbers, and the trials as CSV. It says how it was produced.
 // VTK renders only with an X server here (DESIGN.md §5): without $DISPLAY, an Xvfb of its own is
 // started for the charts; without Xvfb the page is written without charts and says so.
+// Its own library (handson::report), so that the records (database, export, accounts) need
+// neither VTK nor an X server.
 
 #include <handson/records/Records.h>
 
 #include <string>
 #include <vector>
 
-namespace handson::records {
+namespace handson::report {
+
+using records::Trainee;
+using records::TrialRecord;
 
 struct ReportInfo {
     std::string command;  ///< the command line that produced it (written with secrets redacted)
@@ -36,4 +41,4 @@ std::vector<std::string> reportChartNames();
 ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>& trials,
                          const ReportInfo& info);
 
-}  // namespace handson::records
+}  // namespace handson::report

@@ -1,5 +1,7 @@
 #include "Charts.h"
 
+#include <handson/snapshot/WindowPng.h>
+
 #include <vtkAxis.h>
 #include <vtkChartXY.h>
 #include <vtkContextScene.h>
@@ -8,7 +10,6 @@
 #include <vtkIntArray.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPen.h>
 #include <vtkPlotBar.h>
 #include <vtkPlotLine.h>
@@ -18,7 +19,6 @@
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +27,7 @@
 #include <memory>
 #include <stdexcept>
 
-namespace handson::records {
+namespace handson::report {
 namespace {
 
 // the methods' colours (ours first), colour-blind safe (Okabe-Ito)
@@ -166,17 +166,8 @@ void renderCharts(const std::vector<std::pair<ChartSpec, std::string>>& charts) 
         left->GetLabelProperties()->SetFontSize(12);
 
         window->Render();
-        vtkNew<vtkWindowToImageFilter> grab;
-        grab->SetInput(window);
-        grab->ReadFrontBufferOff();
-        grab->Update();
-        vtkNew<vtkPNGWriter> png;
-        png->SetFileName(file.c_str());
-        png->SetInputConnection(grab->GetOutputPort());
-        png->Write();
-        if (png->GetErrorCode() != 0 || !std::filesystem::exists(file))
-            throw std::runtime_error("report: cannot write the chart " + file);
+        writeWindowPng(window, file, "report: the chart");
     }
 }
 
-}  // namespace handson::records
+}  // namespace handson::report

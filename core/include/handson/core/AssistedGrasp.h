@@ -1,0 +1,27 @@
+#pragma once
+// The paper's assisted grasp (method ours): the grasp state machine of each part, driven by the
+// contact pass. Touched parts become Grasped when eq. 3 finds opposing contacts for
+// graspOnSeconds; a second hand that opposes joins the hold; a held part is Bound (rigidly)
+// while its holders move faster than gamma (bindSpeed) and Grasped again below unbindSpeed; it
+// is Released when every holder opened or left, or opposition is lost for releaseAfterSeconds.
+// Without the grasp test (the physics ablation) parts are only Touched or Free: friction holds.
+
+#include <handson/core/Interaction.h>
+
+namespace handson {
+
+struct PartModel;
+struct PartState;
+
+class AssistedGrasp final : public Interaction {
+  public:
+    /// `graspTest` false: the physics-only ablation (InteractionMethod::Physics).
+    explicit AssistedGrasp(bool graspTest) : graspTest_(graspTest) {}
+    void update(StepContext& ctx, double time) override;
+
+  private:
+    void updatePart(StepContext& ctx, const PartModel& model, PartState& part, double time) const;
+    bool graspTest_;
+};
+
+}  // namespace handson

@@ -1,0 +1,57 @@
+#pragma once
+// What holds parts, per side: a tracked hand, or for the controller method a wand. Every pass of
+// the simulation asks it the same questions (where the holder's anchor is at this substep, how
+// it grips, whether it opened, how fast it moves), so they are answered here once.
+//
+// Hands are interpolated between tracker frames by the HandSimulator; wands come once a frame
+// too and are interpolated here, the same way, at the substep's time.
+
+#include <handson/core/ControllerFrame.h>
+#include <handson/core/HandSimulator.h>
+
+#include <array>
+
+namespace handson {
+
+/// How a hand (or controller) grips at one moment: compared later to tell whether it opened.
+struct Grip {
+    double aperture = 0.0;  ///< m, thumb tip to index tip
+    double grab = 0.0;      ///< grab strength
+    double trigger = 0.0;   ///< controller trigger
+    long activation = -1;   ///< which tracking of the hand (HandState::activation) it was
+};
+
+class Effectors {
+  public:
+    Effectors(const HandSettings& settings, const HandSimulator& hands);
+
+    /// A new frame's wands, valid from `start` to `end` (s): the previous frame's become the
+    /// interpolation's start, and each wand's speed is measured over the span.
+    void beginFrame(const ControllerFrame& controllers, double start, double end);
+    /// The substep's time (s), for the wands' interpolation.
+    void setTime(double time) { time_ = time; }
+
+    /// The frame a holder's grasp offset is kept in: the palm bone, or the wand (interpolated).
+    Pose anchor(Side side) const;
+    Grip grip(Side side) const;
+    /// Whether the grip of `side` has opened since it was `then` (a hand tracked anew, or gone,
+    /// has opened).
+    bool opened(Side side, const Grip& then) const;
+    /// m/s: the palm's speed, or the wand's over the last frame.
+    double speed(Side side) const;
+
+    const ControllerFrame& controllers() const { return controllers_; }
+    const ControllerFrame& previousControllers() const { return previous_; }
+
+  private:
+    const HandSettings& settings_;
+    const HandSimulator& hands_;
+    ControllerFrame controllers_;
+    ControllerFrame previous_;
+    std::array<double, 2> controllerSpeed_{};
+    double start_ = 0.0;
+    double end_ = 0.0;
+    double time_ = 0.0;
+};
+
+}  // namespace handson

@@ -1,0 +1,33 @@
+#pragma once
+// A hold begins and ends here, whichever method makes it: the holders and the offset each holds
+// the part at (in its anchor's frame), gravity off while held (the follow carries the part's
+// weight) and back on when let go. The interaction methods decide when; the follow (Follow.h)
+// moves the part while it lasts.
+
+#include <handson/core/PartState.h>
+
+#include <array>
+
+namespace handson {
+
+struct PartModel;
+struct StepContext;
+
+/// `holders` grasp the part (eq. 3 found them opposing): it follows them (eq. 4).
+void beginGrasp(StepContext& ctx, const PartModel& model, PartState& part,
+                const std::array<bool, 2>& holders);
+/// `side` holds the part too, at the offset it has now (a second hand that opposes).
+void addHolder(StepContext& ctx, const PartModel& model, PartState& part, Side side);
+/// `side` alone holds the part in `state` (Bound: rigidly), at its offset from `anchor`.
+void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side side,
+               const Pose& anchor, GraspState state);
+/// The part is let go at `time` (s): Released, gravity back.
+void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time);
+
+/// Whether a hold may begin on the part: movable and not locked into a target.
+bool holdable(const StepContext& ctx, const PartModel& model);
+/// The holdable part, not already bound, whose surface is nearest `point` and within `reach`
+/// (m); -1 when none is. What gesture and controller binding reach for.
+int nearestBindable(const StepContext& ctx, const Vec3& point, double reach);
+
+}  // namespace handson

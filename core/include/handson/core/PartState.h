@@ -1,0 +1,99 @@
+#pragma once
+// The changing state of one part in the simulation, beyond its rigid body (which Bullet keeps):
+// its grasp state and holders (PartStatus, what the task runner, the view and the records
+// read), and what each pass of a substep remembers about it. Each group is written by one pass
+// and read by the others; the constant side is PartModel.
+
+#include <handson/core/Effectors.h>
+#include <handson/core/GraspTest.h>
+#include <handson/core/Skeleton.h>
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+namespace handson {
+
+enum class GraspState {
+    Free,      ///< nothing touches it
+    Touched,   ///< in contact, not held
+    Grasped,   ///< held by opposition (eq. 3), following the hand (eq. 4)
+    Bound,     ///< held rigidly: the hand is fast (ours), or gesture / controller binding
+    Released,  ///< just let go; back to Touched or Free once contact settles
+};
+std::string_view graspStateName(GraspState s);
+
+inline bool isHeld(GraspState s) {
+    return s == GraspState::Grasped || s == GraspState::Bound;
+}
+
+/// What the simulation tells about one part: its grasp state and who holds it. The one owner of
+/// "held": the task runner, the view and the measures read it here.
+struct PartStatus {
+    GraspState state = GraspState::Free;
+    std::array<bool, 2> heldBy{};  ///< hands (or controllers) holding it: left, right
+    int contacts = 0;              ///< particle and bone contacts in the last substep
+    /// The pair of contacts (summed per bone) that opposes best (eq. 3, method ours), in the
+    /// last substep: what makes or keeps the grasp, for the overlays. Empty when none opposes.
+    using Opposition = handson::Opposition;  ///< see GraspTest.h
+    std::optional<Opposition> opposition;
+};
+
+/// Contacts of one hand bone on one part in a substep, weighted by depth (the contact pass
+/// writes them, the grasp test and the measures read them).
+struct BoneContactTotal {
+    Vec3 point = Vec3::Zero();   ///< sum of depth * point
+    Vec3 normal = Vec3::Zero();  ///< sum of depth * normal
+    double weight = 0.0;         ///< sum of depths
+};
+
+/// The contact pass's totals for one part, cleared at the start of a substep that follows one
+/// with contacts.
+struct PartContacts {
+    std::array<std::array<BoneContactTotal, kBoneCount>, 2> bones{};  ///< per side, per bone
+    std::array<int, 2> bySide{};                                      ///< contacts per side
+};
+
+/// The interaction method's memory: when the grasp state last changed, when the part was last
+/// touched and opposed (eq. 3).
+struct GraspTiming {
+    double stateSince = 0.0;
+    double lastContact = -1e9;
+    std::optional<double> oppositionSince;
+    double lastOpposition = -1e9;
+    bool opposing = false;
+    std::array<bool, 2> opposingHands{};
+};
+
+/// A hold in progress: where each holder holds the part, set when the hold begins (Hold.h) and
+/// adapted by the follow (Follow.h).
+struct HoldOffsets {
+    std::array<Pose, 2> offset{};  ///< part pose in the anchor's frame, per holding side
+    std::array<Grip, 2> gripAtGrasp{};
+    std::array<Vec3, 2> slipReference{};
+    std::optional<Pose> previousTarget;  ///< the follow's target at the previous substep
+};
+
+/// The measures' memory (Measures.h). `carried` is not "held": a part is carried while it moves
+/// with a hand that grips it with two fingers, whether the method holds it or friction does
+/// (the physics ablation); a carried part that leaves a hand still closed is a drop.
+struct PartWatch {
+    bool carried = false;
+    double lastCarried = -1e9;
+    int carrierSide = 0;
+    Grip carrierGrip;  ///< the grip at its tightest while carrying
+    bool wasInContact = false;
+    double contactEnded = -1e9;
+    double handSpeedInContact = 0.0;
+    bool flingCounted = false;
+};
+
+struct PartState {
+    PartStatus status;
+    PartContacts contacts;
+    GraspTiming timing;
+    HoldOffsets hold;
+    PartWatch watch;
+};
+
+}  // namespace handson

@@ -1,0 +1,183 @@
+#include <handson/core/Contacts.h>
+#include <handson/core/StepContext.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace handson {
+
+void ContactPass::begin(StepContext& ctx, std::vector<Contact>& contacts) {
+    contacts.clear();
+    for (PartState& p : ctx.parts) {
+        // only parts touched last substep have contact sums to clear: idle parts cost nothing
+        if (p.status.contacts == 0) continue;
+        p.status.contacts = 0;
+        p.contacts.bySide = {};
+        for (auto& side : p.contacts.bones)
+            side.fill(BoneContactTotal{});
+    }
+}
+
+void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
+                        std::vector<Contact>& contacts) {
+    const HandSettings& settings = ctx.settings;
+    PhysicsWorld& physics = ctx.physics;
+    const HandState& hand = hands.hand(side);
+    const HandModel& model = *hand.model;
+    const ParticleState& particles = hand.particles;
+    const double r = settings.particleRadius;
+    const double dt = settings.substep;
+
+    // the hand's bounds: its particles and bone capsules
+    Eigen::AlignedBox3d handBox;
+    for (const Vec3& x : particles.position)
+        handBox.extend(x);
+    for (int b = 0; b < kBoneCount; ++b)
+        handBox.extend(hand.pose.bones[b].position);
+    handBox.min() -= Vec3::Constant(0.03);
+    handBox.max() += Vec3::Constant(0.03);
+
+    for (std::size_t index = 0; index < ctx.parts.size(); ++index) {
+        const PartModel& part = ctx.models[index];
+        PartState& state = ctx.parts[index];
+        const Eigen::AlignedBox3d partBox = physics.bounds(part.id);
+        if (!handBox.intersects(partBox)) continue;
+        Eigen::AlignedBox3d worldReach = partBox;
+        worldReach.min() -= Vec3::Constant(r);
+        worldReach.max() += Vec3::Constant(r);
+        // a part bound rigidly (fast hand, gesture) is not pushed by the skin
+        const bool pushable = !physics.isStatic(part.id) && state.status.state != GraspState::Bound;
+        const Pose pose = physics.pose(part.id);
+        const Transform toWorld = pose.toTransform();
+        const Transform toLocal = toWorld.inverse();
+        const Mat3 rotation = toWorld.linear();
+        const SurfaceSamples& samples = part.surface->samples();
+        Eigen::AlignedBox3d reach = part.localBounds;
+        reach.min() -= Vec3::Constant(r);
+        reach.max() += Vec3::Constant(r);
+
+        // particles: the nearest sample within reach gives point, normal and depth
+        candidates_.clear();
+        for (int i = 0; i < model.particleCount(); ++i) {
+            // cheap world-box test first: most particles are nowhere near most parts
+            if (!worldReach.contains(particles.position[i])) continue;
+            const Vec3 local = toLocal * particles.position[i];
+            if (!reach.contains(local)) continue;
+            std::optional<int> q = part.surface->nearestWithin(local, r + samples.spacing);
+            if (!q) {
+                // deeper inside than the search reaches: find the way out, searching no farther
+                // than the surface is (the shape's distance bounds it)
+                const double inside = -part.shape->signedDistance(local);
+                if (inside <= 0.0) continue;
+                q = part.surface->nearestWithin(local, inside + 2.0 * samples.spacing);
+                if (!q) q = part.surface->nearestWithin(local, part.size);
+                if (!q) continue;
+            }
+            const double distance = (local - samples.points[*q]).dot(samples.normals[*q]);
+            if (distance >= r) continue;
+            candidates_.push_back({i, *q, r - distance});
+        }
+
+        const double mass = physics.mass(part.id);
+        const int n = static_cast<int>(candidates_.size());
+        // the part's contacts together stay below one stiffness and damping the step can carry
+        const double k =
+            n > 0 ? std::min(settings.contactStiffness,
+                             mass * settings.maxContactFrequency * settings.maxContactFrequency / n)
+                  : 0.0;
+        const double share = n > 0 ? mass / n : 0.0;
+        const bool held = state.status.state == GraspState::Grasped;
+        const double scale = held ? settings.heldContactScale : 1.0;
+        const double damping = 2.0 * settings.contactDamping * std::sqrt(k * share);
+        const double frictionSlope = 0.5 * share / dt;  // viscous up to the Coulomb bound
+        forces_.clear();
+        double total = 0.0;
+        BoneContactTotal* totals = state.contacts.bones[sideIndex(side)].data();
+        for (const Candidate& c : candidates_) {
+            const Vec3 normal = rotation * samples.normals[c.sample];
+            const Vec3 point = toWorld * samples.points[c.sample];
+            const Vec3& v = particles.velocity[c.particle];
+            const int bone = model.particleBones[c.particle];
+            if (pushable) {
+                const Vec3 relative = v - physics.pointVelocity(part.id, point);
+                const double vn = relative.dot(normal);
+                // a particle far inside (a vertex driven deep by the tracker) pushes no harder
+                // than one two radii in
+                const double fn =
+                    std::min(k * std::min(c.depth, 2.0 * r) + damping * std::max(0.0, -vn),
+                             settings.maxContactForce);
+                const Vec3 vt = relative - vn * normal;
+                const double vtNorm = vt.norm();
+                Vec3 force = -fn * normal;
+                if (vtNorm > 1e-9) {
+                    force +=
+                        std::min(frictionSlope * vtNorm, settings.skinFriction * fn) / vtNorm * vt;
+                }
+                forces_.emplace_back(force, point);
+                total += force.norm();
+            }
+            // the skin gives: the particle goes back out, and stops moving inward
+            hands.pushOut(side, c.particle, c.depth, normal);
+
+            BoneContactTotal& agg = totals[bone];
+            agg.point += c.depth * point;
+            agg.normal += c.depth * normal;
+            agg.weight += c.depth;
+            ctx.metrics.maxParticlePenetration =
+                std::max(ctx.metrics.maxParticlePenetration, c.depth);
+            contacts.push_back({part.id, side, c.particle, bone, point, normal, c.depth});
+        }
+        // a whole hand presses no harder than a strong real one
+        const double bound = total > settings.maxHandForce ? settings.maxHandForce / total : 1.0;
+        for (const auto& [force, point] : forces_) {
+            physics.applyForce(part.id, scale * bound * force, point);
+        }
+        state.status.contacts += n;
+        state.contacts.bySide[sideIndex(side)] += n;
+
+        // bone capsules: bounded pushes, never an infinite-mass shove
+        for (int b = 0; b < kBoneCount; ++b) {
+            if (!isCapsuleBone(b)) continue;
+            const Pose& bonePose = hand.pose.bones[b];
+            const BoneShape& shape = model.boneShapes[b];
+            const Vec3 a = toLocal * bonePose.position;
+            const Vec3 e =
+                toLocal * (bonePose.position + shape.length * (bonePose.rotation * Vec3::UnitZ()));
+            Eigen::AlignedBox3d segmentBox(a.cwiseMin(e), a.cwiseMax(e));
+            segmentBox.min() -= Vec3::Constant(shape.radius);
+            segmentBox.max() += Vec3::Constant(shape.radius);
+            if (!segmentBox.intersects(part.localBounds)) continue;
+            near_.clear();
+            part.surface->allWithin(0.5 * (a + e), 0.5 * shape.length + shape.radius, near_);
+            double deepest = 0.0;
+            int deepestSample = -1;
+            const Vec3 axis = e - a;
+            for (int q : near_) {
+                const Vec3& s = samples.points[q];
+                const double t = std::clamp((s - a).dot(axis) / axis.squaredNorm(), 0.0, 1.0);
+                const double depth = shape.radius - (s - (a + t * axis)).norm();
+                if (depth > deepest) {
+                    deepest = depth;
+                    deepestSample = q;
+                }
+            }
+            if (deepestSample < 0) continue;
+            const Vec3 normal = rotation * samples.normals[deepestSample];
+            const Vec3 point = toWorld * samples.points[deepestSample];
+            if (pushable) {
+                const double f = std::min(settings.boneStiffness * deepest, settings.maxBoneForce);
+                physics.applyForce(part.id, -scale * f * normal, point);
+            }
+            BoneContactTotal& agg = totals[b];
+            agg.point += deepest * point;
+            agg.normal += deepest * normal;
+            agg.weight += deepest;
+            ctx.metrics.maxBonePenetration = std::max(ctx.metrics.maxBonePenetration, deepest);
+            contacts.push_back({part.id, side, -1, b, point, normal, deepest});
+            ++state.status.contacts;
+            ++state.contacts.bySide[sideIndex(side)];
+        }
+    }
+}
+
+}  // namespace handson

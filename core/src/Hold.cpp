@@ -1,0 +1,76 @@
+#include <handson/core/Hold.h>
+#include <handson/core/StepContext.h>
+
+namespace handson {
+
+namespace {
+
+void takeOffset(StepContext& ctx, PartState& part, Side side, const Pose& anchor,
+                const Pose& pose) {
+    const int i = sideIndex(side);
+    part.hold.offset[i] = compose(inverse(anchor), pose);
+    part.hold.gripAtGrasp[i] = ctx.effectors.grip(side);
+    part.hold.slipReference[i] = part.hold.offset[i].position;
+    part.status.heldBy[i] = true;
+}
+
+}  // namespace
+
+void beginGrasp(StepContext& ctx, const PartModel& model, PartState& part,
+                const std::array<bool, 2>& holders) {
+    const Pose pose = ctx.physics.pose(model.id);
+    part.status.heldBy = {};
+    for (Side s : kSides) {
+        if (holders[sideIndex(s)]) takeOffset(ctx, part, s, ctx.effectors.anchor(s), pose);
+    }
+    part.status.state = GraspState::Grasped;
+    part.hold.previousTarget.reset();
+    ctx.physics.setGravityEnabled(model.id, false);  // gravity compensated while held
+    ++ctx.metrics.grasps;
+}
+
+void addHolder(StepContext& ctx, const PartModel& model, PartState& part, Side side) {
+    takeOffset(ctx, part, side, ctx.effectors.anchor(side), ctx.physics.pose(model.id));
+}
+
+void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side side,
+               const Pose& anchor, GraspState state) {
+    part.status.heldBy = {};
+    takeOffset(ctx, part, side, anchor, ctx.physics.pose(model.id));
+    part.status.state = state;
+    part.hold.previousTarget.reset();
+    ctx.physics.setGravityEnabled(model.id, false);
+    ++ctx.metrics.grasps;
+}
+
+void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time) {
+    part.status.heldBy = {};
+    part.status.state = GraspState::Released;
+    part.timing.stateSince = time;
+    part.timing.oppositionSince.reset();
+    part.hold.previousTarget.reset();
+    ctx.physics.setGravityEnabled(model.id, true);
+    ++ctx.metrics.releases;
+}
+
+bool holdable(const StepContext& ctx, const PartModel& model) {
+    return !ctx.physics.isStatic(model.id);
+}
+
+int nearestBindable(const StepContext& ctx, const Vec3& point, double reach) {
+    int nearest = -1;
+    double best = reach;
+    for (std::size_t i = 0; i < ctx.parts.size(); ++i) {
+        const PartModel& m = ctx.models[i];
+        if (!holdable(ctx, m) || ctx.parts[i].status.state == GraspState::Bound) continue;
+        const double d =
+            m.shape->signedDistance(ctx.physics.pose(m.id).toTransform().inverse() * point);
+        if (d < best) {
+            best = d;
+            nearest = static_cast<int>(i);
+        }
+    }
+    return nearest;
+}
+
+}  // namespace handson
