@@ -81,9 +81,18 @@ file(WRITE ${HANDSON_I18N_QRC}
 set_source_files_properties(${HANDSON_I18N_QRC} PROPERTIES OBJECT_DEPENDS "${HANDSON_QM}")
 qt5_add_resources(HANDSON_I18N_SRC ${HANDSON_I18N_QRC})
 add_library(handson_gui STATIC
+  gui/AppSettings.cpp
   gui/Dialogs.cpp
+  gui/LivePanel.cpp
   gui/MainWindow.cpp
+  gui/RecordsSession.cpp
+  gui/ReplayPanel.cpp
+  gui/ResultsPanel.cpp
+  gui/SceneLoader.cpp
+  gui/TaskPanel.cpp
   gui/TrialController.cpp
+  gui/TrialPanel.cpp
+  gui/Viewport.cpp
   ${HANDSON_I18N_SRC}
 )
 add_library(handson::gui ALIAS handson_gui)

@@ -52,6 +52,12 @@ target_compile_definitions(app_tests PRIVATE HANDSON_CLI="$<TARGET_FILE:handson-
                                             HANDSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_tests handson-cli)
 
+# the layers stay apart, and the translation is complete (cmake/LayerCheck.cmake)
+add_test(NAME layer_check
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DTS_FILE=${PROJECT_SOURCE_DIR}/app/gui/translations/handson_zh_CN.ts
+                 -P ${PROJECT_SOURCE_DIR}/cmake/LayerCheck.cmake)
+
 # the code follows .clang-format
 find_program(HANDSON_CLANG_FORMAT NAMES clang-format-14 clang-format)
 if(HANDSON_CLANG_FORMAT)

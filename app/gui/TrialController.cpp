@@ -6,6 +6,7 @@
 #include <handson/scenes/Resources.h>
 
 #include <QCoreApplication>
+#include <QtConcurrent>
 
 #include <fstream>
 #include <sstream>
@@ -29,6 +30,8 @@ std::string readText(const std::string& path) {
 }  // namespace
 
 TrialController::TrialController(QObject* parent) : QObject(parent) {
+    connect(&seekWatcher_, &QFutureWatcher<std::shared_ptr<SeekResult>>::finished, this,
+            &TrialController::seekDone);
     timer_.setTimerType(Qt::PreciseTimer);
     connect(&timer_, &QTimer::timeout, this, &TrialController::tick);
     clock_.start();
@@ -36,6 +39,8 @@ TrialController::TrialController(QObject* parent) : QObject(parent) {
 }
 
 TrialController::~TrialController() {
+    if (seekCancel_) *seekCancel_ = true;
+    seekWatcher_.waitForFinished();
     if (tracker_) tracker_->stop();
 }
 
@@ -80,7 +85,9 @@ std::pair<TrialInput, records::StoredInput> TrialController::compileScript() con
 void TrialController::recompileScript() {
     if (input_ != InputKind::Script || scene_.name.empty()) return;
     try {
-        std::tie(frames_, stored_) = compileScript();
+        auto [frames, stored] = compileScript();
+        frames_ = std::make_shared<const TrialInput>(std::move(frames));
+        stored_ = std::move(stored);
     } catch (const std::exception& e) {
         // this scene or task has no script to play: the desktop hand instead
         emit notice(tr("The hand script cannot be used here (%1): the desktop hand is the input.")
@@ -140,7 +147,7 @@ void TrialController::setInput(InputKind kind, const QString& file, std::optiona
     desktop_ = dynamic_cast<DesktopHandTracker*>(tracker_.get());
     if (tracker_) tracker_->start();
     lastState_ = TrackerState::Stopped;
-    frames_ = std::move(frames);
+    frames_ = std::make_shared<const TrialInput>(std::move(frames));
     stored_ = std::move(keep);
     input_ = kind;
     counting_ = false;
@@ -156,7 +163,7 @@ void TrialController::setPaused(bool paused) {
 }
 
 double TrialController::inputDuration() const {
-    return frames_.frames.empty() ? 0.0 : frames_.frames.back().timestamp;
+    return !frames_ || frames_->frames.empty() ? 0.0 : frames_->frames.back().timestamp;
 }
 
 double TrialController::lastStepMs() const {
@@ -170,10 +177,14 @@ std::optional<TrackerStatus> TrialController::trackerStatus() const {
 
 QString TrialController::inputDescription() const {
     if (tracker_) return QString::fromStdString(tracker_->kind());
-    return QString::fromStdString(frames_.description);
+    return frames_ ? QString::fromStdString(frames_->description) : QString();
 }
 
 void TrialController::resetRun() {
+    // a seek still working is for the run this one replaces
+    ++seekToken_;
+    if (seekCancel_) *seekCancel_ = true;
+    pendingSeek_.reset();
     if (scene_.name.empty()) return;
     // the new run before the old one goes: the part models stay cached between them
     auto fresh =
@@ -201,18 +212,67 @@ void TrialController::abortTrial() {
 }
 
 void TrialController::seek(double seconds) {
-    if (tracker_) return;  // live sources cannot seek
-    const bool wasCounting = counting_;
-    resetRun();
-    counting_ = wasCounting;
-    while (next_ < frames_.frames.size() && frames_.frames[next_].timestamp <= seconds) {
-        const ControllerFrame c =
-            next_ < frames_.controllers.size() ? frames_.controllers[next_] : ControllerFrame{};
-        run_->push(frames_.frames[next_], c);
-        ++next_;
-        if (run_->finished()) break;
+    if (tracker_ || scene_.name.empty()) return;  // live sources cannot seek
+    if (seekWatcher_.isRunning()) {
+        // the newest seek wins: the one running stops where it is and this one follows it
+        pendingSeek_ = seconds;
+        *seekCancel_ = true;
+        return;
     }
-    playhead_ = seconds;
+    startSeek(seconds);
+}
+
+void TrialController::startSeek(double seconds) {
+    // forward: the run goes on from where it is (the same frames in the same order give the
+    // same state, bit for bit); backward: a fresh run from the first frame
+    const bool forward = run_ && seconds >= playhead_;
+    // (held through a shared pointer: Qt 5's QtConcurrent::run copies what it runs)
+    auto held = std::make_shared<std::unique_ptr<TrialRun>>(forward ? std::move(run_) : nullptr);
+    const std::size_t from = forward ? next_ : 0;
+    run_.reset();  // nothing is shown or pushed while the seek works
+    seekCancel_ = std::make_shared<std::atomic<bool>>(false);
+    seekWatcher_.setFuture(QtConcurrent::run([held, from, seconds, frames = frames_, scene = scene_,
+                                              task = task_, method = method_,
+                                              description = inputDescription().toStdString(),
+                                              cancel = seekCancel_, token = seekToken_]() {
+        std::unique_ptr<TrialRun> run = std::move(*held);
+        auto out = std::make_shared<SeekResult>();
+        out->token = token;
+        out->fresh = !run;
+        if (!run) run = std::make_unique<TrialRun>(scene, task, method, description);
+        std::size_t next = from;
+        double reached = seconds;
+        while (next < frames->frames.size() && frames->frames[next].timestamp <= seconds) {
+            if (*cancel) {
+                reached = next > 0 ? frames->frames[next - 1].timestamp : 0.0;
+                break;
+            }
+            const ControllerFrame c =
+                next < frames->controllers.size() ? frames->controllers[next] : ControllerFrame{};
+            run->push(frames->frames[next], c);
+            ++next;
+            if (run->finished()) break;
+        }
+        out->run = std::move(run);
+        out->next = next;
+        out->playhead = reached;
+        return out;
+    }));
+}
+
+void TrialController::seekDone() {
+    const std::shared_ptr<SeekResult> result = seekWatcher_.result();
+    const std::optional<double> pending = pendingSeek_;
+    pendingSeek_.reset();
+    if (result->token != seekToken_) return;  // the run was replaced while it worked
+    run_ = std::move(result->run);
+    next_ = result->next;
+    playhead_ = result->playhead;
+    if (result->fresh) ++generation_;
+    if (pending) {
+        startSeek(*pending);
+        return;
+    }
     emit advanced();
 }
 
@@ -280,18 +340,19 @@ void TrialController::tick() {
         const bool fast = speed_ <= 0.0;
         if (!fast) playhead_ += dt * speed_;
         const double budgetEnd = now + kFastBudgetSeconds;
-        while (next_ < frames_.frames.size()) {
-            const HandFrame& f = frames_.frames[next_];
+        while (next_ < frames_->frames.size()) {
+            const HandFrame& f = frames_->frames[next_];
             if (!fast && f.timestamp > playhead_) break;
             if (fast && static_cast<double>(clock_.nsecsElapsed()) * 1e-9 > budgetEnd) break;
-            const ControllerFrame c =
-                next_ < frames_.controllers.size() ? frames_.controllers[next_] : ControllerFrame{};
+            const ControllerFrame c = next_ < frames_->controllers.size()
+                                          ? frames_->controllers[next_]
+                                          : ControllerFrame{};
             ++next_;
             pushFrame(f, c);
             if (fast) playhead_ = f.timestamp;
             if (!counting_) break;  // the trial just ended
         }
-        if (next_ >= frames_.frames.size() && counting_) finish();  // the input ran out first
+        if (next_ >= frames_->frames.size() && counting_) finish();  // the input ran out first
     }
     if (run_ && run_->frames() != before) emit advanced();
 }

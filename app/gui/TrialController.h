@@ -12,10 +12,12 @@
 #include <handson/scenes/Trial.h>
 
 #include <QElapsedTimer>
+#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 #include <QTimer>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -44,8 +46,12 @@ class TrialController : public QObject {
     /// Playback speed of scripts, recordings and replays: 1 real time, 0 as fast as possible.
     void setSpeed(double speed);
     void setPaused(bool paused);
-    /// Replays and scripts: jump to `seconds` (re-simulated from the start: deterministic).
+    /// Replays and scripts: jump to `seconds`, in the background (the window stays responsive;
+    /// run() is empty until it is there). Forward from where the run is, backward re-simulated
+    /// from the first frame: either way the state is the one playing would reach, bit for bit.
+    /// A seek while one works replaces it.
     void seek(double seconds);
+    bool seeking() const { return seekWatcher_.isRunning(); }
 
     /// A fresh trial from time zero, counting toward the task.
     void startTrial();
@@ -91,6 +97,8 @@ class TrialController : public QObject {
     void resetRun();
     void finish();
     void pushFrame(const HandFrame& frame, const ControllerFrame& controllers);
+    void startSeek(double seconds);
+    void seekDone();
 
     SceneDescription scene_;
     std::string task_;
@@ -102,7 +110,7 @@ class TrialController : public QObject {
     bool paused_ = false;
     double speed_ = 1.0;
     // scripted inputs: frames from t = 0, played by the playhead
-    TrialInput frames_;
+    std::shared_ptr<const TrialInput> frames_ = std::make_shared<const TrialInput>();
     std::optional<unsigned> seed_;  ///< the script's synthetic trainee
     records::StoredInput stored_;
     std::size_t next_ = 0;
@@ -113,6 +121,19 @@ class TrialController : public QObject {
     std::optional<double> liveOrigin_;
     std::vector<HandFrame> liveFrames_;  ///< a counted trial's frames, kept for the records
     TrackerState lastState_ = TrackerState::Stopped;
+
+    // a seek in the background
+    struct SeekResult {
+        std::unique_ptr<TrialRun> run;
+        std::size_t next = 0;
+        double playhead = 0.0;
+        long token = 0;
+        bool fresh = false;  ///< a new run (a backward seek)
+    };
+    QFutureWatcher<std::shared_ptr<SeekResult>> seekWatcher_;
+    std::shared_ptr<std::atomic<bool>> seekCancel_;
+    std::optional<double> pendingSeek_;
+    long seekToken_ = 0;  ///< changes with every resetRun(): a seek's result is for its run
 
     QTimer timer_;
     QElapsedTimer clock_;

@@ -173,8 +173,37 @@ void GuiTest::aScriptedTrialSucceedsIsRatedAndListed() {
     const double at = window_->controller().playhead();
     QTest::qWait(300);
     QCOMPARE(window_->controller().playhead(), at);
+    // a seek works in the background: the window keeps answering (a timer fires meanwhile)
+    bool answered = false;
+    QTimer::singleShot(0, [&] { answered = true; });
     window_->controller().seek(2.0);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->controller().seeking(), 10000);
+    QVERIFY(answered);
     QCOMPARE(window_->controller().playhead(), 2.0);
+    QVERIFY(window_->controller().run() != nullptr);
+    // back, then forward past where it was: the state is the one playing reaches
+    window_->controller().seek(0.5);
+    window_->controller().seek(3.0);  // replaces the seek still working
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->controller().seeking(), 10000);
+    QCOMPARE(window_->controller().playhead(), 3.0);
+    QVERIFY(window_->controller().run()->time() <= 3.0 + 1e-9);
+    QVERIFY(window_->controller().run()->time() > 2.9);
+    const auto poses = [&] {
+        std::vector<double> out;
+        const handson::SceneInstance& instance = window_->controller().run()->instance();
+        for (const auto& [id, part] : instance.movableParts()) {
+            const handson::Pose p = instance.simulation().physics().pose(part);
+            out.insert(out.end(), {p.position.x(), p.position.y(), p.position.z(), p.rotation.w(),
+                                   p.rotation.x(), p.rotation.y(), p.rotation.z()});
+        }
+        return out;
+    };
+    const std::vector<double> reached = poses();
+    window_->controller().seek(0.0);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->controller().seeking(), 10000);
+    window_->controller().seek(3.0);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->controller().seeking(), 10000);
+    QVERIFY(poses() == reached);  // bit for bit, however the seeks went
     child<QPushButton>(window_.get(), "pauseButton")->setChecked(false);
     window_->controller().abortTrial();
     choose(child<QComboBox>(window_.get(), "inputBox"), "desktop");

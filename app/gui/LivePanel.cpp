@@ -1,0 +1,85 @@
+#include "LivePanel.h"
+
+#include "TrialController.h"
+
+#include <handson/scenes/SceneInstance.h>
+
+#include <QLabel>
+#include <QVBoxLayout>
+
+namespace handson::gui {
+namespace {
+
+QString qs(const std::string& s) {
+    return QString::fromStdString(s);
+}
+
+}  // namespace
+
+LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
+    setObjectName("livePanel");
+    auto* layout = new QVBoxLayout(this);
+    live_ = new QLabel;
+    live_->setObjectName("live");
+    device_ = new QLabel;
+    device_->setObjectName("device");
+    device_->setWordWrap(true);
+    keys_ = new QLabel;
+    keys_->setObjectName("keys");
+    keys_->setWordWrap(true);
+    layout->addWidget(live_);
+    layout->addWidget(device_);
+    layout->addWidget(keys_);
+    setMaximumHeight(120);
+    layout->setSpacing(2);
+}
+
+void LivePanel::retranslate() {
+    keys_->setText(
+        tr("Desktop hand: mouse or WASD/arrows move, wheel or PageUp/PageDown "
+           "depth, Space grips, Shift pinches, Q/E R/F Z/C turn, G locks the grip, "
+           "H switches hands, Backspace resets; Alt+drag turns the camera. (F1: help)"));
+}
+
+void LivePanel::setUsb(const QString& text) {
+    usb_ = text;
+}
+
+void LivePanel::refresh(const TrialController& controller, double renderRate) {
+    const TrialRun* run = controller.run();
+    if (!run) return;
+    const Simulation& sim = run->instance().simulation();
+    QString held;
+    for (const ScenePart& p : run->instance().parts()) {
+        const GraspState s = sim.status(p.simId).state;
+        if (isHeld(s))
+            held += (held.isEmpty() ? "" : ", ") + qs(p.name) + " (" +
+                    qs(std::string(graspStateName(s))) + ")";
+    }
+    live_->setText(tr("view %1 fps · simulation %2 frames/s · %3 ms a frame · %4 contacts · "
+                      "held: %5")
+                       .arg(renderRate, 0, 'f', 0)
+                       .arg(controller.simulationRate(), 0, 'f', 0)
+                       .arg(controller.lastStepMs(), 0, 'f', 2)
+                       .arg(sim.contacts().size())
+                       .arg(held.isEmpty() ? tr("nothing") : held));
+    QString device;
+    if (const auto status = controller.trackerStatus()) {
+        device = tr("%1: %2, %3 Hz, confidence %4")
+                     .arg(controller.inputDescription(),
+                          qs(std::string(trackerStateName(status->state))))
+                     .arg(status->frameRate, 0, 'f', 0)
+                     .arg(status->confidence, 0, 'f', 2);
+        if (!status->device.empty()) device += " · " + qs(status->device);
+        if (!status->detail.empty()) device += " · " + qs(status->detail);
+    } else {
+        device = tr("%1: %2 s of %3 s")
+                     .arg(controller.inputDescription())
+                     .arg(controller.playhead(), 0, 'f', 1)
+                     .arg(controller.inputDuration(), 0, 'f', 1);
+    }
+    device_->setText(usb_.isEmpty() ? device : device + "\n" + usb_);
+    keys_->setVisible(controller.input() == InputKind::Desktop);
+}
+
+}  // namespace handson::gui

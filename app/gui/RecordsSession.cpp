@@ -1,0 +1,72 @@
+#include "RecordsSession.h"
+
+#include <handson/records/Database.h>
+
+#include <stdexcept>
+
+namespace handson::gui {
+
+void RecordsSession::open(const std::string& url) {
+    trainer_.reset();
+    trainee_.reset();
+    session_.reset();
+    lastTrialId_.clear();
+    records_.reset();
+    records_ = records::Records::open(url.empty() ? records::defaultDatabaseUrl() : url);
+}
+
+QString RecordsSession::trainerName() const {
+    return trainer_ ? QString::fromStdString(trainer_->trainerName()) : QString();
+}
+
+bool RecordsSession::chooseTrainee(const std::string& name) {
+    if (!records_) throw std::runtime_error("the records are not open");
+    if (trainee_ && trainee_->name == name) return false;
+    trainee_ = records_->ensureTrainee(name);
+    session_ = records_->startSession(trainee_->id, records::workstationName());
+    return true;
+}
+
+int RecordsSession::nextTrialNumber(const std::string& scene, const std::string& task,
+                                    InteractionMethod method) {
+    if (!connected() || !trainee_) return 0;
+    return records_->nextTrialNumber(trainee_->id, scene, task, std::string(methodName(method)));
+}
+
+bool RecordsSession::signIn(const std::string& name, const std::string& password) {
+    if (!records_) throw std::runtime_error("the records are not open");
+    bool created = false;
+    if (!records_->hasTrainers()) {
+        records_->addTrainer(name, password);
+        created = true;
+    }
+    trainer_ = records_->asTrainer(name, password);
+    return created;
+}
+
+records::SaveResult RecordsSession::saveTrial(const TrialReport& report,
+                                              const records::StoredInput& input,
+                                              const std::string& startedAt) {
+    lastTrialId_.clear();
+    if (!records_ || !trainee_) throw std::runtime_error("the records are not available");
+    records::TrialRecord record =
+        records::recordFromReport(report, trainee_->id, session_->id, input);
+    record.startedAt = startedAt;
+    const records::SaveResult saved = records_->saveTrial(std::move(record));
+    lastTrialId_ = saved.where == records::SaveResult::Where::Stored ? saved.trialId : "";
+    return saved;
+}
+
+void RecordsSession::saveAnswers(const records::Questionnaire& answers) {
+    if (!records_ || lastTrialId_.empty()) throw std::runtime_error("no stored trial to answer");
+    records_->saveQuestionnaire(lastTrialId_, answers);
+}
+
+std::optional<records::TrialRecord> RecordsSession::trial(const std::string& id) {
+    if (!records_) return std::nullopt;
+    const records::Viewer viewer =
+        trainer_ ? *trainer_ : records_->asTrainee(trainee_ ? trainee_->id : "");
+    return records_->trial(viewer, id);
+}
+
+}  // namespace handson::gui

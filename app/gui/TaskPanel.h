@@ -1,0 +1,34 @@
+#pragma once
+// The task panel (right dock): the current step's instruction, every step with its state and
+// time, the timer, and the last trial's outcome.
+
+#include <handson/scenes/Trial.h>
+
+#include <QWidget>
+
+class QLabel;
+class QListWidget;
+
+namespace handson::gui {
+
+class TrialController;
+
+class TaskPanel : public QWidget {
+    Q_OBJECT
+  public:
+    explicit TaskPanel(QWidget* parent = nullptr);
+    /// Shows where the controller's run stands.
+    void refresh(const TrialController& controller);
+    void showOutcome(const QString& text, bool success);
+    /// What a trainee reads of a finished trial: success and time, or how far it got; drops.
+    static QString outcomeText(const TrialReport& report);
+    void clearOutcome();
+
+  private:
+    QLabel* instruction_ = nullptr;
+    QListWidget* steps_ = nullptr;
+    QLabel* timer_ = nullptr;
+    QLabel* outcome_ = nullptr;
+};
+
+}  // namespace handson::gui
