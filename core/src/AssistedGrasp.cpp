@@ -58,7 +58,8 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             }
             break;
         case GraspState::Touched:
-            if (t.opposing) {
+            // a fixture, or a part locked into its target, is touched but never held
+            if (t.opposing && holdable(ctx, model)) {
                 if (!t.oppositionSince) t.oppositionSince = time;
                 if (time - *t.oppositionSince >= settings.graspOnSeconds - 1e-12) {
                     beginGrasp(ctx, model, part, t.opposingHands);
@@ -74,6 +75,10 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             break;
         case GraspState::Grasped:
         case GraspState::Bound: {
+            if (!holdable(ctx, model)) {
+                endHold(ctx, model, part, time);  // it became static while held
+                break;
+            }
             if (t.opposing) {
                 t.lastOpposition = time;
                 // a second hand that now opposes too holds the part as well

@@ -49,6 +49,35 @@ TEST(AssistedGrasp, PinchLiftHoldCarryAndPlaceWithoutDropFlingOrSlip) {
     }
 }
 
+// A fixture, or a part the task runner has locked into its target, is pinched like any other:
+// it is touched, never held, and counts in no grasp, release or drop.
+TEST(AssistedGrasp, AStaticOrLockedPartIsNeverGraspable) {
+    const test::TrialPart cube = test::graspParts().front();
+    for (const InteractionMethod method :
+         {InteractionMethod::Ours, InteractionMethod::Physics, InteractionMethod::Gesture}) {
+        for (const bool locked : {false, true}) {
+            SCOPED_TRACE(std::string(locked ? "locked" : "fixture") + " with method " +
+                         std::to_string(static_cast<int>(method)));
+            test::TrialPart part = cube;
+            TrialOptions o;
+            o.method = method;
+            if (locked) {
+                o.prepare = [&](Simulation& sim, PartId id) {
+                    sim.physics().lock(id, part.pose);
+                };
+            } else {
+                part.mass = 0.0;
+            }
+            const test::TrialResult r = pinchLiftCarryPlace(part, o);
+            EXPECT_FALSE(r.everHeld);
+            EXPECT_EQ(r.metrics.grasps, 0);
+            EXPECT_EQ(r.metrics.releases, 0);
+            EXPECT_EQ(r.metrics.drops, 0);
+            EXPECT_LT((r.placed - part.pose.position).norm(), 1e-9) << "it did not move";
+        }
+    }
+}
+
 TEST(AssistedGrasp, WithoutTheAssistPartsAreDroppedMoreOften) {
     // the paper's claim: the same scripts with the particle skin alone (friction only)
     long ours = 0, physics = 0;

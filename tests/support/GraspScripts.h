@@ -6,6 +6,7 @@
 #include <handson/core/HandScript.h>
 #include <handson/core/Simulation.h>
 
+#include <functional>
 #include <memory>
 
 namespace handson::test {
@@ -46,6 +47,7 @@ struct TrialResult {
     Vec3 placed = Vec3::Zero();        ///< where it rests at the end
     double finalSpeed = 0.0;
     bool bound = false;  ///< was bound rigidly at some point (fast hand)
+    bool everHeld = false;  ///< grasped or bound at some point
     double peakHandSpeed = 0.0;
     std::vector<Vec3> trajectory;     ///< part position every frame
     Vec3 carryTarget = Vec3::Zero();  ///< where the script puts it down
@@ -58,6 +60,8 @@ struct TrialOptions {
     double holdSeconds = 3.0;
     std::optional<std::pair<double, double>> dropout;  ///< during the hold, relative to its start
     double rate = 110.0;
+    /// Called once the part is in the simulation (to lock it, say).
+    std::function<void(Simulation&, PartId)> prepare;
 };
 
 /// Pinch the part from above (thumb to index along world x), lift 10 cm, hold, carry along
@@ -72,6 +76,7 @@ inline TrialResult pinchLiftCarryPlace(const TrialPart& part, const TrialOptions
     d.mass = part.mass;
     d.pose = part.pose;
     const PartId id = sim.addPart(d);
+    if (o.prepare) o.prepare(sim, id);
 
     const HandDimensions dims = HandDimensions::defaultAdult();
     const PinchGrip grip = pinchGripFor(dims, Side::Right, part.width, 0.002);
@@ -113,6 +118,7 @@ inline TrialResult pinchLiftCarryPlace(const TrialPart& part, const TrialOptions
         sim.push(f);
         r.trajectory.push_back(sim.physics().pose(id).position);
         if (sim.status(id).state == GraspState::Bound) r.bound = true;
+        if (isHeld(sim.status(id).state)) r.everHeld = true;
         r.peakHandSpeed =
             std::max(r.peakHandSpeed, sim.hands().hand(Side::Right).palmVelocity.norm());
         if (f.timestamp > holdStart + 0.05 && f.timestamp < holdEnd) {

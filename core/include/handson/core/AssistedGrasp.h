@@ -5,6 +5,7 @@
 // while its holders move faster than gamma (bindSpeed) and Grasped again below unbindSpeed; it
 // is Released when every holder opened or left, or opposition is lost for releaseAfterSeconds.
 // Without the grasp test (the physics ablation) parts are only Touched or Free: friction holds.
+// A static part (a fixture, or one the task runner locked into its target) is never held.
 
 #include <handson/core/Interaction.h>
 
