@@ -5,6 +5,13 @@ target_include_directories(handson_display PUBLIC display/include)
 target_link_libraries(handson_display PRIVATE Qt5::Core)
 handson_target_defaults(handson_display)
 
+# handson_trial: one trial frame by frame (TrialRun), for the CLI, the experiment, the GUI and the
+# benchmarks
+add_library(handson_trial trial/src/TrialRun.cpp)
+add_library(handson::trial ALIAS handson_trial)
+target_include_directories(handson_trial PUBLIC trial/include)
+target_link_libraries(handson_trial PUBLIC handson::scenes)
+handson_target_defaults(handson_trial)
 # handson_snapshot: a VTK render window's pixels into a PNG (the scene view's and the charts')
 add_library(handson_snapshot snapshot/src/WindowPng.cpp)
 add_library(handson::snapshot ALIAS handson_snapshot)
@@ -25,7 +32,7 @@ add_library(handson_records
 add_library(handson::records ALIAS handson_records)
 target_include_directories(handson_records PUBLIC records/include)
 target_link_libraries(handson_records
-  PUBLIC handson::scenes handson::devices
+  PUBLIC handson::trial handson::scenes handson::devices
   PRIVATE nlohmann_json::nlohmann_json Qt5::Core Qt5::Network Qt5::Sql)
 target_compile_definitions(handson_records PRIVATE HANDSON_VERSION="${PROJECT_VERSION}")
 handson_target_defaults(handson_records)
@@ -49,7 +56,7 @@ add_library(handson::view ALIAS handson_view)
 target_include_directories(handson_view PUBLIC view/include)
 target_link_libraries(handson_view
   PUBLIC handson::scenes
-  PRIVATE handson::snapshot VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  PRIVATE handson::trial handson::snapshot VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
           VTK::FiltersCore VTK::FiltersSources VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS handson_view MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
                     VTK::InteractionStyle)

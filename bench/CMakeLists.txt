@@ -25,7 +25,7 @@ handson_target_defaults(scene_file_bench)
 
 # frames a second of each built-in scene with the hand moving, drawn offscreen (needs X: Xvfb)
 add_executable(render_bench RenderBenchmark.cpp)
-target_link_libraries(render_bench PRIVATE handson::view handson::display Qt5::Core
+target_link_libraries(render_bench PRIVATE handson::view handson::trial handson::display Qt5::Core
                                            benchmark::benchmark)
 handson_target_defaults(render_bench)
 

@@ -8,7 +8,7 @@
 #include <handson/display/Display.h>
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/SceneInstance.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 #include <handson/view/SceneView.h>
 
 #include <QCoreApplication>
@@ -31,18 +31,18 @@ void BM_SceneFrame(benchmark::State& state, const std::string& sceneName, const 
     static view::SceneView* view = new view::SceneView;  // one offscreen window a process
     view->setOverlays(view::Overlays::parse(overlays));
     auto run = std::make_unique<TrialRun>(scene, task, InteractionMethod::Ours, "");
+    auto cursor = std::make_unique<FrameCursor>(input);
     view->setScene(run->instance(), scene.task(task));
-    std::size_t next = 0;
     for (auto _ : state) {
-        if (next >= input.frames.size() || run->finished()) {
+        // one frame a rendered frame, through the loop every program uses
+        if (!cursor->nextTime() || run->finished()) {
             state.PauseTiming();
             run = std::make_unique<TrialRun>(scene, task, InteractionMethod::Ours, "");
+            cursor = std::make_unique<FrameCursor>(input);
             view->setScene(run->instance(), scene.task(task));
-            next = 0;
             state.ResumeTiming();
         }
-        run->push(input.frames[next], {});
-        ++next;
+        playFrames(*run, *cursor, *cursor->nextTime());
         view->update(run->instance(), &run->runner());
         view->renderOffscreen(1280, 720);
     }

@@ -17,6 +17,7 @@ add_library(handson_core
   src/HandModel.cpp
   src/HandPoser.cpp
   src/HandScript.cpp
+  src/HandSettings.cpp
   src/HandSimulator.cpp
   src/Hold.cpp
   src/Interaction.cpp

@@ -8,7 +8,7 @@ add_library(handson_scenes
   src/Scene.cpp
   src/SceneInstance.cpp
   src/TaskScript.cpp
-  src/Trial.cpp
+  src/TrialInput.cpp
 )
 add_library(handson::scenes ALIAS handson_scenes)
 target_include_directories(handson_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -13,6 +13,7 @@ endfunction()
 
 handson_add_test(core_tests
   SOURCES
+    core/EffectorsTest.cpp
     core/FrameGateTest.cpp
     core/GraspTestTest.cpp
     core/HandPoserTest.cpp
@@ -92,7 +93,7 @@ else()
   add_custom_target(monado_runtime)
 endif()
 add_executable(openxr_runtime_tests support/QtTestMain.cpp devices/OpenXrRuntimeTest.cpp)
-target_link_libraries(openxr_runtime_tests PRIVATE handson::scenes handson::devices Qt5::Core
+target_link_libraries(openxr_runtime_tests PRIVATE handson::trial handson::devices Qt5::Core
                       GTest::gtest)
 target_compile_definitions(openxr_runtime_tests PRIVATE
   MONADO_MANIFEST="${HANDSON_MONADO_MANIFEST}" HANDSON_CLI="$<TARGET_FILE:handson-cli>")
@@ -129,12 +130,12 @@ handson_add_test(scenes_tests
 
 handson_add_test(builtin_scenes_tests
   SOURCES scenes/BuiltInScenesTest.cpp
-  LIBS handson::scenes)
+  LIBS handson::trial)
 
 # pinned hashes of whole trials (the constants hold for the optimised build)
 handson_add_test(trial_hash_tests
   SOURCES scenes/TrialHashTest.cpp
-  LIBS handson::scenes handson::devices)
+  LIBS handson::trial handson::devices)
 if(HANDSON_SANITIZE)
   target_compile_definitions(trial_hash_tests PRIVATE HANDSON_SANITIZED=1)
 else()

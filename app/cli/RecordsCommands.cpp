@@ -5,7 +5,7 @@
 #include <handson/records/Records.h>
 #include <handson/records/TrialData.h>
 #include <handson/report/Report.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <termios.h>
 #include <unistd.h>

@@ -1,7 +1,7 @@
 // handson-cli render: the GUI's scene view drawn offscreen into a PNG.
 
 #include <handson/display/Display.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 #include <handson/view/RenderScene.h>
 
 #include <cstdio>

@@ -5,7 +5,7 @@
 #include <handson/records/TrialData.h>
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/TaskScript.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <nlohmann/json.hpp>
 

@@ -6,7 +6,7 @@
 #include <handson/scenes/Scene.h>
 #include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <algorithm>
 #include <cstdio>

@@ -7,7 +7,7 @@
 // the GUI tests find it by.
 
 #include <handson/records/Records.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <QMainWindow>
 #include <QPointer>

@@ -6,7 +6,7 @@
 
 #include <handson/records/Records.h>
 #include <handson/records/TrialData.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <QString>
 

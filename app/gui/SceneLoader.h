@@ -4,7 +4,7 @@
 // parts and imported meshes are in the asset cache when the window's controller builds its own.
 
 #include <handson/scenes/Scene.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <QFutureWatcher>
 #include <QObject>

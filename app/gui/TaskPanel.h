@@ -2,7 +2,7 @@
 // The task panel (right dock): the current step's instruction, every step with its state and
 // time, the timer, and the last trial's outcome.
 
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <QWidget>
 

@@ -9,6 +9,7 @@
 #include <QtConcurrent>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -240,22 +241,13 @@ void TrialController::startSeek(double seconds) {
         out->token = token;
         out->fresh = !run;
         if (!run) run = std::make_unique<TrialRun>(scene, task, method, description);
-        std::size_t next = from;
-        double reached = seconds;
-        while (next < frames->frames.size() && frames->frames[next].timestamp <= seconds) {
-            if (*cancel) {
-                reached = next > 0 ? frames->frames[next - 1].timestamp : 0.0;
-                break;
-            }
-            const ControllerFrame c =
-                next < frames->controllers.size() ? frames->controllers[next] : ControllerFrame{};
-            run->push(frames->frames[next], c);
-            ++next;
-            if (run->finished()) break;
-        }
+        FrameCursor cursor(*frames, from);
+        playFrames(*run, cursor, seconds, [&cancel] { return cancel->load(); });
+        const std::size_t next = cursor.index();
         out->run = std::move(run);
         out->next = next;
-        out->playhead = reached;
+        // stopped by a newer seek: the playhead is the last frame it pushed
+        out->playhead = *cancel ? (next > 0 ? frames->frames[next - 1].timestamp : 0.0) : seconds;
         return out;
     }));
 }
@@ -340,19 +332,18 @@ void TrialController::tick() {
         const bool fast = speed_ <= 0.0;
         if (!fast) playhead_ += dt * speed_;
         const double budgetEnd = now + kFastBudgetSeconds;
-        while (next_ < frames_->frames.size()) {
-            const HandFrame& f = frames_->frames[next_];
-            if (!fast && f.timestamp > playhead_) break;
-            if (fast && static_cast<double>(clock_.nsecsElapsed()) * 1e-9 > budgetEnd) break;
-            const ControllerFrame c = next_ < frames_->controllers.size()
-                                          ? frames_->controllers[next_]
-                                          : ControllerFrame{};
-            ++next_;
-            pushFrame(f, c);
-            if (fast) playhead_ = f.timestamp;
-            if (!counting_) break;  // the trial just ended
-        }
-        if (next_ >= frames_->frames.size() && counting_) finish();  // the input ran out first
+        FrameCursor cursor(*frames_, next_);
+        const auto overBudget = [&] {
+            return static_cast<double>(clock_.nsecsElapsed()) * 1e-9 > budgetEnd;
+        };
+        const long pushed =
+            fast ? playFrames(*run_, cursor, std::numeric_limits<double>::infinity(), overBudget)
+                 : playFrames(*run_, cursor, playhead_);
+        next_ = cursor.index();
+        rateFrames_ += pushed;
+        if (fast && pushed > 0) playhead_ = frames_->frames[next_ - 1].timestamp;
+        // the trial ended, or the input ran out first
+        if (run_->finished() || next_ >= frames_->frames.size()) finish();
     }
     if (run_ && run_->frames() != before) emit advanced();
 }

@@ -9,7 +9,7 @@
 #include <handson/devices/DesktopHand.h>
 #include <handson/devices/Tracker.h>
 #include <handson/records/Records.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <QElapsedTimer>
 #include <QFutureWatcher>

@@ -1,4 +1,5 @@
 #include <handson/core/HandSimulator.h>
+#include <handson/core/Skinning.h>
 
 #include <gtest/gtest.h>
 
@@ -169,6 +170,51 @@ TEST(HandSimulatorGaps, NoSpanMakesMoreThanAPausesWorthOfSubsteps) {
         const int n = sim.push(frameAt(t, Vec3(0.1, 0.2, 0.1), 0.0, false, true));
         EXPECT_LE(n, most) << step;
     }
+}
+
+// A substep skins only the particles' vertices; the whole skin, when asked for, is what skinning
+// every vertex gives, and agrees with the particles' vertices bit for bit.
+TEST_F(HandSimulatorTest, TheSubstepSkinsOnlyWhatPhysicsReadsTheWholeSkinWhenAsked) {
+    for (const auto& f : closingHands(40, 110.0))
+        sim.push(f);
+    for (Side s : kSides) {
+        const HandState& h = sim.hand(s);
+        ASSERT_TRUE(h.active);
+        std::vector<Vec3> all;
+        skinVertices(h.model->skin, h.skinMatrices, all);
+        const std::vector<Vec3>& whole = sim.skin(s);
+        ASSERT_EQ(whole.size(), all.size());
+        EXPECT_EQ(std::memcmp(whole.data(), all.data(), all.size() * sizeof(Vec3)), 0);
+        for (int v : h.model->particleVertices) {
+            const auto i = static_cast<std::size_t>(v);
+            EXPECT_EQ(std::memcmp(&h.particleSkin[i], &all[i], sizeof(Vec3)), 0) << v;
+        }
+        // the rest of particleSkin is not skinned each substep: some vertex is stale
+        std::size_t stale = 0;
+        for (std::size_t i = 0; i < all.size(); ++i)
+            stale += (h.particleSkin[i] - all[i]).norm() > 1e-6 ? 1 : 0;
+        EXPECT_GT(stale, 0u);
+        // asking again without a substep between gives the same vector, not a new skinning
+        EXPECT_EQ(&sim.skin(s), &whole);
+    }
+}
+
+// Contacts push a particle out along the normal and take away only its inward velocity.
+TEST_F(HandSimulatorTest, PushOutMovesAParticleOutAndStopsItMovingInward) {
+    for (const auto& f : closingHands(3, 110.0))
+        sim.push(f);
+    const Vec3 n = Vec3::UnitY();
+    const Vec3 before = sim.hand(Side::Right).particles.position[7];
+    const Vec3 v = sim.hand(Side::Right).particles.velocity[7];
+    sim.pushOut(Side::Right, 7, 0.002, n);
+    const ParticleState& p = sim.hand(Side::Right).particles;
+    EXPECT_LT((p.position[7] - (before + 0.002 * n)).norm(), 1e-15);
+    if (v.dot(n) < 0.0) {
+        EXPECT_NEAR(p.velocity[7].dot(n), 0.0, 1e-15);
+    } else {
+        EXPECT_EQ(p.velocity[7], v);
+    }
+    EXPECT_NEAR((p.velocity[7] - p.velocity[7].dot(n) * n - (v - v.dot(n) * n)).norm(), 0.0, 1e-15);
 }
 
 }  // namespace

@@ -62,9 +62,7 @@ TEST(AssistedGrasp, AStaticOrLockedPartIsNeverGraspable) {
             TrialOptions o;
             o.method = method;
             if (locked) {
-                o.prepare = [&](Simulation& sim, PartId id) {
-                    sim.physics().lock(id, part.pose);
-                };
+                o.prepare = [&](Simulation& sim, PartId id) { sim.physics().lock(id, part.pose); };
             } else {
                 part.mass = 0.0;
             }

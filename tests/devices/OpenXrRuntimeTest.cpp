@@ -6,7 +6,7 @@
 #include <handson/devices/OpenXrTracker.h>
 #include <handson/scenes/Scene.h>
 #include <handson/scenes/SceneInstance.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>

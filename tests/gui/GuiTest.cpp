@@ -5,7 +5,7 @@
 #include <handson/records/Records.h>
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/SceneInstance.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 #include <handson/view/SceneView.h>
 
 #include <QVTKOpenGLNativeWidget.h>

@@ -4,7 +4,7 @@
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 #include <handson/devices/Recording.h>
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/SceneInstance.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <gtest/gtest.h>
 

@@ -46,7 +46,7 @@ struct TrialResult {
     double liftedHeight = 0.0;         ///< part height at the end of the hold
     Vec3 placed = Vec3::Zero();        ///< where it rests at the end
     double finalSpeed = 0.0;
-    bool bound = false;  ///< was bound rigidly at some point (fast hand)
+    bool bound = false;     ///< was bound rigidly at some point (fast hand)
     bool everHeld = false;  ///< grasped or bound at some point
     double peakHandSpeed = 0.0;
     std::vector<Vec3> trajectory;     ///< part position every frame

@@ -2,7 +2,7 @@
 
 #include <handson/records/TrialData.h>
 #include <handson/scenes/Resources.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <chrono>
 #include <cstdio>

@@ -2,7 +2,7 @@
 
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/SceneInstance.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <fstream>
 #include <sstream>

@@ -5,6 +5,9 @@
 #include <handson/core/DropoutHold.h>
 #include <handson/core/TimestampGuard.h>
 
+#include <string>
+#include <string_view>
+
 namespace handson {
 
 /// How a skin particle is pulled toward its skin vertex (eq. 2).
@@ -24,6 +27,10 @@ enum class InteractionMethod {
     Gesture,     ///< Leap Interaction Engine style: a grab gesture near a part binds it rigidly
     Controller,  ///< HTC Vive wand style: trigger binds the nearest part, or one hit by a ray
 };
+
+std::string_view methodName(InteractionMethod m);
+/// "ours", "physics", "gesture", "controller"; throws std::invalid_argument otherwise.
+InteractionMethod methodFromName(const std::string& name);
 
 struct HandSettings {
     // --- skin A (eq. 1) ---

@@ -1,6 +1,6 @@
 #pragma once
 // Anything that yields HandFrames one after the other: a recording file, a generated motion.
-// Live trackers (later) yield the same items.
+// Live trackers (Tracker.h) hand over the same HandFrames through takeFrames().
 
 #include <handson/core/FrameRejection.h>
 #include <handson/core/HandFrame.h>

@@ -10,7 +10,7 @@
 #include <handson/core/HandSettings.h>
 #include <handson/core/Simulation.h>
 #include <handson/scenes/Scene.h>
-#include <handson/scenes/Trial.h>
+#include <handson/scenes/TrialInput.h>
 
 #include <array>
 #include <limits>

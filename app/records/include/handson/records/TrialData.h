@@ -5,7 +5,7 @@
 // recording as its frames (zlib-compressed JSON lines, doubles written to read back exactly).
 
 #include <handson/records/Records.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <optional>
 #include <string>

@@ -1,36 +1,13 @@
 #include <handson/core/FrameGate.h>
 #include <handson/scenes/SceneInstance.h>
-#include <handson/scenes/TaskScript.h>
-#include <handson/scenes/Trial.h>
+#include <handson/trial/TrialRun.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 namespace handson {
-
-std::string_view methodName(InteractionMethod m) {
-    switch (m) {
-        case InteractionMethod::Ours:
-            return "ours";
-        case InteractionMethod::Physics:
-            return "physics";
-        case InteractionMethod::Gesture:
-            return "gesture";
-        case InteractionMethod::Controller:
-            return "controller";
-    }
-    return "?";
-}
-
-InteractionMethod methodFromName(const std::string& name) {
-    for (InteractionMethod m : {InteractionMethod::Ours, InteractionMethod::Physics,
-                                InteractionMethod::Gesture, InteractionMethod::Controller}) {
-        if (methodName(m) == name) return m;
-    }
-    throw std::invalid_argument("unknown method '" + name +
-                                "' (ours, physics, gesture or controller)");
-}
 
 struct TrialRun::Impl {
     SceneDescription scene;
@@ -170,81 +147,32 @@ TrialReport TrialRun::report() const {
     return r;
 }
 
-TrialReport runTrial(
-    const SceneDescription& scene, const std::string& taskId, const TrialInput& input,
-    InteractionMethod method,
-    const std::function<void(const SceneInstance&, const TaskRunner&)>& afterFrame) {
-    TrialRun run(scene, taskId, method, input.description);
-    auto push = [&](const HandFrame& frame, const ControllerFrame& controllers) {
-        const long before = run.frames();
-        const bool more = run.push(frame, controllers);
-        if (afterFrame && run.frames() > before) afterFrame(run.instance(), run.runner());
-        return more;
-    };
-    if (input.stream) {
-        // frames made one at a time: a long script never sits in memory whole
-        const std::unique_ptr<TrialFrameSource> source = input.stream();
-        HandFrame frame;
-        ControllerFrame controllers;
-        while (source->next(frame, controllers)) {
-            if (!push(frame, controllers)) break;
-        }
-        return run.report();
-    }
-    for (std::size_t i = 0; i < input.frames.size(); ++i) {
-        const ControllerFrame controllers =
-            i < input.controllers.size() ? input.controllers[i] : ControllerFrame{};
-        if (!push(input.frames[i], controllers)) break;
-    }
-    return run.report();
-}
-
-TrialInput materialized(const TrialInput& input, std::size_t maxFrames) {
-    if (!input.stream) return input;
-    TrialInput out;
-    out.description = input.description;
-    const std::unique_ptr<TrialFrameSource> source = input.stream();
+long playFrames(TrialRun& run, FrameCursor& cursor, double until, const std::function<bool()>& stop,
+                const AfterTrialFrame& afterFrame) {
+    long pushed = 0;
     HandFrame frame;
-    ControllerFrame controllers;
-    while (source->next(frame, controllers)) {
-        if (out.frames.size() >= maxFrames) {
-            throw std::length_error(input.description + ": more than " + std::to_string(maxFrames) +
-                                    " frames to hold in memory");
-        }
-        out.frames.push_back(frame);
-        out.controllers.push_back(controllers);
+    ControllerFrame wands;
+    while (!run.finished()) {
+        const std::optional<double> next = cursor.nextTime();
+        if (!next || *next > until) break;
+        if (stop && stop()) break;
+        cursor.take(frame, wands);
+        const long before = run.frames();
+        run.push(frame, wands);
+        ++pushed;
+        if (afterFrame && run.frames() > before) afterFrame(run.instance(), run.runner());
     }
-    return out;
+    return pushed;
 }
 
-TrialInput scriptTrialInput(const std::string& scriptText, const std::string& file,
-                            const SceneDescription& scene, InteractionMethod method,
-                            std::optional<unsigned> seed, const std::string& taskId) {
-    const TaskScriptFile script = parseTaskScript(scriptText, file);
-    CompiledScript compiled = compileTaskScript(script, scene, method);  // checks the scene first
-    if (!taskId.empty() && !script.task.empty() && script.task != taskId) {
-        throw SceneError(
-            file, script.taskAt[0], script.taskAt[1], "task",
-            "the script is written for task \"" + script.task + "\", not for \"" + taskId + "\"");
-    }
-    if (seed) compiled = syntheticTrainee(compiled, *seed);
-    // no trial outlasts its task's time limit: frames past it are never made (the longest
-    // limit of the scene's tasks when the script names none)
-    const std::string& id = taskId.empty() ? script.task : taskId;
-    double limit = 0.0;
-    if (const Task* t = scene.task(id)) {
-        limit = t->timeLimit;
-    } else {
-        for (const Task& other : scene.tasks)
-            limit = std::max(limit, other.timeLimit);
-    }
-    const double endTime = limit > 0.0 ? limit + 1.0 : scene_limits::kMaxTimeLimit;
-    TrialInput input;
-    input.description = "hand script " + file + (seed ? ", trainee " + std::to_string(*seed) : "");
-    input.stream = [compiled, endTime]() -> std::unique_ptr<TrialFrameSource> {
-        return std::make_unique<ScriptFrameStream>(compiled, endTime);
-    };
-    return input;
+TrialReport runTrial(const SceneDescription& scene, const std::string& taskId,
+                     const TrialInput& input, InteractionMethod method,
+                     const AfterTrialFrame& afterFrame) {
+    TrialRun run(scene, taskId, method, input.description);
+    // frames made one at a time when the input streams: a long script never sits in memory
+    FrameCursor cursor(input);
+    playFrames(run, cursor, std::numeric_limits<double>::infinity(), {}, afterFrame);
+    return run.report();
 }
 
 }  // namespace handson

@@ -1,41 +1,22 @@
 #pragma once
-// One trial, headless: a scene's task run with an interaction method from hand frames (a
-// recording or a compiled hand script) and, for the controller method, wand states. The engine
-// of `handson-cli run`, the experiment and the tests.
+// One trial, headless: a scene's task run with an interaction method from a TrialInput (hand
+// frames, and wand states for the controller method), frame by frame through a FrameGate, the
+// task evaluated after each. The engine of `handson-cli run`, the experiment, the window, the
+// benchmarks and the tests; playFrames() is the one loop they all drive it with.
 
 #include <handson/core/TaskRunner.h>
 #include <handson/scenes/Scene.h>
+#include <handson/scenes/TrialInput.h>
 
 #include <functional>
+#include <limits>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace handson {
 
 class SceneInstance;
-
-/// Frames made one at a time, each with its wand state: a long hand script is never held whole.
-class TrialFrameSource {
-  public:
-    virtual ~TrialFrameSource() = default;
-    /// The next frame and its wands; false after the last.
-    virtual bool next(HandFrame& frame, ControllerFrame& wands) = 0;
-};
-
-struct TrialInput {
-    std::vector<HandFrame> frames;
-    std::vector<ControllerFrame> controllers;  ///< empty, or one per frame
-    std::string description;
-    /// When set, the frames come from a fresh source made by this (and `frames` is empty): what
-    /// scriptTrialInput() gives. Each call starts from the first frame.
-    std::function<std::unique_ptr<TrialFrameSource>()> stream;
-};
-
-/// `input` with every frame in memory (for seeking and replay in the window). Throws
-/// std::length_error beyond `maxFrames`.
-TrialInput materialized(const TrialInput& input, std::size_t maxFrames = 2'000'000);
 
 struct TrialReport {
     std::string scene, task, method, input;
@@ -95,17 +76,21 @@ std::string_view methodName(InteractionMethod m);
 /// "ours", "physics", "gesture", "controller"; throws std::invalid_argument otherwise.
 InteractionMethod methodFromName(const std::string& name);
 
-/// A hand script's frames (and, for the controller method, its wand states) for `scene`:
-/// compiled, and varied as synthetic trainee `seed` when given. Throws SceneError.
-TrialInput scriptTrialInput(const std::string& scriptText, const std::string& file,
-                            const SceneDescription& scene, InteractionMethod method,
-                            std::optional<unsigned> seed, const std::string& taskId = "");
+/// What playFrames() calls after every frame simulated.
+using AfterTrialFrame = std::function<void(const SceneInstance&, const TaskRunner&)>;
+
+/// Plays the frames `cursor` gives into `run`: every frame at or before `until` (s), until the
+/// run finishes, the frames end, or `stop` (checked before each frame) says so. Returns the
+/// frames pushed. The one loop over a trial's frames: runTrial(), the window's playback and
+/// seeks, and the benchmarks use it.
+long playFrames(TrialRun& run, FrameCursor& cursor,
+                double until = std::numeric_limits<double>::infinity(),
+                const std::function<bool()>& stop = {}, const AfterTrialFrame& afterFrame = {});
 
 /// Runs `taskId` of `scene`. `afterFrame`, when given, sees the instance after every frame.
 /// Throws std::invalid_argument for an unknown task.
-TrialReport runTrial(
-    const SceneDescription& scene, const std::string& taskId, const TrialInput& input,
-    InteractionMethod method,
-    const std::function<void(const SceneInstance&, const TaskRunner&)>& afterFrame = {});
+TrialReport runTrial(const SceneDescription& scene, const std::string& taskId,
+                     const TrialInput& input, InteractionMethod method,
+                     const AfterTrialFrame& afterFrame = {});
 
 }  // namespace handson
