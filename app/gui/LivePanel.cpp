@@ -46,6 +46,10 @@ void LivePanel::setUsb(const QString& text) {
 }
 
 void LivePanel::refresh(const TrialController& controller, double renderRate) {
+    if (controller.seeking()) {
+        live_->setText(tr("seeking in the replay…"));
+        return;
+    }
     const TrialRun* run = controller.run();
     if (!run) return;
     const Simulation& sim = run->instance().simulation();

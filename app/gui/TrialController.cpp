@@ -214,7 +214,7 @@ void TrialController::abortTrial() {
 
 void TrialController::seek(double seconds) {
     if (tracker_ || scene_.name.empty()) return;  // live sources cannot seek
-    if (seekWatcher_.isRunning()) {
+    if (seeking_) {
         // the newest seek wins: the one running stops where it is and this one follows it
         pendingSeek_ = seconds;
         *seekCancel_ = true;
@@ -231,6 +231,7 @@ void TrialController::startSeek(double seconds) {
     auto held = std::make_shared<std::unique_ptr<TrialRun>>(forward ? std::move(run_) : nullptr);
     const std::size_t from = forward ? next_ : 0;
     run_.reset();  // nothing is shown or pushed while the seek works
+    seeking_ = true;
     seekCancel_ = std::make_shared<std::atomic<bool>>(false);
     seekWatcher_.setFuture(QtConcurrent::run([held, from, seconds, frames = frames_, scene = scene_,
                                               task = task_, method = method_,
@@ -256,16 +257,20 @@ void TrialController::seekDone() {
     const std::shared_ptr<SeekResult> result = seekWatcher_.result();
     const std::optional<double> pending = pendingSeek_;
     pendingSeek_.reset();
-    if (result->token != seekToken_) return;  // the run was replaced while it worked
-    run_ = std::move(result->run);
-    next_ = result->next;
-    playhead_ = result->playhead;
-    if (result->fresh) ++generation_;
+    seeking_ = false;
+    // a result for a run that was replaced while it worked is dropped
+    const bool current = result->token == seekToken_;
+    if (current) {
+        run_ = std::move(result->run);
+        next_ = result->next;
+        playhead_ = result->playhead;
+        if (result->fresh) ++generation_;
+    }
     if (pending) {
-        startSeek(*pending);
+        startSeek(*pending);  // the seek that replaced this one goes on from here
         return;
     }
-    emit advanced();
+    if (current) emit advanced();
 }
 
 void TrialController::pushFrame(const HandFrame& frame, const ControllerFrame& controllers) {

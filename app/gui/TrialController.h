@@ -51,7 +51,8 @@ class TrialController : public QObject {
     /// from the first frame: either way the state is the one playing would reach, bit for bit.
     /// A seek while one works replaces it.
     void seek(double seconds);
-    bool seeking() const { return seekWatcher_.isRunning(); }
+    /// From seek() until its result (and any seek that replaced it) is in run().
+    bool seeking() const { return seeking_; }
 
     /// A fresh trial from time zero, counting toward the task.
     void startTrial();
@@ -133,6 +134,7 @@ class TrialController : public QObject {
     QFutureWatcher<std::shared_ptr<SeekResult>> seekWatcher_;
     std::shared_ptr<std::atomic<bool>> seekCancel_;
     std::optional<double> pendingSeek_;
+    bool seeking_ = false;
     long seekToken_ = 0;  ///< changes with every resetRun(): a seek's result is for its run
 
     QTimer timer_;

@@ -165,22 +165,27 @@
         <translation>桌面手：鼠标或 WASD/方向键移动，滚轮或 PageUp/PageDown 调整深度，空格握拳，Shift 捏合，Q/E R/F Z/C 转动，G 锁定握持，H 切换左右手，Backspace 复位；Alt+拖动旋转相机。（F1：帮助）</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="59"/>
+        <location filename="../LivePanel.cpp" line="50"/>
+        <source>seeking in the replay…</source>
+        <translation>正在回放中定位…</translation>
+    </message>
+    <message>
+        <location filename="../LivePanel.cpp" line="63"/>
         <source>view %1 fps · simulation %2 frames/s · %3 ms a frame · %4 contacts · held: %5</source>
         <translation>视图 %1 fps · 仿真 %2 帧/秒 · 每帧 %3 毫秒 · %4 个接触 · 握持：%5</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="65"/>
+        <location filename="../LivePanel.cpp" line="69"/>
         <source>nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="68"/>
+        <location filename="../LivePanel.cpp" line="72"/>
         <source>%1: %2, %3 Hz, confidence %4</source>
         <translation>%1：%2，%3 Hz，置信度 %4</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="76"/>
+        <location filename="../LivePanel.cpp" line="80"/>
         <source>%1: %2 s of %3 s</source>
         <translation>%1：%2 秒 / %3 秒</translation>
     </message>
@@ -806,17 +811,17 @@
 <context>
     <name>handson::gui::TrialController</name>
     <message>
-        <location filename="../TrialController.cpp" line="93"/>
+        <location filename="../TrialController.cpp" line="94"/>
         <source>The hand script cannot be used here (%1): the desktop hand is the input.</source>
         <translation>此处无法使用手部脚本（%1）：改用桌面手作为输入。</translation>
     </message>
     <message>
-        <location filename="../TrialController.cpp" line="296"/>
+        <location filename="../TrialController.cpp" line="288"/>
         <source>Replay ended at %1 s.</source>
         <translation>回放在 %1 秒结束。</translation>
     </message>
     <message>
-        <location filename="../TrialController.cpp" line="327"/>
+        <location filename="../TrialController.cpp" line="319"/>
         <source>%1: %2 %3</source>
         <translation>%1：%2 %3</translation>
     </message>
