@@ -2,10 +2,14 @@
 
 #include "TrialController.h"
 
+#include <handson/devices/UsbDiscovery.h>
 #include <handson/scenes/SceneInstance.h>
 
+#include <QFutureWatcher>
 #include <QLabel>
+#include <QStringList>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrent>
 
 namespace handson::gui {
 namespace {
@@ -41,8 +45,24 @@ void LivePanel::retranslate() {
            "H switches hands, Backspace resets; Alt+drag turns the camera. (F1: help)"));
 }
 
-void LivePanel::setUsb(const QString& text) {
-    usb_ = text;
+void LivePanel::startUsbScan() {
+    auto* usb = new QFutureWatcher<UsbScan>(this);
+    connect(usb, &QFutureWatcher<UsbScan>::finished, this, [this, usb] {
+        const UsbScan scan = usb->result();
+        if (!scan.available) {
+            usb_ = tr("USB: cannot be read (%1)").arg(qs(scan.unavailableReason));
+        } else if (scan.trackers.empty()) {
+            usb_ = tr("USB: no hand tracker attached (%1 devices)").arg(scan.devices.size());
+        } else {
+            QStringList names;
+            for (const RecognisedTracker& t : scan.trackers)
+                names << qs(t.name);
+            usb_ =
+                tr("USB: %1 (suggested input: %2)").arg(names.join(", "), qs(scan.suggestedSource));
+        }
+        usb->deleteLater();
+    });
+    usb->setFuture(QtConcurrent::run([] { return handson::scanUsb(); }));
 }
 
 void LivePanel::refresh(const TrialController& controller, double renderRate) {

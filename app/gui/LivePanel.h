@@ -16,8 +16,8 @@ class LivePanel : public QWidget {
     explicit LivePanel(QWidget* parent = nullptr);
     void retranslate();
     void refresh(const TrialController& controller, double renderRate);
-    /// What is on USB (found once, in the background), shown under the device.
-    void setUsb(const QString& text);
+    /// Looks once, in the background, for what is on USB, and shows it under the device.
+    void startUsbScan();
 
   private:
     QLabel* live_ = nullptr;

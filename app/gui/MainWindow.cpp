@@ -1,6 +1,5 @@
 #include "MainWindow.h"
 
-#include <handson/devices/UsbDiscovery.h>
 #include <handson/records/Database.h>
 #include <handson/records/Export.h>
 #include <handson/scenes/Resources.h>
@@ -26,7 +25,6 @@
 #include <QStatusBar>
 #include <QTextBrowser>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrent>
 
 #include <vtkVersion.h>
 
@@ -68,27 +66,7 @@ MainWindow::MainWindow(const LaunchOptions& options, QWidget* parent)
     restoreSettings(options);
     retranslate();
     liveTimer_.start(200);
-
-    // what is on USB, once, without holding up the window
-    auto* usb = new QFutureWatcher<UsbScan>(this);
-    connect(usb, &QFutureWatcher<UsbScan>::finished, this, [this, usb] {
-        const UsbScan scan = usb->result();
-        QString text;
-        if (!scan.available) {
-            text = tr("USB: cannot be read (%1)").arg(qs(scan.unavailableReason));
-        } else if (scan.trackers.empty()) {
-            text = tr("USB: no hand tracker attached (%1 devices)").arg(scan.devices.size());
-        } else {
-            QStringList names;
-            for (const RecognisedTracker& t : scan.trackers)
-                names << qs(t.name);
-            text =
-                tr("USB: %1 (suggested input: %2)").arg(names.join(", "), qs(scan.suggestedSource));
-        }
-        livePanel_->setUsb(text);
-        usb->deleteLater();
-    });
-    usb->setFuture(QtConcurrent::run([] { return scanUsb(); }));
+    livePanel_->startUsbScan();
 }
 
 MainWindow::~MainWindow() = default;
