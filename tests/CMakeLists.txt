@@ -1,5 +1,13 @@
 include(GoogleTest)
 
+# sanitized builds run the simulation several times slower (measured: twenty synthetic trainees
+# on the A320 engine take over 600 s under ASan, 40 s optimised)
+if(HANDSON_SANITIZE)
+  set(HANDSON_TEST_TIMEOUT 2400)
+else()
+  set(HANDSON_TEST_TIMEOUT 600)
+endif()
+
 # handson_add_test(<name> SOURCES ... LIBS ...): one GoogleTest executable, its cases in CTest.
 function(handson_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -8,7 +16,7 @@ function(handson_add_test name)
   target_compile_definitions(${name} PRIVATE
     HANDSON_LEAP_RECORDINGS_DIR="${HANDSON_LEAP_RECORDINGS_DIR}")
   handson_target_defaults(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${HANDSON_TEST_TIMEOUT})
 endfunction()
 
 handson_add_test(core_tests
@@ -151,7 +159,7 @@ function(handson_add_records_test name)
   target_compile_definitions(${name} PRIVATE HANDSON_CLI="$<TARGET_FILE:handson-cli>"
                              HANDSON_LEAP_RECORDINGS_DIR="${HANDSON_LEAP_RECORDINGS_DIR}")
   handson_target_defaults(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${HANDSON_TEST_TIMEOUT})
 endfunction()
 handson_add_records_test(records_tests records/RecordsTest.cpp)
 add_executable(records_writer records/RecordsWriter.cpp)
