@@ -4,6 +4,10 @@ include(GoogleTest)
 # on the A320 engine take over 600 s under ASan, 40 s optimised)
 if(HANDSON_SANITIZE)
   set(HANDSON_TEST_TIMEOUT 2400)
+  # programs that render leak 112 bytes at exit in a library LeakSanitizer cannot name (the
+  # stack ends in "<unknown module>": Mesa's llvmpipe driver, loaded and unloaded by GL); address
+  # and undefined-behaviour errors still abort them
+  set(HANDSON_RENDER_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 else()
   set(HANDSON_TEST_TIMEOUT 600)
 endif()
@@ -184,6 +188,10 @@ add_dependencies(gui_tests handson monado_runtime)
 handson_target_defaults(gui_tests)
 add_test(NAME gui_tests COMMAND gui_tests)
 set_tests_properties(gui_tests PROPERTIES TIMEOUT 900)
+if(HANDSON_SANITIZE)
+  set_tests_properties(gui_tests PROPERTIES TIMEOUT ${HANDSON_TEST_TIMEOUT}
+                       ENVIRONMENT "${HANDSON_RENDER_TEST_ENV}")
+endif()
 
 # screenshot baselines of the scene view (tests/baselines), compared with a tolerance
 add_executable(view_tests view/ScreenshotTest.cpp)
@@ -192,4 +200,9 @@ target_compile_definitions(view_tests PRIVATE
   HANDSON_BASELINES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
   HANDSON_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 handson_target_defaults(view_tests)
-gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+if(HANDSON_SANITIZE)
+  gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "${HANDSON_RENDER_TEST_ENV}")
+else()
+  gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
