@@ -4,10 +4,13 @@ include(GoogleTest)
 # on the A320 engine take over 600 s under ASan, 40 s optimised)
 if(HANDSON_SANITIZE)
   set(HANDSON_TEST_TIMEOUT 2400)
-  # programs that render leak 112 bytes at exit in a library LeakSanitizer cannot name (the
-  # stack ends in "<unknown module>": Mesa's llvmpipe driver, loaded and unloaded by GL); address
-  # and undefined-behaviour errors still abort them
-  set(HANDSON_RENDER_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  # third-party code loaded at run time leaks at exit, in modules LeakSanitizer cannot name once
+  # they are unloaded ("<unknown module>"): Mesa's llvmpipe driver in every program that renders
+  # (112 bytes), the OpenXR loader and Monado in every OpenXR session (about 3 kB, allocated
+  # inside xrCreateInstance; HandsOn destroys its instance). Those tests run without leak
+  # detection; address and undefined-behaviour errors still abort them. Qt's own per-function
+  # watchdog (5 min) is lengthened with the rest.
+  set(HANDSON_THIRD_PARTY_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 else()
   set(HANDSON_TEST_TIMEOUT 600)
 endif()
@@ -114,8 +117,14 @@ handson_target_defaults(openxr_runtime_tests)
 # one process per test (each sets the runtime's environment), never two at once: each test
 # has a port of its own, but Monado's in-process runtime uses the machine's Vulkan software
 # device, and two of them at once only slow each other down
-gtest_discover_tests(openxr_runtime_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+if(HANDSON_SANITIZE)
+  gtest_discover_tests(openxr_runtime_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+                       ENVIRONMENT "${HANDSON_THIRD_PARTY_TEST_ENV}")
+else()
+  gtest_discover_tests(openxr_runtime_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+endif()
 
 # trackers that need a Qt event loop: one QCoreApplication for the process
 add_executable(tracker_tests
@@ -190,7 +199,7 @@ add_test(NAME gui_tests COMMAND gui_tests)
 set_tests_properties(gui_tests PROPERTIES TIMEOUT 900)
 if(HANDSON_SANITIZE)
   set_tests_properties(gui_tests PROPERTIES TIMEOUT ${HANDSON_TEST_TIMEOUT}
-                       ENVIRONMENT "${HANDSON_RENDER_TEST_ENV}")
+                       ENVIRONMENT "${HANDSON_THIRD_PARTY_TEST_ENV};QTEST_FUNCTION_TIMEOUT=2400000")
 endif()
 
 # screenshot baselines of the scene view (tests/baselines), compared with a tolerance
@@ -202,7 +211,7 @@ target_compile_definitions(view_tests PRIVATE
 handson_target_defaults(view_tests)
 if(HANDSON_SANITIZE)
   gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
-                       ENVIRONMENT "${HANDSON_RENDER_TEST_ENV}")
+                       ENVIRONMENT "${HANDSON_THIRD_PARTY_TEST_ENV}")
 else()
   gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
