@@ -69,7 +69,15 @@ MainWindow::MainWindow(const LaunchOptions& options, QWidget* parent)
     livePanel_->startUsbScan();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // the view, the panels and their timers refer to the controller and the records, which go
+    // with this class's members: they go first (QWidget's own destructor would still send them
+    // events, the view's filter among them, after the controller is gone; found by ASan)
+    liveTimer_.stop();
+    delete viewport_;
+    viewport_ = nullptr;
+    qDeleteAll(findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly));
+}
 
 // --- building and wiring -------------------------------------------------------------------
 
