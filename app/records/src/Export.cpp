@@ -457,4 +457,8 @@ ExportResult exportRecords(Records& records, const Viewer& viewer, const std::st
     return result;
 }
 
+void writeFileWhole(const char* what, const std::string& path, const std::string& content) {
+    writeWhole(what, q(path), content);
+}
+
 }  // namespace handson::records

@@ -5,7 +5,6 @@
 #include <handson/records/Export.h>
 
 #include <QDir>
-#include <QSaveFile>
 
 #include <nlohmann/json.hpp>
 
@@ -26,16 +25,8 @@ QString q(const std::string& text) {
     return QString::fromStdString(text);
 }
 
-// the whole file or nothing (QSaveFile), or an error naming it
 void writeWhole(const char* what, const QString& path, const std::string& content) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(content.data(), static_cast<qint64>(content.size())) !=
-            static_cast<qint64>(content.size()) ||
-        !file.commit()) {
-        throw std::runtime_error(std::string(what) + ": cannot write " + path.toStdString() + ": " +
-                                 file.errorString().toStdString());
-    }
+    writeFileWhole(what, path.toStdString(), content);
 }
 
 struct Metric {

@@ -14,6 +14,10 @@
 
 namespace handson::records {
 
+/// Writes `content` to `path` whole or not at all (a temporary file renamed into place). Throws
+/// std::runtime_error "`what`: cannot write PATH: REASON". The export's and the report's writer.
+void writeFileWhole(const char* what, const std::string& path, const std::string& content);
+
 /// Mean and sample standard deviation (n - 1) of what was measured; sd is empty below 2 values
 /// and mean below 1.
 struct Stat {
