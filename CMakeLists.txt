@@ -29,6 +29,7 @@ include(HandsOnWarnings)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Bullet in double precision: parts are millimetres small and the world is in metres
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)

@@ -12,6 +12,14 @@ add_library(handson::trial ALIAS handson_trial)
 target_include_directories(handson_trial PUBLIC trial/include)
 target_link_libraries(handson_trial PUBLIC handson::scenes)
 handson_target_defaults(handson_trial)
+# handson_grasplab: the grasp matrix (shape families x sizes x masses x grasp types x speeds x
+# dropouts, every method), for handson-cli grasp-matrix, the grasp benchmark and the tests
+add_library(handson_grasplab grasplab/src/GraspMatrix.cpp grasplab/src/Specimens.cpp)
+add_library(handson::grasplab ALIAS handson_grasplab)
+target_include_directories(handson_grasplab PUBLIC grasplab/include)
+target_link_libraries(handson_grasplab PUBLIC handson::core PRIVATE nlohmann_json::nlohmann_json
+                      Threads::Threads)
+handson_target_defaults(handson_grasplab)
 # handson_snapshot: a VTK render window's pixels into a PNG (the scene view's and the charts')
 add_library(handson_snapshot snapshot/src/WindowPng.cpp)
 add_library(handson::snapshot ALIAS handson_snapshot)
@@ -72,8 +80,10 @@ add_executable(handson-cli
   cli/ReplayCommand.cpp
   cli/RunCommand.cpp
   cli/ValidateCommand.cpp
+  cli/GraspMatrixCommand.cpp
 )
 target_link_libraries(handson-cli PRIVATE handson::devices handson::scenes handson::records
+                      handson::grasplab
                       handson::report handson::view handson::display
                       nlohmann_json::nlohmann_json Qt5::Core)
 handson_target_defaults(handson-cli)

@@ -39,6 +39,7 @@ handson_add_test(core_tests
     core/PartShapeTest.cpp
     core/PhysicsWorldTest.cpp
     core/PrintableTextTest.cpp
+    core/RestTest.cpp
     core/SkeletonTest.cpp
     core/SkinMeshTest.cpp
     core/SkinParticlesTest.cpp

@@ -21,5 +21,6 @@ int experimentCommand(const std::vector<std::string>& args);
 int exportCommand(const std::vector<std::string>& args);
 int trainerCommand(const std::vector<std::string>& args);
 int renderCommand(const std::vector<std::string>& args);
+int graspMatrixCommand(const std::vector<std::string>& args);
 
 }  // namespace handson::cli

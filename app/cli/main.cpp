@@ -29,6 +29,8 @@ constexpr const char* kUsage =
     "  export    export the records (CSV or JSON, pseudonymised if asked): trainers only\n"
     "  trainer   add a trainer account to the records\n"
     "  render    draw a scene (its task's targets, the hand, overlays) offscreen into a PNG\n"
+    "  grasp-matrix  what the hand holds: shape families x sizes x masses x grasp types x\n"
+    "            carry speeds x dropouts, for every method (docs/grasp-matrix.md)\n"
     "\n"
     "Run 'handson-cli <command> --help' for a command's options.\n";
 
@@ -63,6 +65,7 @@ int main(int argc, char** argv) {
         if (command == "export") return handson::cli::exportCommand(args);
         if (command == "trainer") return handson::cli::trainerCommand(args);
         if (command == "render") return handson::cli::renderCommand(args);
+        if (command == "grasp-matrix") return handson::cli::graspMatrixCommand(args);
         std::fprintf(stderr, "handson-cli: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return handson::cli::kExitUsage;
     } catch (const std::exception& e) {

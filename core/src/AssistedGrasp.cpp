@@ -7,6 +7,60 @@
 
 namespace handson {
 
+namespace {
+
+// Whether two digits (a finger, or the palm) of the hands `holders` touch the part from
+// opposite sides: their mean contact points on opposite sides of its centre `centre`, or their
+// mean contact normals more than 90 degrees apart (pads wrapped round a part smaller than
+// they are). The part is then still enclosed; a flat hand on one face, one finger, or one
+// palm, encloses nothing.
+bool enclosed(const PartState& part, const std::array<bool, 2>& holders, const Vec3& centre) {
+    constexpr std::size_t kDigits = 2 * (kFingerCount + 1);
+    std::array<Vec3, kDigits> sides, normals;
+    std::size_t count = 0;
+    for (std::size_t s = 0; s < 2; ++s) {
+        if (!holders[s]) continue;
+        std::array<BoneContactTotal, kFingerCount + 1> digit{};
+        for (int b = 0; b < kBoneCount; ++b) {
+            const BoneContactTotal& c = part.contacts.bones[s][static_cast<std::size_t>(b)];
+            BoneContactTotal& d = digit[static_cast<std::size_t>(boneFinger(b) + 1)];
+            d.point += c.point;
+            d.normal += c.normal;
+            d.weight += c.weight;
+        }
+        for (const BoneContactTotal& d : digit) {
+            if (d.weight <= 0.0) continue;
+            sides[count] = d.point / d.weight - centre;
+            normals[count] = d.normal;
+            ++count;
+        }
+    }
+    for (std::size_t a = 0; a < count; ++a) {
+        for (std::size_t b = a + 1; b < count; ++b) {
+            if (sides[a].dot(sides[b]) < 0.0 || normals[a].dot(normals[b]) < 0.0) return true;
+        }
+    }
+    return false;
+}
+
+double palmDistance(const StepContext& ctx) {
+    return (ctx.hands.hand(Side::Left).pose.bones[kPalmBone].position -
+            ctx.hands.hand(Side::Right).pose.bones[kPalmBone].position)
+        .norm();
+}
+
+}  // namespace
+
+double gripFriction(const HandSettings& settings, const PartState& part,
+                    const std::array<bool, 2>& hands) {
+    double grip = 0.0;
+    for (int i = 0; i < 2; ++i) {
+        if (hands[static_cast<std::size_t>(i)])
+            grip += part.contacts.grip[static_cast<std::size_t>(i)];
+    }
+    return settings.skinFriction * grip;
+}
+
 void AssistedGrasp::update(StepContext& ctx, double time) {
     for (std::size_t i = 0; i < ctx.parts.size(); ++i)
         updatePart(ctx, ctx.models[i], ctx.parts[i], time);
@@ -19,6 +73,8 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
     GraspTiming& t = part.timing;
     const bool contact = st.contacts > 0;
     if (contact) t.lastContact = time;
+    st.weight = ctx.physics.mass(model.id) * ctx.physics.gravity().norm();
+    st.gripForce = part.contacts.grip[0] + part.contacts.grip[1];
 
     // eq. 3 on contacts summed per bone: two bones of different fingers (or a finger and the
     // palm, or two hands) whose normals oppose along the line between them
@@ -38,7 +94,8 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
         // hysteresis: a held part keeps its grasp over a wider cone than it takes to grasp it
         const double cosPhi =
             std::cos(degToRad(isHeld(st.state) ? settings.keepAngleDeg : settings.graspAngleDeg));
-        const GraspTestResult test = graspTest(sums.data(), count, cosPhi);
+        const GraspTestResult test =
+            graspTest(sums.data(), count, cosPhi, settings.graspPatchRadius);
         t.opposing = test.opposing;
         t.opposingHands = test.hands;
         st.opposition = test.best;
@@ -59,10 +116,16 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             break;
         case GraspState::Touched:
             // a fixture, or a part locked into its target, is touched but never held
-            if (t.opposing && holdable(ctx, model)) {
+            // a grasp begins where eq. 3 finds opposition and the opposing hands squeeze hard
+            // enough for the part's weight (weakGripShare of it at least)
+            if (t.opposing && holdable(ctx, model) &&
+                gripFriction(settings, part, t.opposingHands) >=
+                    settings.weakGripShare * st.weight) {
                 if (!t.oppositionSince) t.oppositionSince = time;
                 if (time - *t.oppositionSince >= settings.graspOnSeconds - 1e-12) {
                     beginGrasp(ctx, model, part, t.opposingHands);
+                    t.lastHolderContact = {time, time};
+                    t.weakSince.reset();
                     t.lastOpposition = time;
                 }
             } else {
@@ -84,8 +147,20 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                 // a second hand that now opposes too holds the part as well
                 for (Side s : kSides) {
                     const int i = sideIndex(s);
-                    if (t.opposingHands[i] && !st.heldBy[i]) addHolder(ctx, model, part, s);
+                    if (t.opposingHands[i] && !st.heldBy[i]) {
+                        addHolder(ctx, model, part, s);
+                        t.lastHolderContact[static_cast<std::size_t>(i)] = time;
+                    }
                 }
+            }
+            // two hands holding it together let go when they part (their palms further apart
+            // than when both took it, by the aperture that opens a pinch)
+            if (st.heldBy[0] && st.heldBy[1]) {
+                const double apart = palmDistance(ctx);
+                if (!part.hold.palmsApartAtGrasp) part.hold.palmsApartAtGrasp = apart;
+                if (apart > *part.hold.palmsApartAtGrasp + settings.openAperture) st.heldBy = {};
+            } else {
+                part.hold.palmsApartAtGrasp.reset();
             }
             double speed = 0.0;
             for (Side s : kSides) {
@@ -99,15 +174,43 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                     st.heldBy[i] = false;  // that hand opened
                     continue;
                 }
+                // a hand whose skin has left the part lets go of it (opposition need not last:
+                // a held part turns and shifts in the fingers)
+                if (part.contacts.bySide[i] > 0 || st.state == GraspState::Bound)
+                    t.lastHolderContact[i] = time;
+                if (time - t.lastHolderContact[i] > settings.releaseAfterSeconds) {
+                    st.heldBy[i] = false;
+                    continue;
+                }
                 speed = std::max(speed, ctx.effectors.speed(s));
             }
             if (!st.heldBy[0] && !st.heldBy[1]) {
                 endHold(ctx, model, part, time);
                 break;
             }
+            // still enclosed by its holders (two digits on opposite sides of it): eq. 3's
+            // opposition flickers as a held part shifts in the fingers, so it is not asked for
+            // again; a flat hand on one face, or one finger, left on a part holds nothing
+            // (bound above gamma, the skin lags the fast hand and its contacts come and go: the
+            // binding lasts until the hand opens or slows down)
+            const bool bound = st.state == GraspState::Bound;
+            if (bound || enclosed(part, st.heldBy, ctx.physics.bounds(model.id).center()))
+                t.lastOpposition = time;
             if (time - t.lastOpposition > settings.releaseAfterSeconds) {
                 endHold(ctx, model, part, time);
                 break;
+            }
+            // the grip clearly too weak for the part's weight, for a while: it slides out
+            st.gripForce =
+                part.contacts.grip[0] * st.heldBy[0] + part.contacts.grip[1] * st.heldBy[1];
+            if (gripFriction(settings, part, st.heldBy) < settings.weakGripShare * st.weight) {
+                if (!t.weakSince) t.weakSince = time;
+                if (time - *t.weakSince > settings.releaseAfterSeconds) {
+                    endHold(ctx, model, part, time);
+                    break;
+                }
+            } else {
+                t.weakSince.reset();
             }
             if (st.state == GraspState::Grasped && speed > settings.bindSpeed) {
                 st.state = GraspState::Bound;

@@ -6,6 +6,11 @@
 
 namespace handson {
 
+namespace {
+// N: one particle's share of a grip (a skin patch a few mm across pressed hard)
+constexpr double kMaxGripPerContact = 5.0;
+}  // namespace
+
 void ContactPass::begin(StepContext& ctx, std::vector<Contact>& contacts) {
     contacts.clear();
     for (PartState& p : ctx.parts) {
@@ -13,8 +18,39 @@ void ContactPass::begin(StepContext& ctx, std::vector<Contact>& contacts) {
         if (p.status.contacts == 0) continue;
         p.status.contacts = 0;
         p.contacts.bySide = {};
+        p.contacts.grip = {};
+        p.contacts.handVelocity = {Vec3::Zero(), Vec3::Zero()};
         for (auto& side : p.contacts.bones)
             side.fill(BoneContactTotal{});
+    }
+}
+
+void ContactPass::boundTouchedSpeeds(StepContext& ctx) {
+    for (std::size_t i = 0; i < ctx.parts.size(); ++i) {
+        PartState& p = ctx.parts[i];
+        if (p.status.contacts == 0 || isHeld(p.status.state)) continue;
+        const PartId id = ctx.models[i].id;
+        if (ctx.physics.isStatic(id)) continue;
+        // relative to the hand that touches it (both: their mean, weighted by contacts)
+        const auto& bySide = p.contacts.bySide;
+        const int n = bySide[0] + bySide[1];
+        if (n == 0) continue;
+        const Vec3 hand =
+            (bySide[0] * p.contacts.handVelocity[0] + bySide[1] * p.contacts.handVelocity[1]) / n;
+        const Vec3 v = ctx.physics.linearVelocity(id);
+        // falling out of a grip is not being flung: only the sideways and upward motion is bound
+        Vec3 relative = v - hand;
+        const double falling = std::min(relative.y(), 0.0);
+        relative.y() -= falling;
+        const double limit = ctx.settings.maxTouchSlip;
+        const Vec3 w = ctx.physics.angularVelocity(id);
+        const double spinLimit = limit / std::max(0.5 * ctx.models[i].size, 0.005);
+        const bool fast = relative.norm() > limit, spinning = w.norm() > spinLimit;
+        if (!fast && !spinning) continue;
+        const Vec3 down(0.0, falling, 0.0);
+        ctx.physics.setVelocity(id,
+                                fast ? Vec3(hand + down + relative * (limit / relative.norm())) : v,
+                                spinning ? Vec3(w * (spinLimit / w.norm())) : w);
     }
 }
 
@@ -92,12 +128,22 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         const double frictionSlope = 0.5 * share / dt;  // viscous up to the Coulomb bound
         forces_.clear();
         double total = 0.0;
+        double grip = 0.0;
+        Vec3 velocitySum = Vec3::Zero();
         BoneContactTotal* totals = state.contacts.bones[sideIndex(side)].data();
         for (const Candidate& c : candidates_) {
             const Vec3 normal = rotation * samples.normals[c.sample];
             const Vec3 point = toWorld * samples.points[c.sample];
             const Vec3& v = particles.velocity[c.particle];
             const int bone = model.particleBones[c.particle];
+            // the grip: how deep the tracked skin (the particle's vertex) lies in the part
+            const Vec3 target =
+                toLocal * hand.particleSkin[static_cast<std::size_t>(
+                              model.particleVertices[static_cast<std::size_t>(c.particle)])];
+            const double squeeze = r - part.shape->signedDistance(target);
+            if (squeeze > 0.0)
+                grip += std::min(settings.contactStiffness * squeeze, kMaxGripPerContact);
+            velocitySum += v;
             if (pushable) {
                 const Vec3 relative = v - physics.pointVelocity(part.id, point);
                 const double vn = relative.dot(normal);
@@ -134,8 +180,17 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         }
         state.status.contacts += n;
         state.contacts.bySide[sideIndex(side)] += n;
+        state.contacts.grip[sideIndex(side)] = std::min(grip, settings.maxGripForce);
+        state.contacts.handVelocity[sideIndex(side)] =
+            n > 0 ? Vec3(velocitySum / n) : hand.palmVelocity;
 
-        // bone capsules: bounded pushes, never an infinite-mass shove
+        // bone capsules: bounded pushes, never an infinite-mass shove; no stiffer than the step
+        // carries for the part's mass either (a bone's 2,000 N/m on a 2 g screw flung it at
+        // metres a second)
+        // (a bone is one contact: twice the particles' frequency, w dt ~ 0.9, still stable)
+        const double boneK =
+            std::min(settings.boneStiffness,
+                     4.0 * mass * settings.maxContactFrequency * settings.maxContactFrequency);
         for (int b = 0; b < kBoneCount; ++b) {
             if (!isCapsuleBone(b)) continue;
             const Pose& bonePose = hand.pose.bones[b];
@@ -165,7 +220,7 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
             const Vec3 normal = rotation * samples.normals[deepestSample];
             const Vec3 point = toWorld * samples.points[deepestSample];
             if (pushable) {
-                const double f = std::min(settings.boneStiffness * deepest, settings.maxBoneForce);
+                const double f = std::min(boneK * deepest, settings.maxBoneForce);
                 physics.applyForce(part.id, -scale * f * normal, point);
             }
             BoneContactTotal& agg = totals[b];

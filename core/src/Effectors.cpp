@@ -61,6 +61,18 @@ Pose Effectors::anchor(Side side) const {
     return hands_.hand(side).pose.bones[kPalmBone];
 }
 
+Vec3 Effectors::releaseVelocity(Side side) const {
+    if (settings_.method == InteractionMethod::Controller) {
+        const auto& c = controllers_.controllers[sideIndex(side)];
+        const auto& p = previous_.controllers[sideIndex(side)];
+        const double span = end_ - start_;
+        return (c && p && span > 0.0) ? Vec3((c->pose.position - p->pose.position) / span)
+                                      : Vec3::Zero();
+    }
+    const HandState& h = hands_.hand(side);
+    return h.active ? h.releaseVelocity : Vec3::Zero();
+}
+
 double Effectors::speed(Side side) const {
     if (settings_.method == InteractionMethod::Controller) {
         return controllerSpeed_[sideIndex(side)];

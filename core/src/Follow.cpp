@@ -1,3 +1,4 @@
+#include <handson/core/AssistedGrasp.h>
 #include <handson/core/Follow.h>
 #include <handson/core/StepContext.h>
 
@@ -45,8 +46,69 @@ void followHolders(StepContext& ctx, const PartModel& model, PartState& part, do
         if (dv.norm() > maxDv) dv *= maxDv / dv.norm();
         if (dw.norm() > maxDw) dw *= maxDw / dw.norm();
     }
-    ctx.physics.setVelocity(model.id, targetVelocity + dv, targetSpin + dw);
+    Vec3 velocity = targetVelocity + dv;
+    // (a part bound above gamma moves rigidly with the hand: the paper's answer to fast motion
+    // and to a hand that jumps back after a tracking dropout)
+    if (ctx.settings.method == InteractionMethod::Ours && !rigid) {
+        // the hand moves the part only through the friction of its grip: the impulse that
+        // takes the part from where it falls to where the hand wants it is at most that
+        // friction times dt (a heavy part lags a fast hand, one held too weakly sags)
+        const Vec3 falling =
+            ctx.physics.linearVelocity(model.id) + ctx.physics.gravity() * dt;  // no hand
+        Vec3 change = velocity - falling;
+        const double most =
+            gripFriction(ctx.settings, part, part.status.heldBy) * dt / ctx.physics.mass(model.id);
+        if (change.norm() > most) change *= most / change.norm();
+        velocity = falling + change;
+    }
+    ctx.physics.setVelocity(model.id, velocity, targetSpin + dw);
 }
+
+namespace {
+
+// The thumb's and the index's tips in the palm frame.
+std::pair<Vec3, Vec3> padsInPalm(const HandState& h) {
+    const Pose palm = inverse(h.pose.bones[kPalmBone]);
+    auto tip = [&](int finger) {
+        const int b = boneIndex(finger, 2);
+        const Pose& bone = h.pose.bones[b];
+        return compose(palm, bone).toTransform() * Vec3(0.0, 0.0, h.model->boneShapes[b].length);
+    };
+    return {tip(0), tip(1)};
+}
+
+// A part pinched between the thumb and the index rolls when one pad slides along it past the
+// other (rolling without slipping between two pads): the thumb moving by d across the pinch
+// axis u, relative to the index, turns the part by (d x u) / w, w the pads' distance. Turns
+// the grasp offset that way: what the fingers did to the part, not a spin the follow undoes.
+void rollBetweenPads(StepContext& ctx, PartState& part, Side s) {
+    const int i = sideIndex(s);
+    const PartContacts& c = part.contacts;
+    const HandState& h = ctx.hands.hand(s);
+    const auto pads = padsInPalm(h);
+    std::optional<std::pair<Vec3, Vec3>>& previous = part.hold.previousPads[i];
+    const bool pinched =
+        c.bones[i][boneIndex(0, 2)].weight > 0.0 && c.bones[i][boneIndex(1, 2)].weight > 0.0;
+    if (pinched && previous) {
+        const Vec3 across = pads.second - pads.first;  // thumb to index
+        const double w = across.norm();
+        if (w > 1e-3) {
+            const Vec3 u = across / w;
+            Vec3 d = (pads.first - previous->first) - (pads.second - previous->second);
+            d -= d.dot(u) * u;  // squeezing harder turns nothing
+            const Vec3 turn = d.cross(u) / w;
+            const double angle = turn.norm();
+            if (angle > 1e-12) {
+                Pose& offset = part.hold.offset[i];
+                offset.rotation =
+                    (Quat(Eigen::AngleAxisd(angle, turn / angle)) * offset.rotation).normalized();
+            }
+        }
+    }
+    previous = pinched ? std::optional<std::pair<Vec3, Vec3>>(pads) : std::nullopt;
+}
+
+}  // namespace
 
 void adaptOffsets(StepContext& ctx, const PartModel& model, PartState& part, double dt) {
     // after the step the part and the hand are at the same instant: compare them
@@ -56,6 +118,7 @@ void adaptOffsets(StepContext& ctx, const PartModel& model, PartState& part, dou
     for (Side s : kSides) {
         const int i = sideIndex(s);
         if (!part.status.heldBy[i]) continue;
+        rollBetweenPads(ctx, part, s);
         const Pose relative = compose(inverse(ctx.effectors.anchor(s)), current);
         // the offset follows what the fingers did to the part (rolled, turned it): it is not
         // simply parented to the hand

@@ -32,9 +32,10 @@ HandPose HandPose::fromGrip(const Pose& palm, double grip, double pinch) {
     FingerPose& thumb = p.fingers[0];
     thumb.flex = {grip * degToRad(25), grip * degToRad(35), grip * degToRad(45)};
 
-    // pinch: the index bends down to meet the thumb swung in under it (tips ~18 mm apart,
-    // centre to centre, on the default hand)
-    const std::array<double, 3> indexPinch = {degToRad(45), degToRad(45), degToRad(30)};
+    // pinch: the index bends down to meet the thumb swung in under it (tip joints ~13 mm apart,
+    // centre to centre, on the default hand: the pads pressed together, so that a full pinch
+    // squeezes a 2 mm plate or a washer)
+    const std::array<double, 3> indexPinch = {degToRad(48), degToRad(48), degToRad(32)};
     const std::array<double, 3> thumbPinch = {degToRad(5), 0.0, degToRad(5)};
     FingerPose& index = p.fingers[1];
     for (std::size_t s = 0; s < 3; ++s) {

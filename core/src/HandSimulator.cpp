@@ -6,6 +6,10 @@
 
 namespace handson {
 
+namespace {
+constexpr double kReleaseWindow = 0.04;  // s
+}  // namespace
+
 HandSimulator::HandSimulator(const HandSettings& settings, bool calibrate)
     : settings_(settings), calibrate_(calibrate) {}
 
@@ -29,6 +33,7 @@ void HandSimulator::activate(HandState& h, const TrackedHand& tracked, double ti
     h.fromPose = h.pose;
     h.targetPose = h.pose;
     h.palmVelocity = Vec3::Zero();
+    h.releaseVelocity = Vec3::Zero();
     h.previousPalm = h.pose.bones[kPalmBone].position;
     h.stiffness = skinStiffness(0.0, settings_.stiffnessGain);
     skinningMatrices(*h.model, h.pose, h.skinMatrices);
@@ -44,6 +49,9 @@ void HandSimulator::step(HandState& h) {
     const Vec3& palm = h.pose.bones[kPalmBone].position;
     h.palmVelocity = (palm - h.previousPalm) / dt;
     h.previousPalm = palm;
+    // a moving average over ~40 ms (first order): a throw leaves with the hand's motion, not
+    // with one substep's jerk
+    h.releaseVelocity += (h.palmVelocity - h.releaseVelocity) * (dt / (kReleaseWindow + dt));
     h.stiffness = skinStiffness(h.palmVelocity.norm(), settings_.stiffnessGain);
     skinningMatrices(*h.model, h.pose, h.skinMatrices);
     // physics reads only the particles' vertices: the rest are skinned when drawn (skin())

@@ -11,6 +11,7 @@ void takeOffset(StepContext& ctx, PartState& part, Side side, const Pose& anchor
     part.hold.offset[i] = compose(inverse(anchor), pose);
     part.hold.gripAtGrasp[i] = ctx.effectors.grip(side);
     part.hold.slipReference[i] = part.hold.offset[i].position;
+    part.hold.previousPads[i].reset();
     part.status.heldBy[i] = true;
 }
 
@@ -44,6 +45,22 @@ void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side s
 }
 
 void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time) {
+    // a part let go leaves with its holders' motion over the last tens of milliseconds (their
+    // mean: two hands letting go together do not slingshot it), never faster than they moved
+    Vec3 v = Vec3::Zero();
+    int holders = 0;
+    for (Side s : kSides) {
+        if (!part.status.heldBy[sideIndex(s)]) continue;
+        v += ctx.effectors.releaseVelocity(s);
+        ++holders;
+    }
+    if (holders > 0) {
+        v /= holders;
+        Vec3 w = ctx.physics.angularVelocity(model.id);
+        const double maxSpin = 3.0;  // rad/s: a flick of the wrist, not a spun-up part
+        if (w.norm() > maxSpin) w *= maxSpin / w.norm();
+        ctx.physics.setVelocity(model.id, v, w);
+    }
     part.status.heldBy = {};
     part.status.state = GraspState::Released;
     part.timing.stateSince = time;

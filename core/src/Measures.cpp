@@ -8,6 +8,9 @@ namespace handson {
 
 namespace {
 
+constexpr double kDropWindow = 0.5;    // s after leaving the hand in which a fall is a drop
+constexpr double kFallingSpeed = 0.3;  // m/s downward: falling, not set down
+
 // A held part drifts from where its holders took it: the slip, after the step, when the part
 // and the hand are at the same instant.
 void measureSlip(StepContext& ctx, const PartModel& model, const PartState& part) {
@@ -47,6 +50,16 @@ void measurePart(StepContext& ctx, const PartModel& model, PartState& part, doub
     }
     if (st.heldBy[0]) gripping = 0;
     if (st.heldBy[1]) gripping = 1;
+    if (w.leftClosedHand) {
+        // it left a closed hand: a drop if it falls (not if it was set down and the hand slid
+        // away, or two palms let go of it on the bench)
+        if (gripping >= 0 || time - *w.leftClosedHand > kDropWindow) {
+            w.leftClosedHand.reset();
+        } else if (ctx.physics.linearVelocity(model.id).y() < -kFallingSpeed) {
+            ++ctx.metrics.drops;
+            w.leftClosedHand.reset();
+        }
+    }
     if (gripping >= 0) {
         const Grip now = effectors.grip(kSides[static_cast<std::size_t>(gripping)]);
         if (!w.carried || w.carrierSide != gripping) {
@@ -61,9 +74,9 @@ void measurePart(StepContext& ctx, const PartModel& model, PartState& part, doub
         w.lastCarried = time;
     } else if (w.carried && time - w.lastCarried > 0.1) {
         w.carried = false;
-        // the part left a hand that stays as closed as it was: an accidental drop
+        // the part left a hand that stays as closed as it was: an accidental drop, if it falls
         if (!effectors.opened(kSides[static_cast<std::size_t>(w.carrierSide)], w.carrierGrip))
-            ++ctx.metrics.drops;
+            w.leftClosedHand = time;
     }
 
     const bool inContact = st.contacts > 0 || st.heldBy[0] || st.heldBy[1];

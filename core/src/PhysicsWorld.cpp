@@ -1,6 +1,5 @@
 #include <handson/core/PhysicsWorld.h>
 
-#include <LinearMath/btGeometryUtil.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <stdexcept>
@@ -52,31 +51,9 @@ Vec3 centreOfVolume(const PartShape& shape) {
     return Vec3::Zero();
 }
 
-// A hull whose faces lie `margin` inside the given points, so that with Bullet's margin (added
-// outside a hull) the collision surface is the hull itself.
-std::unique_ptr<btConvexHullShape> hullWithin(const std::vector<Vec3>& points, double margin) {
-    // btGeometryUtil's tolerances are absolute (for shapes a metre across): work at unit size
-    Eigen::AlignedBox3d box;
-    for (const Vec3& p : points)
-        box.extend(p);
-    const double scale = 1.0 / std::max(box.sizes().maxCoeff(), 1e-9);
-    btAlignedObjectArray<btVector3> vertices, planes, shrunk;
-    for (const Vec3& p : points)
-        vertices.push_back(bt(p * scale));
-    btGeometryUtil::getPlaneEquationsFromVertices(vertices, planes);
-    for (int i = 0; i < planes.size(); ++i)
-        planes[i][3] += margin * scale;
-    btGeometryUtil::getVerticesFromPlaneEquations(planes, shrunk);
-    if (shrunk.size() < 4) {
-        throw std::invalid_argument("a convex part is thinner than its collision margin");
-    }
-    auto hull = std::make_unique<btConvexHullShape>();
-    for (int i = 0; i < shrunk.size(); ++i)
-        hull->addPoint(shrunk[i] / scale, false);
-    hull->recalcLocalAabb();
-    hull->setMargin(margin);
-    return hull;
-}
+// m: Bullet's rolling and spinning friction (a torque of this lever times the normal force,
+// combined with the other body's friction)
+constexpr double kRollingFriction = 0.002;
 
 // Bullet's btCylinderShape lets a cylinder a few mm across sink into a box and fall through it
 // (a bolt lying on the bench, measured): cylinders collide as 32-sided prisms instead.
@@ -143,7 +120,18 @@ struct PhysicsWorld::Impl {
         } else if (const auto* sp = std::get_if<SphereShape>(&shape.geometry)) {
             s = std::make_unique<btSphereShape>(sp->radius);
         } else if (const auto* c = std::get_if<CylinderShape>(&shape.geometry)) {
-            return hullWithin(prism(c->radius, c->halfHeight), margin);
+            // the prism's faces `margin` inside the true surface: Bullet adds the margin outside
+            auto h = std::make_unique<btConvexHullShape>();
+            const double m = std::min(margin, 0.1 * std::min(c->radius, c->halfHeight));
+            for (const Vec3& p : prism(c->radius - m, c->halfHeight - m))
+                h->addPoint(bt(p), false);
+            h->recalcLocalAabb();
+            // a thin pin's rounded margin must not turn its flat end into a rocker
+            h->setMargin(m);
+            // face contacts (clipping), not one GJK point a step: a lying prism rests on a
+            // whole edge instead of tipping onto one end and through the bench
+            h->initializePolyhedralFeatures();
+            return h;
         } else if (const auto* cap = std::get_if<CapsuleShape>(&shape.geometry)) {
             s = std::make_unique<btCapsuleShape>(cap->radius, 2.0 * cap->halfHeight);
         } else if (const auto* hull = std::get_if<ConvexHullShape>(&shape.geometry)) {
@@ -151,6 +139,7 @@ struct PhysicsWorld::Impl {
             for (const Vec3& p : hull->points)
                 h->addPoint(bt(p), false);
             h->recalcLocalAabb();
+            h->initializePolyhedralFeatures();  // face contacts, as for the cylinders' prisms
             s = std::move(h);
         } else if (const auto* compound = std::get_if<CompoundShape>(&shape.geometry)) {
             auto c2 = std::make_unique<btCompoundShape>();
@@ -225,7 +214,10 @@ PartId PhysicsWorld::addPart(const BodyDescription& d) {
     btRigidBody::btRigidBodyConstructionInfo info(d.mass, p.motion.get(), p.shape.get(), inertia);
     info.m_friction = d.friction;
     info.m_restitution = d.restitution;
-    info.m_rollingFriction = 0.0;
+    // rolling resistance (a lever of ~1 mm against the bench's friction): a ball, a capsule or
+    // a lying rod set down stops instead of rolling on for ever on a flat bench
+    info.m_rollingFriction = kRollingFriction;
+    info.m_spinningFriction = kRollingFriction;
     p.body = std::make_unique<btRigidBody>(info);
     p.body->setUserIndex(static_cast<int>(impl_->parts.size()));
     p.body->setSleepingThresholds(impl_->settings.sleepLinear, impl_->settings.sleepAngular);
@@ -262,6 +254,10 @@ Vec3 PhysicsWorld::angularVelocity(PartId id) const {
 Vec3 PhysicsWorld::pointVelocity(PartId id, const Vec3& worldPoint) const {
     const btRigidBody& b = *impl_->at(id).body;
     return eig(b.getVelocityInLocalPoint(bt(worldPoint) - b.getCenterOfMassPosition()));
+}
+
+Vec3 PhysicsWorld::gravity() const {
+    return impl_->settings.gravity;
 }
 
 double PhysicsWorld::mass(PartId id) const {

@@ -70,6 +70,7 @@ void Simulation::substep(double time) {
         if (isHeld(parts_[i].status.state)) followHolders(ctx, models_[i], parts_[i], dt);
     }
     physics_.step(dt);
+    if (interaction_->touchesWithSkin()) ContactPass::boundTouchedSpeeds(ctx);
     for (std::size_t i = 0; i < parts_.size(); ++i) {
         if (isHeld(parts_[i].status.state)) adaptOffsets(ctx, models_[i], parts_[i], dt);
         measurePart(ctx, models_[i], parts_[i], time);

@@ -3,16 +3,25 @@
 // contact pass. Touched parts become Grasped when eq. 3 finds opposing contacts for
 // graspOnSeconds; a second hand that opposes joins the hold; a held part is Bound (rigidly)
 // while its holders move faster than gamma (bindSpeed) and Grasped again below unbindSpeed; it
-// is Released when every holder opened or left, or opposition is lost for releaseAfterSeconds.
+// is Released when every holder opened or its skin left the part for releaseAfterSeconds, or
+// when the grip is clearly too weak for the part's weight (docs/physics-and-grasp.md, "Mass"):
+// the friction of the holders' grip force stays below weakGripShare of the weight that long.
 // Without the grasp test (the physics ablation) parts are only Touched or Free: friction holds.
 // A static part (a fixture, or one the task runner locked into its target) is never held.
 
 #include <handson/core/Interaction.h>
 
+#include <array>
+
 namespace handson {
 
 struct PartModel;
 struct PartState;
+
+/// N: the friction the grip of `hands` (left, right) gives on the part: skinFriction times their
+/// grip force (PartContacts::grip), what must carry the part's weight and acceleration.
+double gripFriction(const HandSettings& settings, const PartState& part,
+                    const std::array<bool, 2>& hands);
 
 class AssistedGrasp final : public Interaction {
   public:

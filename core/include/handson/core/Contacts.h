@@ -36,6 +36,9 @@ class ContactPass {
     /// Contacts of `side`'s hand with every part near it: forces into the parts, particles
     /// pushed out (through `hands`), totals per bone into each part's PartContacts, and each
     /// contact appended to `contacts`.
+    /// After the step: a touched part that is not held moves no faster than maxTouchSlip
+    /// relative to the hand touching it (closing fingers never fling a light part).
+    static void boundTouchedSpeeds(StepContext& ctx);
     void touch(StepContext& ctx, HandSimulator& hands, Side side, std::vector<Contact>& contacts);
 
   private:

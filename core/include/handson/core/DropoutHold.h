@@ -13,7 +13,7 @@
 namespace handson {
 
 /// s; the default hold (HandSettings::handLostHoldSeconds, the trackers' holdSeconds).
-constexpr double kDropoutHoldSeconds = 0.15;
+constexpr double kDropoutHoldSeconds = 0.2;
 
 /// Whether a hand last seen `missingFor` seconds ago is still held.
 inline bool withinDropoutHold(double missingFor, double holdSeconds) {

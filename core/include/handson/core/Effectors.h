@@ -39,6 +39,9 @@ class Effectors {
     bool opened(Side side, const Grip& then) const;
     /// m/s: the palm's speed, or the wand's over the last frame.
     double speed(Side side) const;
+    /// m/s: the palm's velocity over the last ~40 ms, or the wand's over the last frame: what a
+    /// part let go by this holder leaves with.
+    Vec3 releaseVelocity(Side side) const;
 
     const ControllerFrame& controllers() const { return controllers_; }
     const ControllerFrame& previousControllers() const { return previous_; }

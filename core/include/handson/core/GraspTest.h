@@ -35,6 +35,11 @@ struct GraspTestResult {
 /// eq. 3 over `count` bone sums: a pair (a, b), not of one finger of one hand, at least 1 mm
 /// apart, opposes when n_a . u < -cos(phi) and n_b . (-u) < -cos(phi), u the unit vector from a
 /// to b. `cosPhi` is cos of the grasp angle (or of the wider keep angle for a held part).
-GraspTestResult graspTest(const BoneContactSum* sums, int count, double cosPhi);
+/// Pads are patches, not points (a soft-finger contact): a pair whose normals are within phi of
+/// one axis w (from a's side through the part to b's) also opposes when b is not behind a along
+/// w and the pads' mean points lie within `patch` (m) of each other across w. This is what holds
+/// a thin plate or a washer, whose two contact points lie further apart sideways than through
+/// the part. `patch` 0: eq. 3 alone.
+GraspTestResult graspTest(const BoneContactSum* sums, int count, double cosPhi, double patch = 0.0);
 
 }  // namespace handson

@@ -79,6 +79,9 @@ struct HandSettings {
     // --- assisted grasp (eq. 3, eq. 4) ---
     double graspAngleDeg = 35.0;  ///< eq. 3 phi: opposition within this friction-cone angle
     double keepAngleDeg = 45.0;   ///< once grasped, opposition holds up to this angle
+    /// m; two pads oppose across a thin part when their contact patches overlap within this
+    /// (see graspTest(): a soft-finger contact, not eq. 3's points)
+    double graspPatchRadius = 0.01;
     /// share of the skin's contact forces that still acts on a grasped part: enough for the
     /// fingers to roll and turn it, not so much that the squeeze shoves it out of the grip
     double heldContactScale = 0.3;
@@ -95,6 +98,17 @@ struct HandSettings {
     double bindSpeed = 1.0;    ///< m/s; gamma: above it a grasped part binds rigidly
     double unbindSpeed = 0.7;  ///< m/s; below it a bound part is grasped again
     double touchReleaseSeconds = 0.05;  ///< no contact this long: a touched part is free again
+    /// N; the most one hand squeezes a part with (a strong power grip); the grip force of a
+    /// hand is the sum over its touching particles of contactStiffness times how deep its
+    /// tracked skin lies inside the part (the squeeze the user's fingers make)
+    double maxGripForce = 200.0;
+    /// a held part is dropped when the friction its grip gives (skinFriction x grip force)
+    /// stays below this share of its weight for releaseAfterSeconds: the grip is clearly too
+    /// weak for it; a grasp does not begin below it either
+    double weakGripShare = 0.5;
+    /// m/s; the fastest a touched, unheld part may move relative to the hand touching it:
+    /// closing fingers never fling a light part
+    double maxTouchSlip = 0.25;
 
     // --- the comparison methods ---
     double gestureGrab = 0.8;          ///< gesture: grab or pinch strength that binds

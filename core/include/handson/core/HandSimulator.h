@@ -25,6 +25,8 @@ struct HandState {
     SkeletonPose targetPose;           ///< pose at the latest tracker frame (interpolation end)
     double lastSeen = 0.0;             ///< s, timestamp of the latest frame that had this hand
     Vec3 palmVelocity = Vec3::Zero();  ///< m/s, from the substep poses
+    /// m/s, the palm's velocity averaged over the last ~40 ms (what a part let go leaves with)
+    Vec3 releaseVelocity = Vec3::Zero();
     Vec3 previousPalm = Vec3::Zero();  ///< palm position at the previous substep
     double stiffness = 0.5;            ///< beta of eq. 5 at the current substep
     SkinMatrices skinMatrices{};

@@ -37,6 +37,11 @@ struct PartStatus {
     /// last substep: what makes or keeps the grasp, for the overlays. Empty when none opposes.
     using Opposition = handson::Opposition;  ///< see GraspTest.h
     std::optional<Opposition> opposition;
+    /// N; what the holding hands squeeze the part with (see HandSettings::maxGripForce), and
+    /// the friction that gives against the part's weight (N): held firmly while friction
+    /// exceeds the weight, lagging and sagging below it, dropped below weakGripShare of it
+    double gripForce = 0.0;
+    double weight = 0.0;
 };
 
 /// Contacts of one hand bone on one part in a substep, weighted by depth (the contact pass
@@ -52,6 +57,9 @@ struct BoneContactTotal {
 struct PartContacts {
     std::array<std::array<BoneContactTotal, kBoneCount>, 2> bones{};  ///< per side, per bone
     std::array<int, 2> bySide{};                                      ///< contacts per side
+    std::array<double, 2> grip{};  ///< N per side: contactStiffness x tracked skin depth
+    std::array<Vec3, 2> handVelocity{
+        Vec3::Zero(), Vec3::Zero()};  ///< m/s per side: the touching particles' mean velocity
 };
 
 /// The interaction method's memory: when the grasp state last changed, when the part was last
@@ -63,6 +71,8 @@ struct GraspTiming {
     double lastOpposition = -1e9;
     bool opposing = false;
     std::array<bool, 2> opposingHands{};
+    std::array<double, 2> lastHolderContact{-1e9, -1e9};  ///< s, per side
+    std::optional<double> weakSince;                      ///< the grip has been too weak since (s)
 };
 
 /// A hold in progress: where each holder holds the part, set when the hold begins (Hold.h) and
@@ -72,6 +82,11 @@ struct HoldOffsets {
     std::array<Grip, 2> gripAtGrasp{};
     std::array<Vec3, 2> slipReference{};
     std::optional<Pose> previousTarget;  ///< the follow's target at the previous substep
+    /// the thumb's and the index's tips in the palm frame at the previous substep, per side,
+    /// while they pinch the part (for the rolling between them, Follow.h)
+    std::array<std::optional<std::pair<Vec3, Vec3>>, 2> previousPads{};
+    /// m, the palms' distance when two hands came to hold the part together
+    std::optional<double> palmsApartAtGrasp;
 };
 
 /// The measures' memory (Measures.h). `carried` is not "held": a part is carried while it moves
@@ -82,6 +97,8 @@ struct PartWatch {
     double lastCarried = -1e9;
     int carrierSide = 0;
     Grip carrierGrip;  ///< the grip at its tightest while carrying
+    /// the part left a hand still closed at this time (s): a drop if it then falls
+    std::optional<double> leftClosedHand;
     bool wasInContact = false;
     double contactEnded = -1e9;
     double handSpeedInContact = 0.0;

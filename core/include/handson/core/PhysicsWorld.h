@@ -57,6 +57,8 @@ class PhysicsWorld {
     /// Velocity of the material point of the part now at `worldPoint`.
     Vec3 pointVelocity(PartId id, const Vec3& worldPoint) const;
     double mass(PartId id) const;
+    /// m/s^2, the world's gravity.
+    Vec3 gravity() const;
     bool isStatic(PartId id) const;
     bool isAsleep(PartId id) const;
     /// World-space bounds, with the collision margin.

@@ -1,0 +1,204 @@
+// handson-cli grasp-matrix: what the hand holds, measured over shape families, sizes, masses,
+// grasp types, carry speeds and tracking dropouts, with every interaction method
+// (docs/grasp-matrix.md).
+
+#include <handson/core/HandSettings.h>
+#include <handson/grasplab/GraspMatrix.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "Commands.h"
+
+namespace handson::cli {
+namespace {
+
+constexpr const char* kGraspMatrixUsage =
+    "usage: handson-cli grasp-matrix [--quick] [--methods LIST] [--family NAME] [--jobs N]\n"
+    "                                [--json FILE] [--markdown FILE] [--trials] [--trace]\n"
+    "\n"
+    "Runs the grasp matrix: each cell is one scripted trial (a part settles on the bench or its\n"
+    "stand, a hand reaches where it lies, grasps it, lifts it 10 cm, carries it 30 cm and puts\n"
+    "it down), for every method. Prints, per family and method, the share of the cells a real\n"
+    "hand can hold that succeeded, with the drops and flings.\n"
+    "\n"
+    "  --quick          one cell per family, size and grasp type (~80) instead of the full\n"
+    "                   matrix (>= 1,000 cells)\n"
+    "  --methods LIST   comma-separated: ours, physics, gesture, controller (default: all)\n"
+    "  --size MM        only the cells of this size (mm)\n"
+    "  --family NAME    only this family (box, cylinder, sphere, 'hex bolt', washer,\n"
+    "                   'thin plate', 'long shaft', disc, ring, handle)\n"
+    "  --jobs N         trials run on N threads (default: the machine's cores); the results\n"
+    "                   do not depend on it\n"
+    "  --json FILE      every trial and the tallies as JSON ('-' for stdout)\n"
+    "  --markdown FILE  the table as Markdown\n"
+    "  --trials         print every trial that a hand can hold and that failed\n"
+    "  --trace          run the cells one by one and print every frame (grasp state, grip\n"
+    "                   force, part and palm): with --family and --quick, to see one fail\n"
+    "\n"
+    "exit status: 0 done, 1 a file could not be written, 2 bad options\n";
+
+void progress(long done, long total) {
+    if (done % 50 == 0 || done == total) std::fprintf(stderr, "  %ld / %ld trials\r", done, total);
+    if (done == total) std::fputc('\n', stderr);
+}
+
+bool writeText(const std::string& file, const std::string& text) {
+    if (file == "-") {
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        return true;
+    }
+    std::ofstream out(file, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+        std::fprintf(stderr, "handson-cli grasp-matrix: cannot write '%s'\n", file.c_str());
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+int graspMatrixCommand(const std::vector<std::string>& args) {
+    bool quick = false, listTrials = false, trace = false;
+    std::vector<InteractionMethod> methods = {InteractionMethod::Ours, InteractionMethod::Physics,
+                                              InteractionMethod::Gesture,
+                                              InteractionMethod::Controller};
+    std::optional<grasplab::Family> family;
+    int jobs = 0;
+    double sizeMm = 0.0;
+    std::string json, markdown;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> const std::string* {
+            if (i + 1 >= args.size()) {
+                std::fprintf(stderr, "handson-cli grasp-matrix: %s needs a value\n", a.c_str());
+                return nullptr;
+            }
+            return &args[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            std::fputs(kGraspMatrixUsage, stdout);
+            return kExitOk;
+        } else if (a == "--quick") {
+            quick = true;
+        } else if (a == "--trace") {
+            trace = true;
+        } else if (a == "--trials") {
+            listTrials = true;
+        } else if (a == "--methods") {
+            const std::string* v = value();
+            if (!v) return kExitUsage;
+            methods.clear();
+            std::stringstream list(*v);
+            std::string name;
+            while (std::getline(list, name, ',')) {
+                try {
+                    methods.push_back(methodFromName(name));
+                } catch (const std::invalid_argument&) {
+                    std::fprintf(stderr, "handson-cli grasp-matrix: unknown method '%s'\n",
+                                 name.c_str());
+                    return kExitUsage;
+                }
+            }
+            if (methods.empty()) {
+                std::fputs("handson-cli grasp-matrix: --methods names none\n", stderr);
+                return kExitUsage;
+            }
+        } else if (a == "--family") {
+            const std::string* v = value();
+            if (!v) return kExitUsage;
+            family = grasplab::familyFromName(*v);
+            if (!family) {
+                std::fprintf(stderr, "handson-cli grasp-matrix: unknown family '%s'\n", v->c_str());
+                return kExitUsage;
+            }
+        } else if (a == "--size") {
+            const std::string* v = value();
+            if (!v) return kExitUsage;
+            try {
+                std::size_t used = 0;
+                sizeMm = std::stod(*v, &used);
+                if (used != v->size() || !(sizeMm > 0.0)) throw std::invalid_argument(*v);
+            } catch (const std::exception&) {
+                std::fprintf(stderr,
+                             "handson-cli grasp-matrix: --size wants millimetres, not '%s'\n",
+                             v->c_str());
+                return kExitUsage;
+            }
+        } else if (a == "--jobs") {
+            const std::string* v = value();
+            if (!v) return kExitUsage;
+            try {
+                std::size_t used = 0;
+                jobs = std::stoi(*v, &used);
+                if (used != v->size() || jobs < 1) throw std::invalid_argument(*v);
+            } catch (const std::exception&) {
+                std::fprintf(stderr, "handson-cli grasp-matrix: --jobs wants a count, not '%s'\n",
+                             v->c_str());
+                return kExitUsage;
+            }
+        } else if (a == "--json") {
+            const std::string* v = value();
+            if (!v) return kExitUsage;
+            json = *v;
+        } else if (a == "--markdown") {
+            const std::string* v = value();
+            if (!v) return kExitUsage;
+            markdown = *v;
+        } else {
+            std::fprintf(stderr, "handson-cli grasp-matrix: unknown option '%s'\n\n%s", a.c_str(),
+                         kGraspMatrixUsage);
+            return kExitUsage;
+        }
+    }
+    std::vector<grasplab::Cell> cells =
+        quick ? grasplab::quickMatrix() : grasplab::standardMatrix();
+    if (family) {
+        cells.erase(std::remove_if(cells.begin(), cells.end(),
+                                   [&](const grasplab::Cell& c) { return c.family != *family; }),
+                    cells.end());
+    }
+    if (sizeMm > 0.0) {
+        cells.erase(std::remove_if(cells.begin(), cells.end(),
+                                   [&](const grasplab::Cell& c) {
+                                       return std::abs(c.size * 1000.0 - sizeMm) > 1e-6;
+                                   }),
+                    cells.end());
+    }
+    if (trace) {
+        // one line a frame of every trial, one after another (no threads)
+        for (const grasplab::Cell& c : cells) {
+            for (InteractionMethod m : methods) {
+                std::printf("# %s, %s\n", c.label().c_str(), std::string(methodName(m)).c_str());
+                grasplab::runCell(c, m, stdout);
+            }
+        }
+        return kExitOk;
+    }
+    std::fprintf(stderr, "grasp matrix: %zu cells x %zu methods\n", cells.size(), methods.size());
+    const auto results = grasplab::runMatrix(cells, methods, jobs, progress);
+    if (listTrials) {
+        for (const auto& r : results) {
+            if (!grasplab::physicallyHoldable(r.cell) || r.outcome.success) continue;
+            const auto& o = r.outcome;
+            std::printf(
+                "FAILED %-10s %s: lifted %d held %d grasps %ld drops %ld flings %ld "
+                "slip %.1f mm place %.1f mm rest drift %.1f mm\n",
+                std::string(methodName(r.method)).c_str(), r.cell.label().c_str(), o.lifted,
+                o.heldThrough, o.grasps, o.drops, o.flings, o.maxSlip * 1000, o.placeError * 1000,
+                o.restDrift * 1000);
+        }
+    }
+    if (json != "-") std::fputs(grasplab::matrixMarkdown(results).c_str(), stdout);
+    if (!json.empty() && !writeText(json, grasplab::matrixJson(results))) return kExitInputError;
+    if (!markdown.empty() && !writeText(markdown, grasplab::matrixMarkdown(results)))
+        return kExitInputError;
+    return kExitOk;
+}
+
+}  // namespace handson::cli

@@ -1,0 +1,528 @@
+#include <handson/grasplab/GraspMatrix.h>
+
+#include <handson/core/HandScript.h>
+#include <handson/core/Simulation.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include "Specimens.h"
+
+namespace handson::grasplab {
+
+namespace {
+
+constexpr double kRate = 90.0;          // Hz, as the reference scripts
+constexpr double kSettleSeconds = 1.0;  // the part settles alone before the hand comes
+constexpr double kLift = 0.1;           // m
+constexpr double kCarry = 0.3;          // m, along -z
+constexpr double kTolerance = 0.03;     // m, of the carry and the placement
+
+std::string format(const char* f, double v) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, f, v);
+    return buffer;
+}
+
+// How hard the fingers close past the surface (m per side): a technician grips a heavier part
+// harder.
+double squeezeFor(double mass) {
+    return std::min(0.002 + 0.001 * mass, 0.006);
+}
+
+// Where a grip puts the palm, and how open and closed the hand is there.
+struct GripPlan {
+    Side side = Side::Right;
+    Pose palm;      // closed on the part
+    Pose approach;  // where it comes from
+    double openGrip = 0.0, openPinch = 0.0;
+    double closedGrip = 0.0, closedPinch = 0.0;
+    Vec3 retreat = Vec3::Zero();  // how it leaves (world)
+};
+
+Mat3 frameFrom(const Vec3& x, const Vec3& y) {
+    Mat3 m;
+    m.col(1) = y.normalized();
+    m.col(0) = (x - x.dot(m.col(1)) * m.col(1)).normalized();
+    m.col(2) = m.col(0).cross(m.col(1));
+    return m;
+}
+
+// Smallest grip (0..1) at which a finger's middle or distal capsule sinks `squeeze` into the bar
+// of radius `r` along the palm-frame line through `barPoint` with direction x.
+double powerGripFor(const HandDimensions& dims, Side side, const Vec3& barPoint, double r,
+                    double squeeze) {
+    for (int k = 0; k <= 50; ++k) {
+        const double g = 0.02 * k;
+        const TrackedHand h = poseHand(dims, side, HandPose::fromGrip(Pose{}, g, 0.0));
+        for (int f = 1; f < kFingerCount; ++f) {
+            for (int seg = 1; seg < 3; ++seg) {
+                const Vec3 a = h.joint(f, kMcp + seg), b = h.joint(f, kMcp + seg + 1);
+                for (int i = 0; i <= 4; ++i) {
+                    const Vec3 p = a + (b - a) * (i / 4.0);
+                    const Vec3 d = p - barPoint;
+                    const double toAxis = std::hypot(d.y(), d.z());
+                    if (toAxis - r - dims.capsuleRadius(f, seg) < -squeeze) return g;
+                }
+            }
+        }
+    }
+    return 1.0;
+}
+
+GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, InteractionMethod method) {
+    const HandDimensions dims = HandDimensions::defaultAdult();
+    const bool gesture = method == InteractionMethod::Gesture;
+    GripPlan p;
+    p.side = g.side;
+    const Vec3 centre = partPose.toTransform() * g.centre;
+    const Vec3 axis = partPose.rotation * g.axis;
+    const Vec3 approach = partPose.rotation * g.approach;
+    switch (g.kind) {
+        case HandGrip::Kind::Pinch: {
+            const PinchGrip closed = pinchGripFor(dims, g.side, g.width, squeeze);
+            const PinchGrip open = pinchGripFor(dims, g.side, g.width + 0.03, 0.0);
+            p.palm = palmForGrip(closed, centre, axis, partPose.rotation * g.palmFacing);
+            p.openPinch = open.pinch;
+            p.closedPinch = gesture ? 1.0 : closed.pinch;
+            p.retreat = 0.1 * approach;
+            break;
+        }
+        case HandGrip::Kind::Power: {
+            // the palm on the bar, facing down, the bar across the hand below the knuckles
+            const double r = 0.5 * g.width;
+            const Mat3 world = frameFrom(axis, Vec3::UnitY());
+            p.palm.rotation = Quat(world).normalized();
+            const Vec3 barInPalm(0.0, -(0.5 * dims.palmThickness + r - squeeze),
+                                 dims.fingers[2].base.z() - 0.012);
+            p.palm.position = centre - p.palm.rotation * barInPalm;
+            p.openGrip = 0.0;
+            p.closedGrip = gesture ? 1.0 : powerGripFor(dims, g.side, barInPalm, r, squeeze);
+            p.retreat = Vec3(0, 0.1, 0);
+            break;
+        }
+        case HandGrip::Kind::Press: {
+            // the palm flat on the face, fingers pointing away from the user, back of the hand out
+            const Vec3 n = axis;
+            Mat3 r;
+            r.col(1) = n;
+            r.col(2) = -Vec3::UnitZ();
+            r.col(0) = r.col(1).cross(r.col(2));
+            p.palm.rotation = Quat(r).normalized();
+            p.palm.position = centre + n * (0.5 * dims.palmThickness - squeeze);
+            p.openGrip = 0.1;
+            p.closedGrip = gesture ? 1.0 : 0.1;
+            p.retreat = 0.05 * n;
+            break;
+        }
+    }
+    p.approach = p.palm;
+    p.approach.position += (g.kind == HandGrip::Kind::Press ? 0.05 : 0.08) * approach;
+    return p;
+}
+
+Pose moved(Pose p, const Vec3& by) {
+    p.position += by;
+    return p;
+}
+
+// The lowest point of the part's surface samples (world y).
+double lowestPoint(const Simulation& sim, PartId id) {
+    const Transform t = sim.physics().pose(id).toTransform();
+    double lowest = 1e9;
+    for (const Vec3& q : sim.model(id).surface->samples().points)
+        lowest = std::min(lowest, (t * q).y());
+    return lowest;
+}
+
+}  // namespace
+
+std::string_view familyName(Family f) {
+    switch (f) {
+        case Family::Box:
+            return "box";
+        case Family::Cylinder:
+            return "cylinder";
+        case Family::Sphere:
+            return "sphere";
+        case Family::HexBolt:
+            return "hex bolt";
+        case Family::Washer:
+            return "washer";
+        case Family::Plate:
+            return "thin plate";
+        case Family::Shaft:
+            return "long shaft";
+        case Family::Disc:
+            return "disc";
+        case Family::Ring:
+            return "ring";
+        case Family::Handle:
+            return "handle";
+    }
+    return "?";
+}
+
+std::optional<Family> familyFromName(std::string_view name) {
+    for (Family f : kFamilies) {
+        if (familyName(f) == name) return f;
+    }
+    return std::nullopt;
+}
+
+std::string_view graspTypeName(GraspType g) {
+    switch (g) {
+        case GraspType::Pinch:
+            return "pinch";
+        case GraspType::Power:
+            return "power";
+        case GraspType::TwoHand:
+            return "two hands";
+    }
+    return "?";
+}
+
+std::string Cell::label() const {
+    return std::string(familyName(family)) + " " + format("%g mm", size * 1000.0) + " " +
+           format("%g g", mass * 1000.0) + " " + std::string(graspTypeName(grasp)) + " " +
+           format("%g m/s", carrySpeed) + " dropout " + format("%g ms", dropout * 1000.0);
+}
+
+bool physicallyHoldable(const Cell& c) {
+    const Specimen sp = makeSpecimen(c.family, c.size, c.grasp);
+    if (sp.grips.empty()) return false;
+    switch (c.grasp) {
+        case GraspType::Pinch: {
+            // the pads hold up to ~2 kg; a part pinched at its rim far from its centre twists out
+            const double lever = sp.grips[0].centre.norm();
+            return c.mass <= 2.0 && c.mass * lever <= 0.03;
+        }
+        case GraspType::Power:
+            return c.mass <= 10.0;
+        case GraspType::TwoHand:
+            return c.mass <= 10.0;
+    }
+    return false;
+}
+
+Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
+    const Specimen sp = makeSpecimen(cell.family, cell.size, cell.grasp);
+    Outcome out;
+    if (sp.grips.empty()) return out;
+    HandSettings settings;
+    settings.method = method;
+    Simulation sim(settings);
+    for (const Fixture& f : sp.stands) {
+        BodyDescription d;
+        d.name = "stand";
+        d.shape = std::make_shared<PartShape>(f.shape);
+        d.mass = 0.0;
+        d.pose = f.pose;
+        sim.addPart(d);
+    }
+    BodyDescription d;
+    d.name = cell.label();
+    d.shape = std::make_shared<PartShape>(sp.shape);
+    d.mass = cell.mass;
+    d.pose = sp.pose;
+    const PartId id = sim.addPart(d);
+
+    // the part settles alone; the hand then reaches where it lies
+    long frame = 0;
+    auto timeOf = [](long i) { return static_cast<double>(i) / kRate; };
+    for (; timeOf(frame) < kSettleSeconds; ++frame) {
+        HandFrame f;
+        f.timestamp = timeOf(frame);
+        sim.push(f);
+        out.benchPenetration = std::max(out.benchPenetration, -lowestPoint(sim, id));
+    }
+    const Pose rest = sim.physics().pose(id);
+    out.restDrift = (rest.position - sp.pose.position).norm();
+
+    const double squeeze = squeezeFor(cell.mass);
+    std::vector<GripPlan> plans;
+    for (const HandGrip& g : sp.grips)
+        plans.push_back(plan(g, rest, squeeze, method));
+
+    const double t0 = timeOf(frame);
+    const Vec3 lift(0, kLift, 0), carry(0, 0, -kCarry), down(0, -sp.standHeight + 0.002, 0);
+    const double carrySeconds = 1.5 * kCarry / cell.carrySpeed;  // eased: peak 1.5x the mean
+    double tClosed = 0, tLifted = 0, tCarried = 0, tLowered = 0, tEnd = 0;
+    std::vector<HandScript> scripts;
+    for (const GripPlan& p : plans) {
+        HandScript s(p.side);
+        double t = t0;
+        s.key(t, p.approach, p.openGrip, p.openPinch);
+        s.key(t += 0.7, p.palm, p.openGrip, p.openPinch);
+        s.key(t += 0.35, p.palm, p.closedGrip, p.closedPinch);
+        tClosed = t;
+        s.key(t += 0.25, p.palm, p.closedGrip, p.closedPinch);
+        s.key(t += 0.5, moved(p.palm, lift), p.closedGrip, p.closedPinch);
+        tLifted = t;
+        s.key(t += carrySeconds, moved(p.palm, lift + carry), p.closedGrip, p.closedPinch);
+        s.key(t += 0.3, moved(p.palm, lift + carry), p.closedGrip, p.closedPinch);
+        tCarried = t;
+        s.key(t += 0.6, moved(p.palm, carry + down), p.closedGrip, p.closedPinch);
+        tLowered = t;
+        s.key(t += 0.35, moved(p.palm, carry + down), p.openGrip, p.openPinch);
+        s.key(t += 0.5, moved(p.palm, carry + down + p.retreat), p.openGrip, p.openPinch);
+        s.holdUntil(t += 0.8);
+        tEnd = t;
+        if (cell.dropout > 0.0) {
+            const double mid = tLifted + 0.5 * carrySeconds;
+            s.dropout(mid - 0.5 * cell.dropout, mid + 0.5 * cell.dropout);
+        }
+        scripts.push_back(std::move(s));
+    }
+    // the wand sits in the hand where a pinch's centre is; its trigger is held while the hand is
+    const HandDimensions dims = HandDimensions::defaultAdult();
+    const Vec3 carryTarget = rest.position + lift + carry;
+    const Vec3 placeTarget = rest.position + carry + Vec3(0, -sp.standHeight, 0);
+    out.heldThrough = true;
+    bool sawLifted = false;
+    for (; timeOf(frame) <= tEnd + 1e-9; ++frame) {
+        HandFrame f;
+        ControllerFrame wands;
+        f.timestamp = timeOf(frame);
+        for (const HandScript& s : scripts) {
+            f.hand(s.side()) = s.handAt(f.timestamp);
+            if (method == InteractionMethod::Controller && f.hand(s.side())) {
+                const TrackedHand& h = *f.hand(s.side());
+                ControllerState c;
+                c.pose.position =
+                    h.palm.position + h.palm.rotation * pinchGripFor(dims, s.side(), 0.04).centre;
+                c.pose.rotation = h.palm.rotation * Quat(Eigen::AngleAxisd(kPi, Vec3::UnitY()));
+                c.trigger = f.timestamp > tClosed - 0.2 && f.timestamp < tLowered + 0.1 ? 1.0 : 0.0;
+                wands.controllers[static_cast<std::size_t>(sideIndex(s.side()))] = c;
+            }
+        }
+        sim.push(f, wands);
+        const Vec3 at = sim.physics().pose(id).position;
+        if (trace) {
+            const PartStatus& st = sim.status(id);
+            const HandState& hand = sim.hands().hand(Side::Right);
+            const Vec3 palm = hand.pose.bones[kPalmBone].position;
+            const Vec3 thumb = hand.tracked.joint(0, kTip), index = hand.tracked.joint(1, kTip);
+            std::fprintf(trace,
+                         "%.3f %-8s %s held %d%d contacts %3d grip %6.2f N weight %6.2f N part "
+                         "%7.4f %7.4f %7.4f palm %7.4f %7.4f %7.4f thumb %7.4f %7.4f %7.4f index "
+                         "%7.4f %7.4f %7.4f\n",
+                         f.timestamp, std::string(graspStateName(st.state)).c_str(),
+                         st.opposition ? "opp" : "---", st.heldBy[0], st.heldBy[1], st.contacts,
+                         st.gripForce, st.weight, at.x(), at.y(), at.z(), palm.x(), palm.y(),
+                         palm.z(), thumb.x(), thumb.y(), thumb.z(), index.x(), index.y(),
+                         index.z());
+        }
+        out.benchPenetration = std::max(out.benchPenetration, -lowestPoint(sim, id));
+        if (f.timestamp > tClosed + 0.2 && f.timestamp < tLowered - 0.1 &&
+            !isHeld(sim.status(id).state))
+            out.heldThrough = false;
+        if (!sawLifted && f.timestamp >= tCarried - 1e-9) {
+            sawLifted = true;
+            out.lifted = (at - carryTarget).norm() < kTolerance;
+        }
+    }
+    const SimulationMetrics& m = sim.metrics();
+    out.grasps = m.grasps;
+    out.drops = m.drops;
+    out.flings = m.flings;
+    out.maxSlip = m.maxSlip;
+    out.maxExcessSpeed = m.maxExcessSpeed;
+    out.particlePenetration = m.maxParticlePenetration;
+    const Vec3 final = sim.physics().pose(id).position;
+    out.placeError = (final - placeTarget).norm();
+    const bool still = sim.physics().linearVelocity(id).norm() < 0.05;
+    out.success = out.lifted && out.placeError < kTolerance && still && out.drops == 0;
+    return out;
+}
+
+std::vector<Cell> standardMatrix() {
+    std::vector<Cell> cells;
+    for (Family f : kFamilies) {
+        for (double size : familySizes(f)) {
+            const double steel = makeSpecimen(f, size, GraspType::Pinch).referenceMass;
+            // light (plastic), steel, and heavy (a dense or filled part), 2 g to 10 kg
+            std::vector<double> masses;
+            for (double m : {steel / 6.0, steel, steel * 3.0}) {
+                m = std::clamp(m, 0.002, 10.0);
+                if (std::find(masses.begin(), masses.end(), m) == masses.end()) masses.push_back(m);
+            }
+            for (GraspType g : graspTypesFor(f, size)) {
+                for (double mass : masses) {
+                    for (double speed : {0.2, 1.0, 2.0}) {
+                        for (double dropout : {0.0, 0.15}) {
+                            cells.push_back({f, size, mass, g, speed, dropout});
+                        }
+                    }
+                }
+            }
+        }
+    }
+    return cells;
+}
+
+std::vector<Cell> quickMatrix() {
+    // every family, size and grasp type once, at the steel mass, at 1 m/s; every fourth with
+    // a 150 ms dropout and every third at 2 m/s
+    std::vector<Cell> cells;
+    int k = 0;
+    for (Family f : kFamilies) {
+        for (double size : familySizes(f)) {
+            const double steel =
+                std::clamp(makeSpecimen(f, size, GraspType::Pinch).referenceMass, 0.002, 10.0);
+            for (GraspType g : graspTypesFor(f, size)) {
+                ++k;
+                cells.push_back(
+                    {f, size, steel, g, k % 3 == 0 ? 2.0 : 1.0, k % 4 == 0 ? 0.15 : 0.0});
+            }
+        }
+    }
+    return cells;
+}
+
+std::vector<MatrixResult> runMatrix(const std::vector<Cell>& cells,
+                                    const std::vector<InteractionMethod>& methods, int jobs,
+                                    void (*progress)(long, long)) {
+    const long total = static_cast<long>(cells.size() * methods.size());
+    std::vector<MatrixResult> results(static_cast<std::size_t>(total));
+    if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::atomic<long> next{0};
+    std::atomic<long> done{0};
+    std::mutex report;
+    auto work = [&] {
+        for (long i = next++; i < total; i = next++) {
+            const std::size_t c = static_cast<std::size_t>(i) / methods.size();
+            const std::size_t m = static_cast<std::size_t>(i) % methods.size();
+            MatrixResult& r = results[static_cast<std::size_t>(i)];
+            r.cell = cells[c];
+            r.method = methods[m];
+            r.outcome = runCell(cells[c], methods[m]);
+            const long n = ++done;
+            if (progress) {
+                std::lock_guard<std::mutex> lock(report);
+                progress(n, total);
+            }
+        }
+    };
+    std::vector<std::thread> threads;
+    for (int j = 1; j < jobs; ++j)
+        threads.emplace_back(work);
+    work();
+    for (std::thread& t : threads)
+        t.join();
+    return results;
+}
+
+Tally tally(const std::vector<MatrixResult>& results, InteractionMethod method,
+            std::optional<Family> family) {
+    Tally t;
+    for (const MatrixResult& r : results) {
+        if (r.method != method || (family && r.cell.family != *family)) continue;
+        ++t.cells;
+        if (r.outcome.success) ++t.succeeded;
+        if (physicallyHoldable(r.cell)) {
+            ++t.holdable;
+            if (r.outcome.success) ++t.heldHoldable;
+        }
+        t.drops += r.outcome.drops;
+        t.flings += r.outcome.flings;
+        t.maxSlip = std::max(t.maxSlip, r.outcome.maxSlip);
+        t.maxPenetration = std::max(t.maxPenetration, r.outcome.benchPenetration);
+    }
+    return t;
+}
+
+namespace {
+
+std::vector<InteractionMethod> methodsIn(const std::vector<MatrixResult>& results) {
+    std::vector<InteractionMethod> methods;
+    for (const MatrixResult& r : results) {
+        if (std::find(methods.begin(), methods.end(), r.method) == methods.end())
+            methods.push_back(r.method);
+    }
+    return methods;
+}
+
+nlohmann::json tallyJson(const Tally& t) {
+    return {{"cells", t.cells},
+            {"holdable", t.holdable},
+            {"held", t.heldHoldable},
+            {"succeeded", t.succeeded},
+            {"rate", t.rate()},
+            {"drops", t.drops},
+            {"flings", t.flings},
+            {"max_slip_m", t.maxSlip},
+            {"max_bench_penetration_m", t.maxPenetration}};
+}
+
+}  // namespace
+
+std::string matrixJson(const std::vector<MatrixResult>& results) {
+    nlohmann::json trials = nlohmann::json::array();
+    for (const MatrixResult& r : results) {
+        const Outcome& o = r.outcome;
+        trials.push_back({{"family", familyName(r.cell.family)},
+                          {"size_m", r.cell.size},
+                          {"mass_kg", r.cell.mass},
+                          {"grasp", graspTypeName(r.cell.grasp)},
+                          {"carry_speed_mps", r.cell.carrySpeed},
+                          {"dropout_s", r.cell.dropout},
+                          {"method", methodName(r.method)},
+                          {"holdable", physicallyHoldable(r.cell)},
+                          {"success", o.success},
+                          {"lifted", o.lifted},
+                          {"held_through", o.heldThrough},
+                          {"grasps", o.grasps},
+                          {"drops", o.drops},
+                          {"flings", o.flings},
+                          {"max_slip_m", o.maxSlip},
+                          {"max_excess_speed_mps", o.maxExcessSpeed},
+                          {"bench_penetration_m", o.benchPenetration},
+                          {"particle_penetration_m", o.particlePenetration},
+                          {"rest_drift_m", o.restDrift},
+                          {"place_error_m", o.placeError}});
+    }
+    nlohmann::json summary = nlohmann::json::object();
+    for (InteractionMethod m : methodsIn(results)) {
+        nlohmann::json perFamily = nlohmann::json::object();
+        for (Family f : kFamilies)
+            perFamily[std::string(familyName(f))] = tallyJson(tally(results, m, f));
+        summary[std::string(methodName(m))] = {{"all", tallyJson(tally(results, m))},
+                                               {"families", perFamily}};
+    }
+    return nlohmann::json{{"trials", trials}, {"summary", summary}}.dump(1);
+}
+
+std::string matrixMarkdown(const std::vector<MatrixResult>& results) {
+    const std::vector<InteractionMethod> methods = methodsIn(results);
+    std::string s = "| family | holdable cells |";
+    for (InteractionMethod m : methods)
+        s += " " + std::string(methodName(m)) + " held (drops, flings) |";
+    s += "\n|---|---|";
+    for (std::size_t i = 0; i < methods.size(); ++i)
+        s += "---|";
+    s += "\n";
+    auto row = [&](const std::string& name, std::optional<Family> f) {
+        const Tally first = tally(results, methods.front(), f);
+        s += "| " + name + " | " + std::to_string(first.holdable) + " of " +
+             std::to_string(first.cells) + " |";
+        for (InteractionMethod m : methods) {
+            const Tally t = tally(results, m, f);
+            s += " " + format("%.1f %%", 100.0 * t.rate()) + " (" + std::to_string(t.drops) + ", " +
+                 std::to_string(t.flings) + ") |";
+        }
+        s += "\n";
+    };
+    for (Family f : kFamilies)
+        row(std::string(familyName(f)), f);
+    row("**all**", std::nullopt);
+    return s;
+}
+
+}  // namespace handson::grasplab
