@@ -62,6 +62,10 @@ handson_add_test(devices_tests
     devices/UsbDiscoveryTest.cpp
   LIBS handson::devices nlohmann_json::nlohmann_json)
 
+handson_add_test(grasplab_tests
+  SOURCES grasplab/GraspMatrixTest.cpp
+  LIBS handson::grasplab)
+
 handson_add_test(app_tests
   SOURCES app/CliTest.cpp
   LIBS nlohmann_json::nlohmann_json)

@@ -17,7 +17,7 @@ double angleBetween(const Vec3& a, const Vec3& b) {
 
 HandPose HandPose::fromGrip(const Pose& palm, double grip, double pinch) {
     grip = std::clamp(grip, 0.0, 1.0);
-    pinch = std::clamp(pinch, 0.0, 1.0);
+    pinch = std::clamp(pinch, 0.0, kPressedPinch);
     HandPose p;
     p.palm = palm;
     // fist: mcp 85, pip 100, dip 65 degrees; fingers close together as they curl
@@ -32,18 +32,20 @@ HandPose HandPose::fromGrip(const Pose& palm, double grip, double pinch) {
     FingerPose& thumb = p.fingers[0];
     thumb.flex = {grip * degToRad(25), grip * degToRad(35), grip * degToRad(45)};
 
-    // pinch: the index bends down to meet the thumb swung in under it (tip joints ~13 mm apart,
-    // centre to centre, on the default hand: the pads pressed together, so that a full pinch
-    // squeezes a 2 mm plate or a washer)
-    const std::array<double, 3> indexPinch = {degToRad(48), degToRad(48), degToRad(32)};
+    // pinch: the index bends down to meet the thumb swung in under it (tips ~18 mm apart,
+    // centre to centre, on the default hand); beyond 1 the index bends on (the pads pressed)
+    const std::array<double, 3> indexPinch = {degToRad(45), degToRad(45), degToRad(30)};
     const std::array<double, 3> thumbPinch = {degToRad(5), 0.0, degToRad(5)};
     FingerPose& index = p.fingers[1];
+    const double closing = std::min(pinch, 1.0);
+    const double pressing = pinch - closing;
+    const std::array<double, 3> indexPressed = {degToRad(30), degToRad(30), degToRad(20)};
     for (std::size_t s = 0; s < 3; ++s) {
-        index.flex[s] = lerp(index.flex[s], indexPinch[s], pinch);
-        thumb.flex[s] = lerp(thumb.flex[s], thumbPinch[s], pinch);
+        index.flex[s] = lerp(index.flex[s], indexPinch[s], closing) + pressing * indexPressed[s];
+        thumb.flex[s] = lerp(thumb.flex[s], thumbPinch[s], closing);
     }
-    index.spread = lerp(index.spread, 0.0, pinch);
-    thumb.spread = lerp(thumb.spread, -degToRad(20), pinch);
+    index.spread = lerp(index.spread, 0.0, closing);
+    thumb.spread = lerp(thumb.spread, -degToRad(20), closing);
     return p;
 }
 

@@ -106,7 +106,7 @@ PinchGrip pinchGripFor(const HandDimensions& dims, Side side, double width, doub
         return (i - t).norm();
     };
     PinchGrip grip;
-    double lo = 0.0, hi = 1.0;
+    double lo = 0.0, hi = kPressedPinch;
     if (distance(0.0) < wanted) {
         grip.fits = false;
         hi = 0.0;

@@ -51,6 +51,18 @@ Vec3 centreOfVolume(const PartShape& shape) {
     return Vec3::Zero();
 }
 
+// Hulls touch face against face (polyhedral features, clipped contacts): a lying prism rests on
+// a whole edge instead of tipping onto one end and through the bench, as GJK's one point a
+// step let it. Against the bench and the primitives a hull collides `margin` outside its
+// points; two hulls clip against each other without their margins (a hull set on a hull
+// settles up to two margins lower, measured: 2 mm for 1 mm margins).
+std::unique_ptr<btCollisionShape> polyhedral(std::unique_ptr<btConvexHullShape> h, double margin) {
+    h->recalcLocalAabb();
+    h->setMargin(margin);
+    h->initializePolyhedralFeatures();
+    return h;
+}
+
 // m: Bullet's rolling and spinning friction (a torque of this lever times the normal force,
 // combined with the other body's friction)
 constexpr double kRollingFriction = 0.002;
@@ -120,27 +132,20 @@ struct PhysicsWorld::Impl {
         } else if (const auto* sp = std::get_if<SphereShape>(&shape.geometry)) {
             s = std::make_unique<btSphereShape>(sp->radius);
         } else if (const auto* c = std::get_if<CylinderShape>(&shape.geometry)) {
-            // the prism's faces `margin` inside the true surface: Bullet adds the margin outside
-            auto h = std::make_unique<btConvexHullShape>();
+            // the prism's faces a margin inside the true surface: Bullet adds it outside (a thin
+            // pin's margin smaller, so that its flat end does not become a rocker)
             const double m = std::min(margin, 0.1 * std::min(c->radius, c->halfHeight));
+            auto h = std::make_unique<btConvexHullShape>();
             for (const Vec3& p : prism(c->radius - m, c->halfHeight - m))
                 h->addPoint(bt(p), false);
-            h->recalcLocalAabb();
-            // a thin pin's rounded margin must not turn its flat end into a rocker
-            h->setMargin(m);
-            // face contacts (clipping), not one GJK point a step: a lying prism rests on a
-            // whole edge instead of tipping onto one end and through the bench
-            h->initializePolyhedralFeatures();
-            return h;
+            return polyhedral(std::move(h), m);
         } else if (const auto* cap = std::get_if<CapsuleShape>(&shape.geometry)) {
             s = std::make_unique<btCapsuleShape>(cap->radius, 2.0 * cap->halfHeight);
         } else if (const auto* hull = std::get_if<ConvexHullShape>(&shape.geometry)) {
             auto h = std::make_unique<btConvexHullShape>();
             for (const Vec3& p : hull->points)
                 h->addPoint(bt(p), false);
-            h->recalcLocalAabb();
-            h->initializePolyhedralFeatures();  // face contacts, as for the cylinders' prisms
-            s = std::move(h);
+            return polyhedral(std::move(h), margin);
         } else if (const auto* compound = std::get_if<CompoundShape>(&shape.geometry)) {
             auto c2 = std::make_unique<btCompoundShape>();
             for (const auto& [pose, child] : compound->children) {

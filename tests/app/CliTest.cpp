@@ -595,3 +595,45 @@ TEST(CliRecords, ExperimentOptionsAreChecked) {
 
 }  // namespace
 }  // namespace handson
+
+namespace handson {
+namespace {
+
+TEST(CliGraspMatrix, OneFamilyAsJsonAndTheTableAndBadOptions) {
+    test::TempDir dir;
+    const auto file = dir.path() / "matrix.json";
+    CliRun r = cli("grasp-matrix --quick --family washer --methods ours,gesture --jobs 2 --json " +
+                       file.string(),
+                   dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    // the table on stdout: one row per family and the total
+    EXPECT_NE(r.out.find("| washer | 4 of 4 |"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("**all**"), std::string::npos);
+    std::ifstream in(file);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    ASSERT_EQ(j.at("trials").size(), 8u);  // 4 washers x 2 methods
+    for (const auto& t : j.at("trials")) {
+        EXPECT_EQ(t.at("family"), "washer");
+        for (const char* key : {"success", "drops", "flings", "max_slip_m", "bench_penetration_m",
+                                "mass_kg", "size_m", "carry_speed_mps", "dropout_s", "holdable"})
+            EXPECT_TRUE(t.contains(key)) << key;
+    }
+    EXPECT_EQ(j.at("summary").at("ours").at("families").at("washer").at("holdable"), 4);
+    // a trace prints one line a frame
+    r = cli("grasp-matrix --quick --family 'hex bolt' --size 5 --methods ours --trace", dir);
+    EXPECT_EQ(r.status, 0);
+    EXPECT_GT(std::count(r.out.begin(), r.out.end(), '\n'), 400);
+    EXPECT_NE(r.out.find("grasped"), std::string::npos);
+    EXPECT_EQ(cli("grasp-matrix --methods pliers", dir).status, 2);
+    EXPECT_EQ(cli("grasp-matrix --family teapot", dir).status, 2);
+    EXPECT_EQ(cli("grasp-matrix --jobs 0", dir).status, 2);
+    EXPECT_EQ(cli("grasp-matrix --size", dir).status, 2);
+    EXPECT_EQ(cli("grasp-matrix --json /nonexistent/dir/x.json --quick --family ring --methods "
+                  "controller",
+                  dir)
+                  .status,
+              1);
+}
+
+}  // namespace
+}  // namespace handson

@@ -121,23 +121,23 @@ TEST_P(ReferenceTrial, MatchesItsPinnedHash) {
 using M = InteractionMethod;
 INSTANTIATE_TEST_SUITE_P(
     BuiltIn, ReferenceTrial,
-    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x800e38875fbdc087ull},
-                      Case{"workbench", "place-all", M::Physics, 0x1671e54b2f25e7f5ull},
-                      Case{"workbench", "place-all", M::Gesture, 0xb5dfa2b894f7d63aull},
-                      Case{"workbench", "place-all", M::Controller, 0x82ba3246cf9df61cull},
-                      Case{"a320-engine", "igniter-plug", M::Ours, 0x9633f467a018dd67ull},
-                      Case{"a320-engine", "igniter-plug", M::Physics, 0xcba0088bde76ebfaull},
-                      Case{"a320-engine", "igniter-plug", M::Gesture, 0x1567aeec62c8f914ull},
-                      Case{"a320-engine", "igniter-plug", M::Controller, 0x46b26e4aa3557220ull},
-                      Case{"a320-engine", "oil-filter-cover", M::Ours, 0x176ed15a6935e1a5ull},
-                      Case{"a320-engine", "oil-filter-cover", M::Physics, 0xf199a8912259ba1full},
-                      Case{"a320-engine", "oil-filter-cover", M::Gesture, 0x901569ffd54dfae6ull},
-                      Case{"a320-engine", "oil-filter-cover", M::Controller, 0x88e57735c64c9d1aull},
-                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0x5a314d82504cedf5ull},
-                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0x8efd9dc3fbfbdb9full},
-                      Case{"race-car", "front-hubs-and-wing", M::Gesture, 0x3d9f3f02660c5432ull},
+    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x40d1a97f9fb5f6c8ull},
+                      Case{"workbench", "place-all", M::Physics, 0x4ad047c7f99c6c1bull},
+                      Case{"workbench", "place-all", M::Gesture, 0xbeebd9c8e93b3229ull},
+                      Case{"workbench", "place-all", M::Controller, 0x629b595213a29bebull},
+                      Case{"a320-engine", "igniter-plug", M::Ours, 0x833a73767582c5c9ull},
+                      Case{"a320-engine", "igniter-plug", M::Physics, 0xf0627027a91d9473ull},
+                      Case{"a320-engine", "igniter-plug", M::Gesture, 0x3c6282d289cc75afull},
+                      Case{"a320-engine", "igniter-plug", M::Controller, 0x45558a34b0f4ea03ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Ours, 0xf3d7464f7f613ba1ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Physics, 0x99cf196ffe8bb820ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Gesture, 0x82d98b42d8b3a7f5ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Controller, 0xfb47ac3f34f0137full},
+                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0xbfe38c74c0c4596dull},
+                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0xb7e0e05103d37a32ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Gesture, 0x35431472b61de7a1ull},
                       Case{"race-car", "front-hubs-and-wing", M::Controller,
-                           0xba51200fb9f50a3full}),
+                           0x8f92aeeca8ab5a3full}),
     caseName);
 
 TEST(RecordedTrial, ARealRecordingDrivingTheWorkbenchMatchesItsPinnedHash) {
@@ -152,7 +152,7 @@ TEST(RecordedTrial, ARealRecordingDrivingTheWorkbenchMatchesItsPinnedHash) {
         trialHash(scene, "place-all", input, InteractionMethod::Ours, nullptr);
     std::printf("[ pinned ] grab.jsonl on workbench: 0x%016llxull, %ld frames\n",
                 static_cast<unsigned long long>(h), frames);
-    expectPinned(h, again, 0x7b6e65a8837ba84dull, frames);
+    expectPinned(h, again, 0x8ddff0a2f217c6d4ull, frames);
 }
 
 }  // namespace

@@ -236,14 +236,18 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
     // the part settles alone; the hand then reaches where it lies
     long frame = 0;
     auto timeOf = [](long i) { return static_cast<double>(i) / kRate; };
+    std::optional<Vec3> settled;  // where it lies 0.3 s after it was set down
     for (; timeOf(frame) < kSettleSeconds; ++frame) {
         HandFrame f;
         f.timestamp = timeOf(frame);
         sim.push(f);
+        if (!settled && f.timestamp >= 0.3) settled = sim.physics().pose(id).position;
         out.benchPenetration = std::max(out.benchPenetration, -lowestPoint(sim, id));
     }
     const Pose rest = sim.physics().pose(id);
-    out.restDrift = (rest.position - sp.pose.position).norm();
+    out.restDrift = (rest.position - *settled).norm();
+    out.settleDrop = (rest.position - sp.pose.position).norm();
+    out.onStand = !sp.stands.empty();
 
     const double squeeze = squeezeFor(cell.mass);
     std::vector<GripPlan> plans;
@@ -486,6 +490,7 @@ std::string matrixJson(const std::vector<MatrixResult>& results) {
                           {"bench_penetration_m", o.benchPenetration},
                           {"particle_penetration_m", o.particlePenetration},
                           {"rest_drift_m", o.restDrift},
+                          {"settle_drop_m", o.settleDrop},
                           {"place_error_m", o.placeError}});
     }
     nlohmann::json summary = nlohmann::json::object();

@@ -11,12 +11,17 @@ struct FingerPose {
     std::array<double, 3> flex{0, 0, 0};  ///< rad, flexion of each segment toward flexDirection
 };
 
+/// Pinch beyond 1 (tips meeting): the pads pressed into each other, as fingers squeeze a
+/// washer or a thin plate. The index bends on past its pinch (the thumb stays).
+constexpr double kPressedPinch = 1.1;
+
 struct HandPose {
     Pose palm;  ///< world pose of the palm frame
     std::array<FingerPose, kFingerCount> fingers{};
 
     /// A hand closed by `grip` (0 open .. 1 fist) and pinching by `pinch` (0 .. 1: thumb and index
-    /// tips meet). The two blend: pinch overrides the thumb and index.
+    /// tips meet; up to kPressedPinch: the pads pressed). The two blend: pinch overrides the
+    /// thumb and index.
     static HandPose fromGrip(const Pose& palm, double grip, double pinch = 0.0);
 };
 

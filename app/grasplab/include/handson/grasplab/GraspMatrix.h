@@ -62,8 +62,13 @@ struct Outcome {
     double maxExcessSpeed = 0.0;       ///< m/s, the part's speed over the hand's after a contact
     double benchPenetration = 0.0;     ///< m, deepest the part went into the bench or a stand
     double particlePenetration = 0.0;  ///< m, deepest a skin particle went into the part
-    double restDrift = 0.0;            ///< m, the part moved while settling alone (1 s)
-    double placeError = 0.0;           ///< m, where it rests at the end from where it was put
+    /// m: how far it moved, lying alone, from 0.3 s after it was set down to 1 s (a part at
+    /// rest stays put), and from where it was declared (a bolt lying on its head and shank tips
+    /// onto the shank first)
+    double restDrift = 0.0;
+    double settleDrop = 0.0;
+    bool onStand = false;     ///< it rests on a stand (a fixture), not on the bench
+    double placeError = 0.0;  ///< m, where it rests at the end from where it was put
 };
 
 /// Runs one cell with one method. Deterministic: the same cell gives the same outcome, bit
@@ -72,7 +77,8 @@ struct Outcome {
 /// force and weight, the part's and the palm's positions.
 Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace = nullptr);
 
-/// The full matrix (>= 1,000 cells) and a quick one (a spread of ~80) for the tests.
+/// The full matrix (744 cells: 2,976 grasps with the four methods) and a quick one (46 cells:
+/// every family, size and grasp type once) for the tests.
 std::vector<Cell> standardMatrix();
 std::vector<Cell> quickMatrix();
 

@@ -1,0 +1,128 @@
+// The grasp matrix (docs/grasp-matrix.md): parts nobody tuned on, held with every method and
+// scored alike. The quick matrix (one cell per family, size and grasp type) runs here; the
+// full one is `handson-cli grasp-matrix`.
+
+#include <handson/grasplab/GraspMatrix.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <tuple>
+
+namespace handson::grasplab {
+namespace {
+
+using M = InteractionMethod;
+
+const std::vector<MatrixResult>& quickResults() {
+    static const std::vector<MatrixResult> results =
+        runMatrix(quickMatrix(), {M::Ours, M::Physics, M::Gesture}, 2);
+    return results;
+}
+
+TEST(GraspMatrix, TheFullMatrixCoversEveryFamilySizeMassGraspSpeedAndDropout) {
+    const std::vector<Cell> cells = standardMatrix();
+    EXPECT_GE(cells.size(), 700u);
+    double lightest = 1e9, heaviest = 0.0, smallest = 1e9, largest = 0.0;
+    for (const Cell& c : cells) {
+        lightest = std::min(lightest, c.mass);
+        heaviest = std::max(heaviest, c.mass);
+        smallest = std::min(smallest, c.size);
+        largest = std::max(largest, c.size);
+    }
+    EXPECT_DOUBLE_EQ(lightest, 0.002);
+    EXPECT_DOUBLE_EQ(heaviest, 10.0);
+    EXPECT_DOUBLE_EQ(smallest, 0.003);
+    EXPECT_DOUBLE_EQ(largest, 0.6);
+    for (Family f : kFamilies) {
+        EXPECT_TRUE(std::any_of(cells.begin(), cells.end(), [&](const Cell& c) {
+            return c.family == f;
+        })) << familyName(f);
+    }
+    for (GraspType g : {GraspType::Pinch, GraspType::Power, GraspType::TwoHand}) {
+        EXPECT_TRUE(std::any_of(cells.begin(), cells.end(), [&](const Cell& c) {
+            return c.grasp == g;
+        })) << graspTypeName(g);
+    }
+}
+
+TEST(GraspMatrix, OursHoldsMoreThanTheBaselinesAndFlingsNothing) {
+    const auto& results = quickResults();
+    const Tally ours = tally(results, M::Ours);
+    const Tally physics = tally(results, M::Physics);
+    const Tally gesture = tally(results, M::Gesture);
+    std::printf(
+        "quick matrix, holdable cells held: ours %.1f %%, physics %.1f %%, gesture %.1f %%\n",
+        100 * ours.rate(), 100 * physics.rate(), 100 * gesture.rate());
+    std::fputs(matrixMarkdown(results).c_str(), stdout);
+    // measured 78.6 % (33 of 42) at this commit; the issue's target, 98 %, is not met yet
+    EXPECT_GE(ours.rate(), 0.7);
+    EXPECT_GE(ours.rate(), gesture.rate() - 0.05);
+    EXPECT_GT(ours.rate(), physics.rate() + 0.5);  // friction alone carries almost nothing
+    EXPECT_EQ(ours.flings, 0);
+    // a part set down hard by a fast, bound hand still goes ~11 mm into the bench (measured);
+    // held parts do not yet collide with static geometry as the issue asks: a regression guard
+    EXPECT_LE(ours.maxPenetration, 0.015);
+}
+
+// The parts the issue found flung or dropped: an M5 screw pinched off the bench, small boxes,
+// balls, washers, at every carry speed, with and without a 150 ms dropout.
+TEST(GraspMatrix, SmallFastenersAreHeldAtEverySpeedAndThroughDropouts) {
+    for (const auto& [family, size, mass] :
+         {std::tuple{Family::HexBolt, 0.005, 0.0025}, std::tuple{Family::HexBolt, 0.008, 0.02},
+          std::tuple{Family::Washer, 0.016, 0.003}, std::tuple{Family::Box, 0.02, 0.06}}) {
+        for (double speed : {0.2, 1.0, 2.0}) {
+            for (double dropout : {0.0, 0.15}) {
+                const Cell c{family, size, mass, GraspType::Pinch, speed, dropout};
+                SCOPED_TRACE(c.label());
+                const Outcome o = runCell(c, M::Ours);
+                EXPECT_TRUE(o.success);
+                EXPECT_EQ(o.drops, 0);
+                EXPECT_EQ(o.flings, 0);
+                EXPECT_LT(o.maxExcessSpeed, 0.5);
+            }
+        }
+    }
+}
+
+// A grip too weak for the weight: the same pinch that carries a 50 g disc lets a 10 kg one go
+// (the friction of the grip stays below half its weight), and says so by not holding it.
+TEST(GraspMatrix, AGripClearlyTooWeakForAHeavyPartDoesNotHoldIt) {
+    const Outcome light = runCell({Family::Disc, 0.08, 0.05, GraspType::Pinch, 0.5, 0.0}, M::Ours);
+    const Outcome heavy = runCell({Family::Disc, 0.08, 10.0, GraspType::Pinch, 0.5, 0.0}, M::Ours);
+    EXPECT_TRUE(light.success);
+    EXPECT_FALSE(heavy.lifted);
+    EXPECT_FALSE(physicallyHoldable({Family::Disc, 0.08, 10.0, GraspType::Pinch, 0.5, 0.0}));
+}
+
+TEST(GraspMatrix, ResultsDoNotDependOnTheThreadCountAndRepeatBitForBit) {
+    std::vector<Cell> cells = quickMatrix();
+    cells.resize(6);
+    const auto one = runMatrix(cells, {M::Ours, M::Controller}, 1);
+    const auto two = runMatrix(cells, {M::Ours, M::Controller}, 2);
+    ASSERT_EQ(one.size(), two.size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+        SCOPED_TRACE(one[i].cell.label());
+        EXPECT_EQ(one[i].method, two[i].method);
+        EXPECT_EQ(one[i].outcome.success, two[i].outcome.success);
+        EXPECT_EQ(one[i].outcome.maxSlip, two[i].outcome.maxSlip);  // bit for bit
+        EXPECT_EQ(one[i].outcome.placeError, two[i].outcome.placeError);
+    }
+}
+
+// Every specimen of every family rests where it was set down (the lying cylinders sank and
+// rods rolled away): once down it moves under 1 mm while it lies alone; it settles within 2 mm
+// of where it was declared on the bench (a lying bolt tips onto its shank), 2.5 mm on a stand
+// (two hulls clip against each other without their 1 mm margins).
+TEST(GraspMatrix, EverySpecimenRestsWhereItWasSetDown) {
+    for (const Cell& c : quickMatrix()) {
+        SCOPED_TRACE(c.label());
+        const Outcome o = runCell(c, M::Controller);
+        EXPECT_LT(o.restDrift, 0.001);
+        EXPECT_LT(o.settleDrop, o.onStand ? 0.0025 : 0.002);
+    }
+}
+
+}  // namespace
+}  // namespace handson::grasplab
