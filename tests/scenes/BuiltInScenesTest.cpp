@@ -135,3 +135,38 @@ TEST(BuiltInScenes, TheTraineesDifferFromOneAnotherAndRepeatExactly) {
 
 }  // namespace
 }  // namespace handson
+
+namespace handson {
+namespace {
+
+// Every part of every built-in scene, left alone, stays where the scene puts it (issue 14: the
+// lying cylinders sank into the bench, rods rolled away): after 0.5 s to settle, under 1 mm of
+// travel in the next 30 s.
+TEST(BuiltInScenes, EveryPartLeftAloneStaysWhereItIsFor30Seconds) {
+    for (const std::string& name : builtInScenes()) {
+        SCOPED_TRACE(name);
+        SceneInstance instance(findScene(name));
+        Simulation& sim = instance.simulation();
+        double t = 0.0;
+        auto run = [&](double seconds) {
+            const double end = t + seconds;
+            for (; t < end - 1e-9; t += 1.0 / 90.0) {
+                HandFrame f;
+                f.timestamp = t;
+                sim.push(f);
+            }
+        };
+        run(0.5);
+        std::map<std::string, Vec3> settled;
+        for (const auto& [id, simId] : instance.movableParts())
+            settled[id] = sim.physics().pose(simId).position;
+        run(30.0);
+        for (const auto& [id, simId] : instance.movableParts()) {
+            const double moved = (sim.physics().pose(simId).position - settled[id]).norm();
+            EXPECT_LT(moved, 0.001) << id << " moved " << moved * 1000.0 << " mm";
+        }
+    }
+}
+
+}  // namespace
+}  // namespace handson
