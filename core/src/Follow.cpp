@@ -55,11 +55,16 @@ void followHolders(StepContext& ctx, const PartModel& model, PartState& part, do
         // friction times dt (a heavy part lags a fast hand, one held too weakly sags)
         const Vec3 falling =
             ctx.physics.linearVelocity(model.id) + ctx.physics.gravity() * dt;  // no hand
-        Vec3 change = velocity - falling;
-        const double most =
-            gripFriction(ctx.settings, part, part.status.heldBy) * dt / ctx.physics.mass(model.id);
-        if (change.norm() > most) change *= most / change.norm();
-        velocity = falling + change;
+        // (a part that has left the skin for a moment, as after a hand jumps back from a
+        // tracking dropout, is brought back by eq. 4 alone: without a grip there is nothing to
+        // bound, and the hold ends if the skin does not come back within releaseAfterSeconds)
+        const double friction = gripFriction(ctx.settings, part, part.status.heldBy);
+        if (friction > 0.0) {
+            Vec3 change = velocity - falling;
+            const double most = friction * dt / ctx.physics.mass(model.id);
+            if (change.norm() > most) change *= most / change.norm();
+            velocity = falling + change;
+        }
     }
     ctx.physics.setVelocity(model.id, velocity, targetSpin + dw);
 }

@@ -121,15 +121,15 @@ TEST_P(ReferenceTrial, MatchesItsPinnedHash) {
 using M = InteractionMethod;
 INSTANTIATE_TEST_SUITE_P(
     BuiltIn, ReferenceTrial,
-    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x40d1a97f9fb5f6c8ull},
+    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x381e665099742f07ull},
                       Case{"workbench", "place-all", M::Physics, 0x4ad047c7f99c6c1bull},
                       Case{"workbench", "place-all", M::Gesture, 0xbeebd9c8e93b3229ull},
                       Case{"workbench", "place-all", M::Controller, 0x629b595213a29bebull},
-                      Case{"a320-engine", "igniter-plug", M::Ours, 0x833a73767582c5c9ull},
+                      Case{"a320-engine", "igniter-plug", M::Ours, 0xa0d999632a4415b0ull},
                       Case{"a320-engine", "igniter-plug", M::Physics, 0xf0627027a91d9473ull},
                       Case{"a320-engine", "igniter-plug", M::Gesture, 0x3c6282d289cc75afull},
                       Case{"a320-engine", "igniter-plug", M::Controller, 0x45558a34b0f4ea03ull},
-                      Case{"a320-engine", "oil-filter-cover", M::Ours, 0xf3d7464f7f613ba1ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Ours, 0x0fc4a93925a2eef3ull},
                       Case{"a320-engine", "oil-filter-cover", M::Physics, 0x99cf196ffe8bb820ull},
                       Case{"a320-engine", "oil-filter-cover", M::Gesture, 0x82d98b42d8b3a7f5ull},
                       Case{"a320-engine", "oil-filter-cover", M::Controller, 0xfb47ac3f34f0137full},

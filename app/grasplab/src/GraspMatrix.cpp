@@ -259,6 +259,8 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
     const double carrySeconds = 1.5 * kCarry / cell.carrySpeed;  // eased: peak 1.5x the mean
     double tClosed = 0, tLifted = 0, tCarried = 0, tLowered = 0, tEnd = 0;
     std::vector<HandScript> scripts;
+    std::vector<HandScript>
+        wandScripts;  // the wands: tracked apart, the hands' dropout is not theirs
     for (const GripPlan& p : plans) {
         HandScript s(p.side);
         double t = t0;
@@ -278,6 +280,7 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
         s.key(t += 0.5, moved(p.palm, carry + down + p.retreat), p.openGrip, p.openPinch);
         s.holdUntil(t += 0.8);
         tEnd = t;
+        wandScripts.push_back(s);
         if (cell.dropout > 0.0) {
             const double mid = tLifted + 0.5 * carrySeconds;
             s.dropout(mid - 0.5 * cell.dropout, mid + 0.5 * cell.dropout);
@@ -294,10 +297,12 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
         HandFrame f;
         ControllerFrame wands;
         f.timestamp = timeOf(frame);
-        for (const HandScript& s : scripts) {
+        for (std::size_t k = 0; k < scripts.size(); ++k) {
+            const HandScript& s = scripts[k];
             f.hand(s.side()) = s.handAt(f.timestamp);
-            if (method == InteractionMethod::Controller && f.hand(s.side())) {
-                const TrackedHand& h = *f.hand(s.side());
+            if (method == InteractionMethod::Controller) {
+                // the controller's own tracking: a hand tracker's dropout does not lose the wand
+                const TrackedHand h = *wandScripts[k].handAt(f.timestamp);
                 ControllerState c;
                 c.pose.position =
                     h.palm.position + h.palm.rotation * pinchGripFor(dims, s.side(), 0.04).centre;
