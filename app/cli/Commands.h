@@ -11,6 +11,9 @@ constexpr int kExitOk = 0;
 constexpr int kExitInputError = 1;
 constexpr int kExitUsage = 2;
 
+/// Whether `text` is a whole number from `lo` to `hi` (then in *out).
+bool wholeNumber(const std::string& text, long lo, long hi, long* out);
+
 int replayCommand(const std::vector<std::string>& args);
 int devicesCommand(const std::vector<std::string>& args);
 int recordCommand(const std::vector<std::string>& args);

@@ -4,11 +4,11 @@
 
 #include <handson/core/HandSettings.h>
 #include <handson/grasplab/GraspMatrix.h>
+#include <handson/records/Export.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "Commands.h"
@@ -46,19 +46,14 @@ void progress(long done, long total) {
     if (done == total) std::fputc('\n', stderr);
 }
 
-bool writeText(const std::string& file, const std::string& text) {
+// `text` to stdout ('-') or to `file`, whole or not at all (the records' writer; it throws
+// naming the file)
+void writeText(const char* option, const std::string& file, const std::string& text) {
     if (file == "-") {
         std::fwrite(text.data(), 1, text.size(), stdout);
-        return true;
+    } else {
+        records::writeFileWhole(option, file, text);
     }
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-        std::fprintf(stderr, "handson-cli grasp-matrix: cannot write '%s'\n", file.c_str());
-        return false;
-    }
-    return true;
 }
 
 }  // namespace
@@ -133,15 +128,13 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
         } else if (a == "--jobs") {
             const std::string* v = value();
             if (!v) return kExitUsage;
-            try {
-                std::size_t used = 0;
-                jobs = std::stoi(*v, &used);
-                if (used != v->size() || jobs < 1) throw std::invalid_argument(*v);
-            } catch (const std::exception&) {
-                std::fprintf(stderr, "handson-cli grasp-matrix: --jobs wants a count, not '%s'\n",
+            long n = 0;
+            if (!wholeNumber(*v, 1, 1024, &n)) {
+                std::fprintf(stderr, "handson-cli grasp-matrix: --jobs wants 1 to 1024, not '%s'\n",
                              v->c_str());
                 return kExitUsage;
             }
+            jobs = static_cast<int>(n);
         } else if (a == "--json") {
             const std::string* v = value();
             if (!v) return kExitUsage;
@@ -184,7 +177,7 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
     const auto results = grasplab::runMatrix(cells, methods, jobs, progress);
     if (listTrials) {
         for (const auto& r : results) {
-            if (!grasplab::physicallyHoldable(r.cell) || r.outcome.success) continue;
+            if (!r.holdable || r.outcome.success) continue;
             const auto& o = r.outcome;
             std::printf(
                 "FAILED %-10s %s: lifted %d held %d grasps %ld drops %ld flings %ld "
@@ -195,9 +188,8 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
         }
     }
     if (json != "-") std::fputs(grasplab::matrixMarkdown(results).c_str(), stdout);
-    if (!json.empty() && !writeText(json, grasplab::matrixJson(results))) return kExitInputError;
-    if (!markdown.empty() && !writeText(markdown, grasplab::matrixMarkdown(results)))
-        return kExitInputError;
+    if (!json.empty()) writeText("--json", json, grasplab::matrixJson(results));
+    if (!markdown.empty()) writeText("--markdown", markdown, grasplab::matrixMarkdown(results));
     return kExitOk;
 }
 

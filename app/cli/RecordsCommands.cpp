@@ -21,6 +21,15 @@
 #include "Commands.h"
 
 namespace handson::cli {
+
+bool wholeNumber(const std::string& text, long lo, long hi, long* out) {
+    char* end = nullptr;
+    const long n = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || n < lo || n > hi) return false;
+    *out = n;
+    return true;
+}
+
 namespace {
 
 constexpr const char* kExperimentUsage =
@@ -97,14 +106,6 @@ std::vector<std::string> splitList(const std::string& text) {
         if (a != std::string::npos) out.push_back(item.substr(a, b - a + 1));
     }
     return out;
-}
-
-bool wholeNumber(const std::string& text, long lo, long hi, long* out) {
-    char* end = nullptr;
-    const long n = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || n < lo || n > hi) return false;
-    *out = n;
-    return true;
 }
 
 std::string clock(double seconds) {

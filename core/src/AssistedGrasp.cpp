@@ -51,14 +51,17 @@ double palmDistance(const StepContext& ctx) {
 
 }  // namespace
 
+double gripForce(const PartState& part, const std::array<bool, 2>& hands) {
+    double grip = 0.0;
+    for (std::size_t i = 0; i < 2; ++i) {
+        if (hands[i]) grip += part.contacts.grip[i];
+    }
+    return grip;
+}
+
 double gripFriction(const HandSettings& settings, const PartState& part,
                     const std::array<bool, 2>& hands) {
-    double grip = 0.0;
-    for (int i = 0; i < 2; ++i) {
-        if (hands[static_cast<std::size_t>(i)])
-            grip += part.contacts.grip[static_cast<std::size_t>(i)];
-    }
-    return settings.skinFriction * grip;
+    return settings.skinFriction * gripForce(part, hands);
 }
 
 void AssistedGrasp::update(StepContext& ctx, double time) {
@@ -74,7 +77,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
     const bool contact = st.contacts > 0;
     if (contact) t.lastContact = time;
     st.weight = ctx.physics.mass(model.id) * ctx.physics.gravity().norm();
-    st.gripForce = part.contacts.grip[0] + part.contacts.grip[1];
+    st.gripForce = gripForce(part, {true, true});
 
     // eq. 3 on contacts summed per bone: two bones of different fingers (or a finger and the
     // palm, or two hands) whose normals oppose along the line between them
@@ -201,8 +204,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                 break;
             }
             // the grip clearly too weak for the part's weight, for a while: it slides out
-            st.gripForce =
-                part.contacts.grip[0] * st.heldBy[0] + part.contacts.grip[1] * st.heldBy[1];
+            st.gripForce = gripForce(part, st.heldBy);
             if (gripFriction(settings, part, st.heldBy) < settings.weakGripShare * st.weight) {
                 if (!t.weakSince) t.weakSince = time;
                 if (time - *t.weakSince > settings.releaseAfterSeconds) {

@@ -184,10 +184,9 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         state.contacts.handVelocity[sideIndex(side)] =
             n > 0 ? Vec3(velocitySum / n) : hand.palmVelocity;
 
-        // bone capsules: bounded pushes, never an infinite-mass shove; no stiffer than the step
-        // carries for the part's mass either (a bone's 2,000 N/m on a 2 g screw flung it at
-        // metres a second)
-        // (a bone is one contact: twice the particles' frequency, w dt ~ 0.9, still stable)
+        // bone capsules: bounded pushes, never an infinite-mass shove, and no stiffer than the
+        // step carries for the part's mass (a bone's 2,000 N/m flung a 2 g screw at metres a
+        // second): a bone is one contact, allowed twice the particles' frequency (w dt ~ 0.9)
         const double boneK =
             std::min(settings.boneStiffness,
                      4.0 * mass * settings.maxContactFrequency * settings.maxContactFrequency);

@@ -219,8 +219,8 @@ PartId PhysicsWorld::addPart(const BodyDescription& d) {
     btRigidBody::btRigidBodyConstructionInfo info(d.mass, p.motion.get(), p.shape.get(), inertia);
     info.m_friction = d.friction;
     info.m_restitution = d.restitution;
-    // rolling resistance (a lever of ~1 mm against the bench's friction): a ball, a capsule or
-    // a lying rod set down stops instead of rolling on for ever on a flat bench
+    // rolling resistance (kRollingFriction): a ball, a capsule or a lying rod set down stops
+    // instead of rolling on for ever on a flat bench
     info.m_rollingFriction = kRollingFriction;
     info.m_spinningFriction = kRollingFriction;
     p.body = std::make_unique<btRigidBody>(info);

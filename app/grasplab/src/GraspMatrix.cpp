@@ -287,8 +287,11 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
         }
         scripts.push_back(std::move(s));
     }
-    // the wand sits in the hand where a pinch's centre is; its trigger is held while the hand is
+    // the wand sits in the hand where a pinch's centre is (palm frame, per side); its trigger is
+    // held while the hand is
     const HandDimensions dims = HandDimensions::defaultAdult();
+    const std::array<Vec3, 2> wandTip = {pinchGripFor(dims, Side::Left, 0.04).centre,
+                                         pinchGripFor(dims, Side::Right, 0.04).centre};
     const Vec3 carryTarget = rest.position + lift + carry;
     const Vec3 placeTarget = rest.position + carry + Vec3(0, -sp.standHeight, 0);
     out.heldThrough = true;
@@ -305,7 +308,8 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
                 const TrackedHand h = *wandScripts[k].handAt(f.timestamp);
                 ControllerState c;
                 c.pose.position =
-                    h.palm.position + h.palm.rotation * pinchGripFor(dims, s.side(), 0.04).centre;
+                    h.palm.position +
+                    h.palm.rotation * wandTip[static_cast<std::size_t>(sideIndex(s.side()))];
                 c.pose.rotation = h.palm.rotation * Quat(Eigen::AngleAxisd(kPi, Vec3::UnitY()));
                 c.trigger = f.timestamp > tClosed - 0.2 && f.timestamp < tLowered + 0.1 ? 1.0 : 0.0;
                 wands.controllers[static_cast<std::size_t>(sideIndex(s.side()))] = c;
@@ -412,6 +416,7 @@ std::vector<MatrixResult> runMatrix(const std::vector<Cell>& cells,
             r.cell = cells[c];
             r.method = methods[m];
             r.outcome = runCell(cells[c], methods[m]);
+            r.holdable = physicallyHoldable(cells[c]);
             const long n = ++done;
             if (progress) {
                 std::lock_guard<std::mutex> lock(report);
@@ -435,7 +440,7 @@ Tally tally(const std::vector<MatrixResult>& results, InteractionMethod method,
         if (r.method != method || (family && r.cell.family != *family)) continue;
         ++t.cells;
         if (r.outcome.success) ++t.succeeded;
-        if (physicallyHoldable(r.cell)) {
+        if (r.holdable) {
             ++t.holdable;
             if (r.outcome.success) ++t.heldHoldable;
         }
@@ -483,7 +488,7 @@ std::string matrixJson(const std::vector<MatrixResult>& results) {
                           {"carry_speed_mps", r.cell.carrySpeed},
                           {"dropout_s", r.cell.dropout},
                           {"method", methodName(r.method)},
-                          {"holdable", physicallyHoldable(r.cell)},
+                          {"holdable", r.holdable},
                           {"success", o.success},
                           {"lifted", o.lifted},
                           {"held_through", o.heldThrough},

@@ -107,6 +107,22 @@ HandGrip rimPinch(Side side, const Vec3& rim, double thickness) {
     return pinch(side, rim, Vec3::UnitY(), thickness, -out, out);
 }
 
+// A flat part `t` thick and `s` across, `shape`, on `stand` under its centre: one hand pinches
+// its +x rim (up to 10 cm across), two hands both rims `twoHandInset` inside the edge (from
+// 15 cm).
+void flatOnStand(Specimen& sp, PartShape shape, PartShape stand, double s, double t,
+                 GraspType grasp, double twoHandInset) {
+    sp.shape = std::move(shape);
+    sp.stands.push_back({std::move(stand), at(Vec3(0, 0.5 * kStandHeight, 0))});
+    sp.standHeight = kStandHeight;
+    sp.pose = at(Vec3(0, kStandHeight + 0.5 * t, 0));
+    if (grasp == GraspType::Pinch && s <= 0.1)
+        sp.grips = {rimPinch(Side::Right, Vec3(0.5 * s - 0.006, 0, 0), t)};
+    if (grasp == GraspType::TwoHand && s >= 0.15)
+        sp.grips = {rimPinch(Side::Left, Vec3(-0.5 * s + twoHandInset, 0, 0), t),
+                    rimPinch(Side::Right, Vec3(0.5 * s - twoHandInset, 0, 0), t)};
+}
+
 }  // namespace
 
 std::vector<double> familySizes(Family family) {
@@ -208,32 +224,21 @@ Specimen makeSpecimen(Family family, double s, GraspType grasp) {
         }
         case Family::Plate: {  // s x s, thickness 2 % of s (>= 2 mm), on a stand
             const double t = std::max(0.02 * s, 0.002);
-            sp.shape = box(Vec3(0.5 * s, 0.5 * t, 0.5 * s));
-            sp.stands.push_back({box(Vec3(0.12 * s, 0.5 * kStandHeight, 0.12 * s)),
-                                 at(Vec3(0, 0.5 * kStandHeight, 0))});
-            sp.standHeight = kStandHeight;
-            sp.pose = at(Vec3(0, kStandHeight + 0.5 * t, 0));
-            if (pinchType && s <= 0.1)
-                sp.grips = {rimPinch(Side::Right, Vec3(0.5 * s - 0.006, 0, 0), t)};
-            if (twoHands && s >= 0.15)
-                sp.grips = {rimPinch(Side::Left, Vec3(-0.5 * s + 0.006, 0, 0), t),
-                            rimPinch(Side::Right, Vec3(0.5 * s - 0.006, 0, 0), t)};
+            flatOnStand(sp, box(Vec3(0.5 * s, 0.5 * t, 0.5 * s)),
+                        box(Vec3(0.12 * s, 0.5 * kStandHeight, 0.12 * s)), s, t, grasp, 0.006);
             break;
         }
         case Family::Shaft: {  // length s, diameter 5 % of s (5 to 30 mm), on two stands
             const double d = std::clamp(0.05 * s, 0.005, 0.03);
             sp.shape = cylinder(0.5 * d, 0.5 * s);
-            for (double z : {-0.4 * s, 0.4 * s}) {
-                sp.stands.push_back({box(Vec3(0.02, 0.5 * kStandHeight, 0.01)),
-                                     at(Vec3(0, 0.5 * kStandHeight, z))});
+            // lying along x (across the user), so that the carry along -z moves it sideways, on
+            // a block under either end
+            for (double x : {-0.4 * s, 0.4 * s}) {
+                sp.stands.push_back({box(Vec3(0.01, 0.5 * kStandHeight, 0.02)),
+                                     at(Vec3(x, 0.5 * kStandHeight, 0))});
             }
             sp.standHeight = kStandHeight;
-            // lying along x (across the user), so that the carry along -z moves it sideways
             const Quat alongX(Eigen::AngleAxisd(kPi / 2, Vec3::UnitZ()));
-            sp.stands[0].pose.position = Vec3(-0.4 * s, 0.5 * kStandHeight, 0);
-            sp.stands[1].pose.position = Vec3(0.4 * s, 0.5 * kStandHeight, 0);
-            sp.stands[0].shape = box(Vec3(0.01, 0.5 * kStandHeight, 0.02));
-            sp.stands[1].shape = sp.stands[0].shape;
             sp.pose = at(Vec3(0, kStandHeight + 0.5 * d, 0), alongX);
             // the part's y is world x: a pinch across it is along world z
             const Vec3 acrossZ = alongX.conjugate() * Vec3::UnitZ();
@@ -257,16 +262,8 @@ Specimen makeSpecimen(Family family, double s, GraspType grasp) {
         }
         case Family::Disc: {  // diameter s, thickness 15 % of s, on a stand
             const double t = 0.15 * s;
-            sp.shape = cylinder(0.5 * s, 0.5 * t);
-            sp.stands.push_back(
-                {cylinder(0.2 * s, 0.5 * kStandHeight), at(Vec3(0, 0.5 * kStandHeight, 0))});
-            sp.standHeight = kStandHeight;
-            sp.pose = at(Vec3(0, kStandHeight + 0.5 * t, 0));
-            if (pinchType && s <= 0.1)
-                sp.grips = {rimPinch(Side::Right, Vec3(0.5 * s - 0.006, 0, 0), t)};
-            if (twoHands && s >= 0.15)
-                sp.grips = {rimPinch(Side::Left, Vec3(-0.5 * s + 0.008, 0, 0), t),
-                            rimPinch(Side::Right, Vec3(0.5 * s - 0.008, 0, 0), t)};
+            flatOnStand(sp, cylinder(0.5 * s, 0.5 * t), cylinder(0.2 * s, 0.5 * kStandHeight), s, t,
+                        grasp, 0.008);
             break;
         }
         case Family::Ring: {  // outer diameter s, a tube 15 % of s wide and high, on the bench

@@ -18,8 +18,10 @@ namespace handson {
 struct PartModel;
 struct PartState;
 
-/// N: the friction the grip of `hands` (left, right) gives on the part: skinFriction times their
-/// grip force (PartContacts::grip), what must carry the part's weight and acceleration.
+/// N: the grip force of `hands` (left, right) on the part, the sum of their PartContacts::grip.
+double gripForce(const PartState& part, const std::array<bool, 2>& hands);
+/// N: the friction that grip gives on the part (skinFriction times it): what must carry the
+/// part's weight and acceleration.
 double gripFriction(const HandSettings& settings, const PartState& part,
                     const std::array<bool, 2>& hands);
 

@@ -34,12 +34,12 @@ class ContactPass {
     /// nothing) and `contacts`.
     void begin(StepContext& ctx, std::vector<Contact>& contacts);
     /// Contacts of `side`'s hand with every part near it: forces into the parts, particles
-    /// pushed out (through `hands`), totals per bone into each part's PartContacts, and each
-    /// contact appended to `contacts`.
+    /// pushed out (through `hands`), totals per bone and the grip force into each part's
+    /// PartContacts, and each contact appended to `contacts`.
+    void touch(StepContext& ctx, HandSimulator& hands, Side side, std::vector<Contact>& contacts);
     /// After the step: a touched part that is not held moves no faster than maxTouchSlip
     /// relative to the hand touching it (closing fingers never fling a light part).
     static void boundTouchedSpeeds(StepContext& ctx);
-    void touch(StepContext& ctx, HandSimulator& hands, Side side, std::vector<Contact>& contacts);
 
   private:
     struct Candidate {

@@ -86,6 +86,7 @@ struct MatrixResult {
     Cell cell;
     InteractionMethod method = InteractionMethod::Ours;
     Outcome outcome;
+    bool holdable = false;  ///< physicallyHoldable(cell), found once
 };
 
 /// Runs every cell with every method on `jobs` threads (0: the machine's cores); the results
