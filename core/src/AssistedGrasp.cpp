@@ -141,8 +141,11 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             break;
         case GraspState::Grasped:
         case GraspState::Bound: {
+            // who held it as this substep began: a hand that opens lets go of the part with its
+            // motion (the release velocity), though it is no holder by the time the hold ends
+            const std::array<bool, 2> holders = st.heldBy;
             if (!holdable(ctx, model)) {
-                endHold(ctx, model, part, time);  // it became static while held
+                endHold(ctx, model, part, time, holders);  // it became static while held
                 break;
             }
             if (t.opposing) {
@@ -188,7 +191,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                 speed = std::max(speed, ctx.effectors.speed(s));
             }
             if (!st.heldBy[0] && !st.heldBy[1]) {
-                endHold(ctx, model, part, time);
+                endHold(ctx, model, part, time, holders);
                 break;
             }
             // still enclosed by its holders (two digits on opposite sides of it): eq. 3's
@@ -200,7 +203,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             if (bound || enclosed(part, st.heldBy, ctx.physics.bounds(model.id).center()))
                 t.lastOpposition = time;
             if (time - t.lastOpposition > settings.releaseAfterSeconds) {
-                endHold(ctx, model, part, time);
+                endHold(ctx, model, part, time, holders);
                 break;
             }
             // the grip clearly too weak for the part's weight, for a while: it slides out
@@ -208,7 +211,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             if (gripFriction(settings, part, st.heldBy) < settings.weakGripShare * st.weight) {
                 if (!t.weakSince) t.weakSince = time;
                 if (time - *t.weakSince > settings.releaseAfterSeconds) {
-                    endHold(ctx, model, part, time);
+                    endHold(ctx, model, part, time, holders);
                     break;
                 }
             } else {

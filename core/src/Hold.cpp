@@ -45,12 +45,18 @@ void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side s
 }
 
 void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time) {
+    const std::array<bool, 2> holders = part.status.heldBy;
+    endHold(ctx, model, part, time, holders);
+}
+
+void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time,
+             const std::array<bool, 2>& leaving) {
     // a part let go leaves with its holders' motion over the last tens of milliseconds (their
     // mean: two hands letting go together do not slingshot it), never faster than they moved
     Vec3 v = Vec3::Zero();
     int holders = 0;
     for (Side s : kSides) {
-        if (!part.status.heldBy[sideIndex(s)]) continue;
+        if (!leaving[static_cast<std::size_t>(sideIndex(s))]) continue;
         v += ctx.effectors.releaseVelocity(s);
         ++holders;
     }

@@ -21,7 +21,11 @@ void addHolder(StepContext& ctx, const PartModel& model, PartState& part, Side s
 /// `side` alone holds the part in `state` (Bound: rigidly), at its offset from `anchor`.
 void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side side,
                const Pose& anchor, GraspState state);
-/// The part is let go at `time` (s): Released, gravity back.
+/// The part is let go at `time` (s) by the hands `leaving` (left, right): Released, gravity
+/// back, and it leaves with their release velocity (Effectors::releaseVelocity, their mean).
+void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time,
+             const std::array<bool, 2>& leaving);
+/// The same, let go by the hands holding it now.
 void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time);
 
 /// Whether a hold may begin on the part: movable and not locked into a target.
