@@ -73,6 +73,22 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
     handBox.min() -= Vec3::Constant(0.03);
     handBox.max() += Vec3::Constant(0.03);
 
+    // the bench: the skin rests on its top instead of passing through it (a particle within
+    // its box is put back on the top, as on a fixture; a hand tracked deeper than the bench is
+    // thick has gone through it, and its skin with it)
+    if (const auto bench = physics.benchBounds(); bench && handBox.min().y() < r) {
+        Eigen::AlignedBox3d reach = *bench;
+        reach.max().y() += r;
+        for (int i = 0; i < model.particleCount(); ++i) {
+            const Vec3& x = particles.position[i];
+            if (!reach.contains(x)) continue;
+            const double depth = r - x.y();
+            ctx.metrics.maxBenchPenetration = std::max(ctx.metrics.maxBenchPenetration, depth);
+            ++ctx.metrics.benchContacts;
+            hands.pushOut(side, i, depth, Vec3::UnitY());
+        }
+    }
+
     for (std::size_t index = 0; index < ctx.parts.size(); ++index) {
         const PartModel& part = ctx.models[index];
         PartState& state = ctx.parts[index];

@@ -38,11 +38,14 @@ void followHolders(StepContext& ctx, const PartModel& model, PartState& part, do
     const double gain = rigid ? 1.0 : ctx.settings.followGain;
     Vec3 dv = gain * (previous.position - current.position) / dt;
     Vec3 dw = gain * rotationBetween(current.rotation, previous.rotation) / dt;
-    if (!rigid) {
-        // a part pressed against something that does not give (a bolt into a tight hole) must
-        // not be driven ever harder: the correction is bounded, so the contact wins calmly
+    {
+        // a part pressed against something that does not give (a bolt into a tight hole, the
+        // bench, a fixture) must not be driven ever harder: the correction is bounded, so the
+        // contact wins calmly (a bound part's too: an error of centimetres closed in one
+        // substep is metres a second, faster than the contacts can stop, and the part goes
+        // through the bench)
         const double maxDv = ctx.settings.maxFollowCorrection;
-        const double maxDw = ctx.settings.maxFollowCorrection / 0.02;  // as at 2 cm from the centre
+        const double maxDw = maxDv / 0.02;  // as at 2 cm from the centre
         if (dv.norm() > maxDv) dv *= maxDv / dv.norm();
         if (dw.norm() > maxDw) dw *= maxDw / dw.norm();
     }

@@ -265,6 +265,12 @@ Vec3 PhysicsWorld::gravity() const {
     return impl_->settings.gravity;
 }
 
+std::optional<Eigen::AlignedBox3d> PhysicsWorld::benchBounds() const {
+    if (!impl_->settings.bench) return std::nullopt;
+    const Vec3& h = impl_->settings.benchHalfExtents;
+    return Eigen::AlignedBox3d(Vec3(-h.x(), -2.0 * h.y(), -h.z()), Vec3(h.x(), 0.0, h.z()));
+}
+
 double PhysicsWorld::mass(PartId id) const {
     return impl_->at(id).description.mass;
 }

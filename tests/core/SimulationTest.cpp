@@ -190,6 +190,70 @@ TEST(Contacts, AFlatHandPushesABoxWithoutGraspingIt) {
                 slow.maxBoxSpeed, slow.travel * 1e3, fast.maxBoxSpeed, fast.travel * 1e3);
 }
 
+// The skin rests on the bench: an open hand, its back down, tracked 2 cm into the bench top and
+// slid along it. Its particles stay on the top (the tracked skin below it), and come back to
+// the tracked skin when the hand rises again. Off the bench's edge nothing holds them up.
+TEST(Contacts, TheSkinRestsOnTheBenchTopInsteadOfPassingThroughIt) {
+    HandSettings settings;
+    Simulation sim(settings);
+    const double r = settings.particleRadius;
+    const HandDimensions dims = HandDimensions::defaultAdult();
+    Pose palm;  // fingers away from the user
+    {
+        Mat3 m;
+        m.col(1) = -Vec3::UnitY();  // the palm frame's +y is out of the back: the back down
+        m.col(2) = -Vec3::UnitZ();
+        m.col(0) = m.col(1).cross(m.col(2));
+        palm.rotation = Quat(m);
+    }
+    auto at = [&](double x, double y) {
+        Pose p = palm;
+        p.position = Vec3(x, y, 0.1);
+        return p;
+    };
+    const double surface = 0.5 * dims.palmThickness;  // the palm's skin at the bench top
+    HandScript script(Side::Right, dims);
+    script.key(0.0, at(0.0, surface + 0.05), 0.0);
+    script.key(0.5, at(0.0, surface - 0.02), 0.0);  // 2 cm into the bench
+    script.key(1.0, at(0.1, surface - 0.02), 0.0);  // slid 10 cm along it
+    script.key(1.5, at(0.1, surface + 0.05), 0.0);  // and up again
+    script.holdUntil(2.0);
+    double lowest = 1.0, lowestTracked = 1.0;
+    for (const HandFrame& f : scriptFrames({&script}, 90.0)) {
+        sim.push(f);
+        const HandState& h = sim.hands().hand(Side::Right);
+        if (f.timestamp > 0.55 && f.timestamp < 1.0) {
+            for (std::size_t i = 0; i < h.particles.position.size(); ++i) {
+                const auto v = static_cast<std::size_t>(h.model->particleVertices[i]);
+                lowest = std::min(lowest, h.particles.position[i].y());
+                lowestTracked = std::min(lowestTracked, h.particleSkin[v].y());
+            }
+        }
+    }
+    EXPECT_LT(lowestTracked, -0.012) << "the tracked skin went into the bench";
+    EXPECT_GT(lowest, r - 1e-9) << "a simulated particle went into the bench";
+    EXPECT_GT(sim.metrics().benchContacts, 1000);
+    EXPECT_GT(sim.metrics().maxBenchPenetration, 0.01);
+    // raised again, the skin is back on the tracked hand
+    const HandState& h = sim.hands().hand(Side::Right);
+    double apart = 0.0;
+    for (std::size_t i = 0; i < h.particles.position.size(); ++i) {
+        const auto v = static_cast<std::size_t>(h.model->particleVertices[i]);
+        apart = std::max(apart, (h.particles.position[i] - h.particleSkin[v]).norm());
+    }
+    EXPECT_LT(apart, 0.002);
+
+    // over the edge of the bench (it ends at x = 0.8) the same hand goes down freely
+    Simulation beyond(settings);
+    HandScript off(Side::Right, dims);
+    off.key(0.0, at(1.0, surface + 0.05), 0.0);
+    off.key(0.5, at(1.0, surface - 0.02), 0.0);
+    off.holdUntil(0.8);
+    for (const HandFrame& f : scriptFrames({&off}, 90.0))
+        beyond.push(f);
+    EXPECT_EQ(beyond.metrics().benchContacts, 0);
+}
+
 // A 1 cm dowel lying on the bench, pinched, lifted, then the thumb slides along it (its
 // metacarpal flexes 8 degrees): how far does the dowel turn relative to the palm?
 struct TurnResult {
@@ -439,6 +503,57 @@ TEST(ControllerBinding, TriggerWithinReachBindsTheNearestPartAndReleasesOnTrigge
     EXPECT_NEAR(sim.physics().pose(near).position.y(), 0.025, 0.003);
     EXPECT_EQ(sim.metrics().drops, 0);
     EXPECT_EQ(sim.metrics().grasps, 1);
+}
+
+// The world is solid for what a hand holds: a part bound rigidly to a wand (the hardest drive
+// there is: the follow closes its whole error each substep) is driven 6 cm into the bench and
+// then 6 cm into a fixture wall. It stays on the bench top and on its side of the wall, and
+// let go there it rests on the bench, not under it.
+TEST(ControllerBinding, ABoundPartDrivenIntoTheBenchAndAFixtureStopsAtThemAndRestsOnTheBench) {
+    HandSettings settings;
+    settings.method = InteractionMethod::Controller;
+    Simulation sim(settings);
+    const PartId cube = sim.addPart(cubeAt(Vec3(0.0, 0.025, 0.0)));
+    BodyDescription wall;
+    wall.name = "wall";
+    wall.shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3(0.01, 0.05, 0.1)}});
+    wall.mass = 0.0;
+    wall.pose.position = Vec3(0.1, 0.05, 0.0);  // its face at x = 0.09
+    sim.addPart(wall);
+    double t = 0.0;
+    const double dt = 1.0 / 90.0;
+    const Pose pose = pointing(Vec3(0.0, 0.07, 0.0), Vec3(0.0, 0.0, 0.0));
+    sim.push(noHands(t += dt), wand(pose, 0.0));
+    sim.push(noHands(t += dt), wand(pose, 1.0));
+    ASSERT_EQ(sim.status(cube).state, GraspState::Bound);
+    auto lowest = [&] { return sim.physics().bounds(cube).min().y(); };
+    double deepest = 0.0, furthest = -1.0;
+    Vec3 at = Vec3::Zero();  // where the wand is, from where it took the cube
+    auto drive = [&](const Vec3& to, int frames) {
+        const Vec3 from = at;
+        for (int i = 1; i <= frames; ++i) {
+            at = from + (to - from) * std::min(1.0, i / 30.0);
+            Pose moved = pose;
+            moved.position += at;
+            sim.push(noHands(t += dt), wand(moved, 1.0));
+            deepest = std::min(deepest, lowest());
+            furthest = std::max(furthest, sim.physics().bounds(cube).max().x());
+        }
+    };
+    drive(Vec3(0.0, -0.06, 0.0), 60);  // 6 cm down, into the bench
+    EXPECT_GT(deepest, -0.005) << "the held part went into the bench";
+    EXPECT_EQ(sim.status(cube).state, GraspState::Bound);
+    drive(Vec3(0.12, -0.06, 0.0), 60);  // and on into the wall (the cube's face would be at 0.145)
+    EXPECT_GT(deepest, -0.005) << "the held part went into the bench";
+    EXPECT_LT(furthest, 0.09 + 0.003) << "the held part went into the wall";
+    Pose end = pose;
+    end.position += Vec3(0.12, -0.06, 0.0);
+    for (int i = 0; i < 180; ++i)
+        sim.push(noHands(t += dt), wand(end, 0.0));
+    EXPECT_NE(sim.status(cube).state, GraspState::Bound);
+    EXPECT_NEAR(sim.physics().pose(cube).position.y(), 0.025, 0.003) << "it rests on the bench";
+    EXPECT_LT(sim.physics().bounds(cube).max().x(), 0.09 + 0.003);
+    EXPECT_EQ(sim.metrics().drops, 0);
 }
 
 TEST(ControllerBinding, TheRayGrabsAPartAtADistance) {

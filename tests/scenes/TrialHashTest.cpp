@@ -121,8 +121,8 @@ TEST_P(ReferenceTrial, MatchesItsPinnedHash) {
 using M = InteractionMethod;
 INSTANTIATE_TEST_SUITE_P(
     BuiltIn, ReferenceTrial,
-    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x6f6d304264539aa8ull},
-                      Case{"workbench", "place-all", M::Physics, 0x4ad047c7f99c6c1bull},
+    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x1c42a93750dd05e9ull},
+                      Case{"workbench", "place-all", M::Physics, 0x4a749047ffb50d5dull},
                       Case{"workbench", "place-all", M::Gesture, 0xbeebd9c8e93b3229ull},
                       Case{"workbench", "place-all", M::Controller, 0x629b595213a29bebull},
                       Case{"a320-engine", "igniter-plug", M::Ours, 0xa0d999632a4415b0ull},

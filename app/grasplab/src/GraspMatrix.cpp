@@ -127,6 +127,19 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
     return p;
 }
 
+// How far above the bench a part held this way is let go when it is set down: a part held from
+// below (a rim pinch, the thumb under the plate; fingers wrapped under a bar) lands on the
+// digits under it, which rest on the bench (the skin does not pass through it), and is let go
+// there; a part held from the sides or above comes down onto the bench itself.
+double heldAbove(const HandGrip& g, const Pose& partPose) {
+    const HandDimensions dims = HandDimensions::defaultAdult();
+    const bool rimPinch = g.kind == HandGrip::Kind::Pinch &&
+                          std::abs((partPose.rotation * g.axis).y()) > 0.7;  // thumb under
+    if (rimPinch) return 2.0 * dims.capsuleRadius(0, 2);
+    if (g.kind == HandGrip::Kind::Power) return 2.0 * dims.capsuleRadius(1, 2);
+    return 0.0;
+}
+
 Pose moved(Pose p, const Vec3& by) {
     p.position += by;
     return p;
@@ -255,7 +268,11 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
         plans.push_back(plan(g, rest, squeeze, method));
 
     const double t0 = timeOf(frame);
-    const Vec3 lift(0, kLift, 0), carry(0, 0, -kCarry), down(0, -sp.standHeight + 0.002, 0);
+    // set down on the bench: lowered by the stand's height, less the digits under it
+    double lower = sp.standHeight - 0.002;
+    for (const HandGrip& g : sp.grips)
+        lower = std::min(lower, std::max(0.0, sp.standHeight - heldAbove(g, rest)));
+    const Vec3 lift(0, kLift, 0), carry(0, 0, -kCarry), down(0, -lower, 0);
     const double carrySeconds = 1.5 * kCarry / cell.carrySpeed;  // eased: peak 1.5x the mean
     double tClosed = 0, tLifted = 0, tCarried = 0, tLowered = 0, tEnd = 0;
     std::vector<HandScript> scripts;

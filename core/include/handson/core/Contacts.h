@@ -6,6 +6,8 @@
 // for the part's mass, the whole hand by a strong real hand's force) and friction up to the
 // Coulomb bound; the particle goes back out of the part. Bone capsules push with a bounded force
 // too, never an infinite-mass shove. Contacts are summed per bone for the grasp test (eq. 3).
+// The skin rests on the bench top too (its particles are put back on it, as on a fixture); the
+// bone capsules, driven by the tracker, are not: they cannot be pushed.
 
 #include <handson/core/HandSimulator.h>
 #include <handson/core/PhysicsWorld.h>

@@ -93,10 +93,11 @@ struct HandSettings {
     double offsetAdaptRate = 1.0;  ///< 1/s; how fast the grasp offset follows finger rolling
     double maxOffsetTurnRate =
         1.0;  ///< rad/s; the fastest the grasp offset may turn (fingers turning a part)
-    double maxFollowCorrection =
-        0.5;                   ///< m/s; the most eq. 4 corrects a grasped part's velocity by
-    double bindSpeed = 1.0;    ///< m/s; gamma: above it a grasped part binds rigidly
-    double unbindSpeed = 0.7;  ///< m/s; below it a bound part is grasped again
+    /// m/s; the most eq. 4 corrects a held part's velocity by, grasped or bound (in free space
+    /// a bound part moves with its target and never needs it)
+    double maxFollowCorrection = 0.5;
+    double bindSpeed = 1.0;             ///< m/s; gamma: above it a grasped part binds rigidly
+    double unbindSpeed = 0.7;           ///< m/s; below it a bound part is grasped again
     double touchReleaseSeconds = 0.05;  ///< no contact this long: a touched part is free again
     /// N; the most one hand squeezes a part with (a strong power grip); the grip force of a
     /// hand is the sum over its touching particles of contactStiffness times how deep its

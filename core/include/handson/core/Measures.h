@@ -18,7 +18,10 @@ struct SimulationMetrics {
     double maxSlip = 0.0;  ///< m, drift of a held part relative to its hand
     double maxParticlePenetration = 0.0;  ///< m, deepest particle before it was pushed out
     double maxBonePenetration = 0.0;      ///< m, deepest a bone capsule went into a part
-    double maxExcessSpeed = 0.0;          ///< m/s, part speed over the hand's after a contact
+    /// m, deepest a particle went under the bench top (radius included) before it was put back
+    double maxBenchPenetration = 0.0;
+    long benchContacts = 0;       ///< particle contacts with the bench, summed over substeps
+    double maxExcessSpeed = 0.0;  ///< m/s, part speed over the hand's after a contact
 };
 
 /// Updates `part`'s measures after the substep at `time` (s) was stepped.

@@ -59,6 +59,8 @@ class PhysicsWorld {
     double mass(PartId id) const;
     /// m/s^2, the world's gravity.
     Vec3 gravity() const;
+    /// The bench's box (its top is y = 0), if the world has one.
+    std::optional<Eigen::AlignedBox3d> benchBounds() const;
     bool isStatic(PartId id) const;
     bool isAsleep(PartId id) const;
     /// World-space bounds, with the collision margin.
