@@ -24,7 +24,7 @@ constexpr const char* kRunUsage =
     "usage: handson-cli run --scene NAME|FILE --task ID --input FILE\n"
     "                       [--method ours|physics|gesture|controller] [--trainee-seed N] "
     "[--json]\n"
-    "                       [--trainee NAME [--db URL]]\n"
+    "                       [--events] [--trainee NAME [--db URL]]\n"
     "\n"
     "Runs one trial headless and reports: success, completion time, steps done and total, drops,\n"
     "flings, wrong-order attempts, largest penetration (mm), the simulation's time per frame\n"
@@ -38,6 +38,7 @@ constexpr const char* kRunUsage =
     "  --method     how the hand takes hold of parts (default ours)\n"
     "  --trainee-seed N  a synthetic trainee: the script slower or faster, wandering, with tremor\n"
     "  --json       print exactly one JSON object\n"
+    "  --events     list every grasp and release too (which part, when), not only the steps\n"
     "  --trainee    save the trial, with its input, to this trainee's records (created if new)\n"
     "  --db URL     the records (default $HANDSON_DB, else the user's SQLite file)\n"
     "\n"
@@ -105,6 +106,7 @@ int runCommand(const std::vector<std::string>& args) {
     std::string sceneName, taskId, input, methodText = "ours", trainee, dbUrl;
     std::optional<unsigned> seed;
     bool json = false;
+    bool allEvents = false;
     bool traineeGiven = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -114,6 +116,8 @@ int runCommand(const std::vector<std::string>& args) {
             return kExitOk;
         } else if (a == "--json") {
             json = true;
+        } else if (a == "--events") {
+            allEvents = true;
         } else if (a == "--scene" && value) {
             sceneName = args[++i];
         } else if (a == "--task" && value) {
@@ -253,11 +257,13 @@ int runCommand(const std::vector<std::string>& args) {
             std::printf("  frames           %ld\n", r.frames);
             if (!savedAs.empty()) std::printf("  saved            trial %s\n", savedAs.c_str());
             for (const TaskEvent& e : r.events) {
-                if (e.kind == TaskEvent::Kind::Grasp || e.kind == TaskEvent::Kind::Release)
-                    continue;
+                const bool hold =
+                    e.kind == TaskEvent::Kind::Grasp || e.kind == TaskEvent::Kind::Release;
+                if (hold && !allEvents) continue;
+                const std::string& what = hold ? e.part : e.step;
                 std::printf("  %7.2f s  %-11s %s%s%s\n", e.time,
-                            std::string(taskEventName(e.kind)).c_str(), e.step.c_str(),
-                            e.step.empty() ? "" : ": ", e.detail.c_str());
+                            std::string(taskEventName(e.kind)).c_str(), what.c_str(),
+                            what.empty() || e.detail.empty() ? "" : ": ", e.detail.c_str());
             }
         }
         return kExitOk;

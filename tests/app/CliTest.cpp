@@ -229,7 +229,7 @@ TEST(CliScenes, ListsTheBuiltInScenesAndTheirTasks) {
             EXPECT_FALSE(t["reference_script"].get<std::string>().empty()) << t["id"];
         }
     }
-    EXPECT_EQ(names, (std::set<std::string>{"a320-engine", "race-car", "workbench"}));
+    EXPECT_EQ(names, (std::set<std::string>{"a320-engine", "fasteners", "race-car", "workbench"}));
     const CliRun text = cli("scenes", dir);
     EXPECT_NE(text.out.find("task place-all"), std::string::npos) << text.out;
 }
@@ -249,6 +249,27 @@ TEST(CliValidate, GoodFilesPassAndTheFirstBadOneStopsWithItsLocation) {
     EXPECT_EQ(r.status, 1);
     EXPECT_EQ(r.err, bad.string() + ":5:59: parts[0].mass: expected 0.0001 to 10000 kg, got -2\n");
     EXPECT_EQ(cli("validate", dir).status, 2);
+}
+
+// --events lists the grasps and releases (with the part) among the steps; without it, steps
+// only. The fasteners' reference trial grasps and releases each of its six parts once.
+TEST(CliRun, EventsListsEveryGraspAndReleaseOfTheTrial) {
+    test::TempDir dir;
+    const CliRun plain = cli("run --scene fasteners --task sort --input reference", dir);
+    const CliRun all = cli("run --scene fasteners --task sort --input reference --events", dir);
+    ASSERT_EQ(all.status, 0) << all.err;
+    auto count = [](const std::string& text, const std::string& what) {
+        long n = 0;
+        for (std::size_t at = text.find(what); at != std::string::npos;
+             at = text.find(what, at + 1))
+            ++n;
+        return n;
+    };
+    EXPECT_EQ(count(plain.out, " grasp "), 0) << plain.out;
+    EXPECT_EQ(count(all.out, " grasp "), 6) << all.out;
+    EXPECT_EQ(count(all.out, " release "), 6) << all.out;
+    EXPECT_NE(all.out.find("grasp       washer-m8"), std::string::npos) << all.out;
+    EXPECT_EQ(count(all.out, "step_done"), 6) << all.out;
 }
 
 TEST(CliRun, AReferenceTrialPrintsExactlyTheKeysOfTheContract) {
@@ -606,8 +627,9 @@ TEST(CliGraspMatrix, OneFamilyAsJsonAndTheTableAndBadOptions) {
                        file.string(),
                    dir);
     ASSERT_EQ(r.status, 0) << r.err;
-    // the table on stdout: one row per family and the total
+    // the table on stdout: a row for the family run (none for those left out) and the total
     EXPECT_NE(r.out.find("| washer | 4 of 4 |"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("| box |"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("**all**"), std::string::npos);
     std::ifstream in(file);
     const nlohmann::json j = nlohmann::json::parse(in);

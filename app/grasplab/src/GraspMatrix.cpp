@@ -551,8 +551,10 @@ std::string matrixMarkdown(const std::vector<MatrixResult>& results) {
         }
         s += "\n";
     };
-    for (Family f : kFamilies)
-        row(std::string(familyName(f)), f);
+    for (Family f : kFamilies) {
+        // a family the run left out (--family) has no row, not an empty one
+        if (tally(results, methods.front(), f).cells > 0) row(std::string(familyName(f)), f);
+    }
     row("**all**", std::nullopt);
     return s;
 }
