@@ -160,13 +160,15 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                 }
             }
             // two hands holding it together let go when they part (their palms further apart
-            // than when both took it, by the aperture that opens a pinch)
+            // than the closest they came while holding it, by the aperture that opens a pinch:
+            // the grasp may begin as they still close in on it)
             if (st.heldBy[0] && st.heldBy[1]) {
                 const double apart = palmDistance(ctx);
-                if (!part.hold.palmsApartAtGrasp) part.hold.palmsApartAtGrasp = apart;
-                if (apart > *part.hold.palmsApartAtGrasp + settings.openAperture) st.heldBy = {};
+                double& closest = part.hold.palmsClosest.emplace(
+                    std::min(part.hold.palmsClosest.value_or(apart), apart));
+                if (apart > closest + settings.openAperture) st.heldBy = {};
             } else {
-                part.hold.palmsApartAtGrasp.reset();
+                part.hold.palmsClosest.reset();
             }
             double speed = 0.0;
             for (Side s : kSides) {

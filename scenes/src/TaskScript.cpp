@@ -24,12 +24,38 @@ double scriptSeconds(const Reader& r, const JsonValue& v, const std::string& fie
     return r.atMost(v, field, r.positive(v, field, "s"), kMaxActionSeconds, "s");
 }
 
-ScriptAction action(const Reader& r, const JsonValue& v, const std::string& field) {
-    r.object(v, field);
+// A unit direction (version 2): three numbers, not all zero.
+Vec3 direction(const Reader& r, const JsonValue& v, const std::string& field) {
+    const Vec3 d = r.vec3(v, field, "a direction (x, y, z)", scene_limits::kMaxPosition);
+    if (d.norm() < 1e-6) r.fail(v, field, "expected a direction, got a zero vector");
+    return d.normalized();
+}
+
+ScriptAction action(const Reader& r, const JsonValue& given, const std::string& field,
+                    int version) {
+    const bool v2 = version >= 2;
+    r.object(given, field);
+    // "hand" (version 2) belongs to every action: read it here, check the rest per action
+    JsonValue v = given;
+    std::optional<ScriptHand> hand;
+    if (v2) {
+        if (const JsonValue* h = given.find("hand")) {
+            const std::string which = r.string(*h, field + ".hand");
+            if (which != "left" && which != "right" && which != "both")
+                r.fail(*h, field + ".hand", "expected \"left\", \"right\" or \"both\"");
+            hand = which == "left"    ? ScriptHand::Left
+                   : which == "right" ? ScriptHand::Right
+                                      : ScriptHand::Both;
+        }
+        v.object.erase(std::remove_if(v.object.begin(), v.object.end(),
+                                      [](const auto& kv) { return kv.first == "hand"; }),
+                       v.object.end());
+    }
     const std::string kind = r.string(r.require(v, "do", field), field + ".do");
     ScriptAction a;
     a.line = v.line;
     a.column = v.column;
+    a.hand = hand;
     auto seconds = [&]() {
         if (const JsonValue* s = v.find("seconds"))
             a.seconds = scriptSeconds(r, *s, field + ".seconds");
@@ -50,7 +76,11 @@ ScriptAction action(const Reader& r, const JsonValue& v, const std::string& fiel
         if (const JsonValue* g = v.find("grip")) {
             const std::string gf = field + ".grip";
             r.object(*g, gf);
-            r.onlyKeys(*g, gf, {"at", "width_mm", "across"});
+            if (v2) {
+                r.onlyKeys(*g, gf, {"at", "width_mm", "across", "palm_facing"});
+            } else {
+                r.onlyKeys(*g, gf, {"at", "width_mm", "across"});
+            }
             a.gripAt = r.vec3(r.require(*g, "at", gf), gf + ".at", "m, in the part's frame",
                               scene_limits::kMaxDimension);
             const JsonValue& width = r.require(*g, "width_mm", gf);
@@ -58,10 +88,33 @@ ScriptAction action(const Reader& r, const JsonValue& v, const std::string& fiel
                                    r.positive(width, gf + ".width_mm", "mm"), 1000.0, "mm") *
                           1e-3;
             if (const JsonValue* x = g->find("across")) {
-                const std::string axis = r.string(*x, gf + ".across");
-                if (axis != "x" && axis != "z")
-                    r.fail(*x, gf + ".across", "expected \"x\" or \"z\"");
-                a.across = axis[0];
+                if (v2 && x->isArray()) {
+                    a.acrossAxis = direction(r, *x, gf + ".across");
+                } else if (x->isArray()) {
+                    r.fail(*x, gf + ".across",
+                           "expected \"x\" or \"z\" (a direction needs version 2)");
+                } else {
+                    const std::string axis = r.string(*x, gf + ".across");
+                    if (axis != "x" && axis != "z")
+                        r.fail(*x, gf + ".across",
+                               v2 ? "expected \"x\", \"z\" or a direction [x, y, z]"
+                                  : "expected \"x\" or \"z\" (a direction needs version 2)");
+                    a.across = axis[0];
+                }
+            }
+            if (const JsonValue* f = g->find("palm_facing")) {
+                a.palmFacing = direction(r, *f, gf + ".palm_facing");
+                const Vec3 across = a.acrossAxis ? *a.acrossAxis
+                                    : a.across
+                                        ? Vec3(*a.across == 'x' ? Vec3::UnitX() : Vec3::UnitZ())
+                                        : Vec3(Vec3::UnitY());
+                if (std::abs(across.dot(*a.palmFacing)) > 0.9)
+                    r.fail(*f, gf + ".palm_facing",
+                           "the palm must face across the pinch, not along it");
+            }
+            if (a.acrossAxis && !a.palmFacing && std::abs(a.acrossAxis->y()) > 0.9) {
+                r.fail(*g->find("across"), gf + ".across",
+                       "a vertical pinch needs \"palm_facing\" (the palm cannot face down)");
             }
         }
     } else if (kind == "grasp") {
@@ -74,7 +127,12 @@ ScriptAction action(const Reader& r, const JsonValue& v, const std::string& fiel
         a.target = r.id(r.require(v, "target", field), field + ".target");
         seconds();
     } else if (kind == "turn") {
-        r.onlyKeys(v, field, {"do", "degrees", "seconds"});
+        if (v2) {
+            r.onlyKeys(v, field, {"do", "degrees", "seconds", "axis"});
+            if (const JsonValue* x = v.find("axis")) a.turnAxis = direction(r, *x, field + ".axis");
+        } else {
+            r.onlyKeys(v, field, {"do", "degrees", "seconds"});
+        }
         a.kind = ScriptAction::Kind::Turn;
         a.degrees = r.between(r.require(v, "degrees", field), field + ".degrees", -3600.0, 3600.0,
                               "degrees");
@@ -150,17 +208,32 @@ TaskScriptFile parseTaskScript(const std::string& text, const std::string& file)
     const JsonValue root = parseJson(text, file);
     const Reader r(file);
     r.object(root, "");
-    r.onlyKeys(root, "",
-               {"format", "version", "scene", "task", "hand", "rate_hz", "start", "actions"});
     const JsonValue& format = r.require(root, "format", "");
     if (r.string(format, "format") != "handson-script")
         r.fail(format, "format", "expected \"handson-script\"");
     const JsonValue& version = r.require(root, "version", "");
-    if (r.number(version, "version", "the format version (1)") != 1.0) {
-        r.fail(version, "version", "unsupported script version; this HandsOn reads version 1");
+    const double number = r.number(version, "version", "the format version (1 or 2)");
+    if (number != 1.0 && number != 2.0) {
+        r.fail(version, "version",
+               "unsupported script version; this HandsOn reads versions 1 and 2");
     }
     TaskScriptFile s;
     s.file = file;
+    s.version = static_cast<int>(number);
+    if (s.version >= 2) {
+        r.onlyKeys(
+            root, "",
+            {"format", "version", "scene", "task", "hand", "rate_hz", "start", "aim", "actions"});
+        if (const JsonValue* aim = root.find("aim")) {
+            const std::string how = r.string(*aim, "aim");
+            if (how != "declared" && how != "settled")
+                r.fail(*aim, "aim", "expected \"declared\" or \"settled\"");
+            s.aimSettled = how == "settled";
+        }
+    } else {
+        r.onlyKeys(root, "",
+                   {"format", "version", "scene", "task", "hand", "rate_hz", "start", "actions"});
+    }
     const JsonValue& sceneValue = r.require(root, "scene", "");
     s.scene = r.id(sceneValue, "scene");
     s.sceneAt = {sceneValue.line, sceneValue.column};
@@ -170,8 +243,15 @@ TaskScriptFile parseTaskScript(const std::string& text, const std::string& file)
     }
     if (const JsonValue* h = root.find("hand")) {
         const std::string side = r.string(*h, "hand");
-        if (side != "right" && side != "left") r.fail(*h, "hand", "expected \"right\" or \"left\"");
-        s.side = side == "left" ? Side::Left : Side::Right;
+        if (s.version >= 2 && side == "both") {
+            s.twoHands = true;
+        } else if (side != "right" && side != "left") {
+            r.fail(*h, "hand",
+                   s.version >= 2 ? "expected \"right\", \"left\" or \"both\""
+                                  : "expected \"right\" or \"left\" (two hands need version 2)");
+        } else {
+            s.side = side == "left" ? Side::Left : Side::Right;
+        }
     }
     if (const JsonValue* rate = root.find("rate_hz")) {
         s.rate = r.between(*rate, "rate_hz", kMinScriptRate, kMaxScriptRate, "Hz");
@@ -182,8 +262,16 @@ TaskScriptFile parseTaskScript(const std::string& text, const std::string& file)
     if (!actions.isArray() || actions.array.empty())
         r.fail(actions, "actions", "expected a non-empty list");
     for (std::size_t i = 0; i < actions.array.size(); ++i) {
-        s.actions.push_back(action(r, actions.array[i], "actions[" + std::to_string(i) + "]"));
+        s.actions.push_back(
+            action(r, actions.array[i], "actions[" + std::to_string(i) + "]", s.version));
         s.actions.back().index = static_cast<int>(i);
+        const ScriptAction& a = s.actions.back();
+        if (a.hand && !s.twoHands &&
+            *a.hand != (s.side == Side::Left ? ScriptHand::Left : ScriptHand::Right)) {
+            r.fail(*actions.array[i].find("hand"), "actions[" + std::to_string(i) + "].hand",
+                   "the script moves its " + std::string(s.side == Side::Left ? "left" : "right") +
+                       " hand only; \"hand\": \"both\" at the top moves two");
+        }
     }
     return s;
 }
@@ -204,51 +292,89 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                              scene.name + "\"");
     }
     CompiledScript out;
-    out.side = script.side;
+    out.side = script.twoHands ? Side::Left : script.side;
     out.rate = script.rate;
     const HandDimensions dims = HandDimensions::defaultAdult();
-    const double mirror = script.side == Side::Left ? -1.0 : 1.0;
     auto fail = [&](const ScriptAction& a, const std::string& what) {
         throw SceneError(script.file, a.line, a.column, "actions[" + std::to_string(a.index) + "]",
                          what);
     };
     // what the script believes: where each part is
     std::map<std::string, Pose> parts;
-    for (const SceneObject& p : scene.parts)
-        parts[p.id] = p.pose;
+    if (script.aimSettled) {
+        parts = settledPoses(scene);
+    } else {
+        for (const SceneObject& p : scene.parts)
+            parts[p.id] = p.pose;
+    }
 
-    double t = 0.0;
-    MotionKey now;
-    now.palm = palmDown(Vec3(mirror * script.start.x(), script.start.y(), script.start.z()));
-    auto key = [&](double dt, const Pose& palm, double grip, double pinch, bool travel = false) {
-        t += dt;
+    // each hand's track: its keys, and what it has reached and holds
+    struct Track {
+        Side side = Side::Right;
+        std::vector<MotionKey>* keys = nullptr;
+        double t = 0.0;
+        MotionKey now;
+        std::string reached, held;
+        PinchGrip closed, open;
+        Pose graspPalm;
+        Pose partInPalm;  // the held part's frame seen from the palm
+    };
+    std::vector<Track> tracks;
+    auto addTrack = [&](Side side, std::vector<MotionKey>& keys) {
+        Track h;
+        h.side = side;
+        h.keys = &keys;
+        const double mirror = side == Side::Left ? -1.0 : 1.0;
+        // both hands: each starts on its own side, 15 cm from the middle
+        const double apart = script.twoHands ? 0.15 : 0.0;
+        h.now.palm =
+            palmDown(Vec3(mirror * (script.start.x() + apart), script.start.y(), script.start.z()));
+        tracks.push_back(h);
+    };
+    if (script.twoHands) {
+        out.secondHand.emplace();
+        out.secondHand->side = Side::Right;
+        addTrack(Side::Left, out.keys);
+        addTrack(Side::Right, out.secondHand->keys);
+    } else {
+        addTrack(script.side, out.keys);
+    }
+    auto key = [](Track& h, double dt, const Pose& palm, double grip, double pinch,
+                  bool travel = false) {
+        h.t += dt;
         MotionKey k;
-        k.time = t;
+        k.time = h.t;
         k.palm = palm;
         k.grip = grip;
         k.pinch = pinch;
-        k.holding = now.holding;
+        k.holding = h.now.holding;
         k.travel = travel;
-        out.keys.push_back(k);
-        now = k;
+        h.keys->push_back(k);
+        h.now = k;
     };
-    key(0.0, now.palm, 0.0, 0.0);
+    for (Track& h : tracks)
+        key(h, 0.0, h.now.palm, 0.0, 0.0);
+    // the hands meet: the earlier one holds still until the later one is there
+    auto sync = [&]() {
+        double latest = 0.0;
+        for (const Track& h : tracks)
+            latest = std::max(latest, h.t);
+        for (Track& h : tracks) {
+            if (h.t < latest) key(h, latest - h.t, h.now.palm, h.now.grip, h.now.pinch);
+        }
+    };
 
-    std::string reached, held;
-    PinchGrip closed, open;
-    Pose graspPalm;
-    Pose partInPalm;  // the held part's frame seen from the palm
-    for (const ScriptAction& a : script.actions) {
+    auto single = [&](Track& h, const ScriptAction& a) {
         switch (a.kind) {
             case ScriptAction::Kind::Wait:
-                key(*a.seconds, now.palm, now.grip, now.pinch);
+                key(h, *a.seconds, h.now.palm, h.now.grip, h.now.pinch);
                 break;
             case ScriptAction::Kind::Pose:
-                key(*a.seconds, a.palm, a.grip, a.pinch, true);
+                key(h, *a.seconds, a.palm, a.grip, a.pinch, true);
                 break;
             case ScriptAction::Kind::Reach: {
-                if (!held.empty())
-                    fail(a, "reach: the hand still holds " + held + "; release it first");
+                if (!h.held.empty())
+                    fail(a, "reach: the hand still holds " + h.held + "; release it first");
                 const SceneObject* part = scene.part(a.part);
                 if (!part) fail(a, "reach: no part \"" + a.part + "\" in scene " + scene.name);
                 const auto model = partAsset(part->geometry);
@@ -256,16 +382,21 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 const Vec3 size = b.sizes();
                 // pinch across the narrower horizontal extent, unless the script says where
                 bool acrossX = a.across ? *a.across == 'x' : size.x() <= size.z();
-                const double width = a.gripWidth ? *a.gripWidth : (acrossX ? size.x() : size.z());
-                closed = pinchGripFor(dims, script.side, width, 0.002);
-                open = pinchGripFor(dims, script.side, width + 0.03, 0.0);
-                if (!closed.fits) {
+                const Vec3 axis =
+                    a.acrossAxis ? *a.acrossAxis : Vec3(acrossX ? Vec3::UnitX() : Vec3::UnitZ());
+                const Vec3 facing = a.palmFacing ? *a.palmFacing : Vec3(-Vec3::UnitY());
+                // the part's extent along the pinch (its bounds seen along that direction)
+                const double extent = size.cwiseProduct(axis.cwiseAbs()).sum();
+                const double width = a.gripWidth ? *a.gripWidth : extent;
+                h.closed = pinchGripFor(dims, h.side, width, 0.002);
+                h.open = pinchGripFor(dims, h.side, width + 0.03, 0.0);
+                if (!h.closed.fits) {
                     std::ostringstream s;
                     s << "reach: " << a.part << " is " << std::lround(width * 1000)
                       << " mm across, wider than the hand's pinch";
                     fail(a, s.str());
                 }
-                if (!open.fits) open.pinch = 0.0;  // as wide as the hand opens
+                if (!h.open.fits) h.open.pinch = 0.0;  // as wide as the hand opens
                 Vec3 centre = b.center();
                 const double depth = a.depth ? *a.depth : std::min(0.02, 0.5 * size.y());
                 centre.y() = std::max(b.max().y() - depth, b.min().y() + 0.003);
@@ -273,88 +404,293 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 if (method == InteractionMethod::Gesture) {
                     // the gesture grab: the pinch closes just over the part, within the grab's
                     // reach, never squeezing it (a squeezing pinch pushes it away before it binds)
-                    closed = fullPinch(dims, script.side);
-                    open.pinch = 0.0;
+                    h.closed = fullPinch(dims, h.side);
+                    h.open.pinch = 0.0;
                     centre = Vec3(b.center().x(), b.max().y() + 0.015, b.center().z());
                 }
-                graspPalm = palmForGrip(closed, centre, acrossX ? Vec3::UnitX() : Vec3::UnitZ());
-                Pose above = graspPalm;
+                h.graspPalm = palmForGrip(h.closed, centre, axis, facing);
+                Pose above = h.graspPalm;
                 above.position.y() += kHover;
-                key(travelTime(now.palm.position, above.position, a.seconds), above, 0.0,
-                    open.pinch, true);
-                key(1.0, graspPalm, 0.0, open.pinch);
-                reached = a.part;
+                key(h, travelTime(h.now.palm.position, above.position, a.seconds), above, 0.0,
+                    h.open.pinch, true);
+                key(h, 1.0, h.graspPalm, 0.0, h.open.pinch);
+                h.reached = a.part;
                 break;
             }
             case ScriptAction::Kind::Grasp: {
-                if (reached.empty()) fail(a, "grasp: reach a part first");
-                key(a.seconds.value_or(0.4), graspPalm, 0.0, closed.pinch);
-                now.holding = true;
-                out.keys.back().holding = true;
-                key(0.2, graspPalm, 0.0, closed.pinch);
-                partInPalm = compose(inverse(graspPalm), parts[reached]);
-                held = reached;
-                Pose lifted = graspPalm;
+                if (h.reached.empty()) fail(a, "grasp: reach a part first");
+                key(h, a.seconds.value_or(0.4), h.graspPalm, 0.0, h.closed.pinch);
+                h.now.holding = true;
+                h.keys->back().holding = true;
+                key(h, 0.2, h.graspPalm, 0.0, h.closed.pinch);
+                h.partInPalm = compose(inverse(h.graspPalm), parts[h.reached]);
+                h.held = h.reached;
+                Pose lifted = h.graspPalm;
                 lifted.position.y() += kHover;
-                key(0.8, lifted, 0.0, closed.pinch);
+                key(h, 0.8, lifted, 0.0, h.closed.pinch);
                 break;
             }
             case ScriptAction::Kind::Carry: {
-                if (held.empty()) fail(a, "carry: grasp a part first");
+                if (h.held.empty()) fail(a, "carry: grasp a part first");
                 const Target* target = scene.target(a.target);
                 if (!target)
                     fail(a, "carry: no target \"" + a.target + "\" in scene " + scene.name);
-                Pose place = compose(target->pose, inverse(partInPalm));
+                Pose place = compose(target->pose, inverse(h.partInPalm));
                 place.position.y() += 0.002;
                 const Vec3 approach =
                     target->insertionAxis ? Vec3(-*target->insertionAxis) : Vec3(Vec3::UnitY());
                 // into a snapping hole: let go just over it (what a trainee does with a bolt
-                // over its hole) and let the snap seat it; pushing a part held a few
+                // over its hole) and let the snap seat it; pushing a part h.held a few
                 // millimetres off the axis into a tight hole only jams it
                 if (target->snap && target->insertionAxis && target->positionTolerance >= 0.025) {
                     place.position += 0.5 * target->positionTolerance * approach;
                 }
                 Pose above = place;
                 above.position += kHover * approach;
-                key(travelTime(now.palm.position, above.position, a.seconds), above, 0.0,
-                    closed.pinch, true);
-                key(0.3, above, 0.0, closed.pinch);
-                key(0.8, place, 0.0, closed.pinch);
-                parts[held] = target->pose;
-                graspPalm = place;
+                key(h, travelTime(h.now.palm.position, above.position, a.seconds), above, 0.0,
+                    h.closed.pinch, true);
+                key(h, 0.3, above, 0.0, h.closed.pinch);
+                key(h, 0.8, place, 0.0, h.closed.pinch);
+                parts[h.held] = target->pose;
+                h.graspPalm = place;
                 break;
             }
             case ScriptAction::Kind::Turn: {
-                if (held.empty()) fail(a, "turn: grasp a part first");
-                const Quat turn(Eigen::AngleAxisd(degToRad(a.degrees), Vec3::UnitY()));
-                const Pose part = compose(now.palm, partInPalm);
+                if (h.held.empty()) fail(a, "turn: grasp a part first");
+                const Quat turn(Eigen::AngleAxisd(degToRad(a.degrees), a.turnAxis));
+                const Pose part = compose(h.now.palm, h.partInPalm);
                 Pose palm;
-                palm.rotation = (turn * now.palm.rotation).normalized();
-                palm.position = part.position + turn * (now.palm.position - part.position);
-                key(a.seconds.value_or(std::max(0.5, std::abs(a.degrees) / 90.0)), palm, 0.0,
-                    closed.pinch);
-                Pose p = compose(palm, partInPalm);
-                parts[held] = p;
-                graspPalm = palm;
+                palm.rotation = (turn * h.now.palm.rotation).normalized();
+                palm.position = part.position + turn * (h.now.palm.position - part.position);
+                key(h, a.seconds.value_or(std::max(0.5, std::abs(a.degrees) / 90.0)), palm, 0.0,
+                    h.closed.pinch);
+                Pose p = compose(palm, h.partInPalm);
+                parts[h.held] = p;
+                h.graspPalm = palm;
                 break;
             }
             case ScriptAction::Kind::Release: {
-                if (held.empty()) fail(a, "release: the hand holds nothing");
-                key(a.seconds.value_or(0.4), now.palm, 0.0,
-                    (method == InteractionMethod::Gesture ? 0.0 : open.pinch));
-                now.holding = false;
-                out.keys.back().holding = false;
-                Pose up = now.palm;
+                if (h.held.empty()) fail(a, "release: the hand holds nothing");
+                key(h, a.seconds.value_or(0.4), h.now.palm, 0.0,
+                    (method == InteractionMethod::Gesture ? 0.0 : h.open.pinch));
+                h.now.holding = false;
+                h.keys->back().holding = false;
+                Pose up = h.now.palm;
                 up.position.y() += 0.12;
-                key(0.6, up, 0.0, (method == InteractionMethod::Gesture ? 0.0 : open.pinch));
-                key(0.3, up, 0.0, 0.0);
-                held.clear();
-                reached.clear();
+                key(h, 0.6, up, 0.0, (method == InteractionMethod::Gesture ? 0.0 : h.open.pinch));
+                key(h, 0.3, up, 0.0, 0.0);
+                h.held.clear();
+                h.reached.clear();
                 break;
             }
         }
+    };
+
+    // Both hands on one part: the palms pressed on its two sides across x (the left hand on
+    // its -x side), fingers away from the user, at its middle height; they squeeze it, lift,
+    // carry and turn it, and let go of it together.
+    struct Pair {
+        std::string reached, held;
+        std::array<Vec3, 2> normal{};  // out of the part, at each palm
+        std::array<Pose, 2> partInPalm;
+    } pair;
+    constexpr double kPairSqueeze = 0.006;  // m per side: a firm two-hand hold
+    auto twoHanded = [&](const ScriptAction& a) {
+        sync();
+        const bool gesture = method == InteractionMethod::Gesture;
+        auto both = [&](double dt, auto palmOf, double grip, bool travel = false) {
+            for (std::size_t i = 0; i < tracks.size(); ++i)
+                key(tracks[i], dt, palmOf(i, tracks[i].now.palm), grip, 0.0, travel);
+        };
+        auto slowest = [&](auto palmOf, const std::optional<double>& given) {
+            double most = 0.0;
+            for (std::size_t i = 0; i < tracks.size(); ++i)
+                most = std::max(most, travelTime(tracks[i].now.palm.position,
+                                                 palmOf(i, tracks[i].now.palm).position, given));
+            return most;
+        };
+        switch (a.kind) {
+            case ScriptAction::Kind::Wait:
+                both(
+                    *a.seconds, [](std::size_t, const Pose& p) { return p; }, tracks[0].now.grip);
+                break;
+            case ScriptAction::Kind::Pose:
+                fail(a, "pose: say which hand it is for (\"hand\": \"left\" or \"right\")");
+                break;
+            case ScriptAction::Kind::Reach: {
+                for (const Track& h : tracks) {
+                    if (!h.held.empty())
+                        fail(a, "reach: a hand still holds " + h.held + "; release it first");
+                }
+                if (!pair.held.empty())
+                    fail(a, "reach: the hands still hold " + pair.held + "; release it first");
+                const SceneObject* part = scene.part(a.part);
+                if (!part) fail(a, "reach: no part \"" + a.part + "\" in scene " + scene.name);
+                const auto model = partAsset(part->geometry);
+                const Eigen::AlignedBox3d b = worldBounds(*model->collision, parts[a.part]);
+                double y = b.center().y();
+                if (a.depth) y = std::max(b.max().y() - *a.depth, b.min().y());
+                std::array<Pose, 2> touching;
+                for (std::size_t i = 0; i < 2; ++i) {
+                    const Vec3 n = i == 0 ? Vec3(-Vec3::UnitX()) : Vec3(Vec3::UnitX());
+                    Mat3 m;
+                    m.col(1) = n;  // the back of the hand out, the palm on the part
+                    m.col(2) = -Vec3::UnitZ();
+                    m.col(0) = m.col(1).cross(m.col(2));
+                    touching[i].rotation = Quat(m).normalized();
+                    const double x = i == 0 ? b.min().x() : b.max().x();
+                    touching[i].position =
+                        Vec3(x, y, b.center().z()) + n * (0.5 * dims.palmThickness);
+                    pair.normal[i] = n;
+                }
+                auto outside = [&](std::size_t i, const Pose&) {
+                    Pose p = touching[i];
+                    p.position += 0.05 * pair.normal[i];
+                    return p;
+                };
+                auto over = [&](std::size_t i, const Pose& now) {
+                    Pose p = outside(i, now);
+                    p.position.y() += kHover;
+                    return p;
+                };
+                both(slowest(over, a.seconds), over, 0.1, true);
+                both(0.6, outside, 0.1);
+                both(
+                    0.6, [&](std::size_t i, const Pose&) { return touching[i]; }, 0.1);
+                pair.reached = a.part;
+                break;
+            }
+            case ScriptAction::Kind::Grasp: {
+                if (pair.reached.empty()) fail(a, "grasp: reach a part with both hands first");
+                auto squeezed = [&](std::size_t i, const Pose& now) {
+                    Pose p = now;
+                    p.position -= kPairSqueeze * pair.normal[i];
+                    return p;
+                };
+                both(a.seconds.value_or(0.4), squeezed, gesture ? 1.0 : 0.1);
+                for (Track& h : tracks) {
+                    h.now.holding = true;
+                    h.keys->back().holding = true;
+                }
+                both(
+                    0.2, [](std::size_t, const Pose& p) { return p; }, gesture ? 1.0 : 0.1);
+                for (std::size_t i = 0; i < 2; ++i)
+                    pair.partInPalm[i] = compose(inverse(tracks[i].now.palm), parts[pair.reached]);
+                pair.held = pair.reached;
+                both(
+                    0.8,
+                    [](std::size_t, const Pose& p) {
+                        Pose up = p;
+                        up.position.y() += kHover;
+                        return up;
+                    },
+                    gesture ? 1.0 : 0.1);
+                break;
+            }
+            case ScriptAction::Kind::Carry: {
+                if (pair.held.empty()) fail(a, "carry: grasp a part with both hands first");
+                const Target* target = scene.target(a.target);
+                if (!target)
+                    fail(a, "carry: no target \"" + a.target + "\" in scene " + scene.name);
+                const Vec3 approach =
+                    target->insertionAxis ? Vec3(-*target->insertionAxis) : Vec3(Vec3::UnitY());
+                auto place = [&](std::size_t i, const Pose&) {
+                    Pose p = compose(target->pose, inverse(pair.partInPalm[i]));
+                    p.position.y() += 0.002;
+                    return p;
+                };
+                auto above = [&](std::size_t i, const Pose& now) {
+                    Pose p = place(i, now);
+                    p.position += kHover * approach;
+                    return p;
+                };
+                const double grip = gesture ? 1.0 : 0.1;
+                both(slowest(above, a.seconds), above, grip, true);
+                both(0.3, above, grip);
+                both(0.8, place, grip);
+                parts[pair.held] = target->pose;
+                break;
+            }
+            case ScriptAction::Kind::Turn: {
+                if (pair.held.empty()) fail(a, "turn: grasp a part with both hands first");
+                const Quat turn(Eigen::AngleAxisd(degToRad(a.degrees), a.turnAxis));
+                const Vec3 centre = compose(tracks[0].now.palm, pair.partInPalm[0]).position;
+                auto turned = [&](std::size_t, const Pose& now) {
+                    Pose p;
+                    p.rotation = (turn * now.rotation).normalized();
+                    p.position = centre + turn * (now.position - centre);
+                    return p;
+                };
+                both(a.seconds.value_or(std::max(0.5, std::abs(a.degrees) / 90.0)), turned,
+                     gesture ? 1.0 : 0.1);
+                parts[pair.held] = compose(tracks[0].now.palm, pair.partInPalm[0]);
+                for (std::size_t i = 0; i < 2; ++i)
+                    pair.normal[i] = turn * pair.normal[i];
+                break;
+            }
+            case ScriptAction::Kind::Release: {
+                if (pair.held.empty()) fail(a, "release: the hands hold nothing together");
+                // the fingers straighten (a gesture binding lets go), then the palms part (the
+                // assisted grasp lets go), clear of the part before they rise
+                auto apart = [&](std::size_t i, const Pose& now) {
+                    Pose p = now;
+                    p.position += 0.1 * pair.normal[i];
+                    return p;
+                };
+                both(
+                    0.3, [](std::size_t, const Pose& p) { return p; }, 0.0);
+                both(a.seconds.value_or(0.5), apart, 0.0);
+                for (Track& h : tracks) {
+                    h.now.holding = false;
+                    h.keys->back().holding = false;
+                }
+                both(
+                    0.6,
+                    [](std::size_t, const Pose& p) {
+                        Pose up = p;
+                        up.position.y() += 0.12;
+                        return up;
+                    },
+                    0.0);
+                pair = Pair{};
+                break;
+            }
+        }
+        sync();
+    };
+
+    for (const ScriptAction& a : script.actions) {
+        const bool both = script.twoHands && (!a.hand || *a.hand == ScriptHand::Both);
+        if (!both) {
+            const Side side =
+                a.hand ? (*a.hand == ScriptHand::Left ? Side::Left : Side::Right) : script.side;
+            Track* h = nullptr;
+            for (Track& candidate : tracks)
+                h = candidate.side == side ? &candidate : h;
+            if (!h) fail(a, "the script moves one hand only; \"hand\": \"both\" moves two");
+            single(*h, a);
+            continue;
+        }
+        twoHanded(a);
     }
-    key(0.5, now.palm, now.grip, now.pinch);
+    sync();
+    for (Track& h : tracks)
+        key(h, 0.5, h.now.palm, h.now.grip, h.now.pinch);
+    return out;
+}
+
+std::map<std::string, Pose> settledPoses(const SceneDescription& scene, double seconds) {
+    SceneInstance instance(scene);
+    Simulation& sim = instance.simulation();
+    // the frames a trial's first second would be, with no hand in them
+    for (long i = 0; static_cast<double>(i) / 90.0 < seconds; ++i) {
+        HandFrame f;
+        f.timestamp = static_cast<double>(i) / 90.0;
+        sim.push(f);
+    }
+    std::map<std::string, Pose> out;
+    for (const auto& [id, simId] : instance.movableParts())
+        out[id] = sim.physics().pose(simId);
     return out;
 }
 
@@ -430,6 +766,15 @@ CompiledScript syntheticTrainee(const CompiledScript& reference, unsigned seed) 
     std::normal_distribution<double> normal(0.0, 1.0);
     // a personal pace: log-normal around 1, mostly within 0.75 .. 1.35
     const double pace = std::clamp(std::exp(0.15 * normal(rng)), 0.7, 1.5);
+    if (out.secondHand) {
+        // two hands move together: one pace for both, the same instants, no wandering of one
+        // hand alone (a part held between them would be pulled apart)
+        for (MotionKey& k : out.keys)
+            k.time *= pace;
+        for (MotionKey& k : out.secondHand->keys)
+            k.time *= pace;
+        return out;
+    }
     std::vector<MotionKey> keys;
     double t = 0.0;
     for (std::size_t i = 0; i < reference.keys.size(); ++i) {
@@ -462,22 +807,27 @@ CompiledScript syntheticTrainee(const CompiledScript& reference, unsigned seed) 
 
 namespace {
 
-// The wand held in the hand of `frame`: its tip a fixed point under the palm (where a pinch of
-// a few centimetres would be), pointing where the fingers point, its trigger pulled while the
-// script holds a part. `key` is the script's key at or before the frame (advanced here).
-ControllerFrame wandAt(const CompiledScript& script, std::size_t& key, const Vec3& wandTip,
-                       const HandFrame& frame) {
-    while (key + 1 < script.keys.size() && script.keys[key + 1].time <= frame.timestamp)
+// The wand held in the hand of `frame` on side `side`: its tip a fixed point under the palm
+// (where a pinch of a few centimetres would be), pointing where the fingers point, its trigger
+// pulled while the script holds a part. `key` is that hand's key at or before the frame
+// (advanced here).
+void wandAt(const std::vector<MotionKey>& keys, Side side, std::size_t& key, const Vec3& wandTip,
+            const HandFrame& frame, ControllerFrame& c) {
+    while (key + 1 < keys.size() && keys[key + 1].time <= frame.timestamp)
         ++key;
-    ControllerFrame c;
-    if (const auto& hand = frame.hand(script.side)) {
+    if (const auto& hand = frame.hand(side)) {
         ControllerState s;
         s.pose.position = hand->palm.position + hand->palm.rotation * wandTip;
         s.pose.rotation = hand->palm.rotation * Quat(Eigen::AngleAxisd(kPi, Vec3::UnitY()));
-        s.trigger = script.keys[key].holding ? 1.0 : 0.0;
-        c.controllers[static_cast<std::size_t>(sideIndex(script.side))] = s;
+        s.trigger = keys[key].holding ? 1.0 : 0.0;
+        c.controllers[static_cast<std::size_t>(sideIndex(side))] = s;
     }
-    return c;
+}
+
+std::array<Vec3, 2> wandTips() {
+    const HandDimensions dims = HandDimensions::defaultAdult();
+    return {pinchGripFor(dims, Side::Left, 0.04).centre,
+            pinchGripFor(dims, Side::Right, 0.04).centre};
 }
 
 }  // namespace
@@ -487,23 +837,47 @@ ScriptFrameStream::ScriptFrameStream(const CompiledScript& script, double endTim
     : script_(script), hand_(script.side, dims) {
     for (const MotionKey& k : script_.keys)
         hand_.key(k.time, k.palm, k.grip, k.pinch);
+    if (script_.secondHand) {
+        second_.emplace(script_.secondHand->side, dims);
+        for (const MotionKey& k : script_.secondHand->keys)
+            second_->key(k.time, k.palm, k.grip, k.pinch);
+    }
     // the frames scriptFrames() gives: i / rate for i = 0 .. floor(end * rate)
-    const double end = std::min(hand_.duration(), endTime);
+    const double end = std::min(script_.duration(), endTime);
     count_ = static_cast<long>(std::floor(end * script_.rate + 1e-9)) + 1;
-    wandTip_ = pinchGripFor(HandDimensions::defaultAdult(), script_.side, 0.04).centre;
+    wandTip_ = wandTips();
     if (script_.tremorScale > 0.0) {
         // band-limited tremor: a few sinusoids around the measured centroid, random phases,
-        // scaled to the measured per-axis RMS (a sum of n unit sinusoids has RMS sqrt(n / 2))
+        // scaled to the measured per-axis RMS (a sum of n unit sinusoids has RMS sqrt(n / 2));
+        // a second hand has its own
         tremor_ = defaultTremor();
         std::mt19937 rng(script_.seed * 40503u + 7u);
         std::uniform_real_distribution<double> phase(0.0, 2.0 * kPi), spread(-2.0, 2.0);
-        for (auto& axis : freq_)
-            for (double& f : axis)
-                f = std::max(2.0, tremor_.centroidHz + spread(rng));
-        for (auto& axis : phase_)
-            for (double& f : axis)
-                f = phase(rng);
+        auto draw = [&](Waves& freq, Waves& phases) {
+            for (auto& axis : freq)
+                for (double& f : axis)
+                    f = std::max(2.0, tremor_.centroidHz + spread(rng));
+            for (auto& axis : phases)
+                for (double& f : axis)
+                    f = phase(rng);
+        };
+        draw(freq_, phase_);
+        if (second_) draw(secondFreq_, secondPhase_);
     }
+}
+
+Vec3 ScriptFrameStream::tremorAt(double t, const Waves& freq, const Waves& phase) const {
+    const double norm = 1.0 / std::sqrt(kWaves / 2.0);
+    Vec3 offset;
+    for (int a = 0; a < 3; ++a) {
+        double s = 0.0;
+        for (int w = 0; w < kWaves; ++w)
+            s += std::sin(2.0 * kPi *
+                              freq[static_cast<std::size_t>(a)][static_cast<std::size_t>(w)] * t +
+                          phase[static_cast<std::size_t>(a)][static_cast<std::size_t>(w)]);
+        offset[a] = script_.tremorScale * tremor_.rms[a] * norm * s;
+    }
+    return offset;
 }
 
 bool ScriptFrameStream::next(HandFrame& f, ControllerFrame& wands) {
@@ -512,21 +886,17 @@ bool ScriptFrameStream::next(HandFrame& f, ControllerFrame& wands) {
     f.timestamp = static_cast<double>(next_) / script_.rate;
     ++next_;
     f.hand(script_.side) = hand_.handAt(f.timestamp);
+    if (second_) f.hand(second_->side()) = second_->handAt(f.timestamp);
     if (script_.tremorScale > 0.0) {
         if (auto& hand = f.hand(script_.side)) {
-            const double norm = 1.0 / std::sqrt(kWaves / 2.0);
-            Vec3 offset;
-            for (int a = 0; a < 3; ++a) {
-                double s = 0.0;
-                for (int w = 0; w < kWaves; ++w)
-                    s += std::sin(
-                        2.0 * kPi *
-                            freq_[static_cast<std::size_t>(a)][static_cast<std::size_t>(w)] *
-                            f.timestamp +
-                        phase_[static_cast<std::size_t>(a)][static_cast<std::size_t>(w)]);
-                offset[a] = script_.tremorScale * tremor_.rms[a] * norm * s;
-            }
+            const Vec3 offset = tremorAt(f.timestamp, freq_, phase_);
             hand = transformed(*hand, Transform(Eigen::Translation3d(offset)));
+        }
+        if (second_) {
+            if (auto& hand = f.hand(second_->side())) {
+                const Vec3 offset = tremorAt(f.timestamp, secondFreq_, secondPhase_);
+                hand = transformed(*hand, Transform(Eigen::Translation3d(offset)));
+            }
         }
     }
     wands = wandsFor(f);
@@ -534,7 +904,15 @@ bool ScriptFrameStream::next(HandFrame& f, ControllerFrame& wands) {
 }
 
 ControllerFrame ScriptFrameStream::wandsFor(const HandFrame& f) {
-    return wandAt(script_, key_, wandTip_, f);
+    ControllerFrame c;
+    wandAt(script_.keys, script_.side, key_,
+           wandTip_[static_cast<std::size_t>(sideIndex(script_.side))], f, c);
+    if (script_.secondHand) {
+        const Side s = script_.secondHand->side;
+        wandAt(script_.secondHand->keys, s, secondKey_,
+               wandTip_[static_cast<std::size_t>(sideIndex(s))], f, c);
+    }
+    return c;
 }
 
 std::vector<HandFrame> scriptMotionFrames(const CompiledScript& script,
@@ -553,10 +931,19 @@ std::vector<ControllerFrame> scriptControllerFrames(const CompiledScript& script
                                                     const std::vector<HandFrame>& frames) {
     std::vector<ControllerFrame> out;
     out.reserve(frames.size());
-    const Vec3 wandTip = pinchGripFor(HandDimensions::defaultAdult(), script.side, 0.04).centre;
-    std::size_t key = 0;
-    for (const HandFrame& f : frames)
-        out.push_back(wandAt(script, key, wandTip, f));
+    const std::array<Vec3, 2> tips = wandTips();
+    std::size_t key = 0, secondKey = 0;
+    for (const HandFrame& f : frames) {
+        ControllerFrame c;
+        wandAt(script.keys, script.side, key,
+               tips[static_cast<std::size_t>(sideIndex(script.side))], f, c);
+        if (script.secondHand) {
+            const Side s = script.secondHand->side;
+            wandAt(script.secondHand->keys, s, secondKey,
+                   tips[static_cast<std::size_t>(sideIndex(s))], f, c);
+        }
+        out.push_back(c);
+    }
     return out;
 }
 

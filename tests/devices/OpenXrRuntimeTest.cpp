@@ -225,7 +225,9 @@ TEST_F(OpenXrRuntime, ASourceThatStopsIsAStateWithItsReasonNotAHang) {
     EXPECT_FALSE(tracker.takeFrames().empty()) << "the loop goes on";
     const auto stopping = Clock::now();
     tracker.stop();
-    EXPECT_LT(seconds(stopping), 1.0);
+    // stopping is no hang: it ends within a few of the runtime's frame waits (1.01 s was
+    // measured once on a loaded 2-core machine; a hang never ends)
+    EXPECT_LT(seconds(stopping), 3.0);
     EXPECT_EQ(tracker.status().state, TrackerState::Stopped);
 }
 

@@ -1,8 +1,12 @@
 // Hand scripts: their format and its errors, and the tremor measured from the real recordings.
 
+#include <handson/core/TaskRunner.h>
 #include <handson/devices/Recording.h>
 #include <handson/scenes/Resources.h>
+#include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
+
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -83,6 +87,204 @@ TEST(TaskScript, APartTooWideForThePinchIsRefused) {
       "actions": [{"do": "reach", "part": "mat"}]})";
     // the mat is a fixture, not a part
     EXPECT_NE(errorOf(wide).find("no part \"mat\""), std::string::npos);
+}
+
+// Version 2 reads what version 1 cannot say; version 1 refuses it, naming the version.
+TEST(TaskScript, VersionTwoKeysAreRefusedInVersionOneAndCheckedInVersionTwo) {
+    const std::string v1 = replaced(kScript, "\"part\": \"cube\"",
+                                    "\"part\": \"cube\", \"grip\": {\"at\": [0, 0, 0], "
+                                    "\"width_mm\": 50, \"across\": [1, 0, 0]}");
+    EXPECT_EQ(errorOf(v1),
+              "s.json:8:89: actions[0].grip.across: expected \"x\" or \"z\" (a direction needs "
+              "version 2)");
+    EXPECT_EQ(
+        errorOf(replaced(kScript, "\"degrees\": 45", "\"degrees\": 45, \"axis\": [1, 0, 0]")),
+        "s.json:10:43: actions[2].axis: unknown field; expected one of: do, degrees, seconds");
+    EXPECT_EQ(
+        errorOf(replaced(kScript, "\"hand\": \"right\",",
+                         "\"hand\": \"right\", \"aim\": \"settled\",")),
+        "s.json:6:27: aim: unknown field; expected one of: format, version, scene, task, hand, "
+        "rate_hz, start, actions");
+    const std::string v2 = replaced(kScript, "\"version\": 1", "\"version\": 2");
+    EXPECT_EQ(errorOf(v2), "");
+    EXPECT_EQ(errorOf(replaced(v2, "\"version\": 2", "\"version\": 3")),
+              "s.json:3:14: version: unsupported script version; this HandsOn reads versions 1 "
+              "and 2");
+    // a vertical pinch must say where the palm faces, and not along the pinch
+    const std::string vertical = replaced(v2, "\"part\": \"cube\"",
+                                          "\"part\": \"cube\", \"grip\": {\"at\": [0, 0, 0], "
+                                          "\"width_mm\": 50, \"across\": [0, 1, 0]}");
+    EXPECT_NE(errorOf(vertical).find("actions[0].grip.across: a vertical pinch needs "
+                                     "\"palm_facing\""),
+              std::string::npos)
+        << errorOf(vertical);
+    EXPECT_NE(errorOf(replaced(vertical, "[0, 1, 0]}", "[0, 1, 0], \"palm_facing\": [0, -1, 0]}"))
+                  .find("the palm must face across the pinch"),
+              std::string::npos);
+    EXPECT_NE(errorOf(replaced(vertical, "[0, 1, 0]}", "[0, 0, 0], \"palm_facing\": [1, 0, 0]}"))
+                  .find("zero vector"),
+              std::string::npos);
+    EXPECT_EQ(errorOf(replaced(vertical, "[0, 1, 0]}", "[0, 1, 0], \"palm_facing\": [1, 0, 0]}")),
+              "");
+}
+
+// The closed pinch's thumb-to-index line at the grasp, from the compiled keys.
+Vec3 pinchLineAtGrasp(const CompiledScript& c) {
+    for (std::size_t i = 0; i < c.keys.size(); ++i) {
+        if (!c.keys[i].holding) continue;
+        const TrackedHand h =
+            poseHand(HandDimensions::defaultAdult(), c.side,
+                     HandPose::fromGrip(c.keys[i].palm, c.keys[i].grip, c.keys[i].pinch));
+        return (h.joint(1, kTip) - h.joint(0, kTip)).normalized();
+    }
+    ADD_FAILURE() << "the script never holds";
+    return Vec3::Zero();
+}
+
+// Version 2: a pinch in any direction (here along the diagonal, and vertically with the palm
+// facing the part from the side), and a turn about any axis (tilting the held part).
+TEST(TaskScript, VersionTwoPinchesInAnyDirectionAndTurnsAboutAnyAxis) {
+    const std::string v2 = replaced(kScript, "\"version\": 1", "\"version\": 2");
+    const SceneDescription bench = findScene("workbench");
+    for (const Vec3& across : {Vec3(1, 0, 1).normalized(), Vec3(0, 1, 0)}) {
+        SCOPED_TRACE(across.transpose());
+        std::ostringstream grip;
+        grip << "\"part\": \"cube\", \"grip\": {\"at\": [0, 0, 0], \"width_mm\": 50, \"across\": ["
+             << across.x() << ", " << across.y() << ", " << across.z() << "]"
+             << (across.y() > 0.5 ? ", \"palm_facing\": [1, 0, 0]}" : "}");
+        const CompiledScript c = compileTaskScript(
+            parseTaskScript(replaced(v2, "\"part\": \"cube\"", grip.str()), "s.json"), bench);
+        EXPECT_GT(pinchLineAtGrasp(c).dot(across), 0.95) << pinchLineAtGrasp(c).transpose();
+    }
+    // turn 45 degrees about x: the palm turns that way between the lift and the turn's end
+    const CompiledScript tilted = compileTaskScript(
+        parseTaskScript(
+            replaced(v2, "\"degrees\": 45", "\"degrees\": 45, \"axis\": [1, 0, 0], \"seconds\": 1"),
+            "s.json"),
+        bench);
+    const CompiledScript flat = compileTaskScript(parseTaskScript(v2, "s.json"), bench);
+    ASSERT_EQ(tilted.keys.size(), flat.keys.size());
+    bool found = false;
+    for (std::size_t i = 1; i < tilted.keys.size(); ++i) {
+        const Quat d = tilted.keys[i].palm.rotation * tilted.keys[i - 1].palm.rotation.conjugate();
+        const Eigen::AngleAxisd aa(d);
+        if (std::abs(aa.angle() - degToRad(45.0)) < 1e-6) {
+            EXPECT_GT(std::abs(aa.axis().dot(Vec3::UnitX())), 1.0 - 1e-9);
+            found = true;
+        }
+    }
+    EXPECT_TRUE(found) << "no key turns the palm 45 degrees about x";
+}
+
+// "aim": "settled": a part declared 3 cm above the bench falls first; a script aimed at the
+// declared pose pinches the air over it, one aimed at where it settled takes it.
+TEST(TaskScript, VersionTwoAimsAtWhereThePartsSettled) {
+    SceneDescription scene = findScene("workbench");
+    for (SceneObject& p : scene.parts) {
+        if (p.id == "cube") p.pose.position.y() += 0.03;
+    }
+    const std::map<std::string, Pose> settled = settledPoses(scene);
+    EXPECT_NEAR(settled.at("cube").position.y(), 0.025, 0.002);
+    EXPECT_EQ(settledPoses(scene).at("cube").position, settled.at("cube").position);  // exactly
+    const std::string text = R"({"format": "handson-script", "version": 2, "scene": "workbench",
+      "aim": "AIM", "actions": [{"do": "wait", "seconds": 1}, {"do": "reach", "part": "cube"},
+      {"do": "grasp"}, {"do": "wait", "seconds": 0.5}]})";
+    auto grasped = [&](const std::string& aim) {
+        const CompiledScript c =
+            compileTaskScript(parseTaskScript(replaced(text, "AIM", aim), "s.json"), scene);
+        SceneInstance instance(scene);
+        const PartId cube = instance.movableParts().at("cube");
+        bool held = false;
+        for (const HandFrame& f : scriptMotionFrames(c)) {
+            instance.simulation().push(f);
+            held = held || isHeld(instance.simulation().status(cube).state);
+        }
+        return held;
+    };
+    EXPECT_FALSE(grasped("declared"));
+    EXPECT_TRUE(grasped("settled"));
+}
+
+// A crate too wide for one hand: 30 cm across, 4 kg.
+const char* kCrateScene = R"({"format": "handson-scene", "version": 1, "name": "crate",
+  "parts": [{"id": "crate", "shape": {"type": "box", "width": 0.3, "height": 0.2, "depth": 0.25},
+             "mass": 4, "pose": {"position": [0, 0.1, 0.05]}}],
+  "targets": [{"id": "shelf", "pose": {"position": [0.1, 0.1, -0.25]}, "tolerance_mm": 30}],
+  "tasks": [{"id": "move", "title": "Move the crate", "time_limit_s": 60,
+             "steps": [{"id": "crate", "instruction": "Put the crate on the shelf", "part": "crate",
+                        "target": "shelf"}]}]})";
+
+const char* kTwoHands = R"({"format": "handson-script", "version": 2, "scene": "crate",
+  "task": "move", "hand": "both", "start": [0.0, 0.3, 0.25],
+  "actions": [{"do": "wait", "seconds": 0.3}, {"do": "reach", "part": "crate"},
+              {"do": "grasp"}, {"do": "carry", "target": "shelf"}, {"do": "release"}]})";
+
+struct CrateRun {
+    TaskOutcome outcome = TaskOutcome::Running;
+    long drops = 0;
+    double placed = 1.0;  // m from the shelf
+};
+
+CrateRun moveTheCrate(InteractionMethod method, std::optional<unsigned> seed = {}) {
+    const SceneDescription scene = parseScene(kCrateScene, "crate.json");
+    CompiledScript c = compileTaskScript(parseTaskScript(kTwoHands, "s.json"), scene, method);
+    if (seed) c = syntheticTrainee(c, *seed);
+    HandSettings settings;
+    settings.method = method;
+    SceneInstance instance(scene, settings);
+    Simulation& sim = instance.simulation();
+    TaskRunner runner(*scene.task("move"), scene.targets, instance.movableParts(), sim);
+    const auto frames = scriptMotionFrames(c);
+    const auto wands = scriptControllerFrames(c, frames);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        sim.push(frames[i], wands[i]);
+        runner.update(sim);
+    }
+    CrateRun r;
+    r.outcome = runner.outcome();
+    r.drops = sim.metrics().drops;
+    r.placed = (sim.physics().pose(instance.movableParts().at("crate")).position -
+                scene.target("shelf")->pose.position)
+                   .norm();
+    return r;
+}
+
+// Version 2's "hand": "both": the two palms press a crate between them, lift, carry and set it
+// down together; both hands are in every frame, each with its own wand for the controller.
+TEST(TaskScript, TwoHandsInOneScriptCarryACrateTogether) {
+    const SceneDescription scene = parseScene(kCrateScene, "crate.json");
+    const CompiledScript c = compileTaskScript(parseTaskScript(kTwoHands, "s.json"), scene);
+    ASSERT_TRUE(c.secondHand.has_value());
+    EXPECT_EQ(c.side, Side::Left);
+    EXPECT_EQ(c.secondHand->side, Side::Right);
+    EXPECT_DOUBLE_EQ(c.keys.back().time, c.secondHand->keys.back().time);
+    const auto frames = scriptMotionFrames(c);
+    for (const HandFrame& f : frames) {
+        ASSERT_TRUE(f.left && f.right) << f.timestamp;
+        EXPECT_LT(f.left->palm.position.x(), f.right->palm.position.x());
+    }
+    const auto wands = scriptControllerFrames(c, frames);
+    long bothPulled = 0;
+    for (const ControllerFrame& w : wands)
+        bothPulled += w.controllers[0] && w.controllers[1] && w.controllers[0]->trigger > 0.5 &&
+                      w.controllers[1]->trigger > 0.5;
+    EXPECT_GT(bothPulled, 90);
+    for (InteractionMethod m : {InteractionMethod::Ours, InteractionMethod::Gesture}) {
+        SCOPED_TRACE(std::string(methodName(m)));
+        const CrateRun r = moveTheCrate(m);
+        EXPECT_EQ(r.outcome, TaskOutcome::Succeeded) << "placed " << r.placed << " m off";
+        EXPECT_EQ(r.drops, 0);
+    }
+    // a trainee: one pace for both hands, so the crate is not pulled apart
+    for (unsigned seed : {1u, 2u, 3u}) {
+        const CrateRun r = moveTheCrate(InteractionMethod::Ours, seed);
+        EXPECT_EQ(r.outcome, TaskOutcome::Succeeded) << "seed " << seed;
+    }
+    // one hand alone cannot do what needs both, and a one-hand script cannot name the other
+    EXPECT_NE(errorOf(replaced(replaced(kScript, "\"version\": 1", "\"version\": 2"),
+                               "{\"do\": \"grasp\"}", "{\"do\": \"grasp\", \"hand\": \"left\"}"))
+                  .find("moves its right hand only"),
+              std::string::npos);
 }
 
 TEST(TaskScript, TheDefaultTremorIsWhatTheSteadiestRecordingShows) {

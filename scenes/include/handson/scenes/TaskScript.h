@@ -12,14 +12,19 @@
 #include <handson/scenes/Scene.h>
 #include <handson/scenes/TrialInput.h>
 
+#include <algorithm>
 #include <array>
 #include <limits>
+#include <map>
 
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace handson {
+
+/// Which hand a version-2 action moves.
+enum class ScriptHand { Left, Right, Both };
 
 struct ScriptAction {
     enum class Kind { Wait, Reach, Grasp, Carry, Turn, Release, Pose };
@@ -29,9 +34,14 @@ struct ScriptAction {
     std::optional<Vec3> gripAt;       ///< Reach: the pinch centre in the part's frame (m)
     std::optional<double> gripWidth;  ///< Reach: what the fingers close on (m)
     std::optional<char> across;       ///< Reach: 'x' or 'z', the world axis thumb to index
-    std::string target;               ///< Carry
+    std::optional<Vec3> acrossAxis;   ///< Reach (version 2): any direction thumb to index
+    std::optional<Vec3> palmFacing;   ///< Reach (version 2): where the palm faces (world)
+    Vec3 turnAxis = Vec3::UnitY();    ///< Turn (version 2: any axis; 1: the vertical)
+    /// version 2: the hand it moves (a two-hand script: both unless it says; one-hand: its own)
+    std::optional<ScriptHand> hand;
+    std::string target;  ///< Carry
     std::optional<double> seconds;
-    double degrees = 0.0;            ///< Turn, about the vertical
+    double degrees = 0.0;            ///< Turn, about turnAxis through the part
     Pose palm;                       ///< Pose
     double grip = 0.0, pinch = 0.0;  ///< Pose
     int line = 0;
@@ -42,6 +52,7 @@ struct ScriptAction {
 constexpr double kMinScriptRate = 1.0;        ///< Hz
 constexpr double kMaxScriptRate = 1000.0;     ///< Hz: no tracker gives more
 constexpr double kMaxActionSeconds = 3600.0;  ///< s, one action
+constexpr double kSettleSeconds = 1.0;        ///< s a scene settles alone for "aim": "settled"
 
 struct TaskScriptFile {
     std::string file;
@@ -49,9 +60,18 @@ struct TaskScriptFile {
     std::string task;              ///< the task it completes (may be empty)
     std::array<int, 2> sceneAt{};  ///< line, column of the "scene" field
     std::array<int, 2> taskAt{};   ///< line, column of the "task" field
+    int version = 1;  ///< 1 or 2 (2 adds pinches in any direction, turns about any axis and
+                      ///< aiming at where the parts settle)
     Side side = Side::Right;
     double rate = 90.0;  ///< Hz of the frames it gives
     Vec3 start{0.0, 0.22, 0.18};
+    /// Version 2, "aim": "settled": the script aims at where each part lies after it settled
+    /// alone for kSettleSeconds (a part declared a little above the bench, or tipping onto a
+    /// flat), not where the scene declares it.
+    bool aimSettled = false;
+    /// Version 2, "hand": "both": two hands, the left one first in CompiledScript; actions
+    /// move both together (one part between two palms) unless they name one.
+    bool twoHands = false;
     std::vector<ScriptAction> actions;
 };
 
@@ -68,14 +88,32 @@ struct MotionKey {
     bool travel = false;   ///< the segment to this key is a free move (it may wander)
 };
 
+/// One hand's compiled motion.
+struct HandTrack {
+    Side side = Side::Right;
+    std::vector<MotionKey> keys;
+};
+
 struct CompiledScript {
     Side side = Side::Right;
     double rate = 90.0;
     std::vector<MotionKey> keys;
+    /// A two-hand script's right hand (`side` and `keys` are then its left)
+    std::optional<HandTrack> secondHand;
     double tremorScale = 0.0;  ///< 0: none; 1: the measured tremor
     unsigned seed = 0;
-    double duration() const { return keys.empty() ? 0.0 : keys.back().time; }
+    double duration() const {
+        const double first = keys.empty() ? 0.0 : keys.back().time;
+        const double second =
+            secondHand && !secondHand->keys.empty() ? secondHand->keys.back().time : 0.0;
+        return std::max(first, second);
+    }
 };
+
+/// Where every movable part of `scene` lies after `seconds` alone (no hands): the poses a
+/// version-2 script with "aim": "settled" compiles against. Deterministic.
+std::map<std::string, Pose> settledPoses(const SceneDescription& scene,
+                                         double seconds = kSettleSeconds);
 
 /// Compiles the actions against `scene` (part poses, targets, part shapes). Gesture binding
 /// closes the pinch fully where the others pinch to the part's width. Throws SceneError at the
@@ -113,14 +151,17 @@ class ScriptFrameStream : public TrialFrameSource {
   private:
     ControllerFrame wandsFor(const HandFrame& frame);
     static constexpr int kWaves = 4;
+    using Waves = std::array<std::array<double, kWaves>, 3>;
+    Vec3 tremorAt(double t, const Waves& freq, const Waves& phase) const;
     CompiledScript script_;
     HandScript hand_;
+    std::optional<HandScript> second_;  // a two-hand script's right hand
     long count_ = 0;
     long next_ = 0;
-    std::size_t key_ = 0;
-    Vec3 wandTip_ = Vec3::Zero();
+    std::size_t key_ = 0, secondKey_ = 0;
+    std::array<Vec3, 2> wandTip_{};  // per side
     TremorProfile tremor_;
-    std::array<std::array<double, kWaves>, 3> freq_{}, phase_{};
+    Waves freq_{}, phase_{}, secondFreq_{}, secondPhase_{};
 };
 
 /// The frames of a compiled script (with its tremor), and the wand states that go with them
