@@ -160,15 +160,13 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                 }
             }
             // two hands holding it together let go when they part (their palms further apart
-            // than the closest they came while holding it, by the aperture that opens a pinch:
-            // the grasp may begin as they still close in on it)
+            // than when both took it, by the aperture that opens a pinch)
             if (st.heldBy[0] && st.heldBy[1]) {
                 const double apart = palmDistance(ctx);
-                double& closest = part.hold.palmsClosest.emplace(
-                    std::min(part.hold.palmsClosest.value_or(apart), apart));
-                if (apart > closest + settings.openAperture) st.heldBy = {};
+                if (!part.hold.palmsApartAtGrasp) part.hold.palmsApartAtGrasp = apart;
+                if (apart > *part.hold.palmsApartAtGrasp + settings.openAperture) st.heldBy = {};
             } else {
-                part.hold.palmsClosest.reset();
+                part.hold.palmsApartAtGrasp.reset();
             }
             double speed = 0.0;
             for (Side s : kSides) {

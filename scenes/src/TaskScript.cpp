@@ -543,9 +543,10 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                         Vec3(x, y, b.center().z()) + n * (0.5 * dims.palmThickness);
                     pair.normal[i] = n;
                 }
+                // (10 cm out: the thumbs, which stand out from the palms, clear the part)
                 auto outside = [&](std::size_t i, const Pose&) {
                     Pose p = touching[i];
-                    p.position += 0.05 * pair.normal[i];
+                    p.position += 0.1 * pair.normal[i];
                     return p;
                 };
                 auto over = [&](std::size_t i, const Pose& now) {

@@ -85,9 +85,8 @@ struct HoldOffsets {
     /// the thumb's and the index's tips in the palm frame at the previous substep, per side,
     /// while they pinch the part (for the rolling between them, Follow.h)
     std::array<std::optional<std::pair<Vec3, Vec3>>, 2> previousPads{};
-    /// m, the closest the palms came while two hands held the part together (the grasp may
-    /// begin as the palms still close in on it)
-    std::optional<double> palmsClosest;
+    /// m, the palms' distance when two hands came to hold the part together
+    std::optional<double> palmsApartAtGrasp;
 };
 
 /// The measures' memory (Measures.h). `carried` is not "held": a part is carried while it moves
