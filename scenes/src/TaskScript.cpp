@@ -307,6 +307,21 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
         for (const SceneObject& p : scene.parts)
             parts[p.id] = p.pose;
     }
+    // the world bounds of the part an action reaches for, where the script believes it is
+    auto boundsOfPart = [&](const ScriptAction& a) {
+        const SceneObject* part = scene.part(a.part);
+        if (!part) fail(a, "reach: no part \"" + a.part + "\" in scene " + scene.name);
+        return worldBounds(*partAsset(part->geometry)->collision, parts[a.part]);
+    };
+    // the target an action carries to, and the way a part comes into it
+    auto targetOf = [&](const ScriptAction& a) -> const Target& {
+        const Target* target = scene.target(a.target);
+        if (!target) fail(a, "carry: no target \"" + a.target + "\" in scene " + scene.name);
+        return *target;
+    };
+    auto approachOf = [](const Target& target) {
+        return target.insertionAxis ? Vec3(-*target.insertionAxis) : Vec3(Vec3::UnitY());
+    };
 
     // each hand's track: its keys, and what it has reached and holds
     struct Track {
@@ -375,10 +390,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             case ScriptAction::Kind::Reach: {
                 if (!h.held.empty())
                     fail(a, "reach: the hand still holds " + h.held + "; release it first");
-                const SceneObject* part = scene.part(a.part);
-                if (!part) fail(a, "reach: no part \"" + a.part + "\" in scene " + scene.name);
-                const auto model = partAsset(part->geometry);
-                const Eigen::AlignedBox3d b = worldBounds(*model->collision, parts[a.part]);
+                const Eigen::AlignedBox3d b = boundsOfPart(a);
                 const Vec3 size = b.sizes();
                 // pinch across the narrower horizontal extent, unless the script says where
                 bool acrossX = a.across ? *a.across == 'x' : size.x() <= size.z();
@@ -432,18 +444,15 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             }
             case ScriptAction::Kind::Carry: {
                 if (h.held.empty()) fail(a, "carry: grasp a part first");
-                const Target* target = scene.target(a.target);
-                if (!target)
-                    fail(a, "carry: no target \"" + a.target + "\" in scene " + scene.name);
-                Pose place = compose(target->pose, inverse(h.partInPalm));
+                const Target& target = targetOf(a);
+                Pose place = compose(target.pose, inverse(h.partInPalm));
                 place.position.y() += 0.002;
-                const Vec3 approach =
-                    target->insertionAxis ? Vec3(-*target->insertionAxis) : Vec3(Vec3::UnitY());
+                const Vec3 approach = approachOf(target);
                 // into a snapping hole: let go just over it (what a trainee does with a bolt
                 // over its hole) and let the snap seat it; pushing a part h.held a few
                 // millimetres off the axis into a tight hole only jams it
-                if (target->snap && target->insertionAxis && target->positionTolerance >= 0.025) {
-                    place.position += 0.5 * target->positionTolerance * approach;
+                if (target.snap && target.insertionAxis && target.positionTolerance >= 0.025) {
+                    place.position += 0.5 * target.positionTolerance * approach;
                 }
                 Pose above = place;
                 above.position += kHover * approach;
@@ -451,7 +460,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     h.closed.pinch, true);
                 key(h, 0.3, above, 0.0, h.closed.pinch);
                 key(h, 0.8, place, 0.0, h.closed.pinch);
-                parts[h.held] = target->pose;
+                parts[h.held] = target.pose;
                 h.graspPalm = place;
                 break;
             }
@@ -524,10 +533,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 }
                 if (!pair.held.empty())
                     fail(a, "reach: the hands still hold " + pair.held + "; release it first");
-                const SceneObject* part = scene.part(a.part);
-                if (!part) fail(a, "reach: no part \"" + a.part + "\" in scene " + scene.name);
-                const auto model = partAsset(part->geometry);
-                const Eigen::AlignedBox3d b = worldBounds(*model->collision, parts[a.part]);
+                const Eigen::AlignedBox3d b = boundsOfPart(a);
                 double y = b.center().y();
                 if (a.depth) y = std::max(b.max().y() - *a.depth, b.min().y());
                 std::array<Pose, 2> touching;
@@ -590,13 +596,10 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             }
             case ScriptAction::Kind::Carry: {
                 if (pair.held.empty()) fail(a, "carry: grasp a part with both hands first");
-                const Target* target = scene.target(a.target);
-                if (!target)
-                    fail(a, "carry: no target \"" + a.target + "\" in scene " + scene.name);
-                const Vec3 approach =
-                    target->insertionAxis ? Vec3(-*target->insertionAxis) : Vec3(Vec3::UnitY());
+                const Target& target = targetOf(a);
+                const Vec3 approach = approachOf(target);
                 auto place = [&](std::size_t i, const Pose&) {
-                    Pose p = compose(target->pose, inverse(pair.partInPalm[i]));
+                    Pose p = compose(target.pose, inverse(pair.partInPalm[i]));
                     p.position.y() += 0.002;
                     return p;
                 };
@@ -609,7 +612,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 both(slowest(above, a.seconds), above, grip, true);
                 both(0.3, above, grip);
                 both(0.8, place, grip);
-                parts[pair.held] = target->pose;
+                parts[pair.held] = target.pose;
                 break;
             }
             case ScriptAction::Kind::Turn: {
