@@ -49,6 +49,35 @@ double palmDistance(const StepContext& ctx) {
         .norm();
 }
 
+// Whether the grip of `hands` is clearly too weak for the part: the friction it gives below
+// weakGripShare of the weight, or (one hand) the moment its pads press back with below
+// weakGripShare of the weight's moment about where it holds. A pinch presses back on a part's
+// tipping over a pad's width (graspPatchRadius) on either side of the grip, with the grip
+// force; the weight tips it over the horizontal distance from the hand's contacts (their
+// depth-weighted centre) to the centre of mass: a heavy plate pinched at its rim twists out.
+bool gripTooWeak(const StepContext& ctx, const PartModel& model, const PartState& part,
+                 const std::array<bool, 2>& hands) {
+    const HandSettings& settings = ctx.settings;
+    const double weight = part.status.weight;
+    if (gripFriction(settings, part, hands) < settings.weakGripShare * weight) return true;
+    if (hands[0] == hands[1]) return false;  // two hands: the weight lies between them
+    const std::size_t side = hands[0] ? 0 : 1;
+    Vec3 point = Vec3::Zero();
+    double depth = 0.0;
+    for (const BoneContactTotal& c : part.contacts.bones[side]) {
+        point += c.point;
+        depth += c.weight;
+    }
+    if (depth <= 0.0) return false;
+    point /= depth;
+    const Vec3 g = ctx.physics.gravity();
+    if (g.squaredNorm() <= 0.0) return false;
+    Vec3 lever = ctx.physics.pose(model.id).position - point;
+    lever -= lever.dot(g) / g.squaredNorm() * g;
+    const double moment = weight * lever.norm();
+    return part.contacts.grip[side] * settings.graspPatchRadius < settings.weakGripShare * moment;
+}
+
 }  // namespace
 
 double gripForce(const PartState& part, const std::array<bool, 2>& hands) {
@@ -120,10 +149,9 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
         case GraspState::Touched:
             // a fixture, or a part locked into its target, is touched but never held
             // a grasp begins where eq. 3 finds opposition and the opposing hands squeeze hard
-            // enough for the part's weight (weakGripShare of it at least)
+            // enough for the part's weight and its moment (weakGripShare of them at least)
             if (t.opposing && holdable(ctx, model) &&
-                gripFriction(settings, part, t.opposingHands) >=
-                    settings.weakGripShare * st.weight) {
+                !gripTooWeak(ctx, model, part, t.opposingHands)) {
                 if (!t.oppositionSince) t.oppositionSince = time;
                 if (time - *t.oppositionSince >= settings.graspOnSeconds - 1e-12) {
                     beginGrasp(ctx, model, part, t.opposingHands);
@@ -176,10 +204,18 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                     st.heldBy[i] = false;  // that hand is gone (beyond the tracking hold)
                     continue;
                 }
-                if (ctx.effectors.opened(s, part.hold.gripAtGrasp[i])) {
-                    st.heldBy[i] = false;  // that hand opened
+                // that hand opened: its pinch parted, or its grab eased, from the firmest it
+                // held the part with (a pinch that took hold while still closing lets go when it
+                // opens from where it closed to, not from where it first touched)
+                Grip& firmest = part.hold.gripAtGrasp[i];
+                if (ctx.effectors.opened(s, firmest)) {
+                    st.heldBy[i] = false;
                     continue;
                 }
+                const Grip now = ctx.effectors.grip(s);
+                firmest.aperture = std::min(firmest.aperture, now.aperture);
+                firmest.grab = std::max(firmest.grab, now.grab);
+                firmest.trigger = std::max(firmest.trigger, now.trigger);
                 // a hand whose skin has left the part lets go of it (opposition need not last:
                 // a held part turns and shifts in the fingers)
                 if (part.contacts.bySide[i] > 0 || st.state == GraspState::Bound)
@@ -206,9 +242,10 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                 endHold(ctx, model, part, time, holders);
                 break;
             }
-            // the grip clearly too weak for the part's weight, for a while: it slides out
+            // the grip clearly too weak for the part's weight, for a while: it slides or
+            // twists out
             st.gripForce = gripForce(part, st.heldBy);
-            if (gripFriction(settings, part, st.heldBy) < settings.weakGripShare * st.weight) {
+            if (gripTooWeak(ctx, model, part, st.heldBy)) {
                 if (!t.weakSince) t.weakSince = time;
                 if (time - *t.weakSince > settings.releaseAfterSeconds) {
                     endHold(ctx, model, part, time, holders);

@@ -3,10 +3,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace handson {
 
 namespace {
+
+// The point of particle `i`'s bone axis nearest to it (the palm: its centre), world.
+Vec3 boneAxisPoint(const HandState& hand, const HandModel& model, int i) {
+    const Vec3& x = hand.particles.position[static_cast<std::size_t>(i)];
+    const int b = model.particleBones[static_cast<std::size_t>(i)];
+    const Pose& bone = hand.pose.bones[b];
+    if (!isCapsuleBone(b)) return bone.position;
+    const Vec3 axis = model.boneShapes[b].length * (bone.rotation * Vec3::UnitZ());
+    const double t = std::clamp((x - bone.position).dot(axis) / axis.squaredNorm(), 0.0, 1.0);
+    return bone.position + t * axis;
+}
+
 // N: one particle's share of a grip (a skin patch a few mm across pressed hard)
 constexpr double kMaxGripPerContact = 5.0;
 }  // namespace
@@ -35,21 +48,29 @@ void ContactPass::boundTouchedSpeeds(StepContext& ctx) {
         const auto& bySide = p.contacts.bySide;
         const int n = bySide[0] + bySide[1];
         if (n == 0) continue;
-        const Vec3 hand =
-            (bySide[0] * p.contacts.handVelocity[0] + bySide[1] * p.contacts.handVelocity[1]) / n;
+        // a part just let go moves with the hand that let it go, not with its opening fingers
+        // (they sweep through it as they part: a ring on the index, a bar in wrapped fingers)
+        const Vec3 hand = p.status.state == GraspState::Released
+                              ? p.hold.releaseVelocity
+                              : Vec3((bySide[0] * p.contacts.handVelocity[0] +
+                                      bySide[1] * p.contacts.handVelocity[1]) /
+                                     n);
         const Vec3 v = ctx.physics.linearVelocity(id);
-        // falling out of a grip is not being flung: only the sideways and upward motion is bound
-        Vec3 relative = v - hand;
-        const double falling = std::min(relative.y(), 0.0);
-        relative.y() -= falling;
-        const double limit = ctx.settings.maxTouchSlip;
+        // no faster than the hand by more than the slip: closing fingers never fling a light
+        // part. The speed is bound, not the motion relative to the hand, so a hand that only
+        // brushes a part does not drag it along (a palm grazing a box at 2 m/s). Falling
+        // out of a grip is not being flung: the fall below the hand is not bound.
+        const double falling = std::min(v.y() - hand.y(), 0.0);
+        Vec3 moving = v;
+        moving.y() -= falling;
+        const double limit = hand.norm() + ctx.settings.maxTouchSlip;
         const Vec3 w = ctx.physics.angularVelocity(id);
-        const double spinLimit = limit / std::max(0.5 * ctx.models[i].size, 0.005);
-        const bool fast = relative.norm() > limit, spinning = w.norm() > spinLimit;
+        const double spinLimit =
+            ctx.settings.maxTouchSlip / std::max(0.5 * ctx.models[i].size, 0.005);
+        const bool fast = moving.norm() > limit, spinning = w.norm() > spinLimit;
         if (!fast && !spinning) continue;
         const Vec3 down(0.0, falling, 0.0);
-        ctx.physics.setVelocity(id,
-                                fast ? Vec3(hand + down + relative * (limit / relative.norm())) : v,
+        ctx.physics.setVelocity(id, fast ? Vec3(moving * (limit / moving.norm()) + down) : v,
                                 spinning ? Vec3(w * (spinLimit / w.norm())) : w);
     }
 }
@@ -125,7 +146,35 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
                 if (!q) q = part.surface->nearestWithin(local, part.size);
                 if (!q) continue;
             }
-            const double distance = (local - samples.points[*q]).dot(samples.normals[*q]);
+            double distance = (local - samples.points[*q]).dot(samples.normals[*q]);
+            // the centre past the nearest sample's face (by less than a radius), and that face
+            // looking away from the particle's bone: on a part thinner than a particle (a plate
+            // pinched at its rim) it is the far face, and the particle would be pushed through
+            // (a particle deeper in is not near a thin part's far face); the skin lies between
+            // its bone and the part, so it is pushed out of the nearest face that looks at its
+            // bone
+            const auto facesBone = [&](const Vec3& bone, int sample) {
+                return (bone - samples.points[sample]).dot(samples.normals[sample]) > 0.0;
+            };
+            if (distance < 0.0 && distance > -r &&
+                !facesBone(toLocal * boneAxisPoint(hand, model, i), *q)) {
+                const Vec3 bone = toLocal * boneAxisPoint(hand, model, i);
+                near_.clear();
+                part.surface->allWithin(local, r + 2.0 * samples.spacing, near_);
+                double best = std::numeric_limits<double>::infinity();
+                std::optional<int> facing;
+                for (int s : near_) {
+                    if (!facesBone(bone, s)) continue;
+                    const double d2 = (local - samples.points[s]).squaredNorm();
+                    if (d2 >= best) continue;
+                    best = d2;
+                    facing = s;
+                }
+                if (facing) {
+                    q = facing;
+                    distance = (local - samples.points[*q]).dot(samples.normals[*q]);
+                }
+            }
             if (distance >= r) continue;
             candidates_.push_back({i, *q, r - distance});
         }

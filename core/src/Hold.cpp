@@ -67,6 +67,7 @@ void endHold(StepContext& ctx, const PartModel& model, PartState& part, double t
         if (w.norm() > maxSpin) w *= maxSpin / w.norm();
         ctx.physics.setVelocity(model.id, v, w);
     }
+    part.hold.releaseVelocity = v;
     part.status.heldBy = {};
     part.status.state = GraspState::Released;
     part.timing.stateSince = time;

@@ -190,6 +190,56 @@ TEST(Contacts, AFlatHandPushesABoxWithoutGraspingIt) {
                 slow.maxBoxSpeed, slow.travel * 1e3, fast.maxBoxSpeed, fast.travel * 1e3);
 }
 
+// A hand that sweeps over a heavy part at 2 m/s, its palm's skin grazing the part's top by
+// 1 mm, does not take it along: the skin's friction on it is far below the bench's. A touched
+// part's speed is bound (no faster than the skin by more than maxTouchSlip), not its motion
+// relative to the skin: bounding that tethered any part a hand brushed to the hand, and set
+// this box moving at metres a second whatever the forces. (Pressed 3 mm in, a 0.3 kg box is dragged
+// along by the palm's friction, as a real one would be.)
+TEST(Contacts, AHandGrazingAPartAtSpeedDoesNotDragItAlong) {
+    HandSettings settings;
+    Simulation sim(settings);
+    const HandDimensions dims = HandDimensions::defaultAdult();
+    BodyDescription box;
+    box.name = "box";
+    box.shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3::Constant(0.03)}});
+    box.mass = 3.0;
+    box.pose.position = Vec3(0.0, 0.03, 0.0);
+    const PartId id = sim.addPart(box);
+    Mat3 m;
+    m.col(1) = Vec3::UnitY();   // the back of the hand up, the palm down
+    m.col(2) = -Vec3::UnitZ();  // fingers away from the user
+    m.col(0) = m.col(1).cross(m.col(2));
+    const double skin = 0.06 + settings.particleRadius - 0.001;  // the palm's skin 1 mm in
+    auto palmAt = [&](double x) {
+        Pose p;
+        p.rotation = Quat(m);
+        p.position = Vec3(x, skin + 0.5 * dims.palmThickness, 0.03);
+        return p;
+    };
+    HandScript script(Side::Right, dims);
+    script.key(0.0, palmAt(-0.2), 0.0);
+    script.key(0.3, palmAt(-0.2), 0.0);
+    script.key(0.5, palmAt(0.2), 0.0);  // 2 m/s
+    script.holdUntil(1.5);
+    double fastest = 0.0;
+    long touched = 0;
+    for (const HandFrame& f : scriptFrames({&script}, 110.0)) {
+        sim.push(f);
+        fastest = std::max(fastest, sim.physics().linearVelocity(id).norm());
+        if (sim.status(id).contacts > 0) ++touched;
+    }
+    std::printf(
+        "grazed at 2 m/s: the box's peak speed %.3f m/s, %ld frames touched, moved %.1f mm\n",
+        fastest, touched, 1e3 * sim.physics().pose(id).position.x());
+    EXPECT_GT(touched, 0) << "the hand touched the box";
+    // measured 0.30 m/s and 14 mm (the curled fingers catch its edge); bound relative to the
+    // skin, the same graze sent it off at 2.9 m/s, 29 cm
+    EXPECT_LT(fastest, 0.6);
+    EXPECT_LT(std::abs(sim.physics().pose(id).position.x()), 0.03);
+    EXPECT_EQ(sim.metrics().flings, 0);
+}
+
 // The skin rests on the bench: an open hand, its back down, tracked 2 cm into the bench top and
 // slid along it. Its particles stay on the top (the tracked skin below it), and come back to
 // the tracked skin when the hand rises again. Off the bench's edge nothing holds them up.

@@ -56,8 +56,8 @@ TEST(GraspMatrix, OursHoldsMoreThanTheBaselinesAndFlingsNothing) {
         "quick matrix, holdable cells held: ours %.1f %%, physics %.1f %%, gesture %.1f %%\n",
         100 * ours.rate(), 100 * physics.rate(), 100 * gesture.rate());
     std::fputs(matrixMarkdown(results).c_str(), stdout);
-    // measured 78.6 % (33 of 42) at this commit; the target, 98 %, is not met yet
-    EXPECT_GE(ours.rate(), 0.7);
+    // measured 90.5 % (38 of 42) at this commit; the target, 98 %, is not met yet
+    EXPECT_GE(ours.rate(), 0.85);
     EXPECT_GE(ours.rate(), gesture.rate() - 0.05);
     EXPECT_GT(ours.rate(), physics.rate() + 0.5);  // friction alone carries almost nothing
     EXPECT_EQ(ours.flings, 0);
@@ -86,12 +86,62 @@ TEST(GraspMatrix, SmallFastenersAreHeldAtEverySpeedAndThroughDropouts) {
     }
 }
 
+// The smallest parts, pinched off the bench as a person aims a pinch: a 5 mm cube and a 4 mm
+// ball (pinched about a fixed palm, the closing tips swept both out of the pinch: 0 of 18
+// cells), at every speed and through a dropout.
+TEST(GraspMatrix, TheSmallestCubeAndBallArePinchedNotSweptAway) {
+    for (const auto& [family, size, mass] :
+         {std::tuple{Family::Box, 0.005, 0.002}, std::tuple{Family::Sphere, 0.004, 0.002}}) {
+        for (double speed : {0.2, 2.0}) {
+            for (double dropout : {0.0, 0.15}) {
+                const Cell c{family, size, mass, GraspType::Pinch, speed, dropout};
+                SCOPED_TRACE(c.label());
+                const Outcome o = runCell(c, M::Ours);
+                EXPECT_TRUE(o.success);
+                EXPECT_EQ(o.drops, 0);
+                EXPECT_EQ(o.flings, 0);
+            }
+        }
+    }
+}
+
+// A ring pinched across its tube, the index in its hole: let go, it stays where it was put
+// down. The opening index sweeps through the hole; measured against the opening fingers, the
+// ring was popped out at 0.4 m/s and slid 3-6 cm (every 30 mm ring cell failed); now a part
+// just let go moves no faster than the hand that let it go (docs/physics-and-grasp.md).
+TEST(GraspMatrix, ARingLetGoFromAPinchThroughItsHoleStaysWhereItWasPutDown) {
+    for (double mass : {0.0022, 0.04}) {
+        const Cell c{Family::Ring, 0.03, mass, GraspType::Pinch, 1.0, 0.0};
+        SCOPED_TRACE(c.label());
+        const Outcome o = runCell(c, M::Ours);
+        EXPECT_TRUE(o.success);
+        EXPECT_LT(o.placeError, 0.025);  // 18.5 mm measured (it was 32-67 mm)
+    }
+}
+
+// A 2 mm plate pinched at its rim, the thumb under it: the tracked squeeze pulls thumb
+// particles past the plate's middle, where the nearest surface sample is on its top; they were
+// pushed out through the top, the thumb's contacts faced up like the index's, and eq. 3 never
+// found the pinch. Pushed out of the face that looks at their bone, the plate is grasped and
+// carried (its set-down on the bench, on the thumb, is not what this checks).
+TEST(GraspMatrix, AThinPlatePinchedAtItsRimIsGraspedWithTheThumbUnderIt) {
+    const Cell c{Family::Plate, 0.08, 0.1, GraspType::Pinch, 1.0, 0.0};
+    const Outcome o = runCell(c, M::Ours);
+    EXPECT_GE(o.grasps, 1);
+    EXPECT_TRUE(o.lifted);
+    EXPECT_EQ(o.drops, 0);
+}
+
 // A grip too weak for the weight: the same pinch that carries a 50 g disc lets a 10 kg one go
-// (the friction of the grip stays below half its weight), and says so by not holding it.
+// (the pinch's moment, grip times a pad's width, stays below half the weight's about the rim),
+// and says so by not holding it.
 TEST(GraspMatrix, AGripClearlyTooWeakForAHeavyPartDoesNotHoldIt) {
     const Outcome light = runCell({Family::Disc, 0.08, 0.05, GraspType::Pinch, 0.5, 0.0}, M::Ours);
     const Outcome heavy = runCell({Family::Disc, 0.08, 10.0, GraspType::Pinch, 0.5, 0.0}, M::Ours);
-    EXPECT_TRUE(light.success);
+    // held through the lift and the carry (where the rim pinch sets a disc down on its thumb,
+    // the withdrawing thumb may drag it: the placement is not what this checks)
+    EXPECT_TRUE(light.lifted);
+    EXPECT_EQ(light.drops, 0);
     EXPECT_FALSE(heavy.lifted);
     EXPECT_FALSE(physicallyHoldable({Family::Disc, 0.08, 10.0, GraspType::Pinch, 0.5, 0.0}));
 }

@@ -44,7 +44,31 @@ struct GripPlan {
     double openGrip = 0.0, openPinch = 0.0;
     double closedGrip = 0.0, closedPinch = 0.0;
     Vec3 retreat = Vec3::Zero();  // how it leaves (world)
+    // a pinch closing: the palm and the pinch from open (first) to closed (last); the palm
+    // moves as the fingers close so that the tips' midpoint stays on the grip point (as a
+    // person aims a pinch at a small part; about a fixed palm the tips sweep 12-16 mm along
+    // the fingers and push a 5 mm part out of the pinch)
+    struct Key {
+        Pose palm;
+        double pinch = 0.0;
+    };
+    std::vector<Key> closing;
 };
+
+// m: pinches across this much or less close about the grip point (see plan())
+constexpr double kAimedPinchWidth = 0.025;
+
+// At pinch `pinch`, the point `about` of the way from the tips' midpoint to the index tip, and
+// the thumb-to-index axis (palm frame).
+PinchGrip pinchAt(const HandDimensions& dims, Side side, double pinch, double about) {
+    const TrackedHand h = poseHand(dims, side, HandPose::fromGrip(Pose{}, 0.0, pinch));
+    PinchGrip g;
+    g.pinch = pinch;
+    const Vec3 mid = 0.5 * (h.joint(0, kTip) + h.joint(1, kTip));
+    g.centre = mid + about * (h.joint(1, kTip) - mid);
+    g.axis = (h.joint(1, kTip) - h.joint(0, kTip)).normalized();
+    return g;
+}
 
 Mat3 frameFrom(const Vec3& x, const Vec3& y) {
     Mat3 m;
@@ -88,9 +112,31 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
         case HandGrip::Kind::Pinch: {
             const PinchGrip closed = pinchGripFor(dims, g.side, g.width, squeeze);
             const PinchGrip open = pinchGripFor(dims, g.side, g.width + 0.03, 0.0);
-            p.palm = palmForGrip(closed, centre, axis, partPose.rotation * g.palmFacing);
+            const Vec3 facing = partPose.rotation * g.palmFacing;
+            p.palm = palmForGrip(closed, centre, axis, facing);
             p.openPinch = open.pinch;
             p.closedPinch = gesture ? 1.0 : closed.pinch;
+            // a pinch across a small width (a small part, or a thin one at its rim) is aimed:
+            // the tips close about the grip point; a wider one closes about the palm, the way a
+            // hand closes on a part it can see it will not push away. A hand holding a wand
+            // keeps it still as it pulls the trigger
+            constexpr int kCloseKeys = 6;
+            const bool aimed =
+                g.width <= kAimedPinchWidth && method != InteractionMethod::Controller;
+            for (int k = 0; aimed && k <= kCloseKeys; ++k) {
+                const double f = static_cast<double>(k) / kCloseKeys;
+                const double pinch = open.pinch + f * (closed.pinch - open.pinch);
+                // the point that stays put, where it is when the pinch has closed
+                const Vec3 anchor =
+                    p.palm.toTransform() * pinchAt(dims, g.side, closed.pinch, g.closeAbout).centre;
+                const PinchGrip at = pinchAt(dims, g.side, pinch, g.closeAbout);
+                // the palm keeps its turn and only moves (turned as well, it swung a part
+                // already held by its rim up by centimetres); gesture binding closes its fist on
+                // the same path
+                Pose palm = p.palm;
+                palm.position = anchor - palm.rotation * at.centre;
+                p.closing.push_back({palm, open.pinch + f * (p.closedPinch - open.pinch)});
+            }
             p.retreat = 0.1 * approach;
             break;
         }
@@ -122,7 +168,7 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
             break;
         }
     }
-    p.approach = p.palm;
+    p.approach = p.closing.empty() ? p.palm : p.closing.front().palm;
     p.approach.position += (g.kind == HandGrip::Kind::Press ? 0.05 : 0.08) * approach;
     return p;
 }
@@ -282,8 +328,15 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
         HandScript s(p.side);
         double t = t0;
         s.key(t, p.approach, p.openGrip, p.openPinch);
-        s.key(t += 0.7, p.palm, p.openGrip, p.openPinch);
-        s.key(t += 0.35, p.palm, p.closedGrip, p.closedPinch);
+        if (p.closing.empty()) {
+            s.key(t += 0.7, p.palm, p.openGrip, p.openPinch);
+            s.key(t += 0.35, p.palm, p.closedGrip, p.closedPinch);
+        } else {
+            s.key(t += 0.7, p.closing.front().palm, p.openGrip, p.openPinch);
+            const double step = 0.35 / static_cast<double>(p.closing.size() - 1);
+            for (std::size_t k = 1; k < p.closing.size(); ++k)
+                s.key(t += step, p.closing[k].palm, p.openGrip, p.closing[k].pinch);
+        }
         tClosed = t;
         s.key(t += 0.25, p.palm, p.closedGrip, p.closedPinch);
         s.key(t += 0.5, moved(p.palm, lift), p.closedGrip, p.closedPinch);
@@ -293,6 +346,9 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
         tCarried = t;
         s.key(t += 0.6, moved(p.palm, carry + down), p.closedGrip, p.closedPinch);
         tLowered = t;
+        // it lets go by opening about the palm, as a hand does: the tips draw back from under
+        // a part held at its rim (opened the way it closed, the thumb stays under a plate or
+        // disc and drags it away as the hand withdraws)
         s.key(t += 0.35, moved(p.palm, carry + down), p.openGrip, p.openPinch);
         s.key(t += 0.5, moved(p.palm, carry + down + p.retreat), p.openGrip, p.openPinch);
         s.holdUntil(t += 0.8);

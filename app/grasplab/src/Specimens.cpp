@@ -271,8 +271,10 @@ Specimen makeSpecimen(Family family, double s, GraspType grasp) {
             sp.shape = ring(0.5 * s - w, 0.5 * s, w);
             sp.pose = at(Vec3(0, 0.5 * w, 0));
             // across the rim: thumb outside, index in the hole
-            if (pinchType)
+            if (pinchType) {
                 sp.grips = {pinch(Side::Right, Vec3(0.5 * s - 0.5 * w, 0, 0), -Vec3::UnitX(), w)};
+                sp.grips[0].closeAbout = 1.0;  // the hole is no wider than the open pinch
+            }
             break;
         }
         case Family::Handle: {  // a bar s long, 22 mm across, on two posts 45 mm high, on a base

@@ -24,6 +24,9 @@ struct HandGrip {
     Vec3 palmFacing = -Vec3::UnitY();  ///< pinch: where the palm faces
     Vec3 approach = Vec3::UnitY();     ///< the hand comes from this side (unit)
     double width = 0.0;                ///< pinch: across the pads; power: the bar's diameter
+    /// pinch: which point of the pinch stays put as it closes, from the pads' midpoint (0) to
+    /// the index tip (1: the index placed in a hole by the wall it pinches, the thumb closing)
+    double closeAbout = 0.0;
 };
 
 struct Fixture {

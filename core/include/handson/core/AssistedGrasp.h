@@ -5,7 +5,9 @@
 // while its holders move faster than gamma (bindSpeed) and Grasped again below unbindSpeed; it
 // is Released when every holder opened or its skin left the part for releaseAfterSeconds, or
 // when the grip is clearly too weak for the part's weight (docs/physics-and-grasp.md, "Mass"):
-// the friction of the holders' grip force stays below weakGripShare of the weight that long.
+// the friction of the holders' grip force stays below weakGripShare of the weight that long, or
+// (one hand) the moment the grip presses back with over a pad's width (graspPatchRadius) stays
+// below weakGripShare of the weight's moment about where the hand holds it.
 // Without the grasp test (the physics ablation) parts are only Touched or Free: friction holds.
 // A static part (a fixture, or one the task runner locked into its target) is never held.
 

@@ -39,8 +39,9 @@ class ContactPass {
     /// pushed out (through `hands`), totals per bone and the grip force into each part's
     /// PartContacts, and each contact appended to `contacts`.
     void touch(StepContext& ctx, HandSimulator& hands, Side side, std::vector<Contact>& contacts);
-    /// After the step: a touched part that is not held moves no faster than maxTouchSlip
-    /// relative to the hand touching it (closing fingers never fling a light part).
+    /// After the step: a touched part that is not held moves no faster than the hand touching
+    /// it by more than maxTouchSlip (closing fingers never fling a light part); a part just
+    /// let go, no faster than the hand that let it go (not its opening fingers).
     static void boundTouchedSpeeds(StepContext& ctx);
 
   private:

@@ -107,7 +107,7 @@ struct HandSettings {
     /// stays below this share of its weight for releaseAfterSeconds: the grip is clearly too
     /// weak for it; a grasp does not begin below it either
     double weakGripShare = 0.5;
-    /// m/s; the fastest a touched, unheld part may move relative to the hand touching it:
+    /// m/s; how much faster than the hand touching it a touched, unheld part may move:
     /// closing fingers never fling a light part
     double maxTouchSlip = 0.25;
 

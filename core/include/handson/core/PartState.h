@@ -79,6 +79,7 @@ struct GraspTiming {
 /// adapted by the follow (Follow.h).
 struct HoldOffsets {
     std::array<Pose, 2> offset{};  ///< part pose in the anchor's frame, per holding side
+    /// per holding side: its grip as it took hold, then (ours) the firmest it has gripped with
     std::array<Grip, 2> gripAtGrasp{};
     std::array<Vec3, 2> slipReference{};
     std::optional<Pose> previousTarget;  ///< the follow's target at the previous substep
@@ -87,6 +88,9 @@ struct HoldOffsets {
     std::array<std::optional<std::pair<Vec3, Vec3>>, 2> previousPads{};
     /// m, the palms' distance when two hands came to hold the part together
     std::optional<double> palmsApartAtGrasp;
+    /// m/s, the velocity a part let go left with (its holders' motion, Hold.h): while it is
+    /// Released, the opening hand moves it no faster than this by more than maxTouchSlip
+    Vec3 releaseVelocity = Vec3::Zero();
 };
 
 /// The measures' memory (Measures.h). `carried` is not "held": a part is carried while it moves
