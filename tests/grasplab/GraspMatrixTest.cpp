@@ -56,13 +56,14 @@ TEST(GraspMatrix, OursHoldsMoreThanTheBaselinesAndFlingsNothing) {
         "quick matrix, holdable cells held: ours %.1f %%, physics %.1f %%, gesture %.1f %%\n",
         100 * ours.rate(), 100 * physics.rate(), 100 * gesture.rate());
     std::fputs(matrixMarkdown(results).c_str(), stdout);
-    // measured 90.5 % (38 of 42) at this commit; the issue's target, 98 %, is not met yet
-    EXPECT_GE(ours.rate(), 0.85);
+    // measured 95.2 % (40 of 42) at this commit; the issue's target, 98 % of the full matrix,
+    // is not met yet (88.8 %)
+    EXPECT_GE(ours.rate(), 0.9);
     EXPECT_GE(ours.rate(), gesture.rate() - 0.05);
     EXPECT_GT(ours.rate(), physics.rate() + 0.5);  // friction alone carries almost nothing
     EXPECT_EQ(ours.flings, 0);
-    // a part set down hard by a fast, bound hand still goes ~11 mm into the bench (measured);
-    // held parts do not yet collide with static geometry as the issue asks: a regression guard
+    // a heavy part set down hard still goes into the bench (up to 19 mm in the full matrix,
+    // less in the quick one): a regression guard
     EXPECT_LE(ours.maxPenetration, 0.015);
 }
 
