@@ -1,9 +1,11 @@
 #include <handson/core/Contacts.h>
 #include <handson/core/StepContext.h>
+#include <handson/core/SurfaceIndex.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace handson {
 
@@ -18,6 +20,30 @@ Vec3 boneAxisPoint(const HandState& hand, const HandModel& model, int i) {
     const Vec3 axis = model.boneShapes[b].length * (bone.rotation * Vec3::UnitZ());
     const double t = std::clamp((x - bone.position).dot(axis) / axis.squaredNorm(), 0.0, 1.0);
     return bone.position + t * axis;
+}
+
+// Whether sample `q`'s face looks at `p` (part frame).
+bool faces(const SurfaceSamples& samples, int q, const Vec3& p) {
+    return (p - samples.points[q]).dot(samples.normals[q]) > 0.0;
+}
+
+// The sample within `radius` of `local` nearest to it whose face looks at `bone` (part frame);
+// `near` is scratch.
+std::optional<int> nearestFacing(const SurfaceIndex& surface, const Vec3& local, const Vec3& bone,
+                                 double radius, std::vector<int>& near) {
+    const SurfaceSamples& samples = surface.samples();
+    near.clear();
+    surface.allWithin(local, radius, near);
+    double best = std::numeric_limits<double>::infinity();
+    std::optional<int> facing;
+    for (int q : near) {
+        if (!faces(samples, q, bone)) continue;
+        const double d2 = (local - samples.points[q]).squaredNorm();
+        if (d2 >= best) continue;
+        best = d2;
+        facing = q;
+    }
+    return facing;
 }
 
 // N: one particle's share of a grip (a skin patch a few mm across pressed hard)
@@ -153,26 +179,14 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
             // (a particle deeper in is not near a thin part's far face); the skin lies between
             // its bone and the part, so it is pushed out of the nearest face that looks at its
             // bone
-            const auto facesBone = [&](const Vec3& bone, int sample) {
-                return (bone - samples.points[sample]).dot(samples.normals[sample]) > 0.0;
-            };
-            if (distance < 0.0 && distance > -r &&
-                !facesBone(toLocal * boneAxisPoint(hand, model, i), *q)) {
+            if (distance < 0.0 && distance > -r) {
                 const Vec3 bone = toLocal * boneAxisPoint(hand, model, i);
-                near_.clear();
-                part.surface->allWithin(local, r + 2.0 * samples.spacing, near_);
-                double best = std::numeric_limits<double>::infinity();
-                std::optional<int> facing;
-                for (int s : near_) {
-                    if (!facesBone(bone, s)) continue;
-                    const double d2 = (local - samples.points[s]).squaredNorm();
-                    if (d2 >= best) continue;
-                    best = d2;
-                    facing = s;
-                }
-                if (facing) {
-                    q = facing;
-                    distance = (local - samples.points[*q]).dot(samples.normals[*q]);
+                if (!faces(samples, *q, bone)) {
+                    if (const auto facing = nearestFacing(*part.surface, local, bone,
+                                                          r + 2.0 * samples.spacing, near_)) {
+                        q = facing;
+                        distance = (local - samples.points[*q]).dot(samples.normals[*q]);
+                    }
                 }
             }
             if (distance >= r) continue;

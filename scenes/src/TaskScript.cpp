@@ -828,6 +828,21 @@ void wandAt(const std::vector<MotionKey>& keys, Side side, std::size_t& key, con
     }
 }
 
+// Both hands' wands for `frame`: the script's hand, and its second hand if it has one. `key`
+// and `secondKey` are each hand's current motion key, carried from frame to frame.
+ControllerFrame wandsAt(const CompiledScript& script, const std::array<Vec3, 2>& tips,
+                        std::size_t& key, std::size_t& secondKey, const HandFrame& frame) {
+    ControllerFrame c;
+    wandAt(script.keys, script.side, key, tips[static_cast<std::size_t>(sideIndex(script.side))],
+           frame, c);
+    if (script.secondHand) {
+        const Side s = script.secondHand->side;
+        wandAt(script.secondHand->keys, s, secondKey, tips[static_cast<std::size_t>(sideIndex(s))],
+               frame, c);
+    }
+    return c;
+}
+
 std::array<Vec3, 2> wandTips() {
     const HandDimensions dims = HandDimensions::defaultAdult();
     return {pinchGripFor(dims, Side::Left, 0.04).centre,
@@ -908,15 +923,7 @@ bool ScriptFrameStream::next(HandFrame& f, ControllerFrame& wands) {
 }
 
 ControllerFrame ScriptFrameStream::wandsFor(const HandFrame& f) {
-    ControllerFrame c;
-    wandAt(script_.keys, script_.side, key_,
-           wandTip_[static_cast<std::size_t>(sideIndex(script_.side))], f, c);
-    if (script_.secondHand) {
-        const Side s = script_.secondHand->side;
-        wandAt(script_.secondHand->keys, s, secondKey_,
-               wandTip_[static_cast<std::size_t>(sideIndex(s))], f, c);
-    }
-    return c;
+    return wandsAt(script_, wandTip_, key_, secondKey_, f);
 }
 
 std::vector<HandFrame> scriptMotionFrames(const CompiledScript& script,
@@ -937,17 +944,8 @@ std::vector<ControllerFrame> scriptControllerFrames(const CompiledScript& script
     out.reserve(frames.size());
     const std::array<Vec3, 2> tips = wandTips();
     std::size_t key = 0, secondKey = 0;
-    for (const HandFrame& f : frames) {
-        ControllerFrame c;
-        wandAt(script.keys, script.side, key,
-               tips[static_cast<std::size_t>(sideIndex(script.side))], f, c);
-        if (script.secondHand) {
-            const Side s = script.secondHand->side;
-            wandAt(script.secondHand->keys, s, secondKey,
-                   tips[static_cast<std::size_t>(sideIndex(s))], f, c);
-        }
-        out.push_back(c);
-    }
+    for (const HandFrame& f : frames)
+        out.push_back(wandsAt(script, tips, key, secondKey, f));
     return out;
 }
 

@@ -137,14 +137,19 @@ struct PushResult {
     SimulationMetrics metrics;
 };
 
-PushResult push(double peakSpeed) {
-    Simulation sim;
+// A 6 cm cube of `mass` (kg) resting on the bench at the origin.
+PartId addCubeOnTheBench(Simulation& sim, double mass) {
     BodyDescription box;
     box.name = "box";
     box.shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3::Constant(0.03)}});
-    box.mass = 0.3;
+    box.mass = mass;
     box.pose.position = Vec3(0.0, 0.03, 0.0);
-    const PartId id = sim.addPart(box);
+    return sim.addPart(box);
+}
+
+PushResult push(double peakSpeed) {
+    Simulation sim;
+    const PartId id = addCubeOnTheBench(sim, 0.3);
     Mat3 r;
     r.col(1) = -Vec3::UnitX();  // back of the hand away from the box
     r.col(2) = -Vec3::UnitZ();  // fingers
@@ -200,12 +205,7 @@ TEST(Contacts, AHandGrazingAPartAtSpeedDoesNotDragItAlong) {
     HandSettings settings;
     Simulation sim(settings);
     const HandDimensions dims = HandDimensions::defaultAdult();
-    BodyDescription box;
-    box.name = "box";
-    box.shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3::Constant(0.03)}});
-    box.mass = 3.0;
-    box.pose.position = Vec3(0.0, 0.03, 0.0);
-    const PartId id = sim.addPart(box);
+    const PartId id = addCubeOnTheBench(sim, 3.0);
     Mat3 m;
     m.col(1) = Vec3::UnitY();   // the back of the hand up, the palm down
     m.col(2) = -Vec3::UnitZ();  // fingers away from the user

@@ -123,19 +123,21 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
             constexpr int kCloseKeys = 6;
             const bool aimed =
                 g.width <= kAimedPinchWidth && method != InteractionMethod::Controller;
-            for (int k = 0; aimed && k <= kCloseKeys; ++k) {
-                const double f = static_cast<double>(k) / kCloseKeys;
-                const double pinch = open.pinch + f * (closed.pinch - open.pinch);
+            if (aimed) {
                 // the point that stays put, where it is when the pinch has closed
                 const Vec3 anchor =
                     p.palm.toTransform() * pinchAt(dims, g.side, closed.pinch, g.closeAbout).centre;
-                const PinchGrip at = pinchAt(dims, g.side, pinch, g.closeAbout);
-                // the palm keeps its turn and only moves (turned as well, it swung a part
-                // already held by its rim up by centimetres); gesture binding closes its fist on
-                // the same path
-                Pose palm = p.palm;
-                palm.position = anchor - palm.rotation * at.centre;
-                p.closing.push_back({palm, open.pinch + f * (p.closedPinch - open.pinch)});
+                for (int k = 0; k <= kCloseKeys; ++k) {
+                    const double f = static_cast<double>(k) / kCloseKeys;
+                    const double pinch = open.pinch + f * (closed.pinch - open.pinch);
+                    // the palm keeps its turn and only moves (turned as well, it swung a part
+                    // already held by its rim up by centimetres); gesture binding closes its
+                    // fist on the same path
+                    Pose palm = p.palm;
+                    palm.position =
+                        anchor - palm.rotation * pinchAt(dims, g.side, pinch, g.closeAbout).centre;
+                    p.closing.push_back({palm, open.pinch + f * (p.closedPinch - open.pinch)});
+                }
             }
             p.retreat = 0.1 * approach;
             break;
