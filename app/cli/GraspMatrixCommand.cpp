@@ -17,8 +17,10 @@ namespace handson::cli {
 namespace {
 
 constexpr const char* kGraspMatrixUsage =
-    "usage: handson-cli grasp-matrix [--quick] [--methods LIST] [--family NAME] [--jobs N]\n"
-    "                                [--json FILE] [--markdown FILE] [--trials] [--trace]\n"
+    "usage: handson-cli grasp-matrix [--quick] [--methods LIST] [--family NAME] [--size MM]\n"
+    "                                [--grasp TYPE] [--mass G] [--speed M/S] [--dropout MS]\n"
+    "                                [--jobs N] [--json FILE] [--markdown FILE] [--trials]\n"
+    "                                [--trace]\n"
     "\n"
     "Runs the grasp matrix: each cell is one scripted trial (a part settles on the bench or its\n"
     "stand, a hand reaches where it lies, grasps it, lifts it 10 cm, carries it 30 cm and puts\n"
@@ -31,13 +33,17 @@ constexpr const char* kGraspMatrixUsage =
     "  --size MM        only the cells of this size (mm)\n"
     "  --family NAME    only this family (box, cylinder, sphere, 'hex bolt', washer,\n"
     "                   'thin plate', 'long shaft', disc, ring, handle)\n"
+    "  --grasp TYPE     only this grasp type (pinch, power, 'two hands')\n"
+    "  --mass G         only the cells of this mass (grams, within 1 %: as --trials prints)\n"
+    "  --speed M/S      only the cells of this carry speed (0.2, 1, 2)\n"
+    "  --dropout MS     only the cells with this tracking dropout (0, 150)\n"
     "  --jobs N         trials run on N threads (default: the machine's cores); the results\n"
     "                   do not depend on it\n"
     "  --json FILE      every trial and the tallies as JSON ('-' for stdout)\n"
     "  --markdown FILE  the table as Markdown\n"
     "  --trials         print every trial that a hand can hold and that failed\n"
     "  --trace          run the cells one by one and print every frame (grasp state, grip\n"
-    "                   force, part and palm): with --family and --quick, to see one fail\n"
+    "                   force, part and palm): with the filters above, to see one cell fail\n"
     "\n"
     "exit status: 0 done, 1 a file could not be written, 2 bad options\n";
 
@@ -56,6 +62,21 @@ void writeText(const char* option, const std::string& file, const std::string& t
     }
 }
 
+// a positive (or, with `zeroOk`, non-negative) number, the whole of `text`
+bool parseAmount(const std::string& text, bool zeroOk, double* out) {
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used != text.size() || !std::isfinite(v) || v < 0.0 || (!zeroOk && v == 0.0)) {
+            return false;
+        }
+        *out = v;
+        return true;
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
 }  // namespace
 
 int graspMatrixCommand(const std::vector<std::string>& args) {
@@ -65,7 +86,8 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
                                               InteractionMethod::Controller};
     std::optional<grasplab::Family> family;
     int jobs = 0;
-    double sizeMm = 0.0;
+    double sizeMm = 0.0, massG = 0.0, speed = 0.0, dropoutMs = -1.0;
+    std::optional<grasplab::GraspType> grasp;
     std::string json, markdown;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -112,16 +134,32 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
                 std::fprintf(stderr, "handson-cli grasp-matrix: unknown family '%s'\n", v->c_str());
                 return kExitUsage;
             }
-        } else if (a == "--size") {
+        } else if (a == "--size" || a == "--mass" || a == "--speed" || a == "--dropout") {
             const std::string* v = value();
             if (!v) return kExitUsage;
-            try {
-                std::size_t used = 0;
-                sizeMm = std::stod(*v, &used);
-                if (used != v->size() || !(sizeMm > 0.0)) throw std::invalid_argument(*v);
-            } catch (const std::exception&) {
-                std::fprintf(stderr,
-                             "handson-cli grasp-matrix: --size wants millimetres, not '%s'\n",
+            const bool zeroOk = a == "--dropout";
+            double* target = a == "--size"    ? &sizeMm
+                             : a == "--mass"  ? &massG
+                             : a == "--speed" ? &speed
+                                              : &dropoutMs;
+            if (!parseAmount(*v, zeroOk, target)) {
+                std::fprintf(stderr, "handson-cli grasp-matrix: %s wants %s, not '%s'\n", a.c_str(),
+                             a == "--size"    ? "millimetres"
+                             : a == "--mass"  ? "grams"
+                             : a == "--speed" ? "metres a second"
+                                              : "milliseconds",
+                             v->c_str());
+                return kExitUsage;
+            }
+        } else if (a == "--grasp") {
+            const std::string* v = value();
+            if (!v) return kExitUsage;
+            for (grasplab::GraspType g : {grasplab::GraspType::Pinch, grasplab::GraspType::Power,
+                                          grasplab::GraspType::TwoHand}) {
+                if (*v == grasplab::graspTypeName(g)) grasp = g;
+            }
+            if (!grasp) {
+                std::fprintf(stderr, "handson-cli grasp-matrix: unknown grasp type '%s'\n",
                              v->c_str());
                 return kExitUsage;
             }
@@ -151,17 +189,23 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
     }
     std::vector<grasplab::Cell> cells =
         quick ? grasplab::quickMatrix() : grasplab::standardMatrix();
-    if (family) {
-        cells.erase(std::remove_if(cells.begin(), cells.end(),
-                                   [&](const grasplab::Cell& c) { return c.family != *family; }),
-                    cells.end());
-    }
-    if (sizeMm > 0.0) {
-        cells.erase(std::remove_if(cells.begin(), cells.end(),
-                                   [&](const grasplab::Cell& c) {
-                                       return std::abs(c.size * 1000.0 - sizeMm) > 1e-6;
-                                   }),
-                    cells.end());
+    // each filter keeps the cells it names (none given: all)
+    const auto keep = [&](const grasplab::Cell& c) {
+        const auto near = [](double a, double b, double rel) {
+            return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)) + 1e-9;
+        };
+        return (!family || c.family == *family) && (!grasp || c.grasp == *grasp) &&
+               (sizeMm <= 0.0 || near(c.size * 1000.0, sizeMm, 1e-6)) &&
+               (massG <= 0.0 || near(c.mass * 1000.0, massG, 0.01)) &&
+               (speed <= 0.0 || near(c.carrySpeed, speed, 1e-6)) &&
+               (dropoutMs < 0.0 || near(c.dropout * 1000.0, dropoutMs, 1e-6));
+    };
+    cells.erase(std::remove_if(cells.begin(), cells.end(),
+                               [&](const grasplab::Cell& c) { return !keep(c); }),
+                cells.end());
+    if (cells.empty()) {
+        std::fputs("handson-cli grasp-matrix: no cell of the matrix matches the filters\n", stderr);
+        return kExitUsage;
     }
     if (trace) {
         // one line a frame of every trial, one after another (no threads)

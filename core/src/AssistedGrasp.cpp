@@ -114,14 +114,27 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
     t.opposingHands = {};
     st.opposition.reset();
     if (graspTest_ && contact) {
-        std::array<BoneContactSum, 2 * kBoneCount> sums{};
+        // per bone, and each hand's four fingers as one group (a power grasp)
+        std::array<BoneContactSum, 2 * (kBoneCount + 1)> sums{};
         int count = 0;
         for (int s = 0; s < 2; ++s) {
+            BoneContactTotal group;
+            int groupBones = 0;
             for (int b = 0; b < kBoneCount; ++b) {
                 const BoneContactTotal& c = part.contacts.bones[s][b];
                 if (c.weight <= 0.0) continue;
                 sums[count++] = {s, boneFinger(b), c.point / c.weight, c.normal.normalized()};
+                if (boneFinger(b) >= 1) {
+                    group.point += c.point;
+                    group.normal += c.normal;
+                    group.weight += c.weight;
+                    ++groupBones;
+                }
             }
+            // one bone alone is already there; normals that cancel give no direction
+            if (groupBones > 1 && group.normal.norm() > 1e-9)
+                sums[count++] = {s, kFingerGroup, group.point / group.weight,
+                                 group.normal.normalized()};
         }
         // hysteresis: a held part keeps its grasp over a wider cone than it takes to grasp it
         const double cosPhi =

@@ -11,7 +11,14 @@ GraspTestResult graspTest(const BoneContactSum* sums, int count, double cosPhi, 
         for (int l = k + 1; l < count; ++l) {
             const BoneContactSum& a = sums[k];
             const BoneContactSum& b = sums[l];
-            if (a.side == b.side && a.finger == b.finger) continue;
+            if (a.side == b.side) {
+                if (a.finger == b.finger) continue;
+                // a finger group and a finger it contains (the thumb and palm are not in it)
+                const auto inGroup = [](int f) { return f >= 1 && f < kFingerGroup; };
+                if ((a.finger == kFingerGroup && inGroup(b.finger)) ||
+                    (b.finger == kFingerGroup && inGroup(a.finger)))
+                    continue;
+            }
             const Vec3 d = b.point - a.point;
             const double len = d.norm();
             double how = -1.0;  // how well: the worse of the two angles

@@ -657,5 +657,29 @@ TEST(CliGraspMatrix, OneFamilyAsJsonAndTheTableAndBadOptions) {
               1);
 }
 
+// One cell of the full matrix, picked by its label's values (as --trials prints them), to trace
+// it; filters that match nothing, or values that are not numbers, are refused.
+TEST(CliGraspMatrix, FiltersPickOneCellOfTheFullMatrix) {
+    test::TempDir dir;
+    CliRun r =
+        cli("grasp-matrix --family handle --size 120 --grasp power --mass 163.092 --speed 1 "
+            "--dropout 150 --methods ours --json -",
+            dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j.at("trials").size(), 1u);
+    const auto& t = j.at("trials")[0];
+    EXPECT_EQ(t.at("family"), "handle");
+    EXPECT_EQ(t.at("grasp"), "power");
+    EXPECT_NEAR(t.at("mass_kg").get<double>(), 0.163092, 1e-4);
+    EXPECT_DOUBLE_EQ(t.at("dropout_s").get<double>(), 0.15);
+    EXPECT_EQ(cli("grasp-matrix --family handle --grasp 'two hands'", dir).status, 2)
+        << "no handle is held with two hands";
+    EXPECT_EQ(cli("grasp-matrix --grasp fist", dir).status, 2);
+    EXPECT_EQ(cli("grasp-matrix --mass heavy", dir).status, 2);
+    EXPECT_EQ(cli("grasp-matrix --speed -1", dir).status, 2);
+    EXPECT_EQ(cli("grasp-matrix --dropout nan", dir).status, 2);
+}
+
 }  // namespace
 }  // namespace handson

@@ -70,6 +70,44 @@ TEST(GraspTest, ContactsOnOneSideOrAtOnePointDoNotHold) {
     EXPECT_FALSE(graspTest(nullptr, 0, cosDeg(35)).opposing);
 }
 
+// A power grasp: the palm on top of a 15 mm bar along x, the four fingers wrapped under it. The
+// palm's mean contact lies in the middle of the hand, each finger's under the bar at its own x:
+// no finger lies across the bar from the palm (the line between them runs along the bar), but
+// the fingers summed as one group do.
+TEST(GraspTest, FingersWrappedUnderABarHoldItAgainstThePalmAsAGroup) {
+    constexpr int kPalm = -1, kRing = 3, kLittle = 4;
+    std::vector<BoneContactSum> sums = {at(kRight, kPalm, Vec3(0, 0.0075, 0), Vec3(0, 1, 0))};
+    const int fingers[] = {kIndex, kMiddle, kRing, kLittle};
+    const double xs[] = {0.03, 0.01, -0.01, -0.03};
+    for (int i = 0; i < 4; ++i)
+        sums.push_back(at(kRight, fingers[i], Vec3(xs[i], -0.005, 0.0055), Vec3(0, -0.8, 0.6)));
+    EXPECT_FALSE(graspTest(sums.data(), static_cast<int>(sums.size()), cosDeg(35)).opposing)
+        << "the fingers one by one";
+    // the group, as AssistedGrasp adds it: their mean point and normal
+    sums.push_back(at(kRight, kFingerGroup, Vec3(0, -0.005, 0.0055), Vec3(0, -0.8, 0.6)));
+    const GraspTestResult r = graspTest(sums.data(), static_cast<int>(sums.size()), cosDeg(40));
+    EXPECT_TRUE(r.opposing);
+    EXPECT_TRUE(r.hands[1]);
+}
+
+// The group is not paired with a finger it holds: an index whose two bones touch opposite
+// sides is one finger, whether summed per bone or as the group; with the thumb it holds.
+TEST(GraspTest, AFingerGroupDoesNotOpposeTheFingersInIt) {
+    const std::vector<BoneContactSum> own = {
+        at(kRight, kIndex, Vec3(-0.01, 0, 0), Vec3(-1, 0, 0)),
+        at(kRight, kFingerGroup, Vec3(0.01, 0, 0), Vec3(1, 0, 0))};
+    EXPECT_FALSE(graspTest(own.data(), 2, cosDeg(35)).opposing);
+    const std::vector<BoneContactSum> thumb = {
+        at(kRight, kThumb, Vec3(-0.01, 0, 0), Vec3(-1, 0, 0)),
+        at(kRight, kFingerGroup, Vec3(0.01, 0, 0), Vec3(1, 0, 0))};
+    EXPECT_TRUE(graspTest(thumb.data(), 2, cosDeg(35)).opposing);
+    // nor is the other hand's group exempt: a finger of the left hand against the right's group
+    const std::vector<BoneContactSum> hands = {
+        at(0, kIndex, Vec3(-0.01, 0, 0), Vec3(-1, 0, 0)),
+        at(1, kFingerGroup, Vec3(0.01, 0, 0), Vec3(1, 0, 0))};
+    EXPECT_TRUE(graspTest(hands.data(), 2, cosDeg(35)).opposing);
+}
+
 TEST(GraspTest, TheBestPairIsTheOneWhoseWorseAngleIsSmallest) {
     const double t = 20.0 * 3.14159265358979323846 / 180.0;
     const std::vector<BoneContactSum> sums = {

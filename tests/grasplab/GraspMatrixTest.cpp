@@ -56,9 +56,9 @@ TEST(GraspMatrix, OursHoldsMoreThanTheBaselinesAndFlingsNothing) {
         "quick matrix, holdable cells held: ours %.1f %%, physics %.1f %%, gesture %.1f %%\n",
         100 * ours.rate(), 100 * physics.rate(), 100 * gesture.rate());
     std::fputs(matrixMarkdown(results).c_str(), stdout);
-    // measured 95.2 % (40 of 42) at this commit; the target, 98 % of the full matrix,
-    // is not met yet (88.8 %)
-    EXPECT_GE(ours.rate(), 0.9);
+    // measured 97.6 % (41 of 42) at this commit; the target, 98 % of the full matrix,
+    // is not met yet (96.3 %)
+    EXPECT_GE(ours.rate(), 0.95);
     EXPECT_GE(ours.rate(), gesture.rate() - 0.05);
     EXPECT_GT(ours.rate(), physics.rate() + 0.5);  // friction alone carries almost nothing
     EXPECT_EQ(ours.flings, 0);
@@ -145,6 +145,26 @@ TEST(GraspMatrix, AGripClearlyTooWeakForAHeavyPartDoesNotHoldIt) {
     EXPECT_EQ(light.drops, 0);
     EXPECT_FALSE(heavy.lifted);
     EXPECT_FALSE(physicallyHoldable({Family::Disc, 0.08, 10.0, GraspType::Pinch, 0.5, 0.0}));
+}
+
+// Power grasps of bars the scripts were not shaped on: a light handle between posts closer than
+// the open hand is wide, a heavy 600 mm shaft (30 mm across) on its blocks, and that shaft's
+// light twin. The wrapped fingers touch the bar each at its own place along it, none across
+// from the palm's mean contact: only the four fingers summed as one group oppose the palm
+// (docs/physics-and-grasp.md). Before, the light handle was never grasped (its posts were
+// pushed 5 cm by the thumb) and the light shaft's power grasp held nothing.
+TEST(GraspMatrix, BarsAreHeldInAPowerGraspWithTheFingersWrappedAgainstThePalm) {
+    for (const Cell& c : {Cell{Family::Handle, 0.12, 0.163, GraspType::Power, 1.0, 0.0},
+                          Cell{Family::Shaft, 0.6, 0.555, GraspType::Power, 1.0, 0.0},
+                          Cell{Family::Shaft, 0.6, 3.33, GraspType::Power, 1.0, 0.15}}) {
+        SCOPED_TRACE(c.label());
+        ASSERT_TRUE(physicallyHoldable(c));
+        const Outcome o = runCell(c, M::Ours);
+        EXPECT_TRUE(o.success);
+        EXPECT_EQ(o.drops, 0);
+        EXPECT_EQ(o.flings, 0);
+        EXPECT_LT(o.maxSlip, 0.02);
+    }
 }
 
 TEST(GraspMatrix, ResultsDoNotDependOnTheThreadCountAndRepeatBitForBit) {

@@ -121,7 +121,7 @@ TEST_P(ReferenceTrial, MatchesItsPinnedHash) {
 using M = InteractionMethod;
 INSTANTIATE_TEST_SUITE_P(
     BuiltIn, ReferenceTrial,
-    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x6b0fecb7ef80e116ull},
+    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x207b8640ace78807ull},
                       Case{"workbench", "place-all", M::Physics, 0x9b543cf09083fd8eull},
                       Case{"workbench", "place-all", M::Gesture, 0xbeebd9c8e93b3229ull},
                       Case{"workbench", "place-all", M::Controller, 0x629b595213a29bebull},
@@ -129,7 +129,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"a320-engine", "igniter-plug", M::Physics, 0xf0627027a91d9473ull},
                       Case{"a320-engine", "igniter-plug", M::Gesture, 0x3c6282d289cc75afull},
                       Case{"a320-engine", "igniter-plug", M::Controller, 0x45558a34b0f4ea03ull},
-                      Case{"a320-engine", "oil-filter-cover", M::Ours, 0x60ab5cd1222a3a6dull},
+                      Case{"a320-engine", "oil-filter-cover", M::Ours, 0x7dd627a189b9302dull},
                       Case{"a320-engine", "oil-filter-cover", M::Physics, 0x99cf196ffe8bb820ull},
                       Case{"a320-engine", "oil-filter-cover", M::Gesture, 0x82d98b42d8b3a7f5ull},
                       Case{"a320-engine", "oil-filter-cover", M::Controller, 0xfb47ac3f34f0137full},

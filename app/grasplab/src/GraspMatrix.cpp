@@ -6,10 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "Specimens.h"
@@ -43,6 +45,13 @@ struct GripPlan {
     Pose approach;  // where it comes from
     double openGrip = 0.0, openPinch = 0.0;
     double closedGrip = 0.0, closedPinch = 0.0;
+    // open, the thumb is held out flat in the palm's plane (a hand coming down on a bar or
+    // leaving it; relaxed, the thumb hangs 5 cm below the palm, under the bar)
+    // closed, it comes from there only this share of the way to where the grip would take it:
+    // a hand wrapped round a bar presses the thumb on the bar, it does not drive it past it
+    // (and, opening, sweep the bar up through the palm)
+    bool thumbOut = false;
+    double thumbShare = 1.0;
     Vec3 retreat = Vec3::Zero();  // how it leaves (world)
     // a pinch closing: the palm and the pinch from open (first) to closed (last); the palm
     // moves as the fingers close so that the tips' midpoint stays on the grip point (as a
@@ -86,7 +95,7 @@ double powerGripFor(const HandDimensions& dims, Side side, const Vec3& barPoint,
         const double g = 0.02 * k;
         const TrackedHand h = poseHand(dims, side, HandPose::fromGrip(Pose{}, g, 0.0));
         for (int f = 1; f < kFingerCount; ++f) {
-            for (int seg = 1; seg < 3; ++seg) {
+            for (int seg = 2; seg < 3; ++seg) {
                 const Vec3 a = h.joint(f, kMcp + seg), b = h.joint(f, kMcp + seg + 1);
                 for (int i = 0; i <= 4; ++i) {
                     const Vec3 p = a + (b - a) * (i / 4.0);
@@ -94,6 +103,42 @@ double powerGripFor(const HandDimensions& dims, Side side, const Vec3& barPoint,
                     const double toAxis = std::hypot(d.y(), d.z());
                     if (toAxis - r - dims.capsuleRadius(f, seg) < -squeeze) return g;
                 }
+            }
+        }
+    }
+    return 1.0;
+}
+
+// The thumb held out flat in the palm's plane (flexion of its three bones).
+constexpr std::array<double, 3> kThumbOut = {-0.61, 0.0, 0.0};  // -35 degrees at the base
+
+// The thumb's flexion at `share` of the way from out flat to where `grip` takes it.
+std::array<double, 3> thumbFlex(double grip, double share) {
+    const std::array<double, 3> closed = HandPose::fromGrip(Pose{}, grip, 0.0).fingers[0].flex;
+    std::array<double, 3> flex{};
+    for (std::size_t i = 0; i < 3; ++i)
+        flex[i] = kThumbOut[i] + share * (closed[i] - kThumbOut[i]);
+    return flex;
+}
+
+// The share of the way (0..1) from out flat to where `grip` takes it at which the thumb reaches
+// the bar of radius `r` along the palm-frame line through `barPoint` with direction x (sinks
+// `squeeze` into it) or its tip comes down past the bar (a thumb wrapped behind a bar that it
+// does not quite reach stops there; it does not plunge on into what holds the bar up).
+double powerThumbShare(const HandDimensions& dims, Side side, const Vec3& barPoint, double r,
+                       double squeeze, double grip) {
+    for (int k = 0; k <= 50; ++k) {
+        const double share = 0.02 * k;
+        HandPose pose = HandPose::fromGrip(Pose{}, grip, 0.0);
+        pose.fingers[0].flex = thumbFlex(grip, share);
+        const TrackedHand h = poseHand(dims, side, pose);
+        if (h.joint(0, kTip).y() < barPoint.y() - r) return share;
+        for (int seg = 0; seg < 3; ++seg) {
+            const Vec3 a = h.joint(0, kMcp + seg), b = h.joint(0, kMcp + seg + 1);
+            for (int i = 0; i <= 4; ++i) {
+                const Vec3 d = a + (b - a) * (i / 4.0) - barPoint;
+                if (std::hypot(d.y(), d.z()) - r - dims.capsuleRadius(0, seg) < -squeeze)
+                    return share;
             }
         }
     }
@@ -152,6 +197,8 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
             p.palm.position = centre - p.palm.rotation * barInPalm;
             p.openGrip = 0.0;
             p.closedGrip = gesture ? 1.0 : powerGripFor(dims, g.side, barInPalm, r, squeeze);
+            p.thumbOut = true;
+            p.thumbShare = powerThumbShare(dims, g.side, barInPalm, r, squeeze, p.closedGrip);
             p.retreat = Vec3(0, 0.1, 0);
             break;
         }
@@ -328,31 +375,39 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
         wandScripts;  // the wands: tracked apart, the hands' dropout is not theirs
     for (const GripPlan& p : plans) {
         HandScript s(p.side);
+        // the hand at `palm`, closed by `grip` and `pinch`, its thumb out when open if the plan
+        // says so
+        const auto keyAt = [&](double time, const Pose& palm, double grip, double pinch) {
+            HandPose pose = HandPose::fromGrip(palm, grip, pinch);
+            if (p.thumbOut)
+                pose.fingers[0].flex = thumbFlex(grip, grip == p.openGrip ? 0.0 : p.thumbShare);
+            s.key(time, pose);
+        };
         double t = t0;
-        s.key(t, p.approach, p.openGrip, p.openPinch);
+        keyAt(t, p.approach, p.openGrip, p.openPinch);
         if (p.closing.empty()) {
-            s.key(t += 0.7, p.palm, p.openGrip, p.openPinch);
-            s.key(t += 0.35, p.palm, p.closedGrip, p.closedPinch);
+            keyAt(t += 0.7, p.palm, p.openGrip, p.openPinch);
+            keyAt(t += 0.35, p.palm, p.closedGrip, p.closedPinch);
         } else {
-            s.key(t += 0.7, p.closing.front().palm, p.openGrip, p.openPinch);
+            keyAt(t += 0.7, p.closing.front().palm, p.openGrip, p.openPinch);
             const double step = 0.35 / static_cast<double>(p.closing.size() - 1);
             for (std::size_t k = 1; k < p.closing.size(); ++k)
-                s.key(t += step, p.closing[k].palm, p.openGrip, p.closing[k].pinch);
+                keyAt(t += step, p.closing[k].palm, p.openGrip, p.closing[k].pinch);
         }
         tClosed = t;
-        s.key(t += 0.25, p.palm, p.closedGrip, p.closedPinch);
-        s.key(t += 0.5, moved(p.palm, lift), p.closedGrip, p.closedPinch);
+        keyAt(t += 0.25, p.palm, p.closedGrip, p.closedPinch);
+        keyAt(t += 0.5, moved(p.palm, lift), p.closedGrip, p.closedPinch);
         tLifted = t;
-        s.key(t += carrySeconds, moved(p.palm, lift + carry), p.closedGrip, p.closedPinch);
-        s.key(t += 0.3, moved(p.palm, lift + carry), p.closedGrip, p.closedPinch);
+        keyAt(t += carrySeconds, moved(p.palm, lift + carry), p.closedGrip, p.closedPinch);
+        keyAt(t += 0.3, moved(p.palm, lift + carry), p.closedGrip, p.closedPinch);
         tCarried = t;
-        s.key(t += 0.6, moved(p.palm, carry + down), p.closedGrip, p.closedPinch);
+        keyAt(t += 0.6, moved(p.palm, carry + down), p.closedGrip, p.closedPinch);
         tLowered = t;
         // it lets go by opening about the palm, as a hand does: the tips draw back from under
         // a part held at its rim (opened the way it closed, the thumb stays under a plate or
         // disc and drags it away as the hand withdraws)
-        s.key(t += 0.35, moved(p.palm, carry + down), p.openGrip, p.openPinch);
-        s.key(t += 0.5, moved(p.palm, carry + down + p.retreat), p.openGrip, p.openPinch);
+        keyAt(t += 0.35, moved(p.palm, carry + down), p.openGrip, p.openPinch);
+        keyAt(t += 0.5, moved(p.palm, carry + down + p.retreat), p.openGrip, p.openPinch);
         s.holdUntil(t += 0.8);
         tEnd = t;
         wandScripts.push_back(s);
@@ -397,15 +452,29 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
             const HandState& hand = sim.hands().hand(Side::Right);
             const Vec3 palm = hand.pose.bones[kPalmBone].position;
             const Vec3 thumb = hand.tracked.joint(0, kTip), index = hand.tracked.joint(1, kTip);
+            // the bones touching it, per hand (0 the palm, then three per finger from the thumb)
+            std::array<unsigned, 2> touching{};
+            for (const Contact& c : sim.contacts()) {
+                if (c.part == id)
+                    touching[static_cast<std::size_t>(sideIndex(c.side))] |= 1u << c.bone;
+            }
+            std::string bones;
+            for (int side = 0; side < 2; ++side) {
+                bones += side == 0 ? " L" : " R";
+                for (int b = 0; b < kBoneCount; ++b) {
+                    if (touching[static_cast<std::size_t>(side)] & (1u << b))
+                        bones += " " + std::to_string(b);
+                }
+            }
             std::fprintf(trace,
                          "%.3f %-8s %s held %d%d contacts %3d grip %6.2f N weight %6.2f N part "
                          "%7.4f %7.4f %7.4f palm %7.4f %7.4f %7.4f thumb %7.4f %7.4f %7.4f index "
-                         "%7.4f %7.4f %7.4f\n",
+                         "%7.4f %7.4f %7.4f bones%s\n",
                          f.timestamp, std::string(graspStateName(st.state)).c_str(),
                          st.opposition ? "opp" : "---", st.heldBy[0], st.heldBy[1], st.contacts,
                          st.gripForce, st.weight, at.x(), at.y(), at.z(), palm.x(), palm.y(),
-                         palm.z(), thumb.x(), thumb.y(), thumb.z(), index.x(), index.y(),
-                         index.z());
+                         palm.z(), thumb.x(), thumb.y(), thumb.z(), index.x(), index.y(), index.z(),
+                         bones.c_str());
         }
         out.benchPenetration = std::max(out.benchPenetration, -lowestPoint(sim, id));
         if (f.timestamp > tClosed + 0.2 && f.timestamp < tLowered - 0.1 &&

@@ -12,10 +12,16 @@
 
 namespace handson {
 
+/// The `finger` of a sum over the four fingers of one hand (not the thumb), taken as one digit:
+/// the fingers wrapped round a bar press it together against the palm or the thumb, each at
+/// its own place along the bar, where no one finger lies across the bar from the palm's
+/// mean contact. It is not paired with a finger it contains.
+constexpr int kFingerGroup = 5;
+
 /// One bone's contacts on a part, summed (what eq. 3 looks at).
 struct BoneContactSum {
-    int side = 0;                ///< 0 left, 1 right
-    int finger = 0;              ///< the bone's finger (boneFinger()), the palm its own
+    int side = 0;    ///< 0 left, 1 right
+    int finger = 0;  ///< the bone's finger (boneFinger()), the palm its own, or kFingerGroup
     Vec3 point = Vec3::Zero();   ///< m, the contacts' mean point
     Vec3 normal = Vec3::Zero();  ///< unit, the contacts' mean normal (out of the part)
 };
@@ -32,7 +38,8 @@ struct GraspTestResult {
     std::optional<Opposition> best;  ///< the pair whose worse angle is the smallest
 };
 
-/// eq. 3 over `count` bone sums: a pair (a, b), not of one finger of one hand, at least 1 mm
+/// eq. 3 over `count` bone sums: a pair (a, b), not of one finger of one hand (nor a finger and
+/// its hand's finger group), at least 1 mm
 /// apart, opposes when n_a . u < -cos(phi) and n_b . (-u) < -cos(phi), u the unit vector from a
 /// to b. `cosPhi` is cos of the grasp angle (or of the wider keep angle for a held part).
 /// Pads are patches, not points (a soft-finger contact): a pair whose normals are within phi of
