@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -196,6 +197,31 @@ PinchGrip fullPinch(const HandDimensions& dims, Side side) {
     g.axis = (h.joint(1, kTip) - h.joint(0, kTip)).normalized();
     return g;
 }
+
+// How far (m) the thumb and index of a hand whose palm is at `palm`, pinching by `pinch`, stay
+// from the nearest of `obstacles` (world boxes): the least distance from their capsules'
+// surfaces. Negative: they reach into one.
+double digitClearance(const HandDimensions& dims, Side side, const Pose& palm, double pinch,
+                      const std::vector<Eigen::AlignedBox3d>& obstacles) {
+    HandPose pose = HandPose::fromGrip(palm, 0.0, pinch);
+    const TrackedHand h = poseHand(dims, side, pose);
+    double clearance = std::numeric_limits<double>::infinity();
+    for (int f = 0; f < 2; ++f) {
+        for (int seg = 0; seg < 3; ++seg) {
+            const Vec3 a = h.joint(f, kMcp + seg), b = h.joint(f, kMcp + seg + 1);
+            for (int i = 0; i <= 4; ++i) {
+                const Vec3 q = a + (b - a) * (i / 4.0);
+                for (const Eigen::AlignedBox3d& box : obstacles)
+                    clearance =
+                        std::min(clearance, box.exteriorDistance(q) - dims.capsuleRadius(f, seg));
+            }
+        }
+    }
+    return clearance;
+}
+
+// m: a pinch whose thumb and index stay this far from every other part is left as it is
+constexpr double kCrowdClearance = 0.012;
 
 double travelTime(const Vec3& a, const Vec3& b, const std::optional<double>& given) {
     if (given) return *given;
@@ -393,34 +419,77 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 const Eigen::AlignedBox3d b = boundsOfPart(a);
                 const Vec3 size = b.sizes();
                 // pinch across the narrower horizontal extent, unless the script says where
-                bool acrossX = a.across ? *a.across == 'x' : size.x() <= size.z();
-                const Vec3 axis =
-                    a.acrossAxis ? *a.acrossAxis : Vec3(acrossX ? Vec3::UnitX() : Vec3::UnitZ());
+                const bool acrossX = a.across ? *a.across == 'x' : size.x() <= size.z();
                 const Vec3 facing = a.palmFacing ? *a.palmFacing : Vec3(-Vec3::UnitY());
-                // the part's extent along the pinch (its bounds seen along that direction)
-                const double extent = size.cwiseProduct(axis.cwiseAbs()).sum();
-                const double width = a.gripWidth ? *a.gripWidth : extent;
-                h.closed = pinchGripFor(dims, h.side, width, 0.002);
-                h.open = pinchGripFor(dims, h.side, width + 0.03, 0.0);
-                if (!h.closed.fits) {
-                    std::ostringstream s;
-                    s << "reach: " << a.part << " is " << std::lround(width * 1000)
-                      << " mm across, wider than the hand's pinch";
-                    fail(a, s.str());
-                }
-                if (!h.open.fits) h.open.pinch = 0.0;  // as wide as the hand opens
                 Vec3 centre = b.center();
                 const double depth = a.depth ? *a.depth : std::min(0.02, 0.5 * size.y());
                 centre.y() = std::max(b.max().y() - depth, b.min().y() + 0.003);
                 if (a.gripAt) centre = parts[a.part].position + parts[a.part].rotation * *a.gripAt;
-                if (method == InteractionMethod::Gesture) {
-                    // the gesture grab: the pinch closes just over the part, within the grab's
-                    // reach, never squeezing it (a squeezing pinch pushes it away before it binds)
-                    h.closed = fullPinch(dims, h.side);
-                    h.open.pinch = 0.0;
+                if (method == InteractionMethod::Gesture)
                     centre = Vec3(b.center().x(), b.max().y() + 0.015, b.center().z());
+                // the pinch along `axis` (thumb to index): how wide, how closed and open, where
+                // the palm is
+                struct Pinch {
+                    Vec3 axis;
+                    double width = 0.0;
+                    PinchGrip closed, open;
+                    Pose palm;
+                };
+                const auto pinchAlong = [&](const Vec3& axis) {
+                    Pinch p;
+                    p.axis = axis;
+                    // the part's extent along the pinch (its bounds seen along that direction)
+                    p.width = a.gripWidth ? *a.gripWidth : size.cwiseProduct(axis.cwiseAbs()).sum();
+                    p.closed = pinchGripFor(dims, h.side, p.width, 0.002);
+                    p.open = pinchGripFor(dims, h.side, p.width + 0.03, 0.0);
+                    if (!p.open.fits) p.open.pinch = 0.0;  // as wide as the hand opens
+                    if (method == InteractionMethod::Gesture) {
+                        // the gesture grab: the pinch closes just over the part, within the
+                        // grab's reach, never squeezing it (a squeezing pinch pushes it away
+                        // before it binds)
+                        p.closed = fullPinch(dims, h.side);
+                        p.open.pinch = 0.0;
+                    }
+                    p.palm = palmForGrip(p.closed, centre, axis, facing);
+                    return p;
+                };
+                Pinch pinch = pinchAlong(
+                    a.acrossAxis ? *a.acrossAxis : Vec3(acrossX ? Vec3::UnitX() : Vec3::UnitZ()));
+                if (!pinchGripFor(dims, h.side, pinch.width, 0.002).fits) {
+                    std::ostringstream s;
+                    s << "reach: " << a.part << " is " << std::lround(pinch.width * 1000)
+                      << " mm across, wider than the hand's pinch";
+                    fail(a, s.str());
                 }
-                h.graspPalm = palmForGrip(h.closed, centre, axis, facing);
+                // among other parts, the thumb goes where there is room. Its proximal bone
+                // stands out 3-4 cm beyond the pinch on its side: on a 55 mm grid it swept the
+                // neighbour there by 26 mm (tests/scenes/CrowdTest.cpp). A pinch across z may
+                // have its thumb on either side (the fingers pointing left or right); across x
+                // the other way round, the fingers would point at the user. (Pinching a nut
+                // across z instead, corner to corner, held nothing and pushed both neighbours.)
+                // Where the script says how to pinch, or the thumb and index stay clear,
+                // nothing changes.
+                if (!a.across && !a.acrossAxis && !a.palmFacing && !a.gripWidth) {
+                    std::vector<Eigen::AlignedBox3d> others;
+                    for (const SceneObject& o : scene.parts) {
+                        if (o.id != a.part)
+                            others.push_back(
+                                worldBounds(*partAsset(o.geometry)->collision, parts[o.id]));
+                    }
+                    const auto room = [&](const Pinch& p) {
+                        return std::min(
+                            digitClearance(dims, h.side, p.palm, p.open.pinch, others),
+                            digitClearance(dims, h.side, p.palm, p.closed.pinch, others));
+                    };
+                    const double here = room(pinch);
+                    if (here < kCrowdClearance) {
+                        const Pinch turned = pinchAlong(-pinch.axis);
+                        if (!acrossX && room(turned) > here + 0.002) pinch = turned;
+                    }
+                }
+                h.closed = pinch.closed;
+                h.open = pinch.open;
+                h.graspPalm = pinch.palm;
                 Pose above = h.graspPalm;
                 above.position.y() += kHover;
                 key(h, travelTime(h.now.palm.position, above.position, a.seconds), above, 0.0,

@@ -3,12 +3,14 @@
 // picks the grip). No neighbour may move more than 3 mm. A scene and a script nobody tuned:
 // written here as a new user would write them.
 //
-// Not met yet, so the test is disabled (run it with --gtest_also_run_disabled_tests): at
-// 7cde6f6 only 2 of the 3 steps complete. The washer (p32) is never grasped by the pinch the
-// compiler picks for it, and the neighbours of the nut and the bolt taken out move 9 and 26 mm
-// (p12, p30). Aiming the compiled pinch at the grip point (as the grasp matrix does) made it
-// worse: 1 of 3 steps, neighbours 10-13 mm.
+// Not met yet, so the test is disabled (run it with --gtest_also_run_disabled_tests): only 2 of
+// the 3 steps complete. The washer (p32) is never grasped by the pinch the compiler picks for
+// it, and the nut's neighbour p12 moves 9 mm (its thumb's proximal bone sweeps it). The bolt's
+// neighbour p30 moved 26 mm the same way until the compiler learnt to put a pinch's thumb
+// where there is room (below). Aiming the compiled pinch at the grip point (as the grasp matrix
+// does) made it worse: 1 of 3 steps, neighbours 10-13 mm.
 
+#include <handson/core/HandPoser.h>
 #include <handson/scenes/Scene.h>
 #include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
@@ -19,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace handson {
@@ -140,6 +143,70 @@ TEST(Crowd, DISABLED_ThreePartsTakenOutOfA55MillimetreGridLeaveTheirNeighboursWh
     }
     std::printf("crowd: furthest neighbour %s moved %.2f mm\n", worstId.c_str(), worst * 1000);
     EXPECT_LE(worst, 0.003) << worstId;
+}
+
+// The compiler puts the thumb where there is room: a bolt lying along x, pinched across z, with
+// a block 55 mm away on the thumb's usual side (-z) is pinched the other way round (fingers
+// pointing the other way), and the block stays put; with the block on the other side, the
+// pinch is left as it was. The bolt is carried to its target both times.
+TEST(Crowd, APinchPutsItsThumbOnTheSideWithRoom) {
+    for (const double blockZ : {-0.055, 0.055}) {
+        SCOPED_TRACE(blockZ);
+        std::ostringstream s;
+        s << "{\"format\": \"handson-scene\", \"version\": 1, \"name\": \"pair\", "
+             "\"parts\": [{\"id\": \"bolt\", \"density\": 7850, \"friction\": 0.6, "
+             "\"shape\": {\"type\": \"hex_bolt\", \"diameter\": 0.008, \"length\": 0.025, "
+             "\"head_width\": 0.013, \"head_height\": 0.0053}, \"pose\": {\"position\": [0, "
+             "0.0068, 0], \"rotation_deg\": [0, 0, 90]}}, {\"id\": \"block\", \"density\": "
+             "2700, \"friction\": 0.6, \"shape\": {\"type\": \"box\", \"width\": 0.02, "
+             "\"height\": 0.02, \"depth\": 0.02}, \"pose\": {\"position\": [0, 0.01, "
+          << blockZ
+          << "]}}], \"targets\": [{\"id\": \"t\", \"pose\": {\"position\": [0.2, 0.02, "
+             "0.1]}, \"tolerance_mm\": 40, \"angle_tolerance_deg\": 180}], \"tasks\": [{\"id\": "
+             "\"take\", \"title\": \"Take the bolt\", \"time_limit_s\": 60, \"steps\": [{\"id\": "
+             "\"s\", "
+             "\"instruction\": \"Take the bolt\", \"part\": \"bolt\", \"target\": \"t\"}]}]}";
+        const SceneDescription scene = parseScene(s.str(), "pair.json");
+        const TaskScriptFile script = parseTaskScript(
+            "{\"format\": \"handson-script\", \"version\": 1, \"scene\": \"pair\", "
+            "\"task\": \"take\", \"hand\": \"right\", \"rate_hz\": 90, \"start\": [0.0, "
+            "0.22, 0.3], \"actions\": [{\"do\": \"wait\", \"seconds\": 0.3}, {\"do\": "
+            "\"reach\", \"part\": \"bolt\"}, {\"do\": \"grasp\"}, {\"do\": \"carry\", "
+            "\"target\": \"t\"}, {\"do\": \"release\"}]}",
+            "pair-script.json");
+        const CompiledScript c = compileTaskScript(script, scene, InteractionMethod::Ours);
+        // the first key that holds: the closed pinch on the bolt; its thumb tip's side
+        std::optional<HandPose> closed;
+        for (const MotionKey& k : c.keys) {
+            if (k.holding) {
+                closed = HandPose::fromGrip(k.palm, k.grip, k.pinch);
+                break;
+            }
+        }
+        ASSERT_TRUE(closed);
+        const TrackedHand hand = poseHand(HandDimensions::defaultAdult(), Side::Right, *closed);
+        const double thumbSide = hand.joint(0, kMcp + 1).z();  // the thumb's proximal joint
+        EXPECT_LT(thumbSide * blockZ, 0.0) << "the thumb's bone stands out on the block's side";
+        TrialInput input;
+        input.frames = scriptMotionFrames(c);
+        Vec3 blockStart = Vec3::Zero();
+        double blockMoved = 0.0;
+        const TrialReport r =
+            runTrial(scene, "take", input, InteractionMethod::Ours,
+                     [&](const SceneInstance& instance, const TaskRunner&) {
+                         PartId id = -1;
+                         for (const ScenePart& p : instance.parts())
+                             if (p.id == "block") id = p.simId;
+                         const Vec3 at = instance.simulation().physics().pose(id).position;
+                         if (instance.simulation().time() <= 0.3) {
+                             blockStart = at;
+                         } else {
+                             blockMoved = std::max(blockMoved, (at - blockStart).norm());
+                         }
+                     });
+        EXPECT_TRUE(r.success);
+        EXPECT_LT(blockMoved, 0.003);
+    }
 }
 
 }  // namespace
