@@ -88,6 +88,23 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
     int jobs = 0;
     double sizeMm = 0.0, massG = 0.0, speed = 0.0, dropoutMs = -1.0;
     std::optional<grasplab::GraspType> grasp;
+    // the filters that take an amount: where it goes, in what unit, whether 0 is one
+    struct Amount {
+        const char* option;
+        double* value;
+        const char* unit;
+        bool zeroOk;
+    };
+    const Amount amounts[] = {{"--size", &sizeMm, "millimetres", false},
+                              {"--mass", &massG, "grams", false},
+                              {"--speed", &speed, "metres a second", false},
+                              {"--dropout", &dropoutMs, "milliseconds", true}};
+    const auto amountOption = [&](const std::string& option) -> const Amount* {
+        for (const Amount& m : amounts) {
+            if (option == m.option) return &m;
+        }
+        return nullptr;
+    };
     std::string json, markdown;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -134,21 +151,12 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
                 std::fprintf(stderr, "handson-cli grasp-matrix: unknown family '%s'\n", v->c_str());
                 return kExitUsage;
             }
-        } else if (a == "--size" || a == "--mass" || a == "--speed" || a == "--dropout") {
+        } else if (const Amount* amount = amountOption(a)) {
             const std::string* v = value();
             if (!v) return kExitUsage;
-            const bool zeroOk = a == "--dropout";
-            double* target = a == "--size"    ? &sizeMm
-                             : a == "--mass"  ? &massG
-                             : a == "--speed" ? &speed
-                                              : &dropoutMs;
-            if (!parseAmount(*v, zeroOk, target)) {
+            if (!parseAmount(*v, amount->zeroOk, amount->value)) {
                 std::fprintf(stderr, "handson-cli grasp-matrix: %s wants %s, not '%s'\n", a.c_str(),
-                             a == "--size"    ? "millimetres"
-                             : a == "--mass"  ? "grams"
-                             : a == "--speed" ? "metres a second"
-                                              : "milliseconds",
-                             v->c_str());
+                             amount->unit, v->c_str());
                 return kExitUsage;
             }
         } else if (a == "--grasp") {

@@ -432,6 +432,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 struct Pinch {
                     Vec3 axis;
                     double width = 0.0;
+                    bool fits = true;  // no wider than the hand's pinch
                     PinchGrip closed, open;
                     Pose palm;
                 };
@@ -441,6 +442,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     // the part's extent along the pinch (its bounds seen along that direction)
                     p.width = a.gripWidth ? *a.gripWidth : size.cwiseProduct(axis.cwiseAbs()).sum();
                     p.closed = pinchGripFor(dims, h.side, p.width, 0.002);
+                    p.fits = p.closed.fits;
                     p.open = pinchGripFor(dims, h.side, p.width + 0.03, 0.0);
                     if (!p.open.fits) p.open.pinch = 0.0;  // as wide as the hand opens
                     if (method == InteractionMethod::Gesture) {
@@ -455,7 +457,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 };
                 Pinch pinch = pinchAlong(
                     a.acrossAxis ? *a.acrossAxis : Vec3(acrossX ? Vec3::UnitX() : Vec3::UnitZ()));
-                if (!pinchGripFor(dims, h.side, pinch.width, 0.002).fits) {
+                if (!pinch.fits) {
                     std::ostringstream s;
                     s << "reach: " << a.part << " is " << std::lround(pinch.width * 1000)
                       << " mm across, wider than the hand's pinch";

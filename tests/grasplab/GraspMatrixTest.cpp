@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <initializer_list>
+#include <optional>
 #include <tuple>
 
 namespace handson::grasplab {
@@ -69,11 +71,14 @@ TEST(GraspMatrix, OursHoldsMoreThanTheBaselinesAndFlingsNothing) {
 
 // The parts the issue found flung or dropped: an M5 screw pinched off the bench, small boxes,
 // balls, washers, at every carry speed, with and without a 150 ms dropout.
-TEST(GraspMatrix, SmallFastenersAreHeldAtEverySpeedAndThroughDropouts) {
-    for (const auto& [family, size, mass] :
-         {std::tuple{Family::HexBolt, 0.005, 0.0025}, std::tuple{Family::HexBolt, 0.008, 0.02},
-          std::tuple{Family::Washer, 0.016, 0.003}, std::tuple{Family::Box, 0.02, 0.06}}) {
-        for (double speed : {0.2, 1.0, 2.0}) {
+// Each (family, size, mass) pinched with ours at each of `speeds`, with and without a 150 ms
+// dropout: held and set down, never dropped or flung (and, where `excessSpeed` is given, never
+// faster than the hand by more than that).
+void expectPinchedThroughout(std::initializer_list<std::tuple<Family, double, double>> parts,
+                             std::initializer_list<double> speeds,
+                             std::optional<double> excessSpeed = std::nullopt) {
+    for (const auto& [family, size, mass] : parts) {
+        for (double speed : speeds) {
             for (double dropout : {0.0, 0.15}) {
                 const Cell c{family, size, mass, GraspType::Pinch, speed, dropout};
                 SCOPED_TRACE(c.label());
@@ -81,29 +86,28 @@ TEST(GraspMatrix, SmallFastenersAreHeldAtEverySpeedAndThroughDropouts) {
                 EXPECT_TRUE(o.success);
                 EXPECT_EQ(o.drops, 0);
                 EXPECT_EQ(o.flings, 0);
-                EXPECT_LT(o.maxExcessSpeed, 0.5);
+                if (excessSpeed) {
+                    EXPECT_LT(o.maxExcessSpeed, *excessSpeed);
+                }
             }
         }
     }
+}
+
+TEST(GraspMatrix, SmallFastenersAreHeldAtEverySpeedAndThroughDropouts) {
+    expectPinchedThroughout(
+        {std::tuple{Family::HexBolt, 0.005, 0.0025}, std::tuple{Family::HexBolt, 0.008, 0.02},
+         std::tuple{Family::Washer, 0.016, 0.003}, std::tuple{Family::Box, 0.02, 0.06}},
+        {0.2, 1.0, 2.0}, 0.5);
 }
 
 // The smallest parts, pinched off the bench as a person aims a pinch: a 5 mm cube and a 4 mm
 // ball (pinched about a fixed palm, the closing tips swept both out of the pinch: 0 of 18
 // cells), at every speed and through a dropout.
 TEST(GraspMatrix, TheSmallestCubeAndBallArePinchedNotSweptAway) {
-    for (const auto& [family, size, mass] :
-         {std::tuple{Family::Box, 0.005, 0.002}, std::tuple{Family::Sphere, 0.004, 0.002}}) {
-        for (double speed : {0.2, 2.0}) {
-            for (double dropout : {0.0, 0.15}) {
-                const Cell c{family, size, mass, GraspType::Pinch, speed, dropout};
-                SCOPED_TRACE(c.label());
-                const Outcome o = runCell(c, M::Ours);
-                EXPECT_TRUE(o.success);
-                EXPECT_EQ(o.drops, 0);
-                EXPECT_EQ(o.flings, 0);
-            }
-        }
-    }
+    expectPinchedThroughout(
+        {std::tuple{Family::Box, 0.005, 0.002}, std::tuple{Family::Sphere, 0.004, 0.002}},
+        {0.2, 2.0});
 }
 
 // A ring pinched across its tube, the index in its hole: let go, it stays where it was put

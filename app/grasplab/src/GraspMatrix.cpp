@@ -87,23 +87,28 @@ Mat3 frameFrom(const Vec3& x, const Vec3& y) {
     return m;
 }
 
-// Smallest grip (0..1) at which a finger's middle or distal capsule sinks `squeeze` into the bar
-// of radius `r` along the palm-frame line through `barPoint` with direction x.
+// Whether bone `seg` of finger `f` of `h` sinks `squeeze` into the bar of radius `r` along the
+// palm-frame line through `barPoint` with direction x (sampled at five points along it).
+bool sinksIntoBar(const HandDimensions& dims, const TrackedHand& h, int f, int seg,
+                  const Vec3& barPoint, double r, double squeeze) {
+    const Vec3 a = h.joint(f, kMcp + seg), b = h.joint(f, kMcp + seg + 1);
+    for (int i = 0; i <= 4; ++i) {
+        const Vec3 d = a + (b - a) * (i / 4.0) - barPoint;
+        if (std::hypot(d.y(), d.z()) - r - dims.capsuleRadius(f, seg) < -squeeze) return true;
+    }
+    return false;
+}
+
+// Smallest grip (0..1) at which a finger's distal capsule sinks `squeeze` into the bar of
+// radius `r` along the palm-frame line through `barPoint` with direction x: the fingers
+// wrapped round it, not only touching it with their middle phalanges.
 double powerGripFor(const HandDimensions& dims, Side side, const Vec3& barPoint, double r,
                     double squeeze) {
     for (int k = 0; k <= 50; ++k) {
         const double g = 0.02 * k;
         const TrackedHand h = poseHand(dims, side, HandPose::fromGrip(Pose{}, g, 0.0));
         for (int f = 1; f < kFingerCount; ++f) {
-            for (int seg = 2; seg < 3; ++seg) {
-                const Vec3 a = h.joint(f, kMcp + seg), b = h.joint(f, kMcp + seg + 1);
-                for (int i = 0; i <= 4; ++i) {
-                    const Vec3 p = a + (b - a) * (i / 4.0);
-                    const Vec3 d = p - barPoint;
-                    const double toAxis = std::hypot(d.y(), d.z());
-                    if (toAxis - r - dims.capsuleRadius(f, seg) < -squeeze) return g;
-                }
-            }
+            if (sinksIntoBar(dims, h, f, 2, barPoint, r, squeeze)) return g;
         }
     }
     return 1.0;
@@ -134,12 +139,7 @@ double powerThumbShare(const HandDimensions& dims, Side side, const Vec3& barPoi
         const TrackedHand h = poseHand(dims, side, pose);
         if (h.joint(0, kTip).y() < barPoint.y() - r) return share;
         for (int seg = 0; seg < 3; ++seg) {
-            const Vec3 a = h.joint(0, kMcp + seg), b = h.joint(0, kMcp + seg + 1);
-            for (int i = 0; i <= 4; ++i) {
-                const Vec3 d = a + (b - a) * (i / 4.0) - barPoint;
-                if (std::hypot(d.y(), d.z()) - r - dims.capsuleRadius(0, seg) < -squeeze)
-                    return share;
-            }
+            if (sinksIntoBar(dims, h, 0, seg, barPoint, r, squeeze)) return share;
         }
     }
     return 1.0;
