@@ -179,13 +179,21 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
             // (a particle deeper in is not near a thin part's far face); the skin lies between
             // its bone and the part, so it is pushed out of the nearest face that looks at its
             // bone
-            if (distance < 0.0 && distance > -r) {
+            // The same for a centre already past the far face (pushed through a plate thinner
+            // than a particle in one substep, or by a squeeze deeper than the plate): that face
+            // looks away from the bone and the face opposite it looks at the bone, within the
+            // plate's thickness; without this the particle would go on pushing the plate from
+            // the wrong side (a thumb under a plate lifting it off the thumb)
+            if (distance > -r && distance < r) {
                 const Vec3 bone = toLocal * boneAxisPoint(hand, model, i);
                 if (!faces(samples, *q, bone)) {
                     if (const auto facing = nearestFacing(*part.surface, local, bone,
                                                           r + 2.0 * samples.spacing, near_)) {
-                        q = facing;
-                        distance = (local - samples.points[*q]).dot(samples.normals[*q]);
+                        if (distance < 0.0 ||
+                            samples.normals[*facing].dot(samples.normals[*q]) < -0.5) {
+                            q = facing;
+                            distance = (local - samples.points[*q]).dot(samples.normals[*q]);
+                        }
                     }
                 }
             }

@@ -128,7 +128,7 @@ TEST(GraspMatrix, ARingLetGoFromAPinchThroughItsHoleStaysWhereItWasPutDown) {
 // particles past the plate's middle, where the nearest surface sample is on its top; they were
 // pushed out through the top, the thumb's contacts faced up like the index's, and eq. 3 never
 // found the pinch. Pushed out of the face that looks at their bone, the plate is grasped and
-// carried (its set-down on the bench, on the thumb, is not what this checks).
+// carried (its set-down is checked below).
 TEST(GraspMatrix, AThinPlatePinchedAtItsRimIsGraspedWithTheThumbUnderIt) {
     const Cell c{Family::Plate, 0.08, 0.1, GraspType::Pinch, 1.0, 0.0};
     const Outcome o = runCell(c, M::Ours);
@@ -143,12 +143,33 @@ TEST(GraspMatrix, AThinPlatePinchedAtItsRimIsGraspedWithTheThumbUnderIt) {
 TEST(GraspMatrix, AGripClearlyTooWeakForAHeavyPartDoesNotHoldIt) {
     const Outcome light = runCell({Family::Disc, 0.08, 0.05, GraspType::Pinch, 0.5, 0.0}, M::Ours);
     const Outcome heavy = runCell({Family::Disc, 0.08, 10.0, GraspType::Pinch, 0.5, 0.0}, M::Ours);
-    // held through the lift and the carry (where the rim pinch sets a disc down on its thumb,
-    // the withdrawing thumb may drag it: the placement is not what this checks)
+    // held through the lift and the carry (the placement is checked below)
     EXPECT_TRUE(light.lifted);
     EXPECT_EQ(light.drops, 0);
     EXPECT_FALSE(heavy.lifted);
     EXPECT_FALSE(physicallyHoldable({Family::Disc, 0.08, 10.0, GraspType::Pinch, 0.5, 0.0}));
+}
+
+// Plates and discs pinched at the rim, the thumb under them, are put down on a stand like the
+// one they were taken from, which leaves the thumb free, and stay where they were put. Before:
+// set flat on the bench, they lay on the thumb and the withdrawing thumb dragged them 30-87 mm
+// (the first and last cells); and a thumb's particle pushed through the 2 mm plate in a fast
+// carry or a dropout was pushed on out through the far face, lifting the plate off the thumb
+// until the pinch no longer enclosed it and it fell (the middle two: a particle past the far
+// face now leaves by the face that looks at its bone, as one past the near face did).
+TEST(GraspMatrix, APlateOrDiscPinchedAtItsRimIsPutDownWhereItStaysAndNotDropped) {
+    for (const Cell& c : {Cell{Family::Plate, 0.08, 0.10048, GraspType::Pinch, 0.2, 0.0},
+                          Cell{Family::Plate, 0.08, 0.10048, GraspType::Pinch, 2.0, 0.15},
+                          Cell{Family::Plate, 0.08, 0.30144, GraspType::Pinch, 0.2, 0.15},
+                          Cell{Family::Disc, 0.08, 0.0789, GraspType::Pinch, 1.0, 0.0}}) {
+        SCOPED_TRACE(c.label());
+        ASSERT_TRUE(physicallyHoldable(c));
+        const Outcome o = runCell(c, M::Ours);
+        EXPECT_EQ(o.drops, 0);
+        EXPECT_TRUE(o.lifted);
+        EXPECT_LT(o.placeError, 0.01);
+        EXPECT_TRUE(o.success);
+    }
 }
 
 // Power grasps of bars the scripts were not shaped on: a light handle between posts closer than

@@ -121,7 +121,7 @@ TEST_P(ReferenceTrial, MatchesItsPinnedHash) {
 using M = InteractionMethod;
 INSTANTIATE_TEST_SUITE_P(
     BuiltIn, ReferenceTrial,
-    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x207b8640ace78807ull},
+    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x5a859bf810013fcfull},
                       Case{"workbench", "place-all", M::Physics, 0x9b543cf09083fd8eull},
                       Case{"workbench", "place-all", M::Gesture, 0xbeebd9c8e93b3229ull},
                       Case{"workbench", "place-all", M::Controller, 0x629b595213a29bebull},
@@ -133,8 +133,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"a320-engine", "oil-filter-cover", M::Physics, 0x99cf196ffe8bb820ull},
                       Case{"a320-engine", "oil-filter-cover", M::Gesture, 0x82d98b42d8b3a7f5ull},
                       Case{"a320-engine", "oil-filter-cover", M::Controller, 0xfb47ac3f34f0137full},
-                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0xf76315e6ccccb261ull},
-                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0xaf2a6ec3077a1084ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0x3c8bfac8ae9d243eull},
+                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0x4ec1c1d4415856fcull},
                       Case{"race-car", "front-hubs-and-wing", M::Gesture, 0x35431472b61de7a1ull},
                       Case{"race-car", "front-hubs-and-wing", M::Controller,
                            0x8f92aeeca8ab5a3full}),

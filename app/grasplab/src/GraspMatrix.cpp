@@ -222,22 +222,52 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
     return p;
 }
 
+Pose moved(Pose p, const Vec3& by) {
+    p.position += by;
+    return p;
+}
+
+// The digit under a part held this way (the thumb of a rim pinch, the fingers wrapped under a
+// bar): the radius of its distal bone, or none for a part held from the sides or above.
+std::optional<double> digitUnder(const HandGrip& g, const Pose& partPose) {
+    const HandDimensions dims = HandDimensions::defaultAdult();
+    if (g.kind == HandGrip::Kind::Pinch && std::abs((partPose.rotation * g.axis).y()) > 0.7)
+        return dims.capsuleRadius(0, 2);
+    if (g.kind == HandGrip::Kind::Power) return dims.capsuleRadius(1, 2);
+    return std::nullopt;
+}
+
+// Whether a part pinched at its rim off its stand is put down on a stand like it where it is
+// carried to: where the thumb under it stays clear of the stand by its thickness, as a
+// technician puts a plate held that way on a support that leaves the thumb free. Set flat on
+// the bench, the plate lies on the thumb, and the withdrawing thumb drags it by centimetres. A
+// part on a stand too small to leave the thumb free (a 30 mm plate) is put down on the bench,
+// and so is a bar in a power grasp: it rolls off the fingers under it as they open (and they
+// would sweep it off a block).
+bool setDownOnStands(const Specimen& sp) {
+    if (sp.stands.empty()) return false;
+    for (const HandGrip& g : sp.grips) {
+        const std::optional<double> radius = digitUnder(g, sp.pose);
+        if (!radius || g.kind != HandGrip::Kind::Pinch) return false;
+        const Vec3 at = sp.pose.toTransform() * g.centre;
+        for (const Fixture& f : sp.stands) {
+            Eigen::AlignedBox3d box = f.shape.bounds();
+            box.translate(f.pose.position);  // the stands are upright
+            const Eigen::Vector2d horizontal(
+                std::max({box.min().x() - at.x(), at.x() - box.max().x(), 0.0}),
+                std::max({box.min().z() - at.z(), at.z() - box.max().z(), 0.0}));
+            if (horizontal.norm() < 2.0 * *radius) return false;
+        }
+    }
+    return true;
+}
+
 // How far above the bench a part held this way is let go when it is set down: a part held from
 // below (a rim pinch, the thumb under the plate; fingers wrapped under a bar) lands on the
 // digits under it, which rest on the bench (the skin does not pass through it), and is let go
 // there; a part held from the sides or above comes down onto the bench itself.
 double heldAbove(const HandGrip& g, const Pose& partPose) {
-    const HandDimensions dims = HandDimensions::defaultAdult();
-    const bool rimPinch = g.kind == HandGrip::Kind::Pinch &&
-                          std::abs((partPose.rotation * g.axis).y()) > 0.7;  // thumb under
-    if (rimPinch) return 2.0 * dims.capsuleRadius(0, 2);
-    if (g.kind == HandGrip::Kind::Power) return 2.0 * dims.capsuleRadius(1, 2);
-    return 0.0;
-}
-
-Pose moved(Pose p, const Vec3& by) {
-    p.position += by;
-    return p;
+    return 2.0 * digitUnder(g, partPose).value_or(0.0);
 }
 
 // The lowest point of the part's surface samples (world y).
@@ -326,13 +356,20 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
     HandSettings settings;
     settings.method = method;
     Simulation sim(settings);
-    for (const Fixture& f : sp.stands) {
-        BodyDescription d;
-        d.name = "stand";
-        d.shape = std::make_shared<PartShape>(f.shape);
-        d.mass = 0.0;
-        d.pose = f.pose;
-        sim.addPart(d);
+    const Vec3 lift(0, kLift, 0), carry(0, 0, -kCarry);
+    // it is put down on stands like those it was taken from, where they leave the digits under
+    // it free, or else on the bench
+    const bool ontoStands = setDownOnStands(sp);
+    for (const Vec3& offset : {Vec3::Zero().eval(), carry}) {
+        if (offset != Vec3::Zero() && !ontoStands) break;
+        for (const Fixture& f : sp.stands) {
+            BodyDescription d;
+            d.name = "stand";
+            d.shape = std::make_shared<PartShape>(f.shape);
+            d.mass = 0.0;
+            d.pose = moved(f.pose, offset);
+            sim.addPart(d);
+        }
     }
     BodyDescription d;
     d.name = cell.label();
@@ -363,11 +400,13 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
         plans.push_back(plan(g, rest, squeeze, method));
 
     const double t0 = timeOf(frame);
-    // set down on the bench: lowered by the stand's height, less the digits under it
-    double lower = sp.standHeight - 0.002;
+    // set down on the stands, let go 2 mm above them; or on the bench: lowered by the stand's
+    // height, less the digits under it
+    const double standHeight = ontoStands ? 0.0 : sp.standHeight;
+    double lower = standHeight - 0.002;
     for (const HandGrip& g : sp.grips)
-        lower = std::min(lower, std::max(0.0, sp.standHeight - heldAbove(g, rest)));
-    const Vec3 lift(0, kLift, 0), carry(0, 0, -kCarry), down(0, -lower, 0);
+        lower = std::min(lower, std::max(0.0, standHeight - heldAbove(g, rest)));
+    const Vec3 down(0, -lower, 0);
     const double carrySeconds = 1.5 * kCarry / cell.carrySpeed;  // eased: peak 1.5x the mean
     double tClosed = 0, tLifted = 0, tCarried = 0, tLowered = 0, tEnd = 0;
     std::vector<HandScript> scripts;
@@ -423,7 +462,7 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
     const std::array<Vec3, 2> wandTip = {pinchGripFor(dims, Side::Left, 0.04).centre,
                                          pinchGripFor(dims, Side::Right, 0.04).centre};
     const Vec3 carryTarget = rest.position + lift + carry;
-    const Vec3 placeTarget = rest.position + carry + Vec3(0, -sp.standHeight, 0);
+    const Vec3 placeTarget = rest.position + carry + Vec3(0, -standHeight, 0);
     out.heldThrough = true;
     bool sawLifted = false;
     for (; timeOf(frame) <= tEnd + 1e-9; ++frame) {
