@@ -153,9 +153,16 @@ ConvexHullShape ConvexHullShape::fromPoints(const std::vector<Vec3>& cloud) {
         const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
         const int a = first->getSourceVertex();
         const btConvexHullComputer::Edge* e = first->getNextEdgeOfFace();
+        const std::size_t firstTriangle = shape.triangles.size();
         while (e->getTargetVertex() != a) {
             shape.triangles.push_back({a, e->getSourceVertex(), e->getTargetVertex()});
             e = e->getNextEdgeOfFace();
+        }
+        if (shape.triangles.size() > firstTriangle) {
+            const auto& t = shape.triangles[firstTriangle];
+            const Vec3& p0 = shape.points[t[0]];
+            shape.faces.emplace_back(
+                p0, (shape.points[t[1]] - p0).cross(shape.points[t[2]] - p0).normalized());
         }
     }
     PartShape probe{shape};
@@ -244,6 +251,11 @@ double PartShape::signedDistance(const Vec3& p) const {
                    },
                    [&](const ConvexHullShape& h) {
                        double d = -std::numeric_limits<double>::infinity();
+                       if (!h.faces.empty()) {
+                           for (const auto& [a, n] : h.faces)
+                               d = std::max(d, n.dot(p - a));
+                           return d;
+                       }
                        for (const auto& t : h.triangles) {
                            const Vec3& a = h.points[t[0]];
                            const Vec3 n =
@@ -255,7 +267,8 @@ double PartShape::signedDistance(const Vec3& p) const {
                    [&](const CompoundShape& c) {
                        double d = std::numeric_limits<double>::infinity();
                        for (const auto& [pose, child] : c.children) {
-                           d = std::min(d, child->signedDistance(pose.toTransform().inverse() * p));
+                           d = std::min(d, child->signedDistance(pose.rotation.conjugate() *
+                                                                 (p - pose.position)));
                        }
                        return d;
                    }},

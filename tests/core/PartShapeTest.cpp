@@ -82,3 +82,42 @@ TEST(PartShape, CompoundSamplesSkipWhereChildrenOverlap) {
 
 }  // namespace
 }  // namespace handson
+
+namespace handson {
+namespace {
+
+// A hull's distance takes each face's plane once (a box hull has 6 faces, fanned into 12
+// triangles): the same as the maximum over every triangle's plane, inside and out, at a
+// fraction of the work (the steering wheel's rim of hull sectors spent 58 % of a two-hand
+// trial's time there). A turned child of a compound is measured in its own frame.
+TEST(PartShape, AHullMeasuresEachFaceOnceAndAgreesWithItsTriangles) {
+    std::vector<Vec3> prism;
+    for (int k = 0; k < 6; ++k) {
+        const double a = 2.0 * kPi * k / 6;
+        prism.emplace_back(0.01 * std::cos(a), -0.02, 0.01 * std::sin(a));
+        prism.emplace_back(0.01 * std::cos(a), 0.02, 0.01 * std::sin(a));
+    }
+    const ConvexHullShape hull = ConvexHullShape::fromPoints(prism);
+    EXPECT_EQ(hull.faces.size(), 8u);  // six sides and two ends
+    EXPECT_GT(hull.triangles.size(), hull.faces.size());
+    const PartShape shape{hull};
+    ConvexHullShape triangles = hull;
+    triangles.faces.clear();  // measured over every triangle instead
+    const PartShape reference{triangles};
+    for (int i = 0; i < 200; ++i) {
+        const Vec3 p(0.03 * std::sin(1.3 * i), 0.04 * std::cos(0.7 * i), 0.03 * std::sin(2.1 * i));
+        EXPECT_NEAR(shape.signedDistance(p), reference.signedDistance(p), 1e-12) << i;
+    }
+    Pose turned;
+    turned.position = Vec3(0.05, 0.0, 0.0);
+    turned.rotation = Quat(Eigen::AngleAxisd(kPi / 2, Vec3::UnitZ()));
+    const PartShape compound{
+        CompoundShape{{{turned, std::make_shared<PartShape>(PartShape{hull})}}}};
+    // the prism's axis (its y) now lies along world -x: 20 mm from its centre to an end (the
+    // hull is computed in single precision: to a hundredth of a millimetre)
+    EXPECT_NEAR(compound.signedDistance(Vec3(0.05 - 0.025, 0.0, 0.0)), 0.005, 1e-5);
+    EXPECT_NEAR(compound.signedDistance(Vec3(0.05, 0.0, 0.0)), -0.01 * std::cos(kPi / 6), 1e-5);
+}
+
+}  // namespace
+}  // namespace handson

@@ -133,11 +133,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"a320-engine", "oil-filter-cover", M::Physics, 0x99cf196ffe8bb820ull},
                       Case{"a320-engine", "oil-filter-cover", M::Gesture, 0x82d98b42d8b3a7f5ull},
                       Case{"a320-engine", "oil-filter-cover", M::Controller, 0xfb47ac3f34f0137full},
-                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0x3c8bfac8ae9d243eull},
-                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0x4ec1c1d4415856fcull},
-                      Case{"race-car", "front-hubs-and-wing", M::Gesture, 0x35431472b61de7a1ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0x5300d4efc84e3da4ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0x1f1a6d1635e85cd6ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Gesture, 0xdfce99c8a7b17306ull},
                       Case{"race-car", "front-hubs-and-wing", M::Controller,
-                           0x8f92aeeca8ab5a3full}),
+                           0xacbcc9610276879cull}),
     caseName);
 
 TEST(RecordedTrial, ARealRecordingDrivingTheWorkbenchMatchesItsPinnedHash) {

@@ -508,11 +508,12 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
             std::fprintf(trace,
                          "%.3f %-8s %s held %d%d contacts %3d grip %6.2f N weight %6.2f N part "
                          "%7.4f %7.4f %7.4f palm %7.4f %7.4f %7.4f thumb %7.4f %7.4f %7.4f index "
-                         "%7.4f %7.4f %7.4f bones%s\n",
+                         "%7.4f %7.4f %7.4f turned %5.1f deg bones%s\n",
                          f.timestamp, std::string(graspStateName(st.state)).c_str(),
                          st.opposition ? "opp" : "---", st.heldBy[0], st.heldBy[1], st.contacts,
                          st.gripForce, st.weight, at.x(), at.y(), at.z(), palm.x(), palm.y(),
                          palm.z(), thumb.x(), thumb.y(), thumb.z(), index.x(), index.y(), index.z(),
+                         radToDeg(sim.physics().pose(id).rotation.angularDistance(rest.rotation)),
                          bones.c_str());
         }
         out.benchPenetration = std::max(out.benchPenetration, -lowestPoint(sim, id));

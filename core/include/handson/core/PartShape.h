@@ -31,6 +31,9 @@ struct CapsuleShape {
 struct ConvexHullShape {
     std::vector<Vec3> points;
     std::vector<std::array<int, 3>> triangles;
+    /// One plane per face (a face of several triangles counts once): a point on it and its
+    /// outward unit normal. The distance needs each plane once, not each triangle.
+    std::vector<std::pair<Vec3, Vec3>> faces;
 
     /// The hull of any point cloud. Throws std::invalid_argument when the points span no volume.
     static ConvexHullShape fromPoints(const std::vector<Vec3>& cloud);
