@@ -33,7 +33,7 @@ constexpr const char* kGraspMatrixUsage =
     "  --size MM        only the cells of this size (mm)\n"
     "  --family NAME    only this family (box, cylinder, sphere, 'hex bolt', washer,\n"
     "                   'thin plate', 'long shaft', disc, ring, handle)\n"
-    "  --grasp TYPE     only this grasp type (pinch, power, 'two hands')\n"
+    "  --grasp TYPE     only this grasp type (pinch, tripod, power, 'two hands')\n"
     "  --mass G         only the cells of this mass (grams, within 1 %: as --trials prints)\n"
     "  --speed M/S      only the cells of this carry speed (0.2, 1, 2)\n"
     "  --dropout MS     only the cells with this tracking dropout (0, 150)\n"
@@ -162,8 +162,7 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
         } else if (a == "--grasp") {
             const std::string* v = value();
             if (!v) return kExitUsage;
-            for (grasplab::GraspType g : {grasplab::GraspType::Pinch, grasplab::GraspType::Power,
-                                          grasplab::GraspType::TwoHand}) {
+            for (grasplab::GraspType g : grasplab::kGraspTypes) {
                 if (*v == grasplab::graspTypeName(g)) grasp = g;
             }
             if (!grasp) {

@@ -42,7 +42,7 @@ TEST(GraspMatrix, TheFullMatrixCoversEveryFamilySizeMassGraspSpeedAndDropout) {
             return c.family == f;
         })) << familyName(f);
     }
-    for (GraspType g : {GraspType::Pinch, GraspType::Power, GraspType::TwoHand}) {
+    for (GraspType g : kGraspTypes) {
         EXPECT_TRUE(std::any_of(cells.begin(), cells.end(), [&](const Cell& c) {
             return c.grasp == g;
         })) << graspTypeName(g);
@@ -170,6 +170,36 @@ TEST(GraspMatrix, APlateOrDiscPinchedAtItsRimIsPutDownWhereItStaysAndNotDropped)
         EXPECT_LT(o.placeError, 0.01);
         EXPECT_TRUE(o.success);
     }
+}
+
+// A tripod: the middle finger closes with the index, its pad beside the index's, and the part
+// is carried between the thumb and both (eq. 3 pairs the thumb with the index or with the
+// fingers as a group). The same part in a two-finger pinch has no middle finger on it.
+TEST(GraspMatrix, ATripodHoldsWithTheMiddleFingerBesideTheIndex) {
+    for (const auto& [family, size] : {std::pair{Family::Box, 0.05}, {Family::Cylinder, 0.06}}) {
+        const Cell tripod{family, size, 0.2, GraspType::Tripod, 1.0, 0.0};
+        SCOPED_TRACE(tripod.label());
+        ASSERT_TRUE(physicallyHoldable(tripod));
+        const Outcome o = runCell(tripod, M::Ours);
+        EXPECT_TRUE(o.success);
+        EXPECT_EQ(o.drops, 0);
+        constexpr unsigned kThumb = 1u << 0, kIndex = 1u << 1, kMiddle = 1u << 2;
+        EXPECT_EQ(o.digitsCarrying & (kThumb | kIndex | kMiddle), kThumb | kIndex | kMiddle)
+            << std::hex << o.digitsCarrying;
+        const Outcome pinched = runCell({family, size, 0.2, GraspType::Pinch, 1.0, 0.0}, M::Ours);
+        EXPECT_TRUE(pinched.success);
+        EXPECT_EQ(pinched.digitsCarrying & kMiddle, 0u) << std::hex << pinched.digitsCarrying;
+    }
+    // where the middle pad would not reach the part beside the index, there is no tripod cell
+    int tripods = 0;
+    for (const Cell& c : standardMatrix()) {
+        if (c.grasp != GraspType::Tripod) continue;
+        ++tripods;
+        EXPECT_TRUE((c.family == Family::Box && c.size == 0.05) ||
+                    (c.family == Family::Cylinder && c.size == 0.06))
+            << c.label();
+    }
+    EXPECT_EQ(tripods, 2 * 3 * 3 * 2);  // two parts, three masses, three speeds, two dropouts
 }
 
 // Power grasps of bars the scripts were not shaped on: a light handle between posts closer than

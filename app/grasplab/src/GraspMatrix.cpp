@@ -52,6 +52,8 @@ struct GripPlan {
     // (and, opening, sweep the bar up through the palm)
     bool thumbOut = false;
     double thumbShare = 1.0;
+    // a tripod: the middle finger flexes with the index
+    bool tripod = false;
     Vec3 retreat = Vec3::Zero();  // how it leaves (world)
     // a pinch closing: the palm and the pinch from open (first) to closed (last); the palm
     // moves as the fingers close so that the tips' midpoint stays on the grip point (as a
@@ -155,6 +157,7 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
     const Vec3 approach = partPose.rotation * g.approach;
     switch (g.kind) {
         case HandGrip::Kind::Pinch: {
+            p.tripod = g.tripod;
             const PinchGrip closed = pinchGripFor(dims, g.side, g.width, squeeze);
             const PinchGrip open = pinchGripFor(dims, g.side, g.width + 0.03, 0.0);
             const Vec3 facing = partPose.rotation * g.palmFacing;
@@ -318,6 +321,8 @@ std::string_view graspTypeName(GraspType g) {
     switch (g) {
         case GraspType::Pinch:
             return "pinch";
+        case GraspType::Tripod:
+            return "tripod";
         case GraspType::Power:
             return "power";
         case GraspType::TwoHand:
@@ -336,7 +341,8 @@ bool physicallyHoldable(const Cell& c) {
     const Specimen sp = makeSpecimen(c.family, c.size, c.grasp);
     if (sp.grips.empty()) return false;
     switch (c.grasp) {
-        case GraspType::Pinch: {
+        case GraspType::Pinch:
+        case GraspType::Tripod: {
             // the pads hold up to ~2 kg; a part pinched at its rim far from its centre twists out
             const double lever = sp.grips[0].centre.norm();
             return c.mass <= 2.0 && c.mass * lever <= 0.03;
@@ -420,6 +426,7 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
             HandPose pose = HandPose::fromGrip(palm, grip, pinch);
             if (p.thumbOut)
                 pose.fingers[0].flex = thumbFlex(grip, grip == p.openGrip ? 0.0 : p.thumbShare);
+            if (p.tripod) pose.fingers[2].flex = pose.fingers[1].flex;
             s.key(time, pose);
         };
         double t = t0;
@@ -517,6 +524,13 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
                          bones.c_str());
         }
         out.benchPenetration = std::max(out.benchPenetration, -lowestPoint(sim, id));
+        if (f.timestamp >= tLifted - 1e-9 && f.timestamp <= tCarried + 1e-9) {
+            for (const Contact& c : sim.contacts()) {
+                if (c.part != id) continue;
+                const int finger = boneFinger(c.bone);
+                out.digitsCarrying |= 1u << (finger < 0 ? 5 : finger);
+            }
+        }
         if (f.timestamp > tClosed + 0.2 && f.timestamp < tLowered - 0.1 &&
             !isHeld(sim.status(id).state))
             out.heldThrough = false;
@@ -685,7 +699,8 @@ std::string matrixJson(const std::vector<MatrixResult>& results) {
                           {"particle_penetration_m", o.particlePenetration},
                           {"rest_drift_m", o.restDrift},
                           {"settle_drop_m", o.settleDrop},
-                          {"place_error_m", o.placeError}});
+                          {"place_error_m", o.placeError},
+                          {"digits_carrying", o.digitsCarrying}});
     }
     nlohmann::json summary = nlohmann::json::object();
     for (InteractionMethod m : methodsIn(results)) {

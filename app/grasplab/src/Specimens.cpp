@@ -72,6 +72,18 @@ HandGrip pinch(Side side, const Vec3& centre, const Vec3& axis, double width,
     return g;
 }
 
+// A tripod: the middle finger's pad beside the index's, both against the thumb (a cube or a
+// standing cylinder; round a ball the middle finger's pad does not reach it). It needs a part
+// wide enough for the middle pad to reach it beside the index (50 mm: this hand spreads its
+// fingers 2 cm apart and does not draw them together), and no wider than the pinch.
+HandGrip tripod(HandGrip g) {
+    g.tripod = true;
+    return g;
+}
+bool tripodSize(double s) {
+    return s >= 0.05 && s <= kWidestPinch;
+}
+
 HandGrip power(Side side, const Vec3& centre, const Vec3& barAxis, double diameter) {
     HandGrip g;
     g.kind = HandGrip::Kind::Power;
@@ -153,7 +165,7 @@ std::vector<double> familySizes(Family family) {
 
 std::vector<GraspType> graspTypesFor(Family family, double size) {
     std::vector<GraspType> types;
-    for (GraspType g : {GraspType::Pinch, GraspType::Power, GraspType::TwoHand}) {
+    for (GraspType g : kGraspTypes) {
         if (!makeSpecimen(family, size, g).grips.empty()) types.push_back(g);
     }
     return types;
@@ -171,6 +183,8 @@ Specimen makeSpecimen(Family family, double s, GraspType grasp) {
             const double y = s < 0.02 ? -0.15 * s : 0.0;
             if (pinchType && s <= kWidestPinch)
                 sp.grips = {pinch(Side::Right, Vec3(0, y, 0), Vec3::UnitX(), s)};
+            if (grasp == GraspType::Tripod && tripodSize(s))
+                sp.grips = {tripod(pinch(Side::Right, Vec3::Zero(), Vec3::UnitX(), s))};
             if (twoHands && s >= 0.1) sp.grips = pressBoth(0.5 * s);
             break;
         }
@@ -181,6 +195,8 @@ Specimen makeSpecimen(Family family, double s, GraspType grasp) {
             // pinched in the upper half, where the fingers meet it from above
             if (pinchType && s <= kWidestPinch)
                 sp.grips = {pinch(Side::Right, Vec3(0, 0.2 * h, 0), Vec3::UnitX(), s)};
+            if (grasp == GraspType::Tripod && tripodSize(s))
+                sp.grips = {tripod(pinch(Side::Right, Vec3(0, 0.2 * h, 0), Vec3::UnitX(), s))};
             if (twoHands && s >= 0.1) sp.grips = pressBoth(0.5 * s);
             break;
         }

@@ -27,6 +27,8 @@ struct HandGrip {
     /// pinch: which point of the pinch stays put as it closes, from the pads' midpoint (0) to
     /// the index tip (1: the index placed in a hole by the wall it pinches, the thumb closing)
     double closeAbout = 0.0;
+    /// pinch: the middle finger closes with the index, its pad beside the index's (a tripod)
+    bool tripod = false;
 };
 
 struct Fixture {

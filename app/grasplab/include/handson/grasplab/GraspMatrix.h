@@ -29,9 +29,12 @@ std::optional<Family> familyFromName(std::string_view name);
 /// How the hand takes the part.
 enum class GraspType {
     Pinch,    ///< thumb and index pads (horizontal, or vertical at the rim of a flat part)
+    Tripod,   ///< the thumb against the index and middle pads together (a part 30-60 mm across)
     Power,    ///< palm on the part, fingers wrapped round it (bars, handles, balls)
     TwoHand,  ///< both hands: a pinch each at either end, or the palms pressing opposite faces
 };
+constexpr GraspType kGraspTypes[] = {GraspType::Pinch, GraspType::Tripod, GraspType::Power,
+                                     GraspType::TwoHand};
 std::string_view graspTypeName(GraspType g);
 
 /// One trial of the matrix.
@@ -69,6 +72,9 @@ struct Outcome {
     double settleDrop = 0.0;
     bool onStand = false;     ///< it rests on a stand (a fixture), not on the bench
     double placeError = 0.0;  ///< m, where it rests at the end from where it was put
+    /// the digits of either hand that touched it during the carry: bit f for finger f (0 the
+    /// thumb, 1 the index, 2 the middle, ...), bit 5 for the palm
+    unsigned digitsCarrying = 0;
 };
 
 /// Runs one cell with one method. Deterministic: the same cell gives the same outcome, bit
