@@ -20,15 +20,29 @@
 namespace handson::cli {
 namespace {
 
+// The placing steps not done, with where their parts were left.
+nlohmann::json notDone(const TrialReport& r) {
+    nlohmann::json out = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.steps.size() && i < r.stepIds.size(); ++i) {
+        const StepProgress& p = r.steps[i];
+        if (p.done || (p.offBy == 0.0 && p.offByAngle == 0.0)) continue;
+        out.push_back({{"step", r.stepIds[i]},
+                       {"off_target_mm", 1e3 * p.offBy},
+                       {"off_target_deg", radToDeg(p.offByAngle)}});
+    }
+    return out;
+}
+
 constexpr const char* kRunUsage =
     "usage: handson-cli run --scene NAME|FILE --task ID --input FILE\n"
     "                       [--method ours|physics|gesture|controller] [--trainee-seed N] "
     "[--json]\n"
     "                       [--events] [--trainee NAME [--db URL]]\n"
     "\n"
-    "Runs one trial headless and reports: success, completion time, steps done and total, drops,\n"
-    "flings, wrong-order attempts, largest penetration (mm), the simulation's time per frame\n"
-    "(median and 99th percentile, ms) and frames.\n"
+    "Runs one trial headless and reports: success, completion time, steps done and total (and\n"
+    "for each step not done, how far its part was left from its target), drops, flings,\n"
+    "wrong-order attempts, largest penetration (mm), the simulation's time per frame (median\n"
+    "and 99th percentile, ms) and frames.\n"
     "\n"
     "  --scene      a built-in scene ('handson-cli scenes' lists them) or a scene file\n"
     "  --task       the task's id\n"
@@ -229,6 +243,7 @@ int runCommand(const std::vector<std::string>& args) {
                  r.success ? nlohmann::json(r.completionTime) : nlohmann::json(nullptr)},
                 {"steps_completed", r.stepsCompleted},
                 {"steps_total", r.stepsTotal},
+                {"steps_not_done", notDone(r)},
                 {"drops", r.drops},
                 {"flings", r.flings},
                 {"wrong_order", r.wrongOrder},
@@ -249,6 +264,14 @@ int runCommand(const std::vector<std::string>& args) {
                                                                 : "not finished: the input ended"));
             if (r.success) std::printf("  completion time  %.2f s\n", r.completionTime);
             std::printf("  steps            %d of %d\n", r.stepsCompleted, r.stepsTotal);
+            // where each placing step not done left its part: what a trainer asks first
+            for (std::size_t i = 0; i < r.steps.size() && i < r.stepIds.size(); ++i) {
+                const StepProgress& p = r.steps[i];
+                if (p.done || (p.offBy == 0.0 && p.offByAngle == 0.0)) continue;
+                std::printf(
+                    "    not done       %s: its part %.0f mm from its target, %.0f deg off\n",
+                    r.stepIds[i].c_str(), 1e3 * p.offBy, radToDeg(p.offByAngle));
+            }
             std::printf("  drops, flings    %ld, %ld\n", r.drops, r.flings);
             std::printf("  wrong order      %d\n", r.wrongOrder);
             std::printf("  max penetration  %.1f mm\n", r.maxPenetrationMm);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <stdexcept>
+#include <tuple>
 
 namespace handson {
 
@@ -50,20 +51,24 @@ TaskRunner::TaskRunner(Task task, const std::vector<Target>& targets,
     }
 }
 
-bool TaskRunner::inTolerance(const Pose& part, const Target& target) {
-    if ((part.position - target.pose.position).norm() > target.positionTolerance) return false;
-    if (target.angleTolerance) {
-        double angle = 0.0;
-        if (target.insertionAxis) {
-            // along an insertion axis only the axis matters (a bolt may turn in its hole)
-            const Vec3 a = part.rotation * Vec3::UnitY();
-            const Vec3 b = target.pose.rotation * Vec3::UnitY();
-            angle = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
-        } else {
-            angle = part.rotation.angularDistance(target.pose.rotation);
-        }
-        if (angle > *target.angleTolerance) return false;
+std::pair<double, double> TaskRunner::offTarget(const Pose& part, const Target& target) {
+    const double distance = (part.position - target.pose.position).norm();
+    double angle = 0.0;
+    if (target.insertionAxis) {
+        // along an insertion axis only the axis matters (a bolt may turn in its hole)
+        const Vec3 a = part.rotation * Vec3::UnitY();
+        const Vec3 b = target.pose.rotation * Vec3::UnitY();
+        angle = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+    } else {
+        angle = part.rotation.angularDistance(target.pose.rotation);
     }
+    return {distance, angle};
+}
+
+bool TaskRunner::inTolerance(const Pose& part, const Target& target) {
+    const auto [distance, angle] = offTarget(part, target);
+    if (distance > target.positionTolerance) return false;
+    if (target.angleTolerance && angle > *target.angleTolerance) return false;
     return true;
 }
 
@@ -136,6 +141,7 @@ void TaskRunner::update(Simulation& sim) {
             // in place (contact jitter) is at rest too
             const bool atRest = sim.physics().linearVelocity(id).norm() < settings_.restSpeed;
             const bool in = inTolerance(pose, target);
+            std::tie(progress_[i].offBy, progress_[i].offByAngle) = offTarget(pose, target);
             const bool locked = sim.physics().isLocked(id);
             there = in || locked;
             if (in && released && target.snap && !locked && available(i)) {

@@ -272,6 +272,31 @@ TEST(CliRun, EventsListsEveryGraspAndReleaseOfTheTrial) {
     EXPECT_EQ(count(all.out, "step_done"), 6) << all.out;
 }
 
+// A trial that does not finish says where each step's part was left: with friction alone
+// (the physics ablation) the hand carries nothing to its target.
+TEST(CliRun, AStepNotDoneSaysWhereItsPartWasLeft) {
+    test::TempDir dir;
+    const CliRun j = cli(
+        "run --scene workbench --task place-all --input reference --method physics --json", dir);
+    ASSERT_EQ(j.status, 0) << j.err;
+    const auto out = nlohmann::json::parse(j.out);
+    ASSERT_FALSE(out["success"].get<bool>());
+    const auto& notDone = out["steps_not_done"];
+    ASSERT_EQ(notDone.size(),
+              out["steps_total"].get<std::size_t>() - out["steps_completed"].get<std::size_t>());
+    for (const auto& s : notDone) {
+        EXPECT_FALSE(s["step"].get<std::string>().empty());
+        EXPECT_GT(s["off_target_mm"].get<double>(), 10.0) << s.dump();
+        EXPECT_GE(s["off_target_deg"].get<double>(), 0.0);
+    }
+    const CliRun text =
+        cli("run --scene workbench --task place-all --input reference --method physics", dir);
+    EXPECT_NE(text.out.find("    not done       " + notDone[0]["step"].get<std::string>() +
+                            ": its part "),
+              std::string::npos)
+        << text.out;
+}
+
 TEST(CliRun, AReferenceTrialPrintsExactlyTheKeysOfTheContract) {
     test::TempDir dir;
     const CliRun r = cli("run --scene workbench --task place-all --input reference --json", dir);
@@ -281,10 +306,11 @@ TEST(CliRun, AReferenceTrialPrintsExactlyTheKeysOfTheContract) {
     for (const auto& [k, v] : j.items())
         keys.insert(k);
     EXPECT_EQ(keys, (std::set<std::string>{"success", "completion_time_s", "steps_completed",
-                                           "steps_total", "drops", "flings", "wrong_order",
-                                           "max_penetration_mm", "sim_step_ms_p50",
+                                           "steps_total", "steps_not_done", "drops", "flings",
+                                           "wrong_order", "max_penetration_mm", "sim_step_ms_p50",
                                            "sim_step_ms_p99", "frames"}));
     EXPECT_TRUE(j["success"].get<bool>());
+    EXPECT_TRUE(j["steps_not_done"].empty());
     EXPECT_EQ(j["steps_completed"], j["steps_total"]);
     EXPECT_EQ(j["drops"].get<long>(), 0);
     EXPECT_GT(j["completion_time_s"].get<double>(), 10.0);

@@ -64,6 +64,22 @@ std::vector<TaskEvent::Kind> kinds(const std::vector<TaskEvent>& events) {
     return out;
 }
 
+// A step not done says where its part was left: how far from its target and how far turned
+// (what `handson-cli run` prints for it, and a trainer asks first).
+TEST(TaskRunner, AStepNotDoneSaysHowFarItsPartIsFromItsTarget) {
+    Bench b;
+    TaskRunner r(b.task, b.targets, b.parts, b.sim);
+    b.put("hub", Vec3(-0.1, 0.02, -0.05), 30.0);  // 50 mm short, turned 30 degrees
+    b.run(r, 0.5);
+    ASSERT_FALSE(r.progress()[0].done);
+    EXPECT_NEAR(r.progress()[0].offBy, 0.05, 0.002);
+    EXPECT_NEAR(radToDeg(r.progress()[0].offByAngle), 30.0, 1.0);
+    b.put("hub", Vec3(-0.105, 0.02, -0.1), 10.0);  // within 10 mm and 15 degrees
+    b.run(r, 0.5);
+    EXPECT_TRUE(r.progress()[0].done);
+    EXPECT_LT(r.progress()[0].offBy, 0.01);
+}
+
 TEST(TaskRunner, StepsCompleteInOrderAndTheTaskSucceeds) {
     Bench b;
     TaskRunner r(b.task, b.targets, b.parts, b.sim);

@@ -31,6 +31,10 @@ struct StepProgress {
     double doneAt = 0.0;        ///< s from the start
     double availableAt = -1.0;  ///< s, when its prerequisites were all done (-1: not yet)
     int wrongOrder = 0;         ///< times its part reached its goal before its turn
+    /// a placing step not done: how far its part is from its target now (m), and turned from
+    /// it (rad; about the insertion axis not counted, as the tolerance counts it)
+    double offBy = 0.0;
+    double offByAngle = 0.0;
 };
 
 struct TaskSettings {
@@ -66,6 +70,8 @@ class TaskRunner {
 
     /// Whether `part` is within tolerance of `target` now.
     static bool inTolerance(const Pose& part, const Target& target);
+    /// How far `part` is from `target` (m) and turned from it (rad), as the tolerance measures.
+    static std::pair<double, double> offTarget(const Pose& part, const Target& target);
 
   private:
     bool available(std::size_t step) const;
