@@ -20,16 +20,24 @@
 namespace handson::cli {
 namespace {
 
-// The placing steps not done, with where their parts were left.
-nlohmann::json notDone(const TrialReport& r) {
-    nlohmann::json out = nlohmann::json::array();
+// A placing step not done, and where its part was left.
+struct NotDone {
+    std::string step;
+    double mm = 0.0, deg = 0.0;
+};
+std::vector<NotDone> notDone(const TrialReport& r) {
+    std::vector<NotDone> out;
     for (std::size_t i = 0; i < r.steps.size() && i < r.stepIds.size(); ++i) {
         const StepProgress& p = r.steps[i];
         if (p.done || (p.offBy == 0.0 && p.offByAngle == 0.0)) continue;
-        out.push_back({{"step", r.stepIds[i]},
-                       {"off_target_mm", 1e3 * p.offBy},
-                       {"off_target_deg", radToDeg(p.offByAngle)}});
+        out.push_back({r.stepIds[i], 1e3 * p.offBy, radToDeg(p.offByAngle)});
     }
+    return out;
+}
+nlohmann::json notDoneJson(const TrialReport& r) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const NotDone& n : notDone(r))
+        out.push_back({{"step", n.step}, {"off_target_mm", n.mm}, {"off_target_deg", n.deg}});
     return out;
 }
 
@@ -243,7 +251,7 @@ int runCommand(const std::vector<std::string>& args) {
                  r.success ? nlohmann::json(r.completionTime) : nlohmann::json(nullptr)},
                 {"steps_completed", r.stepsCompleted},
                 {"steps_total", r.stepsTotal},
-                {"steps_not_done", notDone(r)},
+                {"steps_not_done", notDoneJson(r)},
                 {"drops", r.drops},
                 {"flings", r.flings},
                 {"wrong_order", r.wrongOrder},
@@ -265,12 +273,10 @@ int runCommand(const std::vector<std::string>& args) {
             if (r.success) std::printf("  completion time  %.2f s\n", r.completionTime);
             std::printf("  steps            %d of %d\n", r.stepsCompleted, r.stepsTotal);
             // where each placing step not done left its part: what a trainer asks first
-            for (std::size_t i = 0; i < r.steps.size() && i < r.stepIds.size(); ++i) {
-                const StepProgress& p = r.steps[i];
-                if (p.done || (p.offBy == 0.0 && p.offByAngle == 0.0)) continue;
+            for (const NotDone& n : notDone(r)) {
                 std::printf(
                     "    not done       %s: its part %.0f mm from its target, %.0f deg off\n",
-                    r.stepIds[i].c_str(), 1e3 * p.offBy, radToDeg(p.offByAngle));
+                    n.step.c_str(), n.mm, n.deg);
             }
             std::printf("  drops, flings    %ld, %ld\n", r.drops, r.flings);
             std::printf("  wrong order      %d\n", r.wrongOrder);

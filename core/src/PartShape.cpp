@@ -251,17 +251,8 @@ double PartShape::signedDistance(const Vec3& p) const {
                    },
                    [&](const ConvexHullShape& h) {
                        double d = -std::numeric_limits<double>::infinity();
-                       if (!h.faces.empty()) {
-                           for (const auto& [a, n] : h.faces)
-                               d = std::max(d, n.dot(p - a));
-                           return d;
-                       }
-                       for (const auto& t : h.triangles) {
-                           const Vec3& a = h.points[t[0]];
-                           const Vec3 n =
-                               (h.points[t[1]] - a).cross(h.points[t[2]] - a).normalized();
+                       for (const auto& [a, n] : h.faces)
                            d = std::max(d, n.dot(p - a));
-                       }
                        return d;
                    },
                    [&](const CompoundShape& c) {

@@ -65,11 +65,17 @@ std::pair<double, double> TaskRunner::offTarget(const Pose& part, const Target& 
     return {distance, angle};
 }
 
+namespace {
+
+bool within(const std::pair<double, double>& off, const Target& target) {
+    return off.first <= target.positionTolerance &&
+           (!target.angleTolerance || off.second <= *target.angleTolerance);
+}
+
+}  // namespace
+
 bool TaskRunner::inTolerance(const Pose& part, const Target& target) {
-    const auto [distance, angle] = offTarget(part, target);
-    if (distance > target.positionTolerance) return false;
-    if (target.angleTolerance && angle > *target.angleTolerance) return false;
-    return true;
+    return within(offTarget(part, target), target);
 }
 
 bool TaskRunner::available(std::size_t step) const {
@@ -140,8 +146,9 @@ void TaskRunner::update(Simulation& sim) {
             // at rest: slow, and (below) staying put for restSeconds; a part that only trembles
             // in place (contact jitter) is at rest too
             const bool atRest = sim.physics().linearVelocity(id).norm() < settings_.restSpeed;
-            const bool in = inTolerance(pose, target);
-            std::tie(progress_[i].offBy, progress_[i].offByAngle) = offTarget(pose, target);
+            const std::pair<double, double> off = offTarget(pose, target);
+            std::tie(progress_[i].offBy, progress_[i].offByAngle) = off;
+            const bool in = within(off, target);
             const bool locked = sim.physics().isLocked(id);
             there = in || locked;
             if (in && released && target.snap && !locked && available(i)) {

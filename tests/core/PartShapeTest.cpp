@@ -101,12 +101,19 @@ TEST(PartShape, AHullMeasuresEachFaceOnceAndAgreesWithItsTriangles) {
     EXPECT_EQ(hull.faces.size(), 8u);  // six sides and two ends
     EXPECT_GT(hull.triangles.size(), hull.faces.size());
     const PartShape shape{hull};
-    ConvexHullShape triangles = hull;
-    triangles.faces.clear();  // measured over every triangle instead
-    const PartShape reference{triangles};
+    // the same measured over every triangle's plane
+    const auto overTriangles = [&](const Vec3& p) {
+        double d = -1e9;
+        for (const auto& t : hull.triangles) {
+            const Vec3& a = hull.points[t[0]];
+            const Vec3 n = (hull.points[t[1]] - a).cross(hull.points[t[2]] - a).normalized();
+            d = std::max(d, n.dot(p - a));
+        }
+        return d;
+    };
     for (int i = 0; i < 200; ++i) {
         const Vec3 p(0.03 * std::sin(1.3 * i), 0.04 * std::cos(0.7 * i), 0.03 * std::sin(2.1 * i));
-        EXPECT_NEAR(shape.signedDistance(p), reference.signedDistance(p), 1e-12) << i;
+        EXPECT_NEAR(shape.signedDistance(p), overTriangles(p), 1e-12) << i;
     }
     Pose turned;
     turned.position = Vec3(0.05, 0.0, 0.0);

@@ -365,9 +365,7 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
     const Vec3 lift(0, kLift, 0), carry(0, 0, -kCarry);
     // it is put down on stands like those it was taken from, where they leave the digits under
     // it free, or else on the bench
-    const bool ontoStands = setDownOnStands(sp);
-    for (const Vec3& offset : {Vec3::Zero().eval(), carry}) {
-        if (offset != Vec3::Zero() && !ontoStands) break;
+    const auto addStands = [&](const Vec3& offset) {
         for (const Fixture& f : sp.stands) {
             BodyDescription d;
             d.name = "stand";
@@ -376,7 +374,10 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
             d.pose = moved(f.pose, offset);
             sim.addPart(d);
         }
-    }
+    };
+    addStands(Vec3::Zero());
+    const bool ontoStands = setDownOnStands(sp);
+    if (ontoStands) addStands(carry);
     BodyDescription d;
     d.name = cell.label();
     d.shape = std::make_shared<PartShape>(sp.shape);

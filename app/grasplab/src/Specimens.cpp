@@ -181,10 +181,9 @@ Specimen makeSpecimen(Family family, double s, GraspType grasp) {
             sp.pose = at(Vec3(0, 0.5 * s, 0));
             // a small cube is pinched low, where the pads reach it above the bench
             const double y = s < 0.02 ? -0.15 * s : 0.0;
-            if (pinchType && s <= kWidestPinch)
-                sp.grips = {pinch(Side::Right, Vec3(0, y, 0), Vec3::UnitX(), s)};
-            if (grasp == GraspType::Tripod && tripodSize(s))
-                sp.grips = {tripod(pinch(Side::Right, Vec3::Zero(), Vec3::UnitX(), s))};
+            const HandGrip across = pinch(Side::Right, Vec3(0, y, 0), Vec3::UnitX(), s);
+            if (pinchType && s <= kWidestPinch) sp.grips = {across};
+            if (grasp == GraspType::Tripod && tripodSize(s)) sp.grips = {tripod(across)};
             if (twoHands && s >= 0.1) sp.grips = pressBoth(0.5 * s);
             break;
         }
@@ -193,10 +192,9 @@ Specimen makeSpecimen(Family family, double s, GraspType grasp) {
             sp.shape = cylinder(0.5 * s, 0.5 * h);
             sp.pose = at(Vec3(0, 0.5 * h, 0));
             // pinched in the upper half, where the fingers meet it from above
-            if (pinchType && s <= kWidestPinch)
-                sp.grips = {pinch(Side::Right, Vec3(0, 0.2 * h, 0), Vec3::UnitX(), s)};
-            if (grasp == GraspType::Tripod && tripodSize(s))
-                sp.grips = {tripod(pinch(Side::Right, Vec3(0, 0.2 * h, 0), Vec3::UnitX(), s))};
+            const HandGrip across = pinch(Side::Right, Vec3(0, 0.2 * h, 0), Vec3::UnitX(), s);
+            if (pinchType && s <= kWidestPinch) sp.grips = {across};
+            if (grasp == GraspType::Tripod && tripodSize(s)) sp.grips = {tripod(across)};
             if (twoHands && s >= 0.1) sp.grips = pressBoth(0.5 * s);
             break;
         }
