@@ -27,8 +27,8 @@ constexpr const char* kGraspMatrixUsage =
     "it down), for every method. Prints, per family and method, the share of the cells a real\n"
     "hand can hold that succeeded, with the drops and flings.\n"
     "\n"
-    "  --quick          one cell per family, size and grasp type (46) instead of the full\n"
-    "                   matrix (744 cells)\n"
+    "  --quick          one cell per family, size and grasp type (@QUICK@) instead of the full\n"
+    "                   matrix (@FULL@ cells)\n"
     "  --methods LIST   comma-separated: ours, physics, gesture, controller (default: all)\n"
     "  --size MM        only the cells of this size (mm)\n"
     "  --family NAME    only this family (box, cylinder, sphere, 'hex bolt', washer,\n"
@@ -54,6 +54,18 @@ void progress(long done, long total) {
 
 // `text` to stdout ('-') or to `file`, whole or not at all (the records' writer; it throws
 // naming the file)
+// The usage, with the matrices' sizes as they are built (so that it cannot fall behind them).
+std::string graspMatrixUsage() {
+    std::string s = kGraspMatrixUsage;
+    const auto put = [&s](const std::string& token, std::size_t n) {
+        const std::size_t at = s.find(token);
+        if (at != std::string::npos) s.replace(at, token.size(), std::to_string(n));
+    };
+    put("@QUICK@", grasplab::quickMatrix().size());
+    put("@FULL@", grasplab::standardMatrix().size());
+    return s;
+}
+
 void writeText(const char* option, const std::string& file, const std::string& text) {
     if (file == "-") {
         std::fwrite(text.data(), 1, text.size(), stdout);
@@ -116,7 +128,7 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
             return &args[++i];
         };
         if (a == "--help" || a == "-h") {
-            std::fputs(kGraspMatrixUsage, stdout);
+            std::fputs(graspMatrixUsage().c_str(), stdout);
             return kExitOk;
         } else if (a == "--quick") {
             quick = true;
@@ -190,7 +202,7 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
             markdown = *v;
         } else {
             std::fprintf(stderr, "handson-cli grasp-matrix: unknown option '%s'\n\n%s", a.c_str(),
-                         kGraspMatrixUsage);
+                         graspMatrixUsage().c_str());
             return kExitUsage;
         }
     }

@@ -22,11 +22,13 @@ bool enclosed(const PartState& part, const std::array<bool, 2>& holders, const V
         if (!holders[s]) continue;
         std::array<BoneContactTotal, kFingerCount + 1> digit{};
         for (int b = 0; b < kBoneCount; ++b) {
-            const BoneContactTotal& c = part.contacts.bones[s][static_cast<std::size_t>(b)];
             BoneContactTotal& d = digit[static_cast<std::size_t>(boneFinger(b) + 1)];
-            d.point += c.point;
-            d.normal += c.normal;
-            d.weight += c.weight;
+            for (const auto* totals : {&part.contacts.bones[s], &part.contacts.near[s]}) {
+                const BoneContactTotal& c = (*totals)[static_cast<std::size_t>(b)];
+                d.point += c.point;
+                d.normal += c.normal;
+                d.weight += c.weight;
+            }
         }
         for (const BoneContactTotal& d : digit) {
             if (d.weight <= 0.0) continue;

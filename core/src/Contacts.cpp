@@ -54,7 +54,9 @@ void ContactPass::begin(StepContext& ctx, std::vector<Contact>& contacts) {
     contacts.clear();
     for (PartState& p : ctx.parts) {
         // only parts touched last substep have contact sums to clear: idle parts cost nothing
-        if (p.status.contacts == 0) continue;
+        if (p.status.contacts == 0 && !isHeld(p.status.state)) continue;
+        for (auto& side : p.contacts.near)
+            side.fill(BoneContactTotal{});
         p.status.contacts = 0;
         p.contacts.bySide = {};
         p.contacts.grip = {};
@@ -141,9 +143,12 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         PartState& state = ctx.parts[index];
         const Eigen::AlignedBox3d partBox = physics.bounds(part.id);
         if (!handBox.intersects(partBox)) continue;
+        const bool held = isHeld(state.status.state);
+        // a held part's reach takes in the particles near it (keepGap), not only those on it
+        const double reachOut = held ? r + settings.keepGap : r;
         Eigen::AlignedBox3d worldReach = partBox;
-        worldReach.min() -= Vec3::Constant(r);
-        worldReach.max() += Vec3::Constant(r);
+        worldReach.min() -= Vec3::Constant(reachOut);
+        worldReach.max() += Vec3::Constant(reachOut);
         // a part bound rigidly (fast hand, gesture) is not pushed by the skin
         const bool pushable = !physics.isStatic(part.id) && state.status.state != GraspState::Bound;
         const Pose pose = physics.pose(part.id);
@@ -151,9 +156,11 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         const Transform toLocal = toWorld.inverse();
         const Mat3 rotation = toWorld.linear();
         const SurfaceSamples& samples = part.surface->samples();
-        Eigen::AlignedBox3d reach = part.localBounds;
+        Eigen::AlignedBox3d reach = part.localBounds, nearReach = part.localBounds;
         reach.min() -= Vec3::Constant(r);
         reach.max() += Vec3::Constant(r);
+        nearReach.min() -= Vec3::Constant(reachOut);
+        nearReach.max() += Vec3::Constant(reachOut);
 
         // particles: the nearest sample within reach gives point, normal and depth
         candidates_.clear();
@@ -161,7 +168,8 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
             // cheap world-box test first: most particles are nowhere near most parts
             if (!worldReach.contains(particles.position[i])) continue;
             const Vec3 local = toLocal * particles.position[i];
-            if (!reach.contains(local)) continue;
+            if (!nearReach.contains(local)) continue;
+            const bool inReach = reach.contains(local);  // else it is only near
             std::optional<int> q = part.surface->nearestWithin(local, r + samples.spacing);
             if (!q) {
                 // deeper inside than the search reaches: find the way out, searching no farther
@@ -197,7 +205,19 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
                     }
                 }
             }
-            if (distance >= r) continue;
+            if (distance >= r || !inReach) {
+                // near a held part, not touching it: it may still be enclosed by this digit
+                if (held && distance < r + settings.keepGap) {
+                    BoneContactTotal& n =
+                        state.contacts.near[sideIndex(side)]
+                                           [static_cast<std::size_t>(model.particleBones[i])];
+                    const double w = std::min(r + settings.keepGap - distance, settings.keepGap);
+                    n.point += w * (toWorld * samples.points[*q]);
+                    n.normal += w * (rotation * samples.normals[*q]);
+                    n.weight += w;
+                }
+                continue;
+            }
             candidates_.push_back({i, *q, r - distance});
         }
 
@@ -209,8 +229,8 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
                              mass * settings.maxContactFrequency * settings.maxContactFrequency / n)
                   : 0.0;
         const double share = n > 0 ? mass / n : 0.0;
-        const bool held = state.status.state == GraspState::Grasped;
-        const double scale = held ? settings.heldContactScale : 1.0;
+        const double scale =
+            state.status.state == GraspState::Grasped ? settings.heldContactScale : 1.0;
         const double damping = 2.0 * settings.contactDamping * std::sqrt(k * share);
         const double frictionSlope = 0.5 * share / dt;  // viscous up to the Coulomb bound
         forces_.clear();

@@ -14,6 +14,33 @@ Vec3 rotationBetween(const Quat& from, const Quat& to) {
     return aa.angle() * aa.axis();
 }
 
+// The share of the velocity change `change` the holders' digits give a part by pushing on it
+// (along the inward normal of the digit that faces the change best), at most `most` (m/s).
+Vec3 pushedByDigits(const PartState& part, const std::array<bool, 2>& holders, const Vec3& change,
+                    double most) {
+    Vec3 best = Vec3::Zero();
+    double along = 0.0;
+    for (std::size_t s = 0; s < 2; ++s) {
+        if (!holders[s]) continue;
+        std::array<Vec3, kFingerCount + 1> digits;
+        digits.fill(Vec3::Zero());
+        for (int b = 0; b < kBoneCount; ++b) {
+            const BoneContactTotal& c = part.contacts.bones[s][static_cast<std::size_t>(b)];
+            if (c.weight > 0.0) digits[static_cast<std::size_t>(boneFinger(b) + 1)] += c.normal;
+        }
+        for (const Vec3& n : digits) {
+            if (n.norm() < 1e-12) continue;
+            const Vec3 inward = -n.normalized();
+            const double a = change.dot(inward);
+            if (a > along) {
+                along = a;
+                best = inward;
+            }
+        }
+    }
+    return std::min(along, most) * best;
+}
+
 }  // namespace
 
 void followHolders(StepContext& ctx, const PartModel& model, PartState& part, double dt) {
@@ -64,9 +91,16 @@ void followHolders(StepContext& ctx, const PartModel& model, PartState& part, do
         const double friction = gripFriction(ctx.settings, part, part.status.heldBy);
         if (friction > 0.0) {
             Vec3 change = velocity - falling;
-            const double most = friction * dt / ctx.physics.mass(model.id);
+            const double mass = ctx.physics.mass(model.id);
+            // a digit pushes the part along its contact normal with its pressure, not through
+            // friction: a pinch carried along its own axis pushes the part with its leading pad
+            // (as hard as a hand pushes), and only the rest of the change is friction's
+            const Vec3 pushed = pushedByDigits(part, part.status.heldBy, change,
+                                               ctx.settings.maxHandForce * dt / mass);
+            change -= pushed;
+            const double most = friction * dt / mass;
             if (change.norm() > most) change *= most / change.norm();
-            velocity = falling + change;
+            velocity = falling + pushed + change;
         }
     }
     ctx.physics.setVelocity(model.id, velocity, targetSpin + dw);

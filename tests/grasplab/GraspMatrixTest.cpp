@@ -222,6 +222,30 @@ TEST(GraspMatrix, BarsAreHeldInAPowerGraspWithTheFingersWrappedAgainstThePalm) {
     }
 }
 
+// A handle's bar pinched across and carried along the pinch at 1 m/s, and the 4.4 kg handle
+// in a power grasp through a dropout. The bar sat 1.1 mm toward the index after the grasp, the
+// thumb's skin on it by one particle; in the carry's acceleration the bar shifted a millimetre
+// more, the thumb's particles left it, and 0.12 s later the pinch no longer enclosed it: all
+// three sizes fell at 1 m/s. A held part is now enclosed by a digit whose skin lies within
+// keepGap (2 mm) of it. The heavy handle lagged its hand and slipped 8 cm: the follow bounded
+// all of the hand's pull on it by the grip's friction, though the fingers wrapped behind the
+// bar push it along their normals (docs/physics-and-grasp.md, "Mass"). It still lags the hand
+// that comes back from the dropout: it slips 63 mm in the hand (81 mm before, and dropped).
+TEST(GraspMatrix, AHandleIsHeldInAFastPinchAndAHeavyOneThroughADropout) {
+    for (const Cell& c : {Cell{Family::Handle, 0.08, 0.122265, GraspType::Pinch, 1.0, 0.0},
+                          Cell{Family::Handle, 0.12, 0.163092, GraspType::Pinch, 1.0, 0.0},
+                          Cell{Family::Handle, 0.2, 0.244745, GraspType::Pinch, 1.0, 0.0},
+                          Cell{Family::Handle, 0.2, 4.40542, GraspType::Power, 0.2, 0.15}}) {
+        SCOPED_TRACE(c.label());
+        ASSERT_TRUE(physicallyHoldable(c));
+        const Outcome o = runCell(c, M::Ours);
+        EXPECT_TRUE(o.success);
+        EXPECT_EQ(o.drops, 0);
+        EXPECT_EQ(o.flings, 0);
+        EXPECT_LT(o.maxSlip, c.grasp == GraspType::Pinch ? 0.02 : 0.07);
+    }
+}
+
 TEST(GraspMatrix, ResultsDoNotDependOnTheThreadCountAndRepeatBitForBit) {
     std::vector<Cell> cells = quickMatrix();
     cells.resize(6);

@@ -79,6 +79,9 @@ struct HandSettings {
     // --- assisted grasp (eq. 3, eq. 4) ---
     double graspAngleDeg = 35.0;  ///< eq. 3 phi: opposition within this friction-cone angle
     double keepAngleDeg = 45.0;   ///< once grasped, opposition holds up to this angle
+    /// m: once grasped, a digit whose skin lies within this of the part's surface still
+    /// encloses it (the hysteresis of the angle's, for the gap)
+    double keepGap = 0.002;
     /// m; two pads oppose across a thin part when their contact patches overlap within this
     /// (see graspTest(): a soft-finger contact, not eq. 3's points)
     double graspPatchRadius = 0.01;

@@ -56,7 +56,11 @@ struct BoneContactTotal {
 /// with contacts.
 struct PartContacts {
     std::array<std::array<BoneContactTotal, kBoneCount>, 2> bones{};  ///< per side, per bone
-    std::array<int, 2> bySide{};                                      ///< contacts per side
+    /// A held part's: per side, per bone, the particles that do not touch it but lie within
+    /// HandSettings::keepGap of its surface (weight: how far inside that gap). A digit whose
+    /// skin the part's shift in the carry lifted off it by a millimetre still encloses it.
+    std::array<std::array<BoneContactTotal, kBoneCount>, 2> near{};
+    std::array<int, 2> bySide{};   ///< contacts per side
     std::array<double, 2> grip{};  ///< N per side: contactStiffness x tracked skin depth
     std::array<Vec3, 2> handVelocity{
         Vec3::Zero(), Vec3::Zero()};  ///< m/s per side: the touching particles' mean velocity
