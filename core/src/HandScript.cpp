@@ -1,6 +1,9 @@
 #include <handson/core/HandScript.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace handson {
@@ -121,6 +124,95 @@ PinchGrip pinchGripFor(const HandDimensions& dims, Side side, double width, doub
     grip.centre = 0.5 * (thumb + index);
     grip.axis = (index - thumb).normalized();
     return grip;
+}
+
+namespace {
+
+// Whether bone `seg` of finger `f` of `h` sinks `squeeze` into the bar of radius `r` along the
+// palm-frame line through `barPoint` with direction x (sampled at five points along it).
+bool sinksIntoBar(const HandDimensions& dims, const TrackedHand& h, int f, int seg,
+                  const Vec3& barPoint, double r, double squeeze) {
+    const Vec3 a = h.joint(f, kMcp + seg), b = h.joint(f, kMcp + seg + 1);
+    for (int i = 0; i <= 4; ++i) {
+        const Vec3 d = a + (b - a) * (i / 4.0) - barPoint;
+        if (std::hypot(d.y(), d.z()) - r - dims.capsuleRadius(f, seg) < -squeeze) return true;
+    }
+    return false;
+}
+
+// Smallest grip (0..1) at which a finger's distal capsule sinks `squeeze` into the bar of
+// radius `r` along the palm-frame line through `barPoint` with direction x: the fingers
+// wrapped round it, not only touching it with their middle phalanges. None: no finger does.
+std::optional<double> wrappingGrip(const HandDimensions& dims, Side side, const Vec3& barPoint,
+                                   double r, double squeeze) {
+    for (int k = 0; k <= 50; ++k) {
+        const double g = 0.02 * k;
+        const TrackedHand h = poseHand(dims, side, HandPose::fromGrip(Pose{}, g, 0.0));
+        for (int f = 1; f < kFingerCount; ++f) {
+            if (sinksIntoBar(dims, h, f, 2, barPoint, r, squeeze)) return g;
+        }
+    }
+    return std::nullopt;
+}
+
+// The thumb held out flat in the palm's plane (flexion of its three bones).
+constexpr std::array<double, 3> kThumbOut = {-0.61, 0.0, 0.0};  // -35 degrees at the base
+
+// The share of the way (0..1) from out flat to where `grip` takes it at which the thumb reaches
+// the bar of radius `r` along the palm-frame line through `barPoint` with direction x (sinks
+// `squeeze` into it) or its tip comes down past the bar (a thumb wrapped behind a bar that it
+// does not quite reach stops there; it does not plunge on into what holds the bar up).
+double thumbShareFor(const HandDimensions& dims, Side side, const Vec3& barPoint, double r,
+                     double squeeze, double grip) {
+    for (int k = 0; k <= 50; ++k) {
+        const double share = 0.02 * k;
+        const TrackedHand h = poseHand(dims, side, powerPose(Pose{}, grip, share));
+        if (h.joint(0, kTip).y() < barPoint.y() - r) return share;
+        for (int seg = 0; seg < 3; ++seg) {
+            if (sinksIntoBar(dims, h, 0, seg, barPoint, r, squeeze)) return share;
+        }
+    }
+    return 1.0;
+}
+
+}  // namespace
+
+HandPose powerPose(const Pose& palm, double grip, double thumbShare) {
+    HandPose pose = HandPose::fromGrip(palm, grip, 0.0);
+    const std::array<double, 3> closed = pose.fingers[0].flex;
+    for (std::size_t i = 0; i < 3; ++i)
+        pose.fingers[0].flex[i] = kThumbOut[i] + thumbShare * (closed[i] - kThumbOut[i]);
+    return pose;
+}
+
+PowerGrip powerGripFor(const HandDimensions& dims, Side side, const Vec3& centre,
+                       const Vec3& barAxis, double diameter, double squeeze) {
+    // the palm on the bar, facing down, the bar across the hand below the knuckles
+    const double r = 0.5 * diameter;
+    Mat3 world;
+    world.col(1) = Vec3::UnitY();
+    world.col(0) = (barAxis - barAxis.dot(world.col(1)) * world.col(1)).normalized();
+    world.col(2) = world.col(0).cross(world.col(1));
+    PowerGrip g;
+    g.palm.rotation = Quat(world).normalized();
+    const Vec3 barInPalm(0.0, -(0.5 * dims.palmThickness + r - squeeze),
+                         dims.fingers[2].base.z() - 0.012);
+    g.palm.position = centre - g.palm.rotation * barInPalm;
+    g.barInPalm = barInPalm;
+    g.radius = r;
+    const std::optional<double> grip = wrappingGrip(dims, side, barInPalm, r, squeeze);
+    g.grip = grip.value_or(1.0);
+    // wrapped round it: the middle finger's tip comes down past the bar's axis (on a bar too
+    // thick for the hand the curling fingertips press on its top)
+    const TrackedHand closed = poseHand(dims, side, HandPose::fromGrip(Pose{}, g.grip, 0.0));
+    g.fits = grip.has_value() && closed.joint(2, kTip).y() < barInPalm.y();
+    g.thumbShare = thumbShareFor(dims, side, barInPalm, r, squeeze, g.grip);
+    return g;
+}
+
+double powerThumbShare(const HandDimensions& dims, Side side, const PowerGrip& g, double grip,
+                       double squeeze) {
+    return thumbShareFor(dims, side, g.barInPalm, g.radius, squeeze, grip);
 }
 
 Pose palmForGrip(const PinchGrip& grip, const Vec3& target, const Vec3& axis,

@@ -66,8 +66,39 @@ ScriptAction action(const Reader& r, const JsonValue& given, const std::string& 
         a.kind = ScriptAction::Kind::Wait;
         a.seconds = scriptSeconds(r, r.require(v, "seconds", field), field + ".seconds");
     } else if (kind == "reach") {
-        r.onlyKeys(v, field, {"do", "part", "seconds", "depth_mm", "grip"});
+        if (v2) {
+            r.onlyKeys(v, field, {"do", "part", "seconds", "depth_mm", "grip", "power"});
+        } else {
+            r.onlyKeys(v, field, {"do", "part", "seconds", "depth_mm", "grip"});
+        }
         a.kind = ScriptAction::Kind::Reach;
+        if (const JsonValue* pw = v.find("power")) {
+            // the whole hand round a bar: its axis, a point on it and its diameter, or the
+            // part's bounds say
+            const std::string pf = field + ".power";
+            r.object(*pw, pf);
+            r.onlyKeys(*pw, pf, {"axis", "at", "diameter_mm"});
+            if (v.find("grip") || v.find("depth_mm")) {
+                r.fail(*pw, pf,
+                       "a power grasp wraps the fingers round a bar: \"grip\" and \"depth_mm\" "
+                       "say where a pinch goes, not with \"power\"");
+            }
+            a.power = true;
+            if (const JsonValue* x = pw->find("axis")) {
+                a.barAxis = direction(r, *x, pf + ".axis");
+                if (std::abs(a.barAxis->y()) > 0.9)
+                    r.fail(*x, pf + ".axis",
+                           "the palm comes down on the bar from above: a bar standing upright "
+                           "is not taken this way");
+            }
+            if (const JsonValue* at = pw->find("at"))
+                a.gripAt =
+                    r.vec3(*at, pf + ".at", "m, in the part's frame", scene_limits::kMaxDimension);
+            if (const JsonValue* d = pw->find("diameter_mm"))
+                a.barDiameter = r.atMost(*d, pf + ".diameter_mm",
+                                         r.positive(*d, pf + ".diameter_mm", "mm"), 1000.0, "mm") *
+                                1e-3;
+        }
         a.part = r.id(r.require(v, "part", field), field + ".part");
         seconds();
         if (const JsonValue* d = v.find("depth_mm"))
@@ -357,6 +388,10 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
         MotionKey now;
         std::string reached, held;
         PinchGrip closed, open;
+        // a power grasp (reach with "power"): the grip it closes by and its thumb's share (the
+        // pinch is then 0; the thumb is out flat while the hand is open)
+        bool power = false;
+        double closedGrip = 0.0, thumbShare = 1.0;
         Pose graspPalm;
         Pose partInPalm;  // the held part's frame seen from the palm
     };
@@ -388,6 +423,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
         k.palm = palm;
         k.grip = grip;
         k.pinch = pinch;
+        if (h.power) k.thumbOut = grip > 0.0 ? h.thumbShare : 0.0;
         k.holding = h.now.holding;
         k.travel = travel;
         h.keys->push_back(k);
@@ -418,6 +454,45 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     fail(a, "reach: the hand still holds " + h.held + "; release it first");
                 const Eigen::AlignedBox3d b = boundsOfPart(a);
                 const Vec3 size = b.sizes();
+                h.power = false;
+                if (a.power) {
+                    // the palm comes down on the bar, the fingers wrap round it: by default
+                    // the part's longer horizontal extent is the bar, through its bounds'
+                    // centre, as thick as the part is across it
+                    const bool alongX = size.x() >= size.z();
+                    const Vec3 axis =
+                        a.barAxis ? *a.barAxis : Vec3(alongX ? Vec3::UnitX() : Vec3::UnitZ());
+                    const Vec3 centre =
+                        a.gripAt ? Vec3(parts[a.part].position + parts[a.part].rotation * *a.gripAt)
+                                 : Vec3(b.center());
+                    const double diameter = a.barDiameter
+                                                ? *a.barDiameter
+                                                : std::min(size.y(), alongX ? size.z() : size.x());
+                    const PowerGrip g = powerGripFor(dims, h.side, centre, axis, diameter);
+                    if (!g.fits) {
+                        std::ostringstream m;
+                        m << "reach: " << a.part << "'s bar is " << std::lround(diameter * 1000)
+                          << " mm across, thicker than the fingers wrap round (say "
+                             "\"diameter_mm\" if the bar is thinner than the part)";
+                        fail(a, m.str());
+                    }
+                    const bool gesture = method == InteractionMethod::Gesture;
+                    h.power = true;
+                    h.closedGrip = gesture ? 1.0 : g.grip;
+                    h.thumbShare = gesture ? powerThumbShare(dims, h.side, g, 1.0) : g.thumbShare;
+                    h.closed = PinchGrip{};
+                    h.open = PinchGrip{};
+                    h.closed.pinch = h.open.pinch = 0.0;
+                    h.graspPalm = g.palm;
+                    Pose above = h.graspPalm;
+                    above.position.y() += kHover;
+                    key(h, travelTime(h.now.palm.position, above.position, a.seconds), above, 0.0,
+                        0.0, true);
+                    key(h, 1.0, h.graspPalm, 0.0, 0.0);
+                    h.reached = a.part;
+                    break;
+                }
+                h.closedGrip = 0.0;
                 // pinch across the narrower horizontal extent, unless the script says where
                 const bool acrossX = a.across ? *a.across == 'x' : size.x() <= size.z();
                 const Vec3 facing = a.palmFacing ? *a.palmFacing : Vec3(-Vec3::UnitY());
@@ -502,15 +577,15 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             }
             case ScriptAction::Kind::Grasp: {
                 if (h.reached.empty()) fail(a, "grasp: reach a part first");
-                key(h, a.seconds.value_or(0.4), h.graspPalm, 0.0, h.closed.pinch);
+                key(h, a.seconds.value_or(0.4), h.graspPalm, h.closedGrip, h.closed.pinch);
                 h.now.holding = true;
                 h.keys->back().holding = true;
-                key(h, 0.2, h.graspPalm, 0.0, h.closed.pinch);
+                key(h, 0.2, h.graspPalm, h.closedGrip, h.closed.pinch);
                 h.partInPalm = compose(inverse(h.graspPalm), parts[h.reached]);
                 h.held = h.reached;
                 Pose lifted = h.graspPalm;
                 lifted.position.y() += kHover;
-                key(h, 0.8, lifted, 0.0, h.closed.pinch);
+                key(h, 0.8, lifted, h.closedGrip, h.closed.pinch);
                 break;
             }
             case ScriptAction::Kind::Carry: {
@@ -527,10 +602,10 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 }
                 Pose above = place;
                 above.position += kHover * approach;
-                key(h, travelTime(h.now.palm.position, above.position, a.seconds), above, 0.0,
-                    h.closed.pinch, true);
-                key(h, 0.3, above, 0.0, h.closed.pinch);
-                key(h, 0.8, place, 0.0, h.closed.pinch);
+                key(h, travelTime(h.now.palm.position, above.position, a.seconds), above,
+                    h.closedGrip, h.closed.pinch, true);
+                key(h, 0.3, above, h.closedGrip, h.closed.pinch);
+                key(h, 0.8, place, h.closedGrip, h.closed.pinch);
                 parts[h.held] = target.pose;
                 h.graspPalm = place;
                 break;
@@ -542,8 +617,8 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 Pose palm;
                 palm.rotation = (turn * h.now.palm.rotation).normalized();
                 palm.position = part.position + turn * (h.now.palm.position - part.position);
-                key(h, a.seconds.value_or(std::max(0.5, std::abs(a.degrees) / 90.0)), palm, 0.0,
-                    h.closed.pinch);
+                key(h, a.seconds.value_or(std::max(0.5, std::abs(a.degrees) / 90.0)), palm,
+                    h.closedGrip, h.closed.pinch);
                 Pose p = compose(palm, h.partInPalm);
                 parts[h.held] = p;
                 h.graspPalm = palm;
@@ -561,6 +636,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 key(h, 0.3, up, 0.0, 0.0);
                 h.held.clear();
                 h.reached.clear();
+                h.power = false;  // clear of the part: the thumb relaxes from here on
                 break;
             }
         }
@@ -604,6 +680,10 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 }
                 if (!pair.held.empty())
                     fail(a, "reach: the hands still hold " + pair.held + "; release it first");
+                if (a.power)
+                    fail(a,
+                         "reach: a power grasp is one hand's; say which (\"hand\": \"left\" or "
+                         "\"right\"); both hands together press the part between their palms");
                 const Eigen::AlignedBox3d b = boundsOfPart(a);
                 double y = b.center().y();
                 if (a.depth) y = std::max(b.max().y() - *a.depth, b.min().y());
@@ -925,12 +1005,19 @@ std::array<Vec3, 2> wandTips() {
 ScriptFrameStream::ScriptFrameStream(const CompiledScript& script, double endTime,
                                      const HandDimensions& dims)
     : script_(script), hand_(script.side, dims) {
+    const auto keyInto = [](HandScript& hand, const MotionKey& k) {
+        if (k.thumbOut) {
+            hand.key(k.time, powerPose(k.palm, k.grip, *k.thumbOut));
+        } else {
+            hand.key(k.time, k.palm, k.grip, k.pinch);
+        }
+    };
     for (const MotionKey& k : script_.keys)
-        hand_.key(k.time, k.palm, k.grip, k.pinch);
+        keyInto(hand_, k);
     if (script_.secondHand) {
         second_.emplace(script_.secondHand->side, dims);
         for (const MotionKey& k : script_.secondHand->keys)
-            second_->key(k.time, k.palm, k.grip, k.pinch);
+            keyInto(*second_, k);
     }
     // the frames scriptFrames() gives: i / rate for i = 0 .. floor(end * rate)
     const double end = std::min(script_.duration(), endTime);

@@ -6,6 +6,7 @@
 #include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
 
+#include <optional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -284,6 +285,127 @@ TEST(TaskScript, TwoHandsInOneScriptCarryACrateTogether) {
     EXPECT_NE(errorOf(replaced(replaced(kScript, "\"version\": 1", "\"version\": 2"),
                                "{\"do\": \"grasp\"}", "{\"do\": \"grasp\", \"hand\": \"left\"}"))
                   .find("moves its right hand only"),
+              std::string::npos);
+}
+
+// A steel bar 300 mm long and 30 mm across (1.7 kg), lying on two blocks, to be put on a rack
+// of two blocks like them: the fingers wrap round it between the blocks.
+const char* kBarScene = R"({"format": "handson-scene", "version": 1, "name": "bars",
+  "parts": [{"id": "bar", "density": 7850, "friction": 0.6,
+             "shape": {"type": "cylinder", "radius": 0.015, "height": 0.3},
+             "pose": {"position": [0, 0.055, 0], "rotation_deg": [0, 0, 90]}}],
+  "fixtures": [
+    {"id": "block-a", "shape": {"type": "box", "width": 0.02, "height": 0.04, "depth": 0.04},
+     "pose": {"position": [-0.12, 0.02, 0]}},
+    {"id": "block-b", "shape": {"type": "box", "width": 0.02, "height": 0.04, "depth": 0.04},
+     "pose": {"position": [0.12, 0.02, 0]}},
+    {"id": "rack-a", "shape": {"type": "box", "width": 0.02, "height": 0.04, "depth": 0.04},
+     "pose": {"position": [-0.07, 0.02, -0.2]}},
+    {"id": "rack-b", "shape": {"type": "box", "width": 0.02, "height": 0.04, "depth": 0.04},
+     "pose": {"position": [0.17, 0.02, -0.2]}}],
+  "targets": [{"id": "rack", "pose": {"position": [0.05, 0.055, -0.2], "rotation_deg": [0, 0, 90]},
+               "tolerance_mm": 25, "angle_tolerance_deg": 20}],
+  "tasks": [{"id": "rack-it", "title": "Put the bar on the rack", "time_limit_s": 60,
+             "steps": [{"id": "bar", "instruction": "Put the bar on the rack", "part": "bar",
+                        "target": "rack"}]}]})";
+
+const char* kPowerScript = R"({"format": "handson-script", "version": 2, "scene": "bars",
+  "task": "rack-it", "hand": "right", "start": [0.0, 0.25, 0.2],
+  "actions": [{"do": "wait", "seconds": 0.3}, {"do": "reach", "part": "bar", "power": {}},
+              {"do": "grasp"}, {"do": "carry", "target": "rack"}, {"do": "release"}]})";
+
+struct BarRun {
+    TaskOutcome outcome = TaskOutcome::Running;
+    long drops = 0, flings = 0;
+};
+
+BarRun rackTheBar(const std::string& script, InteractionMethod method,
+                  std::optional<unsigned> seed = {}) {
+    const SceneDescription scene = parseScene(kBarScene, "bars.json");
+    CompiledScript c = compileTaskScript(parseTaskScript(script, "s.json"), scene, method);
+    if (seed) c = syntheticTrainee(c, *seed);
+    HandSettings settings;
+    settings.method = method;
+    SceneInstance instance(scene, settings);
+    Simulation& sim = instance.simulation();
+    TaskRunner runner(*scene.task("rack-it"), scene.targets, instance.movableParts(), sim);
+    const auto frames = scriptMotionFrames(c);
+    const auto wands = scriptControllerFrames(c, frames);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        // as a trial plays them: a wand in the hand has no virtual hand, a hand no wand
+        HandFrame f = frames[i];
+        const bool controller = method == InteractionMethod::Controller;
+        if (controller) f.left.reset(), f.right.reset();
+        if (f.timestamp <= sim.time()) continue;  // a trial begins at its first frame's time
+        sim.push(f, controller ? wands[i] : ControllerFrame{});
+        runner.update(sim);
+    }
+    return {runner.outcome(), sim.metrics().drops, sim.metrics().flings};
+}
+
+// Version 2's "power": the palm comes down on the bar and the fingers wrap round it, the thumb
+// from out flat to the bar; the bar is carried to the rack and let go as the hand opens. Where
+// the script says nothing the bar is the part's longer horizontal extent.
+TEST(TaskScript, VersionTwoPowerGraspsABarWithTheFingersWrappedRoundIt) {
+    const SceneDescription scene = parseScene(kBarScene, "bars.json");
+    const CompiledScript c = compileTaskScript(parseTaskScript(kPowerScript, "s.json"), scene);
+    // the closed keys: the fingers curled round the bar, no pinch, the thumb on the bar
+    int closed = 0;
+    for (const MotionKey& k : c.keys) {
+        if (!k.holding) continue;
+        ++closed;
+        EXPECT_GT(k.grip, 0.3);
+        EXPECT_EQ(k.pinch, 0.0);
+        ASSERT_TRUE(k.thumbOut.has_value());
+        EXPECT_GT(*k.thumbOut, 0.0);
+        // the palm faces down (the back of the hand, +y, up), the bar across the hand
+        EXPECT_GT((k.palm.rotation * Vec3::UnitY()).y(), 0.9);
+        EXPECT_GT(std::abs((k.palm.rotation * Vec3::UnitX()).x()), 0.9);
+    }
+    EXPECT_GT(closed, 3);
+    for (InteractionMethod m :
+         {InteractionMethod::Ours, InteractionMethod::Gesture, InteractionMethod::Controller}) {
+        SCOPED_TRACE(std::string(methodName(m)));
+        const BarRun r = rackTheBar(kPowerScript, m);
+        EXPECT_EQ(r.outcome, TaskOutcome::Succeeded);
+        EXPECT_EQ(r.drops, 0);
+        EXPECT_EQ(r.flings, 0);
+    }
+    for (unsigned seed : {1u, 2u, 3u}) {
+        const BarRun r = rackTheBar(kPowerScript, InteractionMethod::Ours, seed);
+        EXPECT_EQ(r.outcome, TaskOutcome::Succeeded) << "seed " << seed;
+        EXPECT_EQ(r.drops, 0) << "seed " << seed;
+    }
+    // the same with the bar said explicitly
+    EXPECT_EQ(rackTheBar(replaced(kPowerScript, "\"power\": {}",
+                                  "\"power\": {\"axis\": [1, 0, 0], \"at\": [0, 0.02, 0], "
+                                  "\"diameter_mm\": 30}"),
+                         InteractionMethod::Ours)
+                  .outcome,
+              TaskOutcome::Succeeded);
+
+    const auto errorIn = [&](const std::string& text) -> std::string {
+        try {
+            compileTaskScript(parseTaskScript(text, "s.json"), scene);
+        } catch (const SceneError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    EXPECT_EQ(errorIn(replaced(kPowerScript, "\"version\": 2", "\"version\": 1")),
+              "s.json:3:87: actions[1].power: unknown field; expected one of: do, part, seconds, "
+              "depth_mm, grip");
+    EXPECT_NE(errorIn(replaced(kPowerScript, "\"power\": {}", "\"power\": {}, \"depth_mm\": 5"))
+                  .find("not with \"power\""),
+              std::string::npos);
+    EXPECT_NE(errorIn(replaced(kPowerScript, "\"power\": {}", "\"power\": {\"axis\": [0, 1, 0]}"))
+                  .find("actions[1].power.axis: the palm comes down on the bar from above"),
+              std::string::npos);
+    EXPECT_EQ(errorIn(replaced(kPowerScript, "\"power\": {}", "\"power\": {\"diameter_mm\": 150}")),
+              "s.json:3:47: actions[1]: reach: bar's bar is 150 mm across, thicker than the "
+              "fingers wrap round (say \"diameter_mm\" if the bar is thinner than the part)");
+    EXPECT_NE(errorIn(replaced(kPowerScript, "\"power\": {}", "\"power\": {\"grip\": 1}"))
+                  .find("actions[1].power.grip: unknown field"),
               std::string::npos);
 }
 

@@ -81,72 +81,6 @@ PinchGrip pinchAt(const HandDimensions& dims, Side side, double pinch, double ab
     return g;
 }
 
-Mat3 frameFrom(const Vec3& x, const Vec3& y) {
-    Mat3 m;
-    m.col(1) = y.normalized();
-    m.col(0) = (x - x.dot(m.col(1)) * m.col(1)).normalized();
-    m.col(2) = m.col(0).cross(m.col(1));
-    return m;
-}
-
-// Whether bone `seg` of finger `f` of `h` sinks `squeeze` into the bar of radius `r` along the
-// palm-frame line through `barPoint` with direction x (sampled at five points along it).
-bool sinksIntoBar(const HandDimensions& dims, const TrackedHand& h, int f, int seg,
-                  const Vec3& barPoint, double r, double squeeze) {
-    const Vec3 a = h.joint(f, kMcp + seg), b = h.joint(f, kMcp + seg + 1);
-    for (int i = 0; i <= 4; ++i) {
-        const Vec3 d = a + (b - a) * (i / 4.0) - barPoint;
-        if (std::hypot(d.y(), d.z()) - r - dims.capsuleRadius(f, seg) < -squeeze) return true;
-    }
-    return false;
-}
-
-// Smallest grip (0..1) at which a finger's distal capsule sinks `squeeze` into the bar of
-// radius `r` along the palm-frame line through `barPoint` with direction x: the fingers
-// wrapped round it, not only touching it with their middle phalanges.
-double powerGripFor(const HandDimensions& dims, Side side, const Vec3& barPoint, double r,
-                    double squeeze) {
-    for (int k = 0; k <= 50; ++k) {
-        const double g = 0.02 * k;
-        const TrackedHand h = poseHand(dims, side, HandPose::fromGrip(Pose{}, g, 0.0));
-        for (int f = 1; f < kFingerCount; ++f) {
-            if (sinksIntoBar(dims, h, f, 2, barPoint, r, squeeze)) return g;
-        }
-    }
-    return 1.0;
-}
-
-// The thumb held out flat in the palm's plane (flexion of its three bones).
-constexpr std::array<double, 3> kThumbOut = {-0.61, 0.0, 0.0};  // -35 degrees at the base
-
-// The thumb's flexion at `share` of the way from out flat to where `grip` takes it.
-std::array<double, 3> thumbFlex(double grip, double share) {
-    const std::array<double, 3> closed = HandPose::fromGrip(Pose{}, grip, 0.0).fingers[0].flex;
-    std::array<double, 3> flex{};
-    for (std::size_t i = 0; i < 3; ++i)
-        flex[i] = kThumbOut[i] + share * (closed[i] - kThumbOut[i]);
-    return flex;
-}
-
-// The share of the way (0..1) from out flat to where `grip` takes it at which the thumb reaches
-// the bar of radius `r` along the palm-frame line through `barPoint` with direction x (sinks
-// `squeeze` into it) or its tip comes down past the bar (a thumb wrapped behind a bar that it
-// does not quite reach stops there; it does not plunge on into what holds the bar up).
-double powerThumbShare(const HandDimensions& dims, Side side, const Vec3& barPoint, double r,
-                       double squeeze, double grip) {
-    for (int k = 0; k <= 50; ++k) {
-        const double share = 0.02 * k;
-        HandPose pose = HandPose::fromGrip(Pose{}, grip, 0.0);
-        pose.fingers[0].flex = thumbFlex(grip, share);
-        const TrackedHand h = poseHand(dims, side, pose);
-        if (h.joint(0, kTip).y() < barPoint.y() - r) return share;
-        for (int seg = 0; seg < 3; ++seg) {
-            if (sinksIntoBar(dims, h, 0, seg, barPoint, r, squeeze)) return share;
-        }
-    }
-    return 1.0;
-}
-
 GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, InteractionMethod method) {
     const HandDimensions dims = HandDimensions::defaultAdult();
     const bool gesture = method == InteractionMethod::Gesture;
@@ -192,16 +126,13 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
         }
         case HandGrip::Kind::Power: {
             // the palm on the bar, facing down, the bar across the hand below the knuckles
-            const double r = 0.5 * g.width;
-            const Mat3 world = frameFrom(axis, Vec3::UnitY());
-            p.palm.rotation = Quat(world).normalized();
-            const Vec3 barInPalm(0.0, -(0.5 * dims.palmThickness + r - squeeze),
-                                 dims.fingers[2].base.z() - 0.012);
-            p.palm.position = centre - p.palm.rotation * barInPalm;
+            const PowerGrip power = powerGripFor(dims, g.side, centre, axis, g.width, squeeze);
+            p.palm = power.palm;
             p.openGrip = 0.0;
-            p.closedGrip = gesture ? 1.0 : powerGripFor(dims, g.side, barInPalm, r, squeeze);
+            p.closedGrip = gesture ? 1.0 : power.grip;
             p.thumbOut = true;
-            p.thumbShare = powerThumbShare(dims, g.side, barInPalm, r, squeeze, p.closedGrip);
+            p.thumbShare =
+                gesture ? powerThumbShare(dims, g.side, power, 1.0, squeeze) : power.thumbShare;
             p.retreat = Vec3(0, 0.1, 0);
             break;
         }
@@ -424,9 +355,9 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
         // the hand at `palm`, closed by `grip` and `pinch`, its thumb out when open if the plan
         // says so
         const auto keyAt = [&](double time, const Pose& palm, double grip, double pinch) {
-            HandPose pose = HandPose::fromGrip(palm, grip, pinch);
-            if (p.thumbOut)
-                pose.fingers[0].flex = thumbFlex(grip, grip == p.openGrip ? 0.0 : p.thumbShare);
+            HandPose pose = p.thumbOut
+                                ? powerPose(palm, grip, grip == p.openGrip ? 0.0 : p.thumbShare)
+                                : HandPose::fromGrip(palm, grip, pinch);
             if (p.tripod) pose.fingers[2].flex = pose.fingers[1].flex;
             s.key(time, pose);
         };

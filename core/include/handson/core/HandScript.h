@@ -63,4 +63,28 @@ PinchGrip pinchGripFor(const HandDimensions& dims, Side side, double width, doub
 Pose palmForGrip(const PinchGrip& grip, const Vec3& target, const Vec3& axis,
                  const Vec3& palmFacing = -Vec3::UnitY());
 
+/// A power grasp of a bar: the palm on it facing down, the bar across the hand below the
+/// knuckles, the fingers wrapped round it and pressed `squeeze` into it, the thumb coming from
+/// out flat in the palm's plane to where it presses on the bar (a relaxed thumb hangs 5 cm below
+/// the palm, under the bar, and would sweep it up through the palm as the hand opens).
+struct PowerGrip {
+    Pose palm;                ///< world: closed on the bar
+    double grip = 0.0;        ///< closed (0 open .. 1 fist)
+    double thumbShare = 1.0;  ///< closed, how far the thumb comes from out flat (0) to the grip's
+    bool fits = true;         ///< false when no finger reaches round a bar that thick
+    Vec3 barInPalm = Vec3::Zero();  ///< a point on the bar's axis, in the palm frame
+    double radius = 0.0;            ///< the bar's (m)
+};
+/// The power grasp of the bar `diameter` across whose axis runs along `barAxis` (world) through
+/// `centre` (world).
+PowerGrip powerGripFor(const HandDimensions& dims, Side side, const Vec3& centre,
+                       const Vec3& barAxis, double diameter, double squeeze = 0.002);
+/// How far (0..1) the thumb of the power grasp `g` comes from out flat when the fingers close
+/// by `grip` (a gesture's fist, say) instead of the grasp's own.
+double powerThumbShare(const HandDimensions& dims, Side side, const PowerGrip& g, double grip,
+                       double squeeze = 0.002);
+/// The hand of a power grasp closed by `grip`, its thumb `thumbShare` of the way from out flat
+/// in the palm's plane to where `grip` takes it (0: out flat, as a hand open over a bar).
+HandPose powerPose(const Pose& palm, double grip, double thumbShare);
+
 }  // namespace handson

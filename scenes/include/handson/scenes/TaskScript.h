@@ -36,7 +36,13 @@ struct ScriptAction {
     std::optional<char> across;       ///< Reach: 'x' or 'z', the world axis thumb to index
     std::optional<Vec3> acrossAxis;   ///< Reach (version 2): any direction thumb to index
     std::optional<Vec3> palmFacing;   ///< Reach (version 2): where the palm faces (world)
-    Vec3 turnAxis = Vec3::UnitY();    ///< Turn (version 2: any axis; 1: the vertical)
+    /// Reach (version 2, "power"): the fingers wrapped round a bar, the palm on it, instead of a
+    /// pinch; the bar's axis (world) and diameter (m), where the script says (gripAt: a point
+    /// on its axis)
+    bool power = false;
+    std::optional<Vec3> barAxis;
+    std::optional<double> barDiameter;
+    Vec3 turnAxis = Vec3::UnitY();  ///< Turn (version 2: any axis; 1: the vertical)
     /// version 2: the hand it moves (a two-hand script: both unless it says; one-hand: its own)
     std::optional<ScriptHand> hand;
     std::string target;  ///< Carry
@@ -84,6 +90,9 @@ struct MotionKey {
     double time = 0.0;
     Pose palm;
     double grip = 0.0, pinch = 0.0;
+    /// A power grasp's thumb: this share of the way from held out flat in the palm's plane to
+    /// where `grip` takes it (powerPose); none: as grip and pinch take it.
+    std::optional<double> thumbOut;
     bool holding = false;  ///< a part is held from this key to the next (the trigger, for wands)
     bool travel = false;   ///< the segment to this key is a free move (it may wander)
 };
