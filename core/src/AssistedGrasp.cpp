@@ -273,6 +273,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                 st.state = GraspState::Bound;
             } else if (st.state == GraspState::Bound && speed < settings.unbindSpeed) {
                 st.state = GraspState::Grasped;
+                part.hold.unbound = true;
             }
             break;
         }

@@ -83,8 +83,11 @@ void followHolders(StepContext& ctx, const PartModel& model, PartState& part, do
         // the hand moves the part only through the friction of its grip: the impulse that
         // takes the part from where it falls to where the hand wants it is at most that
         // friction times dt (a heavy part lags a fast hand, one held too weakly sags)
-        const Vec3 falling =
-            ctx.physics.linearVelocity(model.id) + ctx.physics.gravity() * dt;  // no hand
+        // (a part bound until now moved with the hand: it keeps the hand's motion, not the
+        // velocity a hand jumping back from a dropout gave it; kept, a 10 kg plate bound for
+        // one frame by a 3 cm jump slid on 24 cm at 2.4 m/s in its holders' grip)
+        const Vec3 own = part.hold.unbound ? targetVelocity : ctx.physics.linearVelocity(model.id);
+        const Vec3 falling = own + ctx.physics.gravity() * dt;  // no hand
         // (a part that has left the skin for a moment, as after a hand jumps back from a
         // tracking dropout, is brought back by eq. 4 alone: without a grip there is nothing to
         // bound, and the hold ends if the skin does not come back within releaseAfterSeconds)
@@ -103,6 +106,7 @@ void followHolders(StepContext& ctx, const PartModel& model, PartState& part, do
             velocity = falling + pushed + change;
         }
     }
+    part.hold.unbound = false;
     ctx.physics.setVelocity(model.id, velocity, targetSpin + dw);
 }
 

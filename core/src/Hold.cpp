@@ -68,6 +68,7 @@ void endHold(StepContext& ctx, const PartModel& model, PartState& part, double t
         ctx.physics.setVelocity(model.id, v, w);
     }
     part.hold.releaseVelocity = v;
+    part.hold.unbound = false;
     part.status.heldBy = {};
     part.status.state = GraspState::Released;
     part.timing.stateSince = time;

@@ -246,6 +246,21 @@ TEST(GraspMatrix, AHandleIsHeldInAFastPinchAndAHeavyOneThroughADropout) {
     }
 }
 
+// A 10 kg plate 400 mm across, held by both rims, through a tracking dropout: the hands come
+// back 3 cm further on, faster than gamma for a frame, and the plate is bound to them and
+// moved with that jump. When the binding ended it kept the jump's 2.4 m/s, which its holders'
+// friction takes a long way to stop: it slid 22 cm in the hands and was set down off its mark.
+// A part unbound now keeps its hands' motion, not its own (docs/physics-and-grasp.md).
+TEST(GraspMatrix, AHeavyPlateBoundByHandsBackFromADropoutIsNotSlungOnWhenTheBindEnds) {
+    const Cell c{Family::Plate, 0.4, 10.0, GraspType::TwoHand, 0.2, 0.15};
+    ASSERT_TRUE(physicallyHoldable(c));
+    const Outcome o = runCell(c, M::Ours);
+    EXPECT_TRUE(o.success);
+    EXPECT_EQ(o.drops, 0);
+    EXPECT_LT(o.maxSlip, 0.03);  // 9.6 mm measured (it was 222 mm)
+    EXPECT_LT(o.placeError, 0.02);
+}
+
 TEST(GraspMatrix, ResultsDoNotDependOnTheThreadCountAndRepeatBitForBit) {
     std::vector<Cell> cells = quickMatrix();
     cells.resize(6);

@@ -87,6 +87,9 @@ struct HoldOffsets {
     std::array<Grip, 2> gripAtGrasp{};
     std::array<Vec3, 2> slipReference{};
     std::optional<Pose> previousTarget;  ///< the follow's target at the previous substep
+    /// bound until this substep: it moved rigidly with the hand, so it has no motion of its own
+    /// to keep (the follow starts from the hand's, Follow.h)
+    bool unbound = false;
     /// the thumb's and the index's tips in the palm frame at the previous substep, per side,
     /// while they pinch the part (for the rolling between them, Follow.h)
     std::array<std::optional<std::pair<Vec3, Vec3>>, 2> previousPads{};
