@@ -2,6 +2,8 @@
 #include <handson/core/StepContext.h>
 #include <handson/core/SurfaceIndex.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -48,6 +50,19 @@ std::optional<int> nearestFacing(const SurfaceIndex& surface, const Vec3& local,
 
 // N: one particle's share of a grip (a skin patch a few mm across pressed hard)
 constexpr double kMaxGripPerContact = 5.0;
+
+// The share (0..1] of contact moments that keeps contacts of rotational stiffness `stiffness`
+// (N m per rad: the sum of k (r x n)(r x n)^T) on a body of inverse inertia `inverseInertia`
+// below the angular frequency whose square is `most`: the largest eigenvalue of
+// I^-1/2 K I^-1/2.
+double turnScale(const Mat3& inverseInertia, const Mat3& stiffness, double most) {
+    const Eigen::SelfAdjointEigenSolver<Mat3> inertia(inverseInertia);
+    const Mat3 root = inertia.operatorSqrt();
+    const Eigen::SelfAdjointEigenSolver<Mat3> modes(root * stiffness * root,
+                                                    Eigen::EigenvaluesOnly);
+    const double fastest = modes.eigenvalues().maxCoeff();  // (rad/s)^2
+    return fastest > most ? most / fastest : 1.0;
+}
 }  // namespace
 
 void ContactPass::begin(StepContext& ctx, std::vector<Contact>& contacts) {
@@ -235,6 +250,10 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         const double frictionSlope = 0.5 * share / dt;  // viscous up to the Coulomb bound
         forces_.clear();
         double total = 0.0;
+        // the contacts' levers about the centre of mass: the sum of (r x n)(r x n)^T (m^2)
+        const Vec3 centre = physics.centreOfMass(part.id);
+        const Mat3 inverseInertia = physics.inverseInertia(part.id);
+        Mat3 levers = Mat3::Zero();
         double grip = 0.0;
         Vec3 velocitySum = Vec3::Zero();
         BoneContactTotal* totals = state.contacts.bones[sideIndex(side)].data();
@@ -268,6 +287,8 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
                 }
                 forces_.emplace_back(force, point);
                 total += force.norm();
+                const Vec3 lever = (point - centre).cross(normal);
+                levers += lever * lever.transpose();
             }
             // the skin gives: the particle goes back out, and stops moving inward
             hands.pushOut(side, c.particle, c.depth, normal);
@@ -282,8 +303,14 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         }
         // a whole hand presses no harder than a strong real one
         const double bound = total > settings.maxHandForce ? settings.maxHandForce / total : 1.0;
+        // and turn it no stiffer than they push it: a light part touched far from its centre
+        // (a plate pinched at its rim) has little inertia for that lever, and the same
+        // stiffness spun it at tens of rad/s within one substep. Their moments are scaled so
+        // that the contacts' rotational frequency stays below maxContactFrequency as well
+        const double f2 = settings.maxContactFrequency * settings.maxContactFrequency;
+        const double turn = n > 0 ? turnScale(inverseInertia, k * levers, f2) : 1.0;
         for (const auto& [force, point] : forces_) {
-            physics.applyForce(part.id, scale * bound * force, point);
+            physics.applyForce(part.id, scale * bound * force, point, turn);
         }
         state.status.contacts += n;
         state.contacts.bySide[sideIndex(side)] += n;
@@ -327,7 +354,11 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
             const Vec3 point = toWorld * samples.points[deepestSample];
             if (pushable) {
                 const double f = std::min(boneK * deepest, settings.maxBoneForce);
-                physics.applyForce(part.id, -scale * f * normal, point);
+                // a bone turns the part no stiffer than it pushes it (as the particles)
+                const Vec3 lever = (point - centre).cross(normal);
+                const double turns = boneK * lever.dot(inverseInertia * lever);  // (rad/s)^2
+                const double boneTurn = turns > 4.0 * f2 ? 4.0 * f2 / turns : 1.0;
+                physics.applyForce(part.id, -scale * f * normal, point, boneTurn);
             }
             BoneContactTotal& agg = totals[b];
             agg.point += deepest * point;

@@ -127,7 +127,7 @@ std::pair<Vec3, Vec3> padsInPalm(const HandState& h) {
 // other (rolling without slipping between two pads): the thumb moving by d across the pinch
 // axis u, relative to the index, turns the part by (d x u) / w, w the pads' distance. Turns
 // the grasp offset that way: what the fingers did to the part, not a spin the follow undoes.
-void rollBetweenPads(StepContext& ctx, PartState& part, Side s) {
+void rollBetweenPads(StepContext& ctx, const PartModel& model, PartState& part, Side s) {
     const int i = sideIndex(s);
     const PartContacts& c = part.contacts;
     const HandState& h = ctx.hands.hand(s);
@@ -144,7 +144,20 @@ void rollBetweenPads(StepContext& ctx, PartState& part, Side s) {
             d -= d.dot(u) * u;  // squeezing harder turns nothing
             const Vec3 turn = d.cross(u) / w;
             const double angle = turn.norm();
-            if (angle > 1e-12) {
+            // a part rolls between the pads only where it is round across them: one much wider
+            // along the pads' motion than across the pinch (a plate pinched on its faces)
+            // slides between them instead (its extents from its bounds, in the palm frame,
+            // where the pads are)
+            const Mat3 r =
+                (h.pose.bones[kPalmBone].rotation.conjugate() * ctx.physics.pose(model.id).rotation)
+                    .toRotationMatrix();
+            const Vec3 size = model.localBounds.sizes();
+            const auto extent = [&](const Vec3& dir) {
+                return (r.transpose() * dir).cwiseAbs().dot(size);
+            };
+            const double along = d.norm() > 1e-12 ? extent(d.normalized()) : 0.0;
+            const bool rolls = along <= 2.0 * extent(u);
+            if (angle > 1e-12 && rolls) {
                 Pose& offset = part.hold.offset[i];
                 offset.rotation =
                     (Quat(Eigen::AngleAxisd(angle, turn / angle)) * offset.rotation).normalized();
@@ -164,7 +177,7 @@ void adaptOffsets(StepContext& ctx, const PartModel& model, PartState& part, dou
     for (Side s : kSides) {
         const int i = sideIndex(s);
         if (!part.status.heldBy[i]) continue;
-        rollBetweenPads(ctx, part, s);
+        rollBetweenPads(ctx, model, part, s);
         const Pose relative = compose(inverse(ctx.effectors.anchor(s)), current);
         // the offset follows what the fingers did to the part (rolled, turned it): it is not
         // simply parented to the hand

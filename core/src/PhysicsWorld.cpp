@@ -290,12 +290,33 @@ Eigen::AlignedBox3d PhysicsWorld::bounds(PartId id) const {
     return Eigen::AlignedBox3d(eig(lo), eig(hi));
 }
 
-void PhysicsWorld::applyForce(PartId id, const Vec3& force, const Vec3& worldPoint) {
+void PhysicsWorld::applyForce(PartId id, const Vec3& force, const Vec3& worldPoint,
+                              double torqueScale) {
     btRigidBody& b = *impl_->at(id).body;
     if (b.getInvMass() == 0.0) return;
     // wake it if it sleeps; forcing activation on every push would keep the whole world awake
     if (!b.isActive()) b.activate();
-    b.applyForce(bt(force), bt(worldPoint) - b.getCenterOfMassPosition());
+    const btVector3 lever = bt(worldPoint) - b.getCenterOfMassPosition();
+    if (torqueScale == 1.0) {
+        b.applyForce(bt(force), lever);
+        return;
+    }
+    b.applyCentralForce(bt(force));
+    b.applyTorque(torqueScale * lever.cross(bt(force)));
+}
+
+Mat3 PhysicsWorld::inverseInertia(PartId id) const {
+    const btMatrix3x3& m = impl_->at(id).body->getInvInertiaTensorWorld();
+    Mat3 out;
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c)
+            out(r, c) = m[r][c];
+    }
+    return out;
+}
+
+Vec3 PhysicsWorld::centreOfMass(PartId id) const {
+    return eig(impl_->at(id).body->getCenterOfMassPosition());
 }
 
 void PhysicsWorld::setVelocity(PartId id, const Vec3& linear, const Vec3& angular) {

@@ -157,8 +157,18 @@ TEST(GraspMatrix, AGripClearlyTooWeakForAHeavyPartDoesNotHoldIt) {
 // carry or a dropout was pushed on out through the far face, lifting the plate off the thumb
 // until the pinch no longer enclosed it and it fell (the middle two: a particle past the far
 // face now leaves by the face that looks at its bone, as one past the near face did).
+// The lightest, 16.7 g, fell in all six of its cells: the pads' contacts at its rim, 34 mm
+// from its centre, spun it at 30-50 rad/s within a substep (a plate has little inertia for
+// that lever), and its grasp offset rolled between the pads as the index slid over it. The
+// contacts' moments now keep their rotational frequency below the linear one, a part much
+// wider along the pads' motion than across the pinch slides between them instead of rolling,
+// and the thumb under a plate set down on its stand drops half its radius as it withdraws
+// (drawn straight out it dragged the light plate 9 cm off the stand).
 TEST(GraspMatrix, APlateOrDiscPinchedAtItsRimIsPutDownWhereItStaysAndNotDropped) {
-    for (const Cell& c : {Cell{Family::Plate, 0.08, 0.10048, GraspType::Pinch, 0.2, 0.0},
+    for (const Cell& c : {Cell{Family::Plate, 0.08, 0.0167467, GraspType::Pinch, 1.0, 0.0},
+                          Cell{Family::Plate, 0.08, 0.0167467, GraspType::Pinch, 2.0, 0.15},
+                          Cell{Family::Plate, 0.08, 0.30144, GraspType::Pinch, 1.0, 0.0},
+                          Cell{Family::Plate, 0.08, 0.10048, GraspType::Pinch, 0.2, 0.0},
                           Cell{Family::Plate, 0.08, 0.10048, GraspType::Pinch, 2.0, 0.15},
                           Cell{Family::Plate, 0.08, 0.30144, GraspType::Pinch, 0.2, 0.15},
                           Cell{Family::Disc, 0.08, 0.0789, GraspType::Pinch, 1.0, 0.0}}) {

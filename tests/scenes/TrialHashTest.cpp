@@ -121,11 +121,11 @@ TEST_P(ReferenceTrial, MatchesItsPinnedHash) {
 using M = InteractionMethod;
 INSTANTIATE_TEST_SUITE_P(
     BuiltIn, ReferenceTrial,
-    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0xac684c28cf083077ull},
-                      Case{"workbench", "place-all", M::Physics, 0x9b543cf09083fd8eull},
+    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x59090db7578c4d5eull},
+                      Case{"workbench", "place-all", M::Physics, 0x7bb1a07a70b90916ull},
                       Case{"workbench", "place-all", M::Gesture, 0xbeebd9c8e93b3229ull},
                       Case{"workbench", "place-all", M::Controller, 0x629b595213a29bebull},
-                      Case{"a320-engine", "igniter-plug", M::Ours, 0x3abdeb0963b47458ull},
+                      Case{"a320-engine", "igniter-plug", M::Ours, 0x6914fca091f57cc6ull},
                       Case{"a320-engine", "igniter-plug", M::Physics, 0xf0627027a91d9473ull},
                       Case{"a320-engine", "igniter-plug", M::Gesture, 0x3c6282d289cc75afull},
                       Case{"a320-engine", "igniter-plug", M::Controller, 0x45558a34b0f4ea03ull},
@@ -133,7 +133,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"a320-engine", "oil-filter-cover", M::Physics, 0x99cf196ffe8bb820ull},
                       Case{"a320-engine", "oil-filter-cover", M::Gesture, 0x82d98b42d8b3a7f5ull},
                       Case{"a320-engine", "oil-filter-cover", M::Controller, 0xfb47ac3f34f0137full},
-                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0xa205f49b5e371982ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0x094f8160dcd5024bull},
                       Case{"race-car", "front-hubs-and-wing", M::Physics, 0x1f1a6d1635e85cd6ull},
                       Case{"race-car", "front-hubs-and-wing", M::Gesture, 0xdfce99c8a7b17306ull},
                       Case{"race-car", "front-hubs-and-wing", M::Controller,

@@ -350,7 +350,15 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
     std::vector<HandScript> scripts;
     std::vector<HandScript>
         wandScripts;  // the wands: tracked apart, the hands' dropout is not theirs
-    for (const GripPlan& p : plans) {
+    for (std::size_t gi = 0; gi < plans.size(); ++gi) {
+        const GripPlan& p = plans[gi];
+        // put down on a stand, a digit under the part (the thumb of a rim pinch) drops half its
+        // radius as it withdraws: the opened pinch leaves it touching the part's underside, and
+        // drawn straight out it dragged a 16.7 g plate 9 cm off its stand (the opened index
+        // stays above the part)
+        const std::optional<double> under =
+            ontoStands ? digitUnder(sp.grips[gi], rest) : std::nullopt;
+        const Vec3 drop(0.0, under ? -0.5 * *under : 0.0, 0.0);
         HandScript s(p.side);
         // the hand at `palm`, closed by `grip` and `pinch`, its thumb out when open if the plan
         // says so
@@ -385,7 +393,7 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
         // a part held at its rim (opened the way it closed, the thumb stays under a plate or
         // disc and drags it away as the hand withdraws)
         keyAt(t += 0.35, moved(p.palm, carry + down), p.openGrip, p.openPinch);
-        keyAt(t += 0.5, moved(p.palm, carry + down + p.retreat), p.openGrip, p.openPinch);
+        keyAt(t += 0.5, moved(p.palm, carry + down + drop + p.retreat), p.openGrip, p.openPinch);
         s.holdUntil(t += 0.8);
         tEnd = t;
         wandScripts.push_back(s);

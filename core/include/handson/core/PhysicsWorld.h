@@ -66,8 +66,13 @@ class PhysicsWorld {
     /// World-space bounds, with the collision margin.
     Eigen::AlignedBox3d bounds(PartId id) const;
 
-    /// A force (N) at a world point, for the next step only.
-    void applyForce(PartId id, const Vec3& force, const Vec3& worldPoint);
+    /// A force (N) at a world point, for the next step only; its moment about the centre of
+    /// mass scaled by `torqueScale` (1: the force as it is).
+    void applyForce(PartId id, const Vec3& force, const Vec3& worldPoint, double torqueScale = 1.0);
+    /// 1/(kg m^2): the part's inverse inertia tensor, in world axes (zero for a static part).
+    Mat3 inverseInertia(PartId id) const;
+    /// The part's centre of mass (world).
+    Vec3 centreOfMass(PartId id) const;
     /// Sets the velocities of the part frame's origin, waking it.
     void setVelocity(PartId id, const Vec3& linear, const Vec3& angular);
     /// Moves a part (and stops it); for tests, resets and snapping.
