@@ -371,6 +371,10 @@ TEST(TaskScript, VersionTwoPowerGraspsABarWithTheFingersWrappedRoundIt) {
         EXPECT_EQ(r.drops, 0);
         EXPECT_EQ(r.flings, 0);
     }
+    // (not every trainee: over seeds 1-30, 22 rack the bar with ours, against 8 of 8 with
+    // gesture and with the controller; the other 8 leave it 40 mm off, 20-25 degrees turned, an
+    // end off its rack, whatever the release's or the carry's pace. Not yet understood: see the
+    // issue's note)
     for (unsigned seed : {1u, 2u, 3u}) {
         const BarRun r = rackTheBar(kPowerScript, InteractionMethod::Ours, seed);
         EXPECT_EQ(r.outcome, TaskOutcome::Succeeded) << "seed " << seed;
