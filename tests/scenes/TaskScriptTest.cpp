@@ -372,9 +372,11 @@ TEST(TaskScript, VersionTwoPowerGraspsABarWithTheFingersWrappedRoundIt) {
         EXPECT_EQ(r.flings, 0);
     }
     // (not every trainee: over seeds 1-30, 22 rack the bar with ours, against 8 of 8 with
-    // gesture and with the controller; the other 8 leave it 40 mm off, 20-25 degrees turned, an
-    // end off its rack, whatever the release's or the carry's pace. Not yet understood: see the
-    // issue's note)
+    // gesture and with the controller. In the other 8 the closing fingers, each pressing the
+    // bar at its own place along it, turn it about the vertical while it still lies on its
+    // blocks (6 degrees) and on until the lift (15): the script carries it as it believes it
+    // lies, its ends come down 3 cm beside the 4 cm rack blocks, and it falls between them. A
+    // trainee who watched would turn it back; these do not, yet)
     for (unsigned seed : {1u, 2u, 3u}) {
         const BarRun r = rackTheBar(kPowerScript, InteractionMethod::Ours, seed);
         EXPECT_EQ(r.outcome, TaskOutcome::Succeeded) << "seed " << seed;
