@@ -52,8 +52,6 @@ void progress(long done, long total) {
     if (done == total) std::fputc('\n', stderr);
 }
 
-// `text` to stdout ('-') or to `file`, whole or not at all (the records' writer; it throws
-// naming the file)
 // The usage, with the matrices' sizes as they are built (so that it cannot fall behind them).
 std::string graspMatrixUsage() {
     std::string s = kGraspMatrixUsage;
@@ -66,6 +64,8 @@ std::string graspMatrixUsage() {
     return s;
 }
 
+// `text` to stdout ('-') or to `file`, whole or not at all (the records' writer; it throws
+// naming the file)
 void writeText(const char* option, const std::string& file, const std::string& text) {
     if (file == "-") {
         std::fwrite(text.data(), 1, text.size(), stdout);

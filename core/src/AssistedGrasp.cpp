@@ -20,15 +20,14 @@ bool enclosed(const PartState& part, const std::array<bool, 2>& holders, const V
     std::size_t count = 0;
     for (std::size_t s = 0; s < 2; ++s) {
         if (!holders[s]) continue;
-        std::array<BoneContactTotal, kFingerCount + 1> digit{};
-        for (int b = 0; b < kBoneCount; ++b) {
-            BoneContactTotal& d = digit[static_cast<std::size_t>(boneFinger(b) + 1)];
-            for (const auto* totals : {&part.contacts.bones[s], &part.contacts.near[s]}) {
-                const BoneContactTotal& c = (*totals)[static_cast<std::size_t>(b)];
-                d.point += c.point;
-                d.normal += c.normal;
-                d.weight += c.weight;
-            }
+        // the touching particles, and (held) those within keepGap of the part
+        std::array<BoneContactTotal, kFingerCount + 1> digit = digitTotals(part.contacts.bones[s]);
+        const std::array<BoneContactTotal, kFingerCount + 1> near =
+            digitTotals(part.contacts.near[s]);
+        for (std::size_t k = 0; k < digit.size(); ++k) {
+            digit[k].point += near[k].point;
+            digit[k].normal += near[k].normal;
+            digit[k].weight += near[k].weight;
         }
         for (const BoneContactTotal& d : digit) {
             if (d.weight <= 0.0) continue;
@@ -81,6 +80,19 @@ bool gripTooWeak(const StepContext& ctx, const PartModel& model, const PartState
 }
 
 }  // namespace
+
+std::array<BoneContactTotal, kFingerCount + 1> digitTotals(
+    const std::array<BoneContactTotal, kBoneCount>& bones) {
+    std::array<BoneContactTotal, kFingerCount + 1> digit{};
+    for (int b = 0; b < kBoneCount; ++b) {
+        const BoneContactTotal& c = bones[static_cast<std::size_t>(b)];
+        BoneContactTotal& d = digit[static_cast<std::size_t>(boneFinger(b) + 1)];
+        d.point += c.point;
+        d.normal += c.normal;
+        d.weight += c.weight;
+    }
+    return digit;
+}
 
 double gripForce(const PartState& part, const std::array<bool, 2>& hands) {
     double grip = 0.0;

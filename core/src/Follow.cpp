@@ -22,13 +22,8 @@ Vec3 pushedByDigits(const PartState& part, const std::array<bool, 2>& holders, c
     double along = 0.0;
     for (std::size_t s = 0; s < 2; ++s) {
         if (!holders[s]) continue;
-        std::array<Vec3, kFingerCount + 1> digits;
-        digits.fill(Vec3::Zero());
-        for (int b = 0; b < kBoneCount; ++b) {
-            const BoneContactTotal& c = part.contacts.bones[s][static_cast<std::size_t>(b)];
-            if (c.weight > 0.0) digits[static_cast<std::size_t>(boneFinger(b) + 1)] += c.normal;
-        }
-        for (const Vec3& n : digits) {
+        for (const BoneContactTotal& digit : digitTotals(part.contacts.bones[s])) {
+            const Vec3& n = digit.normal;
             if (n.norm() < 1e-12) continue;
             const Vec3 inward = -n.normalized();
             const double a = change.dot(inward);
@@ -148,16 +143,17 @@ void rollBetweenPads(StepContext& ctx, const PartModel& model, PartState& part, 
             // along the pads' motion than across the pinch (a plate pinched on its faces)
             // slides between them instead (its extents from its bounds, in the palm frame,
             // where the pads are)
-            const Mat3 r =
-                (h.pose.bones[kPalmBone].rotation.conjugate() * ctx.physics.pose(model.id).rotation)
-                    .toRotationMatrix();
-            const Vec3 size = model.localBounds.sizes();
-            const auto extent = [&](const Vec3& dir) {
-                return (r.transpose() * dir).cwiseAbs().dot(size);
+            const auto rolls = [&]() {
+                const Mat3 r = (h.pose.bones[kPalmBone].rotation.conjugate() *
+                                ctx.physics.pose(model.id).rotation)
+                                   .toRotationMatrix();
+                const Vec3 size = model.localBounds.sizes();
+                const auto extent = [&](const Vec3& dir) {
+                    return (r.transpose() * dir).cwiseAbs().dot(size);
+                };
+                return extent(d.normalized()) <= 2.0 * extent(u);
             };
-            const double along = d.norm() > 1e-12 ? extent(d.normalized()) : 0.0;
-            const bool rolls = along <= 2.0 * extent(u);
-            if (angle > 1e-12 && rolls) {
+            if (angle > 1e-12 && rolls()) {
                 Pose& offset = part.hold.offset[i];
                 offset.rotation =
                     (Quat(Eigen::AngleAxisd(angle, turn / angle)) * offset.rotation).normalized();

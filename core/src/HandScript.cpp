@@ -210,9 +210,10 @@ PowerGrip powerGripFor(const HandDimensions& dims, Side side, const Vec3& centre
     return g;
 }
 
-double powerThumbShare(const HandDimensions& dims, Side side, const PowerGrip& g, double grip,
-                       double squeeze) {
-    return thumbShareFor(dims, side, g.barInPalm, g.radius, squeeze, grip);
+PowerGrip closedToFist(const HandDimensions& dims, Side side, PowerGrip g, double squeeze) {
+    g.grip = 1.0;
+    g.thumbShare = thumbShareFor(dims, side, g.barInPalm, g.radius, squeeze, g.grip);
+    return g;
 }
 
 Pose palmForGrip(const PinchGrip& grip, const Vec3& target, const Vec3& axis,

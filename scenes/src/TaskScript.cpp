@@ -468,7 +468,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     const double diameter = a.barDiameter
                                                 ? *a.barDiameter
                                                 : std::min(size.y(), alongX ? size.z() : size.x());
-                    const PowerGrip g = powerGripFor(dims, h.side, centre, axis, diameter);
+                    PowerGrip g = powerGripFor(dims, h.side, centre, axis, diameter);
                     if (!g.fits) {
                         std::ostringstream m;
                         m << "reach: " << a.part << "'s bar is " << std::lround(diameter * 1000)
@@ -476,13 +476,12 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                              "\"diameter_mm\" if the bar is thinner than the part)";
                         fail(a, m.str());
                     }
-                    const bool gesture = method == InteractionMethod::Gesture;
+                    if (method == InteractionMethod::Gesture) g = closedToFist(dims, h.side, g);
                     h.power = true;
-                    h.closedGrip = gesture ? 1.0 : g.grip;
-                    h.thumbShare = gesture ? powerThumbShare(dims, h.side, g, 1.0) : g.thumbShare;
-                    h.closed = PinchGrip{};
-                    h.open = PinchGrip{};
-                    h.closed.pinch = h.open.pinch = 0.0;
+                    h.closedGrip = g.grip;
+                    h.thumbShare = g.thumbShare;
+                    h.closed = PinchGrip{};  // no pinch: the thumb is out flat, then on the bar
+                    h.open = h.closed;
                     h.graspPalm = g.palm;
                     Pose above = h.graspPalm;
                     above.position.y() += kHover;

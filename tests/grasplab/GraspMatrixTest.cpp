@@ -212,6 +212,18 @@ TEST(GraspMatrix, ATripodHoldsWithTheMiddleFingerBesideTheIndex) {
     EXPECT_EQ(tripods, 2 * 3 * 3 * 2);  // two parts, three masses, three speeds, two dropouts
 }
 
+// A cell a hand can hold, held by ours: carried to its mark with no drop or fling, slipping in
+// the hand less than `maxSlip` (m).
+void expectHeldAndPlaced(const Cell& c, double maxSlip) {
+    SCOPED_TRACE(c.label());
+    ASSERT_TRUE(physicallyHoldable(c));
+    const Outcome o = runCell(c, M::Ours);
+    EXPECT_TRUE(o.success);
+    EXPECT_EQ(o.drops, 0);
+    EXPECT_EQ(o.flings, 0);
+    EXPECT_LT(o.maxSlip, maxSlip);
+}
+
 // Power grasps of bars the scripts were not shaped on: a light handle between posts closer than
 // the open hand is wide, a heavy 600 mm shaft (30 mm across) on its blocks, and that shaft's
 // light twin. The wrapped fingers touch the bar each at its own place along it, none across
@@ -222,13 +234,7 @@ TEST(GraspMatrix, BarsAreHeldInAPowerGraspWithTheFingersWrappedAgainstThePalm) {
     for (const Cell& c : {Cell{Family::Handle, 0.12, 0.163, GraspType::Power, 1.0, 0.0},
                           Cell{Family::Shaft, 0.6, 0.555, GraspType::Power, 1.0, 0.0},
                           Cell{Family::Shaft, 0.6, 3.33, GraspType::Power, 1.0, 0.15}}) {
-        SCOPED_TRACE(c.label());
-        ASSERT_TRUE(physicallyHoldable(c));
-        const Outcome o = runCell(c, M::Ours);
-        EXPECT_TRUE(o.success);
-        EXPECT_EQ(o.drops, 0);
-        EXPECT_EQ(o.flings, 0);
-        EXPECT_LT(o.maxSlip, 0.02);
+        expectHeldAndPlaced(c, 0.02);
     }
 }
 
@@ -246,13 +252,7 @@ TEST(GraspMatrix, AHandleIsHeldInAFastPinchAndAHeavyOneThroughADropout) {
                           Cell{Family::Handle, 0.12, 0.163092, GraspType::Pinch, 1.0, 0.0},
                           Cell{Family::Handle, 0.2, 0.244745, GraspType::Pinch, 1.0, 0.0},
                           Cell{Family::Handle, 0.2, 4.40542, GraspType::Power, 0.2, 0.15}}) {
-        SCOPED_TRACE(c.label());
-        ASSERT_TRUE(physicallyHoldable(c));
-        const Outcome o = runCell(c, M::Ours);
-        EXPECT_TRUE(o.success);
-        EXPECT_EQ(o.drops, 0);
-        EXPECT_EQ(o.flings, 0);
-        EXPECT_LT(o.maxSlip, c.grasp == GraspType::Pinch ? 0.02 : 0.07);
+        expectHeldAndPlaced(c, c.grasp == GraspType::Pinch ? 0.02 : 0.07);
     }
 }
 

@@ -126,13 +126,13 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
         }
         case HandGrip::Kind::Power: {
             // the palm on the bar, facing down, the bar across the hand below the knuckles
-            const PowerGrip power = powerGripFor(dims, g.side, centre, axis, g.width, squeeze);
+            PowerGrip power = powerGripFor(dims, g.side, centre, axis, g.width, squeeze);
+            if (gesture) power = closedToFist(dims, g.side, power, squeeze);
             p.palm = power.palm;
             p.openGrip = 0.0;
-            p.closedGrip = gesture ? 1.0 : power.grip;
+            p.closedGrip = power.grip;
             p.thumbOut = true;
-            p.thumbShare =
-                gesture ? powerThumbShare(dims, g.side, power, 1.0, squeeze) : power.thumbShare;
+            p.thumbShare = power.thumbShare;
             p.retreat = Vec3(0, 0.1, 0);
             break;
         }

@@ -12,16 +12,19 @@
 // A static part (a fixture, or one the task runner locked into its target) is never held.
 
 #include <handson/core/Interaction.h>
+#include <handson/core/PartState.h>
 
 #include <array>
 
 namespace handson {
 
 struct PartModel;
-struct PartState;
 
 /// N: the grip force of `hands` (left, right) on the part, the sum of their PartContacts::grip.
 double gripForce(const PartState& part, const std::array<bool, 2>& hands);
+/// Per-bone contact sums added up per digit: the palm first, then each finger from the thumb.
+std::array<BoneContactTotal, kFingerCount + 1> digitTotals(
+    const std::array<BoneContactTotal, kBoneCount>& bones);
 /// N: the friction that grip gives on the part (skinFriction times it): what must carry the
 /// part's weight and acceleration.
 double gripFriction(const HandSettings& settings, const PartState& part,

@@ -79,10 +79,9 @@ struct PowerGrip {
 /// `centre` (world).
 PowerGrip powerGripFor(const HandDimensions& dims, Side side, const Vec3& centre,
                        const Vec3& barAxis, double diameter, double squeeze = 0.002);
-/// How far (0..1) the thumb of the power grasp `g` comes from out flat when the fingers close
-/// by `grip` (a gesture's fist, say) instead of the grasp's own.
-double powerThumbShare(const HandDimensions& dims, Side side, const PowerGrip& g, double grip,
-                       double squeeze = 0.002);
+/// The power grasp `g` closed to a fist (gesture binding's grab): the grip 1, the thumb as far
+/// as it then comes onto the bar.
+PowerGrip closedToFist(const HandDimensions& dims, Side side, PowerGrip g, double squeeze = 0.002);
 /// The hand of a power grasp closed by `grip`, its thumb `thumbShare` of the way from out flat
 /// in the palm's plane to where `grip` takes it (0: out flat, as a hand open over a bar).
 HandPose powerPose(const Pose& palm, double grip, double thumbShare);
