@@ -4,15 +4,18 @@
 #include <handson/records/Records.h>
 #include <handson/records/TrialData.h>
 #include <handson/scenes/Resources.h>
+#include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
 #include <handson/trial/TrialRun.h>
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "Commands.h"
@@ -45,7 +48,7 @@ constexpr const char* kRunUsage =
     "usage: handson-cli run --scene NAME|FILE --task ID --input FILE\n"
     "                       [--method ours|physics|gesture|controller] [--trainee-seed N] "
     "[--json]\n"
-    "                       [--events] [--trainee NAME [--db URL]]\n"
+    "                       [--events] [--trace PART] [--trainee NAME [--db URL]]\n"
     "\n"
     "Runs one trial headless and reports: success, completion time, steps done and total (and\n"
     "for each step not done, how far its part was left from its target), drops, flings,\n"
@@ -61,6 +64,12 @@ constexpr const char* kRunUsage =
     "  --trainee-seed N  a synthetic trainee: the script slower or faster, wandering, with tremor\n"
     "  --json       print exactly one JSON object\n"
     "  --events     list every grasp and release too (which part, when), not only the steps\n"
+    "  --trace PART  print a line per frame on standard error: PART's grasp state, whether the\n"
+    "               hand opposes it, the hands that hold it, its contacts, grip force and\n"
+    "               weight (N), position (m), turn from where it started (deg), and the bones\n"
+    "               touching it per hand (0 the palm, then 3 per finger from the thumb) with\n"
+    "               their contacts' mean normal out of the part; then\n"
+    "               each tracked hand's palm, thumb tip and index tip (m)\n"
     "  --trainee    save the trial, with its input, to this trainee's records (created if new)\n"
     "  --db URL     the records (default $HANDSON_DB, else the user's SQLite file)\n"
     "\n"
@@ -77,6 +86,61 @@ bool isScript(const std::string& path) {
                path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
     };
     return ends(".json") && !ends(".meta.json");
+}
+
+// One frame of --trace: the part's grasp and contacts, on standard error.
+void traceLine(const SceneInstance& instance, const std::string& partId,
+               std::optional<Quat>& started) {
+    const Simulation& sim = instance.simulation();
+    PartId id = -1;
+    for (const ScenePart& p : instance.parts())
+        if (p.id == partId) id = p.simId;
+    if (id < 0) return;
+    const PartStatus& st = sim.status(id);
+    const Pose pose = sim.physics().pose(id);
+    if (!started) started = pose.rotation;
+    // per hand and bone touching it: its contacts' mean normal (out of the part)
+    std::array<std::array<Vec3, kBoneCount>, 2> normals;
+    for (auto& hand : normals)
+        hand.fill(Vec3::Zero());
+    for (const Contact& c : sim.contacts()) {
+        if (c.part == id)
+            normals[static_cast<std::size_t>(sideIndex(c.side))]
+                   [static_cast<std::size_t>(c.bone)] += c.normal;
+    }
+    std::string bones;
+    for (int side = 0; side < 2; ++side) {
+        bones += side == 0 ? " L" : " R";
+        for (int b = 0; b < kBoneCount; ++b) {
+            const Vec3& n = normals[static_cast<std::size_t>(side)][static_cast<std::size_t>(b)];
+            if (n.squaredNorm() == 0.0) continue;
+            const Vec3 u = n.normalized();
+            char text[64];
+            std::snprintf(text, sizeof text, " %d(%.2f,%.2f,%.2f)", b, u.x(), u.y(), u.z());
+            bones += text;
+        }
+    }
+    // each tracked hand: its palm and its thumb and index tips, as tracked (m)
+    std::string hands;
+    for (const Side side : {Side::Left, Side::Right}) {
+        const HandState& h = sim.hands().hand(side);
+        if (!h.active) continue;
+        const auto xyz = [](const Vec3& v) {
+            char b[64];
+            std::snprintf(b, sizeof b, " %.4f %.4f %.4f", v.x(), v.y(), v.z());
+            return std::string(b);
+        };
+        hands += std::string(side == Side::Left ? " | L" : " | R") + " palm" +
+                 xyz(h.tracked.palm.position) + " thumb" + xyz(h.tracked.joint(0, kTip)) +
+                 " index" + xyz(h.tracked.joint(1, kTip));
+    }
+    std::fprintf(stderr,
+                 "%.3f %-8s %s held %d%d contacts %3d grip %6.2f N weight %6.2f N at %8.4f %8.4f "
+                 "%8.4f turned %5.1f deg bones%s%s\n",
+                 sim.time(), std::string(graspStateName(st.state)).c_str(),
+                 st.opposition ? "opp" : "---", st.heldBy[0], st.heldBy[1], st.contacts,
+                 st.gripForce, st.weight, pose.position.x(), pose.position.y(), pose.position.z(),
+                 radToDeg(pose.rotation.angularDistance(*started)), bones.c_str(), hands.c_str());
 }
 
 }  // namespace
@@ -125,7 +189,7 @@ int scenesCommand(const std::vector<std::string>& args) {
 }
 
 int runCommand(const std::vector<std::string>& args) {
-    std::string sceneName, taskId, input, methodText = "ours", trainee, dbUrl;
+    std::string sceneName, taskId, input, methodText = "ours", trainee, dbUrl, tracePart;
     std::optional<unsigned> seed;
     bool json = false;
     bool allEvents = false;
@@ -140,6 +204,8 @@ int runCommand(const std::vector<std::string>& args) {
             json = true;
         } else if (a == "--events") {
             allEvents = true;
+        } else if (a == "--trace" && value) {
+            tracePart = args[++i];
         } else if (a == "--scene" && value) {
             sceneName = args[++i];
         } else if (a == "--task" && value) {
@@ -231,7 +297,19 @@ int runCommand(const std::vector<std::string>& args) {
         if (!trainee.empty())
             db = records::Records::open(dbUrl.empty() ? records::defaultDatabaseUrl() : dbUrl);
         const std::string startedAt = records::utcNow();
-        const TrialReport r = runTrial(scene, taskId, trial, method);
+        AfterTrialFrame trace;
+        if (!tracePart.empty()) {
+            if (!scene.part(tracePart)) {
+                std::fprintf(stderr, "handson-cli run: --trace: scene %s has no part '%s'\n",
+                             scene.name.c_str(), tracePart.c_str());
+                return kExitUsage;
+            }
+            trace = [&tracePart, started = std::optional<Quat>()](const SceneInstance& instance,
+                                                                  const TaskRunner&) mutable {
+                traceLine(instance, tracePart, started);
+            };
+        }
+        const TrialReport r = runTrial(scene, taskId, trial, method, trace);
         std::string savedAs;
         if (db) {
             const records::Trainee who = db->ensureTrainee(trainee);

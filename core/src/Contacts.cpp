@@ -220,6 +220,20 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
                     }
                 }
             }
+            // past the edge of the nearest sample's face (beside a washer's top face, level
+            // with its rim) the distance to that face's plane is much less than to the part:
+            // a pad beside a 2.4 mm washer was taken as pressing on its top, and pushed it
+            // down instead of pinching its rim. Farther out along the face than its samples
+            // lie apart, the particle touches the edge: the distance and the normal are the
+            // sample's own
+            Vec3 normal = samples.normals[*q];
+            if (distance > 0.0) {
+                const Vec3 off = local - samples.points[*q];
+                if ((off - distance * normal).squaredNorm() > samples.spacing * samples.spacing) {
+                    distance = off.norm();
+                    normal = off / distance;
+                }
+            }
             if (distance >= r || !inReach) {
                 // near a held part, not touching it: it may still be enclosed by this digit
                 if (held && distance < r + settings.keepGap) {
@@ -228,12 +242,12 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
                                            [static_cast<std::size_t>(model.particleBones[i])];
                     const double w = std::min(r + settings.keepGap - distance, settings.keepGap);
                     n.point += w * (toWorld * samples.points[*q]);
-                    n.normal += w * (rotation * samples.normals[*q]);
+                    n.normal += w * (rotation * normal);
                     n.weight += w;
                 }
                 continue;
             }
-            candidates_.push_back({i, *q, r - distance});
+            candidates_.push_back({i, *q, r - distance, normal});
         }
 
         const double mass = physics.mass(part.id);
@@ -258,7 +272,7 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         Vec3 velocitySum = Vec3::Zero();
         BoneContactTotal* totals = state.contacts.bones[sideIndex(side)].data();
         for (const Candidate& c : candidates_) {
-            const Vec3 normal = rotation * samples.normals[c.sample];
+            const Vec3 normal = rotation * c.normal;
             const Vec3 point = toWorld * samples.points[c.sample];
             const Vec3& v = particles.velocity[c.particle];
             const int bone = model.particleBones[c.particle];

@@ -126,6 +126,33 @@ PinchGrip pinchGripFor(const HandDimensions& dims, Side side, double width, doub
     return grip;
 }
 
+PinchGrip pinchAt(const HandDimensions& dims, Side side, double pinch, double about) {
+    const TrackedHand h = poseHand(dims, side, HandPose::fromGrip(Pose{}, 0.0, pinch));
+    PinchGrip g;
+    g.pinch = pinch;
+    const Vec3 mid = 0.5 * (h.joint(0, kTip) + h.joint(1, kTip));
+    g.centre = mid + about * (h.joint(1, kTip) - mid);
+    g.axis = (h.joint(1, kTip) - h.joint(0, kTip)).normalized();
+    return g;
+}
+
+std::vector<Pose> aimedClosing(const HandDimensions& dims, Side side, const Pose& closedPalm,
+                               double openPinch, double closedPinch, double about, int steps) {
+    // the point that stays put, where it is when the pinch has closed
+    const Vec3 anchor = closedPalm.toTransform() * pinchAt(dims, side, closedPinch, about).centre;
+    std::vector<Pose> palms;
+    for (int k = 0; k <= steps; ++k) {
+        const double f = static_cast<double>(k) / steps;
+        Pose palm = closedPalm;
+        palm.position =
+            anchor -
+            palm.rotation *
+                pinchAt(dims, side, openPinch + f * (closedPinch - openPinch), about).centre;
+        palms.push_back(palm);
+    }
+    return palms;
+}
+
 namespace {
 
 // Whether bone `seg` of finger `f` of `h` sinks `squeeze` into the bar of radius `r` along the

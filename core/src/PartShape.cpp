@@ -3,6 +3,8 @@
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -233,6 +235,33 @@ Eigen::AlignedBox3d PartShape::bounds() const {
         geometry);
 }
 
+double PartShape::support(const Vec3& d) const {
+    return std::visit(
+        Overloaded{[&](const BoxShape& b) { return b.halfExtents.dot(d.cwiseAbs()); },
+                   [&](const SphereShape& s) { return s.radius * d.norm(); },
+                   [&](const CylinderShape& c) {
+                       return c.radius * std::hypot(d.x(), d.z()) + c.halfHeight * std::abs(d.y());
+                   },
+                   [&](const CapsuleShape& c) {
+                       return c.radius * d.norm() + c.halfHeight * std::abs(d.y());
+                   },
+                   [&](const ConvexHullShape& h) {
+                       double best = -std::numeric_limits<double>::infinity();
+                       for (const Vec3& p : h.points)
+                           best = std::max(best, p.dot(d));
+                       return best;
+                   },
+                   [&](const CompoundShape& c) {
+                       double best = -std::numeric_limits<double>::infinity();
+                       for (const auto& [pose, child] : c.children) {
+                           best = std::max(best, pose.position.dot(d) +
+                                                     child->support(pose.rotation.conjugate() * d));
+                       }
+                       return best;
+                   }},
+        geometry);
+}
+
 double PartShape::signedDistance(const Vec3& p) const {
     return std::visit(
         Overloaded{[&](const BoxShape& b) {
@@ -298,13 +327,20 @@ void sampleInto(const PartShape& shape, double spacing, SurfaceSamples& out) {
                     const Transform t = pose.toTransform();
                     for (std::size_t k = 0; k < own.size(); ++k) {
                         const Vec3 p = t * own.points[k];
-                        // samples buried inside a sibling are not on the surface
+                        // samples buried inside a sibling are not on the surface, nor are
+                        // those on a face two children share (the cuts between a ring's
+                        // sectors): a step out along its normal is inside the sibling. Left in,
+                        // a cut's samples face sideways inside the part, and a pad pinching a
+                        // washer across a cut was pushed along the rim by them
+                        const Vec3 n = t.linear() * own.normals[k];
+                        const double step = 0.25 * spacing;
                         bool buried = false;
                         for (std::size_t j = 0; j < c.children.size() && !buried; ++j) {
                             if (j == i) continue;
                             const auto& [otherPose, other] = c.children[j];
-                            buried = other->signedDistance(otherPose.toTransform().inverse() * p) <
-                                     -0.25 * spacing;
+                            const Transform toOther = otherPose.toTransform().inverse();
+                            buried = other->signedDistance(toOther * p) < -step ||
+                                     other->signedDistance(toOther * (p + step * n)) < -0.5 * step;
                         }
                         if (buried) continue;
                         out.points.push_back(p);

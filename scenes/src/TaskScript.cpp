@@ -229,30 +229,93 @@ PinchGrip fullPinch(const HandDimensions& dims, Side side) {
     return g;
 }
 
-// How far (m) the thumb and index of a hand whose palm is at `palm`, pinching by `pinch`, stay
-// from the nearest of `obstacles` (world boxes): the least distance from their capsules'
-// surfaces. Negative: they reach into one.
-double digitClearance(const HandDimensions& dims, Side side, const Pose& palm, double pinch,
-                      const std::vector<Eigen::AlignedBox3d>& obstacles) {
+// Where the part `shape` at `pose` begins and ends along the line through `point` (world) in the
+// horizontal direction `axis`, and along the lines `offset` (m) to either side of it: the
+// farthest the part reaches each way (m from `point`; the pads close on these), and how square
+// its surface faces the pinch there (the least |n . axis| of the two ends). None when no line
+// meets the part.
+struct PinchReach {
+    double lo = 0.0, hi = 0.0;
+    double facing = 0.0;
+};
+std::optional<PinchReach> reachAlong(const PartShape& shape, const Pose& pose, const Vec3& point,
+                                     const Vec3& axis, double offset) {
+    const Transform toLocal = pose.toTransform().inverse();
+    const Vec3 side = axis.cross(Vec3::UnitY()).normalized();
+    const double far = shape.bounds().sizes().norm() + (point - pose.position).norm();
+    constexpr double kStep = 0.0005;
+    std::optional<PinchReach> out;
+    Vec3 loAt = Vec3::Zero(), hiAt = Vec3::Zero();  // part frame
+    for (const double o : {0.0, -offset, offset}) {
+        const Vec3 from = point + o * side;
+        const auto at = [&](double t) -> Vec3 { return toLocal * (from + t * axis); };
+        // from far out on each side inward, to where the part begins
+        const auto inside = [&](double t) { return shape.signedDistance(at(t)) <= 0.0; };
+        // then onto the surface, between the last step outside and the first inside
+        const auto surface = [&](double outside, double in) {
+            for (int i = 0; i < 12; ++i) {
+                const double mid = 0.5 * (outside + in);
+                (inside(mid) ? in : outside) = mid;
+            }
+            return outside;
+        };
+        std::optional<double> hi, lo;
+        for (double t = far; t > -far && !hi; t -= kStep)
+            if (inside(t)) hi = surface(t + kStep, t);
+        if (!hi) continue;
+        for (double t = -far; t < far && !lo; t += kStep)
+            if (inside(t)) lo = surface(t - kStep, t);
+        if (!out) out = PinchReach{*lo, *hi, 0.0};
+        if (*lo <= out->lo) out->lo = *lo, loAt = at(*lo);
+        if (*hi >= out->hi) out->hi = *hi, hiAt = at(*hi);
+    }
+    if (!out) return out;
+    // the surface's normal at each end (just outside it), from the distance's gradient
+    const auto normal = [&](const Vec3& q) {
+        constexpr double h = 0.0002;
+        Vec3 g;
+        for (int i = 0; i < 3; ++i) {
+            Vec3 e = Vec3::Zero();
+            e[i] = h;
+            g[i] = shape.signedDistance(q + e) - shape.signedDistance(q - e);
+        }
+        return Vec3(pose.rotation * g.normalized());
+    };
+    out->facing = std::min(std::abs(normal(loAt).dot(axis)), std::abs(normal(hiAt).dot(axis)));
+    return out;
+}
+
+// How far (m) the hand whose palm is at `palm`, pinching by `pinch`, stays from the nearest of
+// `obstacles` (world boxes): the least distance from the surfaces of its digits' capsules and of
+// its palm (a slab between the knuckles and the wrist). Negative: it reaches into one.
+double handClearance(const HandDimensions& dims, Side side, const Pose& palm, double pinch,
+                     const std::vector<Eigen::AlignedBox3d>& obstacles) {
     HandPose pose = HandPose::fromGrip(palm, 0.0, pinch);
     const TrackedHand h = poseHand(dims, side, pose);
     double clearance = std::numeric_limits<double>::infinity();
-    for (int f = 0; f < 2; ++f) {
+    const auto from = [&](const Vec3& q, double radius) {
+        for (const Eigen::AlignedBox3d& box : obstacles)
+            clearance = std::min(clearance, box.exteriorDistance(q) - radius);
+    };
+    for (int f = 0; f < kFingerCount; ++f) {
         for (int seg = 0; seg < 3; ++seg) {
             const Vec3 a = h.joint(f, kMcp + seg), b = h.joint(f, kMcp + seg + 1);
-            for (int i = 0; i <= 4; ++i) {
-                const Vec3 q = a + (b - a) * (i / 4.0);
-                for (const Eigen::AlignedBox3d& box : obstacles)
-                    clearance =
-                        std::min(clearance, box.exteriorDistance(q) - dims.capsuleRadius(f, seg));
-            }
+            for (int i = 0; i <= 4; ++i)
+                from(a + (b - a) * (i / 4.0), dims.capsuleRadius(f, seg));
         }
+        // the palm and the ball of the thumb: each metacarpal, from the wrist to the knuckle
+        const Vec3 a = h.joint(f, kCarp), b = h.joint(f, kMcp);
+        for (int i = 0; i <= 4; ++i)
+            from(a + (b - a) * (i / 4.0), 0.5 * dims.palmThickness);
     }
+    from(h.palm.position, 0.5 * dims.palmThickness);
     return clearance;
 }
 
 // m: a pinch whose thumb and index stay this far from every other part is left as it is
-constexpr double kCrowdClearance = 0.012;
+constexpr double kCrowdClearance = 0.008;
+// the least |n . axis| where a turned pinch's pads meet the part (cos 25 deg)
+constexpr double kSquarePinch = 0.906;
 
 double travelTime(const Vec3& a, const Vec3& b, const std::optional<double>& given) {
     if (given) return *given;
@@ -388,6 +451,10 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
         MotionKey now;
         std::string reached, held;
         PinchGrip closed, open;
+        // an aimed pinch (a small part): the palm from where the open pinch is over the grip
+        // point to where it has closed on it (aimedClosing); empty for a pinch that closes about
+        // a still palm
+        std::vector<Pose> closing;
         // a power grasp (reach with "power"): the grip it closes by and its thumb's share (the
         // pinch is then 0; the thumb is out flat while the hand is open)
         bool power = false;
@@ -455,6 +522,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 const Eigen::AlignedBox3d b = boundsOfPart(a);
                 const Vec3 size = b.sizes();
                 h.power = false;
+                h.closing.clear();
                 if (a.power) {
                     // the palm comes down on the bar, the fingers wrap round it: by default
                     // the part's longer horizontal extent is the bar, through its bounds'
@@ -508,16 +576,30 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     double width = 0.0;
                     bool fits = true;  // no wider than the hand's pinch
                     PinchGrip closed, open;
+                    Vec3 centre;  // the grip point (world)
+                    Vec3 facing;  // the palm's normal (world)
                     Pose palm;
+                    std::vector<Pose> closing;  // aimed: from open to closed
+                    Pose openPalm() const { return closing.empty() ? palm : closing.front(); }
                 };
-                const auto pinchAlong = [&](const Vec3& axis) {
+                // `opening`: how much wider than the part the pinch opens before it closes
+                // `width`, when given: the part's extent along `axis` (else its bounds'), and
+                // `at` the grip point (else `centre`)
+                const auto pinchAlong = [&](const Vec3& axis, double opening = 0.03,
+                                            std::optional<double> width = std::nullopt,
+                                            std::optional<Vec3> at = std::nullopt,
+                                            std::optional<Vec3> facingAt = std::nullopt) {
                     Pinch p;
+                    p.facing = facingAt ? *facingAt : facing;
                     p.axis = axis;
+                    p.centre = at ? *at : centre;
                     // the part's extent along the pinch (its bounds seen along that direction)
-                    p.width = a.gripWidth ? *a.gripWidth : size.cwiseProduct(axis.cwiseAbs()).sum();
+                    p.width = a.gripWidth ? *a.gripWidth
+                              : width     ? *width
+                                          : size.cwiseProduct(axis.cwiseAbs()).sum();
                     p.closed = pinchGripFor(dims, h.side, p.width, 0.002);
                     p.fits = p.closed.fits;
-                    p.open = pinchGripFor(dims, h.side, p.width + 0.03, 0.0);
+                    p.open = pinchGripFor(dims, h.side, p.width + opening, 0.0);
                     if (!p.open.fits) p.open.pinch = 0.0;  // as wide as the hand opens
                     if (method == InteractionMethod::Gesture) {
                         // the gesture grab: the pinch closes just over the part, within the
@@ -526,7 +608,19 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                         p.closed = fullPinch(dims, h.side);
                         p.open.pinch = 0.0;
                     }
-                    p.palm = palmForGrip(p.closed, centre, axis, facing);
+                    p.palm = palmForGrip(p.closed, p.centre, axis, p.facing);
+                    // a small flat part (a washer, a nut, a small cube: no taller than the
+                    // pinch is wide): the tips close on the grip point, as a person closes a
+                    // pinch on a part lying on the bench (the matrix's pinches do the same);
+                    // about a still palm the tips sweep along the fingers and push it across
+                    // the bench. A taller one (a bolt standing in its lug) is pinched above its
+                    // support as before: aimed, the index's middle bone came down on a bolt's
+                    // head. A hand holding a wand keeps it still as it pulls the trigger, and
+                    // gesture binding closes over the part, not on it
+                    if (p.width <= kAimedPinchWidth && size.y() <= p.width &&
+                        (method == InteractionMethod::Ours || method == InteractionMethod::Physics))
+                        p.closing =
+                            aimedClosing(dims, h.side, p.palm, p.open.pinch, p.closed.pinch);
                     return p;
                 };
                 Pinch pinch = pinchAlong(
@@ -546,37 +640,122 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 // Where the script says how to pinch, or the thumb and index stay clear,
                 // nothing changes.
                 if (!a.across && !a.acrossAxis && !a.palmFacing && !a.gripWidth) {
+                    // the neighbours: the other loose parts, not what the part lies in or on
+                    // (a tray, a part it is stacked on: their bounds hold it) nor the fixtures
+                    // (an engine's bounds are no measure of the room beside a bolt in its lug)
                     std::vector<Eigen::AlignedBox3d> others;
                     for (const SceneObject& o : scene.parts) {
-                        if (o.id != a.part)
-                            others.push_back(
-                                worldBounds(*partAsset(o.geometry)->collision, parts[o.id]));
+                        if (o.id == a.part || o.fixture) continue;
+                        const Eigen::AlignedBox3d box =
+                            worldBounds(*partAsset(o.geometry)->collision, parts[o.id]);
+                        if (!box.intersects(b)) others.push_back(box);
                     }
                     const auto room = [&](const Pinch& p) {
                         return std::min(
-                            digitClearance(dims, h.side, p.palm, p.open.pinch, others),
-                            digitClearance(dims, h.side, p.palm, p.closed.pinch, others));
+                            handClearance(dims, h.side, p.openPalm(), p.open.pinch, others),
+                            handClearance(dims, h.side, p.palm, p.closed.pinch, others));
                     };
-                    const double here = room(pinch);
+                    double here = room(pinch);
                     if (here < kCrowdClearance) {
-                        const Pinch turned = pinchAlong(-pinch.axis);
-                        if (!acrossX && room(turned) > here + 0.002) pinch = turned;
+                        // the pinch turned about the vertical, the fingers pointing anywhere
+                        // from left to right away from the user (thumb to index from -z round
+                        // through +x to +z): the turn nearest the usual one with room, else
+                        // the one with the most. On a 55 mm grid the thumb of a pinch across x
+                        // lay over the bolt beside a nut, and its pad came down on it (9 mm)
+                        const SceneObject& part = *scene.part(a.part);
+                        const std::shared_ptr<const PartAsset> asset = partAsset(part.geometry);
+                        const PartShape& shape = *asset->collision;
+                        const Pose& at = parts[a.part];
+                        const double usual = acrossX ? 0.0 : 90.0;
+                        std::optional<Pinch> best;
+                        double bestRoom = here + 0.002, bestTurn = 0.0;
+                        for (int deg = -90; deg <= 90; deg += 15) {
+                            const double th = degToRad(deg);
+                            const Vec3 axis(std::cos(th), 0.0, std::sin(th));
+                            // where the pads close on it: the part along the pinch through
+                            // the grip point, and 3 mm to either side (a bolt pinched aslant
+                            // across its shank is as wide as the shank's slant section, not
+                            // as the bolt)
+                            // (a line through a thin part: the grip point may lie above a
+                            // washer, the pads reaching down past it)
+                            Vec3 line = centre;
+                            line.y() = std::clamp(line.y(), b.min().y() + 0.25 * size.y(),
+                                                  b.max().y() - 0.25 * size.y());
+                            const auto ends = reachAlong(shape, at, line, axis, 0.003);
+                            // the pads must meet faces that face them: pinched aslant across
+                            // its shank, a lying bolt turned in the pinch and was never held
+                            if (!ends || ends->facing < kSquarePinch) continue;
+                            const double width = ends->hi - ends->lo;
+                            const Vec3 middle = centre + 0.5 * (ends->lo + ends->hi) * axis;
+                            const Pinch flat = pinchAlong(axis, 0.03, width, middle);
+                            if (!flat.fits) continue;
+                            // and pitched: the fingers pointing down into the gap, the palm
+                            // higher, facing down and ahead (a hand picking from a tray)
+                            const Vec3 fingers = flat.palm.rotation * Vec3::UnitZ();
+                            for (const int pitch : {0, 20, 40, 60}) {
+                                if (deg == usual && pitch == 0) continue;
+                                const double ph = degToRad(pitch);
+                                const Vec3 facingThere =
+                                    -std::cos(ph) * Vec3::UnitY() - std::sin(ph) * fingers;
+                                const Pinch p =
+                                    pitch == 0 ? flat
+                                               : pinchAlong(axis, 0.03, width, middle, facingThere);
+                                const double there = room(p);
+                                const double turn = std::abs(deg - usual) + pitch;
+                                const bool roomy = there >= kCrowdClearance;
+                                const bool bestRoomy = bestRoom >= kCrowdClearance;
+                                if ((roomy && (!bestRoomy || turn < bestTurn)) ||
+                                    (!roomy && !bestRoomy && there > bestRoom)) {
+                                    best = p;
+                                    bestRoom = there;
+                                    bestTurn = turn;
+                                }
+                            }
+                        }
+                        if (best) {
+                            pinch = *best;
+                            here = bestRoom;
+                        }
+                    }
+                    // still short of room: the pinch opens less before it closes, as a hand
+                    // reaching between parts does (open 3 cm wider than a nut on a 55 mm grid,
+                    // the thumb's pad came down on the bolt beside it and pushed it 9 mm)
+                    for (const double opening : {0.02, 0.015, 0.01}) {
+                        if (here >= kCrowdClearance) break;
+                        const Pinch narrower = pinchAlong(pinch.axis, opening, pinch.width,
+                                                          pinch.centre, pinch.facing);
+                        const double there = room(narrower);
+                        if (there > here) {
+                            pinch = narrower;
+                            here = there;
+                        }
                     }
                 }
                 h.closed = pinch.closed;
                 h.open = pinch.open;
                 h.graspPalm = pinch.palm;
-                Pose above = h.graspPalm;
+                h.closing = pinch.closing;
+                Pose above = pinch.openPalm();
                 above.position.y() += kHover;
                 key(h, travelTime(h.now.palm.position, above.position, a.seconds), above, 0.0,
                     h.open.pinch, true);
-                key(h, 1.0, h.graspPalm, 0.0, h.open.pinch);
+                key(h, 1.0, pinch.openPalm(), 0.0, h.open.pinch);
                 h.reached = a.part;
                 break;
             }
             case ScriptAction::Kind::Grasp: {
                 if (h.reached.empty()) fail(a, "grasp: reach a part first");
-                key(h, a.seconds.value_or(0.4), h.graspPalm, h.closedGrip, h.closed.pinch);
+                const double closeTime = a.seconds.value_or(0.4);
+                if (h.closing.size() > 1) {
+                    const double n = static_cast<double>(h.closing.size() - 1);
+                    for (std::size_t k = 1; k < h.closing.size(); ++k) {
+                        const double f = static_cast<double>(k) / n;
+                        key(h, closeTime / n, h.closing[k], h.closedGrip,
+                            h.open.pinch + f * (h.closed.pinch - h.open.pinch));
+                    }
+                } else {
+                    key(h, closeTime, h.graspPalm, h.closedGrip, h.closed.pinch);
+                }
                 h.now.holding = true;
                 h.keys->back().holding = true;
                 key(h, 0.2, h.graspPalm, h.closedGrip, h.closed.pinch);
@@ -635,6 +814,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 key(h, 0.3, up, 0.0, 0.0);
                 h.held.clear();
                 h.reached.clear();
+                h.closing.clear();
                 h.power = false;  // clear of the part: the thumb relaxes from here on
                 break;
             }

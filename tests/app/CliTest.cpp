@@ -272,6 +272,43 @@ TEST(CliRun, EventsListsEveryGraspAndReleaseOfTheTrial) {
     EXPECT_EQ(count(all.out, "step_done"), 6) << all.out;
 }
 
+// --trace PART writes a line per frame on standard error: the washer of the fasteners'
+// reference trial goes from free through grasped (held by the right hand, touched by
+// the thumb's and index's distal bones) back to free, and the report on standard output is the
+// same as without it. An unknown part is a usage error that names the scene.
+TEST(CliRun, TraceFollowsOnePartFrameByFrame) {
+    test::TempDir dir;
+    const std::string run = "run --scene fasteners --task sort --input reference";
+    const CliRun plain = cli(run, dir);
+    const CliRun traced = cli(run + " --trace washer-m8", dir);
+    ASSERT_EQ(traced.status, 0) << traced.err;
+    std::istringstream lines(traced.err);
+    std::string line;
+    long frames = 0, grasped = 0, heldByRight = 0, pinchedByTips = 0;
+    while (std::getline(lines, line)) {
+        ++frames;
+        if (line.find(" grasped ") != std::string::npos) ++grasped;
+        if (line.find(" held 01 ") != std::string::npos) ++heldByRight;
+        if (line.find(" R 3(") != std::string::npos && line.find(" 6(") != std::string::npos)
+            ++pinchedByTips;
+        EXPECT_NE(line.find("| R palm"), std::string::npos) << line;
+    }
+    EXPECT_GT(frames, 1000);  // the trial's frames at 90 Hz
+    EXPECT_GT(grasped, 90);   // held for more than a second
+    EXPECT_GT(heldByRight, 90);
+    EXPECT_GT(pinchedByTips, 90);
+    EXPECT_NE(traced.err.rfind(" free "), std::string::npos);
+    // the report itself is untouched (its timing lines aside)
+    const auto firstLines = [](const std::string& out) {
+        return out.substr(0, out.find("  sim step"));
+    };
+    EXPECT_EQ(firstLines(traced.out), firstLines(plain.out));
+    const CliRun unknown = cli(run + " --trace no-such-part", dir);
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_NE(unknown.err.find("scene fasteners has no part 'no-such-part'"), std::string::npos)
+        << unknown.err;
+}
+
 // A trial that does not finish says where each step's part was left: with friction alone
 // (the physics ablation) the hand carries nothing to its target.
 TEST(CliRun, AStepNotDoneSaysWhereItsPartWasLeft) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace handson {
 namespace {
 
@@ -77,6 +79,57 @@ TEST(PartShape, CompoundSamplesSkipWhereChildrenOverlap) {
     for (std::size_t i = 0; i < s.size(); ++i) {
         // no sample deep inside the union
         ASSERT_GT(bracket.signedDistance(s.points[i]), -0.0003) << "sample " << i;
+    }
+}
+
+// The faces two children of a compound share (the cuts between a ring's sectors) are inside
+// the part, not on its surface: no sample lies on one. Two 10 mm cubes side by side sample as
+// one 20 x 10 x 10 mm block (within the pattern's rounding), none on the plane x = 0 between
+// them with a normal along x.
+TEST(PartShape, ACompoundsCutsBetweenItsChildrenAreNotSampled) {
+    auto cube = std::make_shared<PartShape>(PartShape{BoxShape{Vec3::Constant(0.005)}});
+    Pose left, right;
+    left.position = Vec3(-0.005, 0, 0);
+    right.position = Vec3(0.005, 0, 0);
+    const PartShape pair{CompoundShape{{{left, cube}, {right, cube}}}};
+    const SurfaceSamples s = sampleSurface(pair, 0.001);
+    const SurfaceSamples block =
+        sampleSurface(PartShape{BoxShape{Vec3(0.01, 0.005, 0.005)}}, 0.001);
+    int onTheCut = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (std::abs(s.points[i].x()) < 1e-9 && std::abs(s.normals[i].x()) > 0.9) ++onTheCut;
+    }
+    EXPECT_EQ(onTheCut, 0);
+    EXPECT_NEAR(static_cast<double>(s.size()), static_cast<double>(block.size()),
+                0.15 * static_cast<double>(block.size()));
+}
+
+// The support function (the farthest a shape reaches along a direction) agrees with its
+// samples: no sample lies beyond it, and some lie within a sample spacing of it, for every
+// shape and a spread of directions; a turned child of a compound is measured in its own frame.
+TEST(PartShape, TheSupportFunctionBoundsTheSurfaceTightly) {
+    auto all = shapes();
+    auto turned = std::make_shared<PartShape>(PartShape{BoxShape{Vec3(0.03, 0.004, 0.004)}});
+    Pose at;
+    at.position = Vec3(0.01, 0.02, 0);
+    at.rotation = Quat(Eigen::AngleAxisd(0.7, Vec3::UnitZ()));
+    all.emplace_back("turned", PartShape{CompoundShape{{{at, turned}}}});
+    for (const auto& [name, shape] : all) {
+        SCOPED_TRACE(name);
+        const double spacing = 0.001;
+        const SurfaceSamples s = sampleSurface(shape, spacing);
+        for (int k = 0; k < 26; ++k) {
+            const Vec3 d =
+                Vec3(std::cos(0.9 * k) * std::sin(0.37 * k + 0.2), std::cos(0.37 * k + 0.2),
+                     std::sin(0.9 * k) * std::sin(0.37 * k + 0.2))
+                    .normalized();
+            double farthest = -1.0;
+            for (const Vec3& p : s.points)
+                farthest = std::max(farthest, p.dot(d));
+            const double h = shape.support(d);
+            EXPECT_GE(h, farthest - 1e-9) << "direction " << k;
+            EXPECT_LT(h, farthest + spacing) << "direction " << k;
+        }
     }
 }
 

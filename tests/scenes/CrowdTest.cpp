@@ -3,12 +3,10 @@
 // picks the grip). No neighbour may move more than 3 mm. A scene and a script nobody tuned:
 // written here as a new user would write them.
 //
-// Not met yet, so the test is disabled (run it with --gtest_also_run_disabled_tests): only 2 of
-// the 3 steps complete. The washer (p32) is never grasped by the pinch the compiler picks for
-// it, and the nut's neighbour p12 moves 9 mm (its thumb's proximal bone sweeps it). The bolt's
-// neighbour p30 moved 26 mm the same way until the compiler learnt to put a pinch's thumb
-// where there is room (below). Aiming the compiled pinch at the grip point (as the grasp matrix
-// does) made it worse: 1 of 3 steps, neighbours 10-13 mm.
+// Met by three changes (it was disabled, 2 of 3 steps done, a neighbour pushed 9-26 mm): the
+// washer is pinched by its rim now that a particle past a face's edge touches the edge, and the
+// compiler places a pinch where the whole hand has room (turned about the vertical, pitched
+// fingers-down, opened less; docs/scene-format.md). The furthest neighbour moves 0.1 mm.
 
 #include <handson/core/HandPoser.h>
 #include <handson/scenes/Scene.h>
@@ -108,7 +106,7 @@ TaskScriptFile crowdScript() {
     return parseTaskScript(s.str(), "crowd-script.json");
 }
 
-TEST(Crowd, DISABLED_ThreePartsTakenOutOfA55MillimetreGridLeaveTheirNeighboursWhereTheyLie) {
+TEST(Crowd, ThreePartsTakenOutOfA55MillimetreGridLeaveTheirNeighboursWhereTheyLie) {
     const SceneDescription scene = crowdScene();
     ASSERT_EQ(scene.parts.size(), 30u);
     const CompiledScript c = compileTaskScript(crowdScript(), scene, InteractionMethod::Ours);
@@ -118,6 +116,7 @@ TEST(Crowd, DISABLED_ThreePartsTakenOutOfA55MillimetreGridLeaveTheirNeighboursWh
     // went from there
     std::map<std::string, Vec3> start;
     std::map<std::string, double> moved;
+    std::map<std::string, double> movedAt;  // when it first went 1 mm from where it lay
     const TrialReport r =
         runTrial(scene, "three", input, InteractionMethod::Ours,
                  [&](const SceneInstance& instance, const TaskRunner&) {
@@ -128,7 +127,10 @@ TEST(Crowd, DISABLED_ThreePartsTakenOutOfA55MillimetreGridLeaveTheirNeighboursWh
                              start[p.id] = at;
                              continue;
                          }
-                         moved[p.id] = std::max(moved[p.id], (at - start[p.id]).norm());
+                         const double m = (at - start[p.id]).norm();
+                         if (m > 0.001 && !movedAt.count(p.id))
+                             movedAt[p.id] = instance.simulation().time();
+                         moved[p.id] = std::max(moved[p.id], m);
                      }
                  });
     EXPECT_TRUE(r.success) << r.stepsCompleted << " of " << r.stepsTotal << " steps";
@@ -137,7 +139,8 @@ TEST(Crowd, DISABLED_ThreePartsTakenOutOfA55MillimetreGridLeaveTheirNeighboursWh
     double worst = 0.0;
     std::string worstId;
     for (const auto& [id, m] : moved) {
-        if (m > 0.001) std::printf("  %s moved %.2f mm\n", id.c_str(), m * 1000);
+        if (m > 0.001)
+            std::printf("  %s moved %.2f mm (1 mm by %.2f s)\n", id.c_str(), m * 1000, movedAt[id]);
         if (id == kTaken[0] || id == kTaken[1] || id == kTaken[2]) continue;
         if (m > worst) worst = m, worstId = id;
     }
@@ -207,6 +210,52 @@ TEST(Crowd, APinchPutsItsThumbOnTheSideWithRoom) {
         EXPECT_TRUE(r.success);
         EXPECT_LT(blockMoved, 0.003);
     }
+}
+
+// A 16 mm washer 1.6 mm thick (M8, DIN 125) lying flat on the bench, taken by a script that
+// names only the part: the index and thumb pads meet its rim (its top edge), not its top face.
+// Before a particle past a face's edge touched the edge, the index's pad was taken as pressing on
+// the top face (contact normals straight up) and the washer was never grasped.
+TEST(Crowd, AThinWasherLyingFlatIsPinchedByItsRim) {
+    const SceneDescription scene = parseScene(
+        "{\"format\": \"handson-scene\", \"version\": 1, \"name\": \"washer\", \"parts\": "
+        "[{\"id\": \"w\", \"density\": 7850, \"friction\": 0.6, \"shape\": {\"type\": "
+        "\"washer\", \"outer_radius\": 0.008, \"inner_radius\": 0.0043, \"thickness\": "
+        "0.0016}, \"pose\": {\"position\": [0, 0.0008, 0]}}], \"targets\": [{\"id\": \"t\", "
+        "\"pose\": {\"position\": [0, 0.02, 0.26]}, \"tolerance_mm\": 40, "
+        "\"angle_tolerance_deg\": 180}], \"tasks\": [{\"id\": \"take\", \"title\": \"Take "
+        "it\", \"time_limit_s\": 60, \"steps\": [{\"id\": \"s\", \"instruction\": \"Take "
+        "it\", \"part\": \"w\", \"target\": \"t\"}]}]}",
+        "washer.json");
+    const TaskScriptFile script = parseTaskScript(
+        "{\"format\": \"handson-script\", \"version\": 1, \"scene\": \"washer\", \"task\": "
+        "\"take\", \"hand\": \"right\", \"rate_hz\": 90, \"start\": [0.0, 0.22, 0.3], "
+        "\"actions\": [{\"do\": \"wait\", \"seconds\": 0.3}, {\"do\": \"reach\", \"part\": "
+        "\"w\"}, {\"do\": \"grasp\"}, {\"do\": \"carry\", \"target\": \"t\"}, {\"do\": "
+        "\"release\"}]}",
+        "washer-script.json");
+    TrialInput input;
+    input.frames = scriptMotionFrames(compileTaskScript(script, scene, InteractionMethod::Ours));
+    // the index's distal contacts (bone 6) when the washer is first held: their mean normal
+    std::optional<Vec3> indexNormal;
+    const TrialReport r = runTrial(scene, "take", input, InteractionMethod::Ours,
+                                   [&](const SceneInstance& instance, const TaskRunner&) {
+                                       const Simulation& sim = instance.simulation();
+                                       const PartId id = instance.parts().front().simId;
+                                       if (indexNormal || !isHeld(sim.status(id).state)) return;
+                                       Vec3 n = Vec3::Zero();
+                                       for (const Contact& c : sim.contacts())
+                                           if (c.part == id && c.bone == 6) n += c.normal;
+                                       if (n.norm() > 0.0) indexNormal = n.normalized();
+                                   });
+    EXPECT_TRUE(r.success) << r.stepsCompleted << " of " << r.stepsTotal;
+    EXPECT_EQ(r.drops, 0);
+    EXPECT_EQ(r.flings, 0);
+    ASSERT_TRUE(indexNormal) << "the index's pad touched the held washer";
+    // on the rim's top edge: tilted 30 degrees or more from the vertical toward the pinch
+    // (measured 36 degrees; straight up, 0, before)
+    EXPECT_LT(std::abs(indexNormal->y()), 0.866)
+        << "the index pad is on the rim, not the top face: " << indexNormal->transpose();
 }
 
 }  // namespace

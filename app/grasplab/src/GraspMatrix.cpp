@@ -66,21 +66,6 @@ struct GripPlan {
     std::vector<Key> closing;
 };
 
-// m: pinches across this much or less close about the grip point (see plan())
-constexpr double kAimedPinchWidth = 0.025;
-
-// At pinch `pinch`, the point `about` of the way from the tips' midpoint to the index tip, and
-// the thumb-to-index axis (palm frame).
-PinchGrip pinchAt(const HandDimensions& dims, Side side, double pinch, double about) {
-    const TrackedHand h = poseHand(dims, side, HandPose::fromGrip(Pose{}, 0.0, pinch));
-    PinchGrip g;
-    g.pinch = pinch;
-    const Vec3 mid = 0.5 * (h.joint(0, kTip) + h.joint(1, kTip));
-    g.centre = mid + about * (h.joint(1, kTip) - mid);
-    g.axis = (h.joint(1, kTip) - h.joint(0, kTip)).normalized();
-    return g;
-}
-
 GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, InteractionMethod method) {
     const HandDimensions dims = HandDimensions::defaultAdult();
     const bool gesture = method == InteractionMethod::Gesture;
@@ -106,19 +91,15 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
             const bool aimed =
                 g.width <= kAimedPinchWidth && method != InteractionMethod::Controller;
             if (aimed) {
-                // the point that stays put, where it is when the pinch has closed
-                const Vec3 anchor =
-                    p.palm.toTransform() * pinchAt(dims, g.side, closed.pinch, g.closeAbout).centre;
+                // the palm keeps its turn and only moves (turned as well, it swung a part
+                // already held by its rim up by centimetres); gesture binding closes its fist
+                // on the same path
+                const std::vector<Pose> palms = aimedClosing(
+                    dims, g.side, p.palm, open.pinch, closed.pinch, g.closeAbout, kCloseKeys);
                 for (int k = 0; k <= kCloseKeys; ++k) {
                     const double f = static_cast<double>(k) / kCloseKeys;
-                    const double pinch = open.pinch + f * (closed.pinch - open.pinch);
-                    // the palm keeps its turn and only moves (turned as well, it swung a part
-                    // already held by its rim up by centimetres); gesture binding closes its
-                    // fist on the same path
-                    Pose palm = p.palm;
-                    palm.position =
-                        anchor - palm.rotation * pinchAt(dims, g.side, pinch, g.closeAbout).centre;
-                    p.closing.push_back({palm, open.pinch + f * (p.closedPinch - open.pinch)});
+                    p.closing.push_back({palms[static_cast<std::size_t>(k)],
+                                         open.pinch + f * (p.closedPinch - open.pinch)});
                 }
             }
             p.retreat = 0.1 * approach;

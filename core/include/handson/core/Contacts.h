@@ -49,6 +49,7 @@ class ContactPass {
         int particle;
         int sample;
         double depth;
+        Vec3 normal;  // part frame: the sample's, or toward the particle past a face's edge
     };
     // scratch, kept between calls
     std::vector<Candidate> candidates_;

@@ -58,6 +58,23 @@ struct PinchGrip {
 };
 PinchGrip pinchGripFor(const HandDimensions& dims, Side side, double width, double squeeze = 0.002);
 
+/// At pinch `pinch`: the point `about` of the way from the tips' midpoint (0) to the index tip
+/// (1) as the grip centre, and the thumb-to-index axis (palm frame).
+PinchGrip pinchAt(const HandDimensions& dims, Side side, double pinch, double about = 0.0);
+
+/// A pinch aimed at a point: the palm poses, from `openPinch` to `closedPinch` in `steps` equal
+/// steps of the pinch, that keep the point `about` of the way from the tips' midpoint to the
+/// index tip where it is when the pinch is closed under `closedPalm` (the palm keeps its turn
+/// and only moves). A person closes a pinch on a small part this way;
+/// about a fixed palm the tips sweep 12-16 mm along the fingers and push a 5 mm part, or a washer,
+/// out of the pinch.
+std::vector<Pose> aimedClosing(const HandDimensions& dims, Side side, const Pose& closedPalm,
+                               double openPinch, double closedPinch, double about = 0.0,
+                               int steps = 6);
+/// Pinches across this much or less are aimed (aimedClosing); a wider one closes about the
+/// palm, the way a hand closes on a part it can see it will not push away.
+constexpr double kAimedPinchWidth = 0.025;
+
 /// The palm pose that puts the grip centre at `target` with the thumb-to-index axis along
 /// `axis` (world) and the palm facing `palmFacing` (world) as nearly as it can.
 Pose palmForGrip(const PinchGrip& grip, const Vec3& target, const Vec3& axis,

@@ -57,6 +57,9 @@ struct PartShape {
     /// primitives; for hulls the distance to the nearest face plane (exact inside, a lower bound
     /// outside); for compounds the minimum over the children.
     double signedDistance(const Vec3& p) const;
+    /// The support function: the farthest the shape reaches along `direction` (part frame, unit),
+    /// max over its points of p . direction. A part's width along d is support(d) + support(-d).
+    double support(const Vec3& direction) const;
 };
 
 /// Points on a part's surface with outward unit normals, in the part's frame.
