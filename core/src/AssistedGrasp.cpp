@@ -44,6 +44,36 @@ bool enclosed(const PartState& part, const std::array<bool, 2>& holders, const V
     return false;
 }
 
+// Whether the fingers of hand `side` hook the part (HandSettings::hookAngleDeg): two or more
+// of them under it, one beyond its centre from the palm facing away from the palm, and the
+// hand curled.
+bool hooks(const StepContext& ctx, const PartState& part, Side side, const Vec3& centre) {
+    const HandSettings& settings = ctx.settings;
+    const HandState& hand = ctx.hands.hand(side);
+    if (!hand.active || hand.tracked.grabStrength < settings.hookGrab) return false;
+    const Vec3 g = ctx.physics.gravity();
+    if (g.squaredNorm() <= 0.0) return false;
+    const Vec3 down = g.normalized();
+    Vec3 away = centre - hand.pose.bones[kPalmBone].position;  // from the palm, horizontal
+    away -= away.dot(down) * down;
+    if (away.norm() < 1e-6) return false;
+    away.normalize();
+    const double cosUnder = std::cos(degToRad(settings.hookAngleDeg));
+    std::array<bool, kFingerCount> under{};
+    bool beyond = false;
+    for (int b = 0; b < kBoneCount; ++b) {
+        const int finger = boneFinger(b);
+        if (finger < 1) continue;  // the palm and the thumb hold no hook
+        const BoneContactTotal& c =
+            part.contacts.bones[sideIndex(side)][static_cast<std::size_t>(b)];
+        if (c.weight <= 0.0 || c.normal.norm() < 1e-12) continue;
+        const Vec3 n = c.normal.normalized();
+        if (n.dot(down) >= cosUnder) under[static_cast<std::size_t>(finger)] = true;
+        if (n.dot(away) >= 0.5 && (c.point / c.weight - centre).dot(away) > 0.0) beyond = true;
+    }
+    return beyond && std::count(under.begin(), under.end(), true) >= 2;
+}
+
 double palmDistance(const StepContext& ctx) {
     return (ctx.hands.hand(Side::Left).pose.bones[kPalmBone].position -
             ctx.hands.hand(Side::Right).pose.bones[kPalmBone].position)
@@ -159,6 +189,14 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
         t.opposingHands = test.hands;
         st.opposition = test.best;
     }
+    // the hands whose fingers hook it
+    std::array<bool, 2> hooking{};
+    if (graspTest_ && contact) {
+        const Vec3 centre = ctx.physics.centreOfMass(model.id);
+        for (Side s : kSides)
+            hooking[static_cast<std::size_t>(sideIndex(s))] = hooks(ctx, part, s, centre);
+    }
+    const bool hooked = hooking[0] || hooking[1];
 
     switch (st.state) {
         case GraspState::Free:
@@ -177,11 +215,15 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             // a fixture, or a part locked into its target, is touched but never held
             // a grasp begins where eq. 3 finds opposition and the opposing hands squeeze hard
             // enough for the part's weight and its moment (weakGripShare of them at least)
-            if (t.opposing && holdable(ctx, model) &&
-                !gripTooWeak(ctx, model, part, t.opposingHands)) {
+            // or the fingers hook it (its weight rests on them: no friction is asked of them)
+            if (((t.opposing && !gripTooWeak(ctx, model, part, t.opposingHands)) || hooked) &&
+                holdable(ctx, model)) {
                 if (!t.oppositionSince) t.oppositionSince = time;
                 if (time - *t.oppositionSince >= settings.graspOnSeconds - 1e-12) {
-                    beginGrasp(ctx, model, part, t.opposingHands);
+                    std::array<bool, 2> holders = hooking;
+                    if (t.opposing && !gripTooWeak(ctx, model, part, t.opposingHands))
+                        holders = t.opposingHands;
+                    beginGrasp(ctx, model, part, holders);
                     t.lastHolderContact = {time, time};
                     t.weakSince.reset();
                     t.lastOpposition = time;
@@ -263,7 +305,10 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             // (bound above gamma, the skin lags the fast hand and its contacts come and go: the
             // binding lasts until the hand opens or slows down)
             const bool bound = st.state == GraspState::Bound;
-            if (bound || enclosed(part, st.heldBy, ctx.physics.bounds(model.id).center()))
+            // (or a holder's fingers still hook it)
+            const bool holderHooks = (st.heldBy[0] && hooking[0]) || (st.heldBy[1] && hooking[1]);
+            if (bound || holderHooks ||
+                enclosed(part, st.heldBy, ctx.physics.bounds(model.id).center()))
                 t.lastOpposition = time;
             if (time - t.lastOpposition > settings.releaseAfterSeconds) {
                 endHold(ctx, model, part, time, holders);
@@ -272,7 +317,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             // the grip clearly too weak for the part's weight, for a while: it slides or
             // twists out
             st.gripForce = gripForce(part, st.heldBy);
-            if (gripTooWeak(ctx, model, part, st.heldBy)) {
+            if (!holderHooks && gripTooWeak(ctx, model, part, st.heldBy)) {
                 if (!t.weakSince) t.weakSince = time;
                 if (time - *t.weakSince > settings.releaseAfterSeconds) {
                     endHold(ctx, model, part, time, holders);

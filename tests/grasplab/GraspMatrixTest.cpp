@@ -238,6 +238,27 @@ TEST(GraspMatrix, BarsAreHeldInAPowerGraspWithTheFingersWrappedAgainstThePalm) {
     }
 }
 
+// A handle carried in a hook: the fingers curled under the bar, the palm beside it, the thumb
+// out flat. The 2.9 kg handle rests on the four fingers alone (no palm, no thumb carrying)
+// through a dropout at 2 m/s; its weight is on the fingers, so no friction is asked of them
+// (HandSettings::hookAngleDeg). Without the hook rule (eq. 3's opposition alone, between the
+// wrapped fingers) 12 of the matrix's 36 hook cells were held; with it 30.
+TEST(GraspMatrix, AHandleIsCarriedInAHookOnTheFingers) {
+    for (const Cell& c : {Cell{Family::Handle, 0.12, 0.978549, GraspType::Hook, 1.0, 0.0},
+                          Cell{Family::Handle, 0.12, 2.935647, GraspType::Hook, 2.0, 0.15}}) {
+        SCOPED_TRACE(c.label());
+        const Outcome o = runCell(c, M::Ours);
+        EXPECT_TRUE(o.success);
+        EXPECT_EQ(o.drops, 0);
+        EXPECT_EQ(o.flings, 0);
+        constexpr unsigned kFingers = 0b011110u;  // index to little; bit 0 thumb, bit 5 palm
+        EXPECT_EQ(o.digitsCarrying & kFingers, kFingers);
+        if (c.mass > 2.0) {
+            EXPECT_EQ(o.digitsCarrying, kFingers);
+        }
+    }
+}
+
 // A handle's bar pinched across and carried along the pinch at 1 m/s, and the 4.4 kg handle
 // in a power grasp through a dropout. The bar sat 1.1 mm toward the index after the grasp, the
 // thumb's skin on it by one particle; in the carry's acceleration the bar shifted a millimetre

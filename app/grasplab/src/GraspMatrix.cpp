@@ -66,6 +66,9 @@ struct GripPlan {
     std::vector<Key> closing;
 };
 
+// m: the palm of a hook stands this far off the bar (it carries nothing)
+constexpr double kHookClearance = 0.008;
+
 GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, InteractionMethod method) {
     const HandDimensions dims = HandDimensions::defaultAdult();
     const bool gesture = method == InteractionMethod::Gesture;
@@ -117,6 +120,32 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
             p.retreat = Vec3(0, 0.1, 0);
             break;
         }
+        case HandGrip::Kind::Hook: {
+            // the power grasp turned a quarter about the bar: the palm beside the bar on its
+            // far side, facing the user, clear of it by kHookClearance; the fingers hang past
+            // the bar and curl under it toward the user; the thumb out flat, off the bar. Open,
+            // the fingers are half curled (straight, they would reach the handle's base)
+            PowerGrip power = powerGripFor(dims, g.side, centre, axis, g.width, squeeze);
+            const Quat quarter(Eigen::AngleAxisd(-kPi / 2, axis.normalized()));
+            Pose palm;
+            palm.rotation = (quarter * power.palm.rotation).normalized();
+            palm.position = centre + quarter * (power.palm.position - centre);
+            // the palm to face the user (+z): the quarter turn the other way if it does not
+            const Vec3 facing = palm.rotation * -Vec3::UnitY();
+            if (facing.z() < 0.0) {
+                const Quat back(Eigen::AngleAxisd(kPi / 2, axis.normalized()));
+                palm.rotation = (back * power.palm.rotation).normalized();
+                palm.position = centre + back * (power.palm.position - centre);
+            }
+            palm.position -= kHookClearance * (palm.rotation * -Vec3::UnitY());
+            p.palm = palm;
+            p.openGrip = 0.4;
+            p.closedGrip = gesture ? 1.0 : power.grip;
+            p.thumbOut = true;
+            p.thumbShare = 0.0;
+            p.retreat = palm.rotation * Vec3::UnitY() * 0.06;  // back out the way it came
+            break;
+        }
         case HandGrip::Kind::Press: {
             // the palm flat on the face, fingers pointing away from the user, back of the hand out
             const Vec3 n = axis;
@@ -148,7 +177,8 @@ std::optional<double> digitUnder(const HandGrip& g, const Pose& partPose) {
     const HandDimensions dims = HandDimensions::defaultAdult();
     if (g.kind == HandGrip::Kind::Pinch && std::abs((partPose.rotation * g.axis).y()) > 0.7)
         return dims.capsuleRadius(0, 2);
-    if (g.kind == HandGrip::Kind::Power) return dims.capsuleRadius(1, 2);
+    if (g.kind == HandGrip::Kind::Power || g.kind == HandGrip::Kind::Hook)
+        return dims.capsuleRadius(1, 2);
     return std::nullopt;
 }
 
@@ -239,6 +269,8 @@ std::string_view graspTypeName(GraspType g) {
             return "power";
         case GraspType::TwoHand:
             return "two hands";
+        case GraspType::Hook:
+            return "hook";
     }
     return "?";
 }
@@ -263,6 +295,8 @@ bool physicallyHoldable(const Cell& c) {
             return c.mass <= 10.0;
         case GraspType::TwoHand:
             return c.mass <= 10.0;
+        case GraspType::Hook:
+            return c.mass <= 10.0;  // a case's handle: its weight on the fingers
     }
     return false;
 }

@@ -311,6 +311,10 @@ Specimen makeSpecimen(Family family, double s, GraspType grasp) {
             if (pinchType) sp.grips = {pinch(Side::Right, bar, Vec3::UnitZ(), d)};
             if (grasp == GraspType::Power && s >= 0.1)
                 sp.grips = {power(Side::Right, bar, Vec3::UnitX(), d)};
+            if (grasp == GraspType::Hook && s >= 0.1) {
+                sp.grips = {power(Side::Right, bar, Vec3::UnitX(), d)};
+                sp.grips[0].kind = HandGrip::Kind::Hook;
+            }
             break;
         }
     }

@@ -14,7 +14,7 @@ namespace handson::grasplab {
 /// One hand's grip on a specimen, in the part's frame (so that it follows where the part
 /// settled).
 struct HandGrip {
-    enum class Kind { Pinch, Power, Press };
+    enum class Kind { Pinch, Power, Press, Hook };
     Kind kind = Kind::Pinch;
     Side side = Side::Right;
     Vec3 centre = Vec3::Zero();  ///< pinch: between the pads; power: on the bar's axis; press:

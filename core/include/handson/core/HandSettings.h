@@ -79,6 +79,14 @@ struct HandSettings {
     // --- assisted grasp (eq. 3, eq. 4) ---
     double graspAngleDeg = 35.0;  ///< eq. 3 phi: opposition within this friction-cone angle
     double keepAngleDeg = 45.0;   ///< once grasped, opposition holds up to this angle
+    /// A hook (a handle carried in curled fingers, the thumb apart): two or more fingers touch
+    /// the part from below (contact normals within hookAngleDeg of the gravity direction), one
+    /// touches it beyond its centre from the palm facing away from the palm (they wrap round
+    /// it), and the hand's grab strength is at least hookGrab. The part's weight rests on the
+    /// fingers, so no friction is asked of the grip; it is let go when the grab eases (openGrab)
+    /// or the fingers leave it.
+    double hookAngleDeg = 45.0;
+    double hookGrab = 0.3;
     /// m: once grasped, a digit whose skin lies within this of the part's surface still
     /// encloses it (the hysteresis of the angle's, for the gap)
     double keepGap = 0.002;

@@ -32,9 +32,10 @@ enum class GraspType {
     Tripod,   ///< the thumb against the index and middle pads together (a part 30-60 mm across)
     Power,    ///< palm on the part, fingers wrapped round it (bars, handles, balls)
     TwoHand,  ///< both hands: a pinch each at either end, or the palms pressing opposite faces
+    Hook,     ///< fingers curled under a handle, the palm and thumb off it (a case carried)
 };
 constexpr GraspType kGraspTypes[] = {GraspType::Pinch, GraspType::Tripod, GraspType::Power,
-                                     GraspType::TwoHand};
+                                     GraspType::TwoHand, GraspType::Hook};
 std::string_view graspTypeName(GraspType g);
 
 /// One trial of the matrix.
