@@ -88,14 +88,8 @@ bool isScript(const std::string& path) {
     return ends(".json") && !ends(".meta.json");
 }
 
-// One frame of --trace: the part's grasp and contacts, on standard error.
-void traceLine(const SceneInstance& instance, const std::string& partId,
-               std::optional<Quat>& started) {
-    const Simulation& sim = instance.simulation();
-    PartId id = -1;
-    for (const ScenePart& p : instance.parts())
-        if (p.id == partId) id = p.simId;
-    if (id < 0) return;
+// One frame of --trace: the part `id`'s grasp and contacts, on standard error.
+void traceLine(const Simulation& sim, PartId id, std::optional<Quat>& started) {
     const PartStatus& st = sim.status(id);
     const Pose pose = sim.physics().pose(id);
     if (!started) started = pose.rotation;
@@ -270,6 +264,12 @@ int runCommand(const std::vector<std::string>& args) {
                 return kExitInputError;
             }
         }
+        // a part to trace that the scene lacks: said before any trial is run or saved
+        if (!tracePart.empty() && !scene.part(tracePart)) {
+            std::fprintf(stderr, "handson-cli run: --trace: scene %s has no part '%s'\n",
+                         scene.name.c_str(), tracePart.c_str());
+            return kExitUsage;
+        }
         TrialInput trial;
         records::StoredInput stored;
         if (isScript(input)) {
@@ -299,14 +299,14 @@ int runCommand(const std::vector<std::string>& args) {
         const std::string startedAt = records::utcNow();
         AfterTrialFrame trace;
         if (!tracePart.empty()) {
-            if (!scene.part(tracePart)) {
-                std::fprintf(stderr, "handson-cli run: --trace: scene %s has no part '%s'\n",
-                             scene.name.c_str(), tracePart.c_str());
-                return kExitUsage;
-            }
-            trace = [&tracePart, started = std::optional<Quat>()](const SceneInstance& instance,
-                                                                  const TaskRunner&) mutable {
-                traceLine(instance, tracePart, started);
+            // the part's simulation id, found on the first frame
+            trace = [&tracePart, id = std::optional<PartId>(), started = std::optional<Quat>()](
+                        const SceneInstance& instance, const TaskRunner&) mutable {
+                if (!id) {
+                    for (const ScenePart& p : instance.parts())
+                        if (p.id == tracePart) id = p.simId;
+                }
+                if (id) traceLine(instance.simulation(), *id, started);
             };
         }
         const TrialReport r = runTrial(scene, taskId, trial, method, trace);
