@@ -189,7 +189,7 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
             if (!q) {
                 // deeper inside than the search reaches: find the way out, searching no farther
                 // than the surface is (the shape's distance bounds it)
-                const double inside = -part.shape->signedDistance(local);
+                const double inside = -part.shape->signedDistanceBelow(local, 0.0);
                 if (inside <= 0.0) continue;
                 q = part.surface->nearestWithin(local, inside + 2.0 * samples.spacing);
                 if (!q) q = part.surface->nearestWithin(local, part.size);
@@ -280,7 +280,9 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
             const Vec3 target =
                 toLocal * hand.particleSkin[static_cast<std::size_t>(
                               model.particleVertices[static_cast<std::size_t>(c.particle)])];
-            const double squeeze = r - part.shape->signedDistance(target);
+            // (only a vertex within r of the surface squeezes: the distance need not be exact
+            // beyond it)
+            const double squeeze = r - part.shape->signedDistanceBelow(target, r);
             if (squeeze > 0.0)
                 grip += std::min(settings.contactStiffness * squeeze, kMaxGripPerContact);
             velocitySum += v;

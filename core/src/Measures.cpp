@@ -10,6 +10,9 @@ namespace {
 
 constexpr double kDropWindow = 0.5;    // s after leaving the hand in which a fall is a drop
 constexpr double kFallingSpeed = 0.3;  // m/s downward: falling, not set down
+// s: a part that two digits merely knock along with the hand (an approach bumping a light
+// handle) was not carried, and it falls from nothing held; carried this long, or held, it was
+constexpr double kLeastCarry = 0.2;
 
 // A held part drifts from where its holders took it: the slip, after the step, when the part
 // and the hand are at the same instant.
@@ -66,7 +69,10 @@ void measurePart(StepContext& ctx, const PartModel& model, PartState& part, doub
             w.carried = true;
             w.carrierSide = gripping;
             w.carrierGrip = now;
+            w.carriedSince = time;
+            w.carriedHeld = false;
         }
+        w.carriedHeld = w.carriedHeld || st.heldBy[0] || st.heldBy[1];
         // remember the grip at its tightest while carrying
         w.carrierGrip.aperture = std::min(w.carrierGrip.aperture, now.aperture);
         w.carrierGrip.grab = std::max(w.carrierGrip.grab, now.grab);
@@ -75,7 +81,10 @@ void measurePart(StepContext& ctx, const PartModel& model, PartState& part, doub
     } else if (w.carried && time - w.lastCarried > 0.1) {
         w.carried = false;
         // the part left a hand that stays as closed as it was: an accidental drop, if it falls
-        if (!effectors.opened(kSides[static_cast<std::size_t>(w.carrierSide)], w.carrierGrip))
+        // (if it was carried: held, or moving with the hand for a while)
+        const bool wasCarried = w.carriedHeld || w.lastCarried - w.carriedSince >= kLeastCarry;
+        if (wasCarried &&
+            !effectors.opened(kSides[static_cast<std::size_t>(w.carrierSide)], w.carrierGrip))
             w.leftClosedHand = time;
     }
 

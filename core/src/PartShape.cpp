@@ -146,6 +146,7 @@ ConvexHullShape ConvexHullShape::fromPoints(const std::vector<Vec3>& cloud) {
     btConvexHullComputer hull;
     hull.compute(coords.data(), 3 * sizeof(double), static_cast<int>(cloud.size()), 0.0, 0.0);
     ConvexHullShape shape;
+    std::vector<double> faceArea;
     for (int i = 0; i < hull.vertices.size(); ++i) {
         const btVector3& v = hull.vertices[i];
         shape.points.emplace_back(v.x(), v.y(), v.z());
@@ -165,8 +166,31 @@ ConvexHullShape ConvexHullShape::fromPoints(const std::vector<Vec3>& cloud) {
             const Vec3& p0 = shape.points[t[0]];
             shape.faces.emplace_back(
                 p0, (shape.points[t[1]] - p0).cross(shape.points[t[2]] - p0).normalized());
+            double area = 0.0;
+            for (std::size_t k = firstTriangle; k < shape.triangles.size(); ++k) {
+                const auto& u = shape.triangles[k];
+                area += (shape.points[u[1]] - shape.points[u[0]])
+                            .cross(shape.points[u[2]] - shape.points[u[0]])
+                            .norm();
+            }
+            faceArea.push_back(area);
         }
     }
+    // the largest faces first: a point far outside is most often beyond one of them, where a
+    // distance asked only below some bound stops (signedDistanceBelow); the maximum over the
+    // planes does not depend on their order
+    std::vector<std::size_t> order(shape.faces.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+        order[k] = k;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t x, std::size_t y) { return faceArea[x] > faceArea[y]; });
+    std::vector<std::pair<Vec3, Vec3>> sorted;
+    for (std::size_t k : order)
+        sorted.push_back(shape.faces[k]);
+    shape.faces = std::move(sorted);
+    for (const Vec3& q : shape.points)
+        shape.centre += q;
+    if (!shape.points.empty()) shape.centre /= static_cast<double>(shape.points.size());
     PartShape probe{shape};
     if (shape.triangles.size() < 4 || !(probe.volume() > 1e-12)) {
         throw std::invalid_argument("the points of a convex hull span no volume");
@@ -263,6 +287,10 @@ double PartShape::support(const Vec3& d) const {
 }
 
 double PartShape::signedDistance(const Vec3& p) const {
+    return signedDistanceBelow(p, std::numeric_limits<double>::infinity());
+}
+
+double PartShape::signedDistanceBelow(const Vec3& p, double above) const {
     return std::visit(
         Overloaded{[&](const BoxShape& b) {
                        const Vec3 q = p.cwiseAbs() - b.halfExtents;
@@ -279,16 +307,40 @@ double PartShape::signedDistance(const Vec3& p) const {
                        return (p - axis).norm() - c.radius;
                    },
                    [&](const ConvexHullShape& h) {
+                       // the max over the face planes: past `above` it can only grow
                        double d = -std::numeric_limits<double>::infinity();
-                       for (const auto& [a, n] : h.faces)
+                       for (const auto& [a, n] : h.faces) {
                            d = std::max(d, n.dot(p - a));
+                           if (d >= above) return d;
+                       }
                        return d;
                    },
                    [&](const CompoundShape& c) {
-                       double d = std::numeric_limits<double>::infinity();
-                       for (const auto& [pose, child] : c.children) {
-                           d = std::min(d, child->signedDistance(pose.rotation.conjugate() *
-                                                                 (p - pose.position)));
+                       // the minimum over the children, the nearest hull asked first; the
+                       // others need only say whether they come nearer
+                       auto local = [&](std::size_t k) {
+                           const Pose& pose = c.children[k].first;
+                           return Vec3(pose.rotation.conjugate() * (p - pose.position));
+                       };
+                       std::size_t first = 0;
+                       double nearest = std::numeric_limits<double>::infinity();
+                       for (std::size_t k = 0; k < c.children.size(); ++k) {
+                           const auto* hull =
+                               std::get_if<ConvexHullShape>(&c.children[k].second->geometry);
+                           if (!hull) continue;
+                           const double d2 = (local(k) - hull->centre).squaredNorm();
+                           if (d2 < nearest) {
+                               nearest = d2;
+                               first = k;
+                           }
+                       }
+                       double d = above;
+                       if (!c.children.empty())
+                           d = std::min(
+                               d, c.children[first].second->signedDistanceBelow(local(first), d));
+                       for (std::size_t k = 0; k < c.children.size(); ++k) {
+                           if (k == first) continue;
+                           d = std::min(d, c.children[k].second->signedDistanceBelow(local(k), d));
                        }
                        return d;
                    }},
@@ -320,6 +372,9 @@ void sampleInto(const PartShape& shape, double spacing, SurfaceSamples& out) {
                 }
             },
             [&](const CompoundShape& c) {
+                std::vector<Transform> toChild;
+                for (const auto& [pose, child] : c.children)
+                    toChild.push_back(pose.toTransform().inverse());
                 for (std::size_t i = 0; i < c.children.size(); ++i) {
                     const auto& [pose, child] = c.children[i];
                     SurfaceSamples own;
@@ -338,9 +393,10 @@ void sampleInto(const PartShape& shape, double spacing, SurfaceSamples& out) {
                         for (std::size_t j = 0; j < c.children.size() && !buried; ++j) {
                             if (j == i) continue;
                             const auto& [otherPose, other] = c.children[j];
-                            const Transform toOther = otherPose.toTransform().inverse();
-                            buried = other->signedDistance(toOther * p) < -step ||
-                                     other->signedDistance(toOther * (p + step * n)) < -0.5 * step;
+                            const Transform& toOther = toChild[j];
+                            buried = other->signedDistanceBelow(toOther * p, -step) < -step ||
+                                     other->signedDistanceBelow(toOther * (p + step * n),
+                                                                -0.5 * step) < -0.5 * step;
                         }
                         if (buried) continue;
                         out.points.push_back(p);

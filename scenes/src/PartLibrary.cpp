@@ -333,17 +333,20 @@ PartAsset build(const PartGeometry& g) {
     }
     if (t == "wheel") {
         const double R = param(g, "radius"), rim = param(g, "rim_radius"), w = param(g, "width");
+        const double bore = param(g, "bore_radius");
         // the wheel's axis is y: a tyre with rounded shoulders over a rim, a dished centre
+        // with a centre bore that goes over the hub's spigot
         std::vector<Vec2> loop;
         const double shoulder = std::min(0.3 * (R - rim), 0.45 * w);
-        loop.emplace_back(0.0, -0.35 * w);
+        loop.emplace_back(bore, -0.35 * w);
         loop.emplace_back(rim, -w / 2);
         arc(loop, Vec2(R - shoulder, -w / 2 + shoulder), shoulder, -kPi / 2, 0, 6);
         arc(loop, Vec2(R - shoulder, w / 2 - shoulder), shoulder, 0, kPi / 2, 6);
         loop.emplace_back(rim, w / 2);
-        loop.emplace_back(0.0, 0.25 * w);
+        loop.emplace_back(bore, 0.25 * w);
         RenderMesh m = revolve(loop, kRound);
-        return centred(m, hullOf(m.vertices));
+        // convex sectors round the bore: the spigot goes through it, nothing fills it
+        return centred(m, sectorHulls(m, 16));
     }
     if (t == "brake_disc") {
         const double R = param(g, "radius"), th = param(g, "thickness");
@@ -574,7 +577,10 @@ const std::vector<ShapeType>& partLibrary() {
           {"thickness", 0.005, "m"}}},
         {"wheel",
          "a road wheel: rim and tyre, axis y",
-         {{"radius", 0.3, "m, of the tyre"}, {"rim_radius", 0.2, "m"}, {"width", 0.22, "m"}}},
+         {{"radius", 0.3, "m, of the tyre"},
+          {"rim_radius", 0.2, "m"},
+          {"width", 0.22, "m"},
+          {"bore_radius", 0.03, "m, the centre bore"}}},
         {"brake_disc",
          "a brake disc with its hat",
          {{"radius", 0.14, "m"},
@@ -679,7 +685,10 @@ std::optional<std::pair<std::string, std::string>> checkGeometry(const PartGeome
             return std::make_pair(std::string("thickness"),
                                   std::string("must be less than length"));
     }
-    if (t == "wheel") return less("rim_radius", "radius");
+    if (t == "wheel") {
+        if (auto e = less("bore_radius", "rim_radius")) return e;
+        return less("rim_radius", "radius");
+    }
     if (t == "brake_disc") {
         if (auto e = less("bore_radius", "hub_radius")) return e;
         if (auto e = less("hub_radius", "radius")) return e;

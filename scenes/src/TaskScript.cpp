@@ -67,7 +67,7 @@ ScriptAction action(const Reader& r, const JsonValue& given, const std::string& 
         a.seconds = scriptSeconds(r, r.require(v, "seconds", field), field + ".seconds");
     } else if (kind == "reach") {
         if (v2) {
-            r.onlyKeys(v, field, {"do", "part", "seconds", "depth_mm", "grip", "power"});
+            r.onlyKeys(v, field, {"do", "part", "seconds", "depth_mm", "grip", "power", "palms"});
         } else {
             r.onlyKeys(v, field, {"do", "part", "seconds", "depth_mm", "grip"});
         }
@@ -98,6 +98,28 @@ ScriptAction action(const Reader& r, const JsonValue& given, const std::string& 
                 a.barDiameter = r.atMost(*d, pf + ".diameter_mm",
                                          r.positive(*d, pf + ".diameter_mm", "mm"), 1000.0, "mm") *
                                 1e-3;
+        }
+        if (const JsonValue* pm = v.find("palms")) {
+            // two palms pressing the part between them: along which direction, through where
+            const std::string pf = field + ".palms";
+            r.object(*pm, pf);
+            r.onlyKeys(*pm, pf, {"across", "at"});
+            if (v.find("grip") || v.find("power")) {
+                r.fail(*pm, pf,
+                       "\"palms\" is two hands pressing the part between them: not with "
+                       "\"grip\" or \"power\"");
+            }
+            const JsonValue& x = r.require(*pm, "across", pf);
+            a.palmsAcross = direction(r, x, pf + ".across");
+            if (std::abs(a.palmsAcross->y()) > 0.3) {
+                r.fail(x, pf + ".across",
+                       "the palms press on the part's sides: a horizontal direction");
+            }
+            a.palmsAcross->y() = 0.0;
+            a.palmsAcross->normalize();
+            if (const JsonValue* at = pm->find("at"))
+                a.palmsAt =
+                    r.vec3(*at, pf + ".at", "m, in the part's frame", scene_limits::kMaxDimension);
         }
         a.part = r.id(r.require(v, "part", field), field + ".part");
         seconds();
@@ -317,6 +339,14 @@ constexpr double kCrowdClearance = 0.008;
 // the least |n . axis| where a turned pinch's pads meet the part (cos 25 deg)
 constexpr double kSquarePinch = 0.906;
 
+// m: a travelling palm passes this far over what it goes over (its fingers hang below it), and
+// this far beside it; it rises no more than kMostLift over its path's ends to do so (a path
+// under a wing or round an engine is the script writer's to choose, with "pose")
+constexpr double kTravelBelow = 0.06;
+constexpr double kTravelAside = 0.04;
+constexpr double kTravelAbove = 0.05;
+constexpr double kMostLift = 0.3;
+
 double travelTime(const Vec3& a, const Vec3& b, const std::optional<double>& given) {
     if (given) return *given;
     return std::max(0.6, 1.5 * (b - a).norm() / kTravelSpeed);  // eased: the peak is 1.5x the mean
@@ -442,6 +472,54 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
     auto approachOf = [](const Target& target) {
         return target.insertionAxis ? Vec3(-*target.insertionAxis) : Vec3(Vec3::UnitY());
     };
+    std::vector<Eigen::AlignedBox3d> fixtureBounds;
+    for (const SceneObject& f : scene.fixtures)
+        fixtureBounds.push_back(worldBounds(*partAsset(f.geometry)->collision, f.pose));
+    // The height a palm must travel at from `from` to `to` to pass over the fixtures and the
+    // parts (where the script believes they are) in its way, carrying `carried` (its bounds
+    // where they are as it sets off; none for an empty hand), or none where the straight line
+    // is clear. What stands at either end is where the hand works: its own approach handles it
+    // (a part reached for, its neighbours, the target's surroundings).
+    auto travelHeight =
+        [&](const Vec3& from, const Vec3& to, const std::string& held,
+            const std::optional<Eigen::AlignedBox3d>& carried) -> std::optional<double> {
+        double below = kTravelBelow, aside = kTravelAside;
+        if (carried) {
+            below = std::max(below, from.y() - carried->min().y() + 0.02);
+            for (int i = 0; i < 4; ++i) {
+                const Eigen::Vector2d corner((i & 1) ? carried->max().x() : carried->min().x(),
+                                             (i & 2) ? carried->max().z() : carried->min().z());
+                aside =
+                    std::max(aside, (corner - Eigen::Vector2d(from.x(), from.z())).norm() + 0.02);
+            }
+        }
+        const double length = (to - from).norm();
+        const int samples = std::max(2, static_cast<int>(std::ceil(length / 0.01)));
+        std::optional<double> need;
+        auto over = [&](const Eigen::AlignedBox3d& b) {
+            auto inside = [&](const Vec3& p) {
+                return p.x() > b.min().x() - aside && p.x() < b.max().x() + aside &&
+                       p.z() > b.min().z() - aside && p.z() < b.max().z() + aside;
+            };
+            if (inside(from) || inside(to)) return;
+            for (int i = 1; i < samples; ++i) {
+                const Vec3 p = from + (to - from) * (static_cast<double>(i) / samples);
+                if (!inside(p)) continue;
+                const double clear = b.max().y() + below;
+                // under it (a wing, a cowl) or over it: nothing in the way
+                if (p.y() >= clear || p.y() + kTravelAbove <= b.min().y()) continue;
+                need = std::max(need.value_or(clear), clear);
+            }
+        };
+        for (const Eigen::AlignedBox3d& b : fixtureBounds)
+            over(b);
+        for (const SceneObject& o : scene.parts) {
+            if (o.id == held) continue;
+            over(worldBounds(*partAsset(o.geometry)->collision, parts[o.id]));
+        }
+        if (need && *need - std::max(from.y(), to.y()) > kMostLift) return std::nullopt;
+        return need;
+    };
 
     // each hand's track: its keys, and what it has reached and holds
     struct Track {
@@ -498,6 +576,89 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
     };
     for (Track& h : tracks)
         key(h, 0.0, h.now.palm, 0.0, 0.0);
+    // A travel of each hand in `hands` from where it is to `palmOf(i)`, at once and for the same
+    // time, over what is in the way: the palms rise together (a part held between two hands
+    // goes up level), go across, and come down to where they go. `given` is the script's time
+    // for the whole travel.
+    auto travelTogether = [&](const std::vector<Track*>& hands, const std::vector<Pose>& to,
+                              double grip, const std::vector<double>& pinch,
+                              const std::optional<double>& given, const std::string& held,
+                              const std::optional<Eigen::AlignedBox3d>& carried) {
+        double rise = 0.0, fall = 0.0;
+        bool lifted = false;
+        for (std::size_t i = 0; i < hands.size(); ++i) {
+            const Vec3 from = hands[i]->now.palm.position;
+            const std::optional<double> need = travelHeight(from, to[i].position, held, carried);
+            if (!need) continue;
+            lifted = true;
+            rise = std::max(rise, *need - from.y());
+            fall = std::max(fall, *need - to[i].position.y());
+        }
+        auto slowest = [&](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+            double most = 0.0;
+            for (std::size_t i = 0; i < a.size(); ++i)
+                most = std::max(most, travelTime(a[i], b[i], std::nullopt));
+            return most;
+        };
+        std::vector<Vec3> start, end;
+        for (std::size_t i = 0; i < hands.size(); ++i) {
+            start.push_back(hands[i]->now.palm.position);
+            end.push_back(to[i].position);
+        }
+        if (!lifted) {
+            const double dt = given ? *given : slowest(start, end);
+            for (std::size_t i = 0; i < hands.size(); ++i)
+                key(*hands[i], dt, to[i], grip, pinch[i], true);
+            return;
+        }
+        // up, across, down: the turn of the hand and its closing spread over the three
+        std::vector<Vec3> up = start, across = end;
+        for (std::size_t i = 0; i < hands.size(); ++i) {
+            up[i].y() += std::max(rise, 0.0);
+            across[i].y() += std::max(fall, 0.0);
+        }
+        // (rising and coming down are short moves: no floor of a whole travel's time)
+        auto vertical = [&](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+            double most = 0.3;
+            for (std::size_t i = 0; i < a.size(); ++i)
+                most = std::max(most, 1.5 * (b[i] - a[i]).norm() / kTravelSpeed);
+            return most;
+        };
+        std::array<double, 3> dt = {vertical(start, up), slowest(up, across),
+                                    vertical(across, end)};
+        if (given) {
+            const double sum = dt[0] + dt[1] + dt[2];
+            for (double& d : dt)
+                d *= *given / sum;
+        }
+        const double total = dt[0] + dt[1] + dt[2];
+        for (std::size_t i = 0; i < hands.size(); ++i) {
+            Track& h = *hands[i];
+            const Pose from = h.now.palm;
+            const double grip0 = h.now.grip, pinch0 = h.now.pinch;
+            const std::array<Vec3, 3> points = {up[i], across[i], end[i]};
+            double done = 0.0;
+            for (std::size_t k = 0; k < 3; ++k) {
+                done += dt[k];
+                const double f = k == 2 ? 1.0 : done / total;
+                Pose p;
+                p.position = points[k];
+                p.rotation = k == 2 ? to[i].rotation : from.rotation.slerp(f, to[i].rotation);
+                key(h, dt[k], p, grip0 + f * (grip - grip0), pinch0 + f * (pinch[i] - pinch0),
+                    true);
+            }
+        }
+    };
+    auto travelTo = [&](Track& h, const Pose& to, double grip, double pinch,
+                        const std::optional<double>& given) {
+        std::optional<Eigen::AlignedBox3d> carried;
+        if (!h.held.empty()) {
+            const SceneObject* part = scene.part(h.held);
+            carried = worldBounds(*partAsset(part->geometry)->collision,
+                                  compose(h.now.palm, h.partInPalm));
+        }
+        travelTogether({&h}, {to}, grip, {pinch}, given, h.held, carried);
+    };
     // the hands meet: the earlier one holds still until the later one is there
     auto sync = [&]() {
         double latest = 0.0;
@@ -519,6 +680,10 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             case ScriptAction::Kind::Reach: {
                 if (!h.held.empty())
                     fail(a, "reach: the hand still holds " + h.held + "; release it first");
+                if (a.palmsAcross)
+                    fail(a,
+                         "reach: \"palms\" presses a part between both hands; this reach "
+                         "moves one");
                 const Eigen::AlignedBox3d b = boundsOfPart(a);
                 const Vec3 size = b.sizes();
                 h.power = false;
@@ -553,8 +718,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     h.graspPalm = g.palm;
                     Pose above = h.graspPalm;
                     above.position.y() += kHover;
-                    key(h, travelTime(h.now.palm.position, above.position, a.seconds), above, 0.0,
-                        0.0, true);
+                    travelTo(h, above, 0.0, 0.0, a.seconds);
                     key(h, 1.0, h.graspPalm, 0.0, 0.0);
                     h.reached = a.part;
                     break;
@@ -737,8 +901,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 h.closing = pinch.closing;
                 Pose above = pinch.openPalm();
                 above.position.y() += kHover;
-                key(h, travelTime(h.now.palm.position, above.position, a.seconds), above, 0.0,
-                    h.open.pinch, true);
+                travelTo(h, above, 0.0, h.open.pinch, a.seconds);
                 key(h, 1.0, pinch.openPalm(), 0.0, h.open.pinch);
                 h.reached = a.part;
                 break;
@@ -780,8 +943,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 }
                 Pose above = place;
                 above.position += kHover * approach;
-                key(h, travelTime(h.now.palm.position, above.position, a.seconds), above,
-                    h.closedGrip, h.closed.pinch, true);
+                travelTo(h, above, h.closedGrip, h.closed.pinch, a.seconds);
                 key(h, 0.3, above, h.closedGrip, h.closed.pinch);
                 key(h, 0.8, place, h.closedGrip, h.closed.pinch);
                 parts[h.held] = target.pose;
@@ -837,12 +999,17 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             for (std::size_t i = 0; i < tracks.size(); ++i)
                 key(tracks[i], dt, palmOf(i, tracks[i].now.palm), grip, 0.0, travel);
         };
-        auto slowest = [&](auto palmOf, const std::optional<double>& given) {
-            double most = 0.0;
-            for (std::size_t i = 0; i < tracks.size(); ++i)
-                most = std::max(most, travelTime(tracks[i].now.palm.position,
-                                                 palmOf(i, tracks[i].now.palm).position, given));
-            return most;
+        auto travelPair = [&](auto palmOf, double grip, const std::optional<double>& given,
+                              const std::string& held,
+                              const std::optional<Eigen::AlignedBox3d>& carried) {
+            std::vector<Track*> hands;
+            std::vector<Pose> to;
+            for (std::size_t i = 0; i < tracks.size(); ++i) {
+                hands.push_back(&tracks[i]);
+                to.push_back(palmOf(i, tracks[i].now.palm));
+            }
+            travelTogether(hands, to, grip, std::vector<double>(hands.size(), 0.0), given, held,
+                           carried);
         };
         switch (a.kind) {
             case ScriptAction::Kind::Wait:
@@ -866,17 +1033,39 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 const Eigen::AlignedBox3d b = boundsOfPart(a);
                 double y = b.center().y();
                 if (a.depth) y = std::max(b.max().y() - *a.depth, b.min().y());
+                // along x through the bounds' centre, or along the script's direction through
+                // its point, to where the part's surface reaches along it (its support)
+                const Vec3 across = a.palmsAcross.value_or(Vec3::UnitX());
+                Vec3 centre(b.center().x(), y, b.center().z());
+                std::array<double, 2> reach{};
+                if (a.palmsAcross) {
+                    const Pose& at = parts[a.part];
+                    if (a.palmsAt) centre = at.position + at.rotation * *a.palmsAt;
+                    const PartShape& shape = *partAsset(scene.part(a.part)->geometry)->collision;
+                    const Vec3 local = at.rotation.conjugate() * across;
+                    reach = {shape.support(-local) - across.dot(at.position),
+                             shape.support(local) + across.dot(at.position)};
+                }
+                // the fingers level, across the direction, away from the user
+                Vec3 fingers = Vec3::UnitY().cross(across);
+                if (fingers.z() > 0.0) fingers = -fingers;
                 std::array<Pose, 2> touching;
                 for (std::size_t i = 0; i < 2; ++i) {
-                    const Vec3 n = i == 0 ? Vec3(-Vec3::UnitX()) : Vec3(Vec3::UnitX());
+                    const Vec3 n = i == 0 ? Vec3(-across) : across;
                     Mat3 m;
                     m.col(1) = n;  // the back of the hand out, the palm on the part
-                    m.col(2) = -Vec3::UnitZ();
+                    m.col(2) = fingers.normalized();
                     m.col(0) = m.col(1).cross(m.col(2));
                     touching[i].rotation = Quat(m).normalized();
-                    const double x = i == 0 ? b.min().x() : b.max().x();
-                    touching[i].position =
-                        Vec3(x, y, b.center().z()) + n * (0.5 * dims.palmThickness);
+                    if (a.palmsAcross) {
+                        // the surface's farthest reach along n, level with the centre
+                        const double beyond = reach[i] - n.dot(centre);
+                        touching[i].position = centre + n * (beyond + 0.5 * dims.palmThickness);
+                    } else {
+                        const double x = i == 0 ? b.min().x() : b.max().x();
+                        touching[i].position =
+                            Vec3(x, y, b.center().z()) + n * (0.5 * dims.palmThickness);
+                    }
                     pair.normal[i] = n;
                 }
                 // (10 cm out: the thumbs, which stand out from the palms, clear the part)
@@ -890,7 +1079,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     p.position.y() += kHover;
                     return p;
                 };
-                both(slowest(over, a.seconds), over, 0.1, true);
+                travelPair(over, 0.1, a.seconds, "", std::nullopt);
                 both(0.6, outside, 0.1);
                 both(
                     0.6, [&](std::size_t i, const Pose&) { return touching[i]; }, 0.1);
@@ -939,7 +1128,10 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     return p;
                 };
                 const double grip = gesture ? 1.0 : 0.1;
-                both(slowest(above, a.seconds), above, grip, true);
+                const SceneObject* part = scene.part(pair.held);
+                travelPair(above, grip, a.seconds, pair.held,
+                           worldBounds(*partAsset(part->geometry)->collision,
+                                       compose(tracks[0].now.palm, pair.partInPalm[0])));
                 both(0.3, above, grip);
                 both(0.8, place, grip);
                 parts[pair.held] = target.pose;

@@ -181,3 +181,64 @@ TEST(PartShape, AHullMeasuresEachFaceOnceAndAgreesWithItsTriangles) {
 
 }  // namespace
 }  // namespace handson
+
+namespace handson {
+namespace {
+
+// A distance asked only below a bound (the squeeze of a vertex within a particle's radius, a
+// sample buried in a sibling) is the distance itself wherever it is below the bound, bit for
+// bit, and at least the bound elsewhere: a ring of 16 hull sectors, each turned and moved,
+// sampled inside, on and far outside.
+TEST(PartShape, ADistanceAskedBelowABoundIsExactUnderItAndAtLeastItAbove) {
+    CompoundShape ring;
+    for (int k = 0; k < 16; ++k) {
+        const double a0 = 2.0 * kPi * k / 16, a1 = 2.0 * kPi * (k + 1) / 16;
+        std::vector<Vec3> sector;
+        for (double a : {a0, a1}) {
+            for (double r : {0.02, 0.14}) {
+                for (double y : {-0.04, 0.04})
+                    sector.emplace_back(r * std::cos(a), y, r * std::sin(a));
+            }
+        }
+        Pose pose;
+        pose.position = Vec3(0.001 * k, 0.0, 0.0);
+        pose.rotation = Quat(Eigen::AngleAxisd(0.01 * k, Vec3::UnitY()));
+        ring.children.emplace_back(
+            pose, std::make_shared<PartShape>(PartShape{ConvexHullShape::fromPoints(sector)}));
+    }
+    const PartShape shape{ring};
+    int below = 0, above = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3 p(0.2 * std::sin(1.37 * i), 0.08 * std::cos(0.71 * i),
+                     0.2 * std::sin(2.13 * i + 0.4));
+        const double exact = shape.signedDistance(p);
+        for (double bound : {-0.01, 0.0, 0.004, 0.05}) {
+            const double d = shape.signedDistanceBelow(p, bound);
+            if (exact < bound) {
+                EXPECT_EQ(d, exact) << i << " below " << bound;
+                ++below;
+            } else {
+                EXPECT_GE(d, bound) << i << " below " << bound;
+                ++above;
+            }
+        }
+    }
+    // both sides of the bounds were tried
+    EXPECT_GT(below, 1000);
+    EXPECT_GT(above, 1000);
+    // and the largest faces come first in a hull (the sides of a long box before its ends)
+    const ConvexHullShape slab = ConvexHullShape::fromPoints({{-0.1, -0.01, -0.05},
+                                                              {0.1, -0.01, -0.05},
+                                                              {-0.1, 0.01, -0.05},
+                                                              {0.1, 0.01, -0.05},
+                                                              {-0.1, -0.01, 0.05},
+                                                              {0.1, -0.01, 0.05},
+                                                              {-0.1, 0.01, 0.05},
+                                                              {0.1, 0.01, 0.05}});
+    ASSERT_EQ(slab.faces.size(), 6u);
+    EXPECT_NEAR(std::abs(slab.faces[0].second.y()), 1.0, 1e-6);
+    EXPECT_NEAR(std::abs(slab.faces[5].second.x()), 1.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace handson

@@ -107,6 +107,31 @@ TEST(PartLibrary, SizesAreRealWorldAndParametersApply) {
     EXPECT_NEAR(wheel.mesh.bounds().sizes().y(), 0.22, 1e-6);
 }
 
+// A wheel goes over its hub's spigot: its bore is empty, its tyre and rim are solid, and its
+// samples lie on the bore's wall as well as on the tread.
+TEST(PartLibrary, AWheelHasACentreBoreThroughIt) {
+    const PartAsset wheel = buildLibraryPart(
+        shape("wheel",
+              {{"radius", 0.14}, {"rim_radius", 0.09}, {"width", 0.08}, {"bore_radius", 0.017}}));
+    const PartShape& c = *wheel.collision;
+    EXPECT_GT(c.signedDistance(Vec3(0, 0, 0)), 0.015);        // the axis: in the bore
+    EXPECT_GT(c.signedDistance(Vec3(0.014, 0.0, 0.0)), 0.0);  // a 14 mm spigot clears it
+    // (halfway across a sector: on the cuts between the 16 sectors the distance is 0)
+    const Vec3 across(std::cos(kPi / 16), 0.0, std::sin(kPi / 16));
+    EXPECT_LT(c.signedDistance(0.05 * across), 0.0);     // the dished centre
+    EXPECT_LT(c.signedDistance(0.12 * across), -0.005);  // the tyre
+    const SurfaceSamples s = sampleSurface(c, 0.004);
+    int onBore = 0;
+    for (const Vec3& q : s.points)
+        onBore += std::abs(std::hypot(q.x(), q.z()) - 0.017) < 0.001;
+    EXPECT_GT(onBore, 20);
+    // and a bore as wide as the rim is refused, naming it
+    const auto e = checkGeometry(shape(
+        "wheel", {{"radius", 0.14}, {"rim_radius", 0.09}, {"width", 0.08}, {"bore_radius", 0.1}}));
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->first, "bore_radius");
+}
+
 TEST(PartLibrary, RefusesImpossibleDimensions) {
     EXPECT_TRUE(checkGeometry(
         shape("tube", {{"outer_radius", 0.01}, {"inner_radius", 0.02}, {"height", 1}})));

@@ -226,9 +226,10 @@ struct CrateRun {
     double placed = 1.0;  // m from the shelf
 };
 
-CrateRun moveTheCrate(InteractionMethod method, std::optional<unsigned> seed = {}) {
+CrateRun moveTheCrate(InteractionMethod method, std::optional<unsigned> seed = {},
+                      const char* script = kTwoHands) {
     const SceneDescription scene = parseScene(kCrateScene, "crate.json");
-    CompiledScript c = compileTaskScript(parseTaskScript(kTwoHands, "s.json"), scene, method);
+    CompiledScript c = compileTaskScript(parseTaskScript(script, "s.json"), scene, method);
     if (seed) c = syntheticTrainee(c, *seed);
     HandSettings settings;
     settings.method = method;
@@ -248,6 +249,63 @@ CrateRun moveTheCrate(InteractionMethod method, std::optional<unsigned> seed = {
                 scene.target("shelf")->pose.position)
                    .norm();
     return r;
+}
+
+// A wall 20 cm high between a block and its place: the hand carrying the block goes up, over
+// the wall with the block clear of its top, and down, rather than through it; and between two
+// places on an empty bench it goes straight, as before. The simulated trial succeeds.
+const char* kWallScene = R"({"format": "handson-scene", "version": 1, "name": "wall",
+  "parts": [{"id": "block", "shape": {"type": "box", "width": 0.04, "height": 0.04, "depth": 0.04},
+             "density": 700, "pose": {"position": [-0.2, 0.02, 0]}}],
+  "fixtures": [{"id": "wall", "shape": {"type": "box", "width": 0.04, "height": 0.2, "depth": 0.3},
+                "pose": {"position": [0, 0.1, 0]}}],
+  "targets": [{"id": "place", "pose": {"position": [0.2, 0.02, 0]}, "tolerance_mm": 20}],
+  "tasks": [{"id": "move", "title": "Move the block over the wall", "time_limit_s": 60,
+             "steps": [{"id": "block", "instruction": "Put the block on the far side",
+                        "part": "block", "target": "place"}]}]})";
+
+TEST(TaskScript, AHandTravelsOverAFixtureInItsWayNotThroughIt) {
+    const char* script = R"({"format": "handson-script", "version": 2, "scene": "wall",
+      "task": "move", "hand": "right", "start": [-0.2, 0.3, 0.1],
+      "actions": [{"do": "reach", "part": "block"}, {"do": "grasp"},
+                  {"do": "carry", "target": "place"}, {"do": "release"}]})";
+    const SceneDescription walled = parseScene(kWallScene, "wall.json");
+    const CompiledScript c = compileTaskScript(parseTaskScript(script, "s.json"), walled);
+    const auto frames = scriptMotionFrames(c);
+    double lowestOver = 1.0;
+    for (const HandFrame& f : frames) {
+        ASSERT_TRUE(f.right);
+        const Vec3 p = f.right->palm.position;
+        // over the wall (its top at 20 cm, 2 cm thick) and 4 cm round it
+        if (std::abs(p.x()) < 0.06 && std::abs(p.z()) < 0.19)
+            lowestOver = std::min(lowestOver, p.y());
+    }
+    // the palm 6 cm over the block's bottom as it carries it, the block 2 cm over the wall
+    EXPECT_GT(lowestOver, 0.2 + 0.06);
+    // without the wall: one straight travel key to above the place, no waypoints
+    std::string open = kWallScene;
+    const auto at = open.find("\"fixtures\"");
+    open = open.substr(0, at) + open.substr(open.find("\"targets\""));
+    const SceneDescription bare = parseScene(open, "bare.json");
+    const CompiledScript straight = compileTaskScript(parseTaskScript(script, "s.json"), bare);
+    auto travels = [](const CompiledScript& s) {
+        long n = 0;
+        for (const MotionKey& k : s.keys)
+            n += k.travel;
+        return n;
+    };
+    EXPECT_EQ(travels(straight), 2);  // to above the block, to above the place
+    EXPECT_EQ(travels(c), 4);         // and up and down round the wall
+    // simulated: the block comes over the wall to its place
+    SceneInstance instance(walled, HandSettings{});
+    Simulation& sim = instance.simulation();
+    TaskRunner runner(*walled.task("move"), walled.targets, instance.movableParts(), sim);
+    for (const HandFrame& f : frames) {
+        sim.push(f, {});
+        runner.update(sim);
+    }
+    EXPECT_EQ(runner.outcome(), TaskOutcome::Succeeded);
+    EXPECT_EQ(sim.metrics().drops, 0);
 }
 
 // Version 2's "hand": "both": the two palms press a crate between them, lift, carry and set it
@@ -286,6 +344,59 @@ TEST(TaskScript, TwoHandsInOneScriptCarryACrateTogether) {
                                "{\"do\": \"grasp\"}", "{\"do\": \"grasp\", \"hand\": \"left\"}"))
                   .find("moves its right hand only"),
               std::string::npos);
+}
+
+// "palms" says where two hands press: here front and back (across z) instead of left and
+// right, 5 cm left of the crate's centre. Each palm is half its thickness off the crate's face,
+// level with that point, the left hand on the -z side; the crate is carried to the shelf. A
+// one-hand reach cannot say it, and the direction must be level.
+TEST(TaskScript, TwoPalmsPressWhereTheScriptSays) {
+    const char* script = R"({"format": "handson-script", "version": 2, "scene": "crate",
+      "task": "move", "hand": "both", "start": [0.0, 0.3, 0.25],
+      "actions": [{"do": "wait", "seconds": 0.3},
+                  {"do": "reach", "part": "crate",
+                   "palms": {"across": [0, 0, 1], "at": [-0.05, 0, 0]}},
+                  {"do": "grasp"}, {"do": "carry", "target": "shelf"}, {"do": "release"}]})";
+    const SceneDescription scene = parseScene(kCrateScene, "crate.json");
+    const CompiledScript c = compileTaskScript(parseTaskScript(script, "s.json"), scene);
+    ASSERT_TRUE(c.secondHand.has_value());
+    const double half = 0.5 * HandDimensions::defaultAdult().palmThickness;
+    // the key where the palms first touch: the one before the grasp's squeeze
+    auto touching = [](const std::vector<MotionKey>& keys) {
+        for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+            if (keys[k + 1].holding) return keys[k].palm;
+        }
+        return Pose{};
+    };
+    const Pose left = touching(c.keys), right = touching(c.secondHand->keys);
+    EXPECT_NEAR(left.position.z(), 0.05 - 0.125 - half, 1e-9);
+    EXPECT_NEAR(right.position.z(), 0.05 + 0.125 + half, 1e-9);
+    EXPECT_NEAR(left.position.x(), -0.05, 1e-9);
+    EXPECT_NEAR(right.position.x(), -0.05, 1e-9);
+    EXPECT_NEAR(left.position.y(), 0.1, 1e-9);
+    // each palm faces the crate: the back of the hand (its +y) out along the direction
+    EXPECT_NEAR((left.rotation * Vec3::UnitY()).z(), -1.0, 1e-9);
+    EXPECT_NEAR((right.rotation * Vec3::UnitY()).z(), 1.0, 1e-9);
+    const CrateRun r = moveTheCrate(InteractionMethod::Ours, std::nullopt, script);
+    EXPECT_EQ(r.outcome, TaskOutcome::Succeeded) << "placed " << r.placed << " m off";
+    EXPECT_EQ(r.drops, 0);
+    // refused: straight down, and in a one-hand reach
+    std::string down = replaced(script, "[0, 0, 1]", "[0, -1, 0.2]");
+    try {
+        compileTaskScript(parseTaskScript(down, "s.json"), scene);
+        ADD_FAILURE() << "a vertical direction was taken";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("a horizontal direction"), std::string::npos)
+            << e.what();
+    }
+    std::string one = replaced(replaced(script, "\"hand\": \"both\"", "\"hand\": \"right\""),
+                               "\"part\": \"crate\",", "\"part\": \"crate\", \"hand\": \"right\",");
+    try {
+        compileTaskScript(parseTaskScript(one, "s.json"), scene);
+        ADD_FAILURE() << "a one-hand reach took \"palms\"";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("between both hands"), std::string::npos) << e.what();
+    }
 }
 
 // A steel bar 300 mm long and 30 mm across (1.7 kg), lying on two blocks, to be put on a rack

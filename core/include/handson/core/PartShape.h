@@ -34,6 +34,8 @@ struct ConvexHullShape {
     /// One plane per face (a face of several triangles counts once): a point on it and its
     /// outward unit normal. The distance needs each plane once, not each triangle.
     std::vector<std::pair<Vec3, Vec3>> faces;
+    /// The mean of its points: a compound asks its nearest hull first (signedDistance).
+    Vec3 centre = Vec3::Zero();
 
     /// The hull of any point cloud. Throws std::invalid_argument when the points span no volume.
     static ConvexHullShape fromPoints(const std::vector<Vec3>& cloud);
@@ -57,6 +59,11 @@ struct PartShape {
     /// primitives; for hulls the distance to the nearest face plane (exact inside, a lower bound
     /// outside); for compounds the minimum over the children.
     double signedDistance(const Vec3& p) const;
+    /// The same where it is below `above`; otherwise some value of at least `above` (a hull
+    /// stops at the first face plane that far out). A compound's children are asked this way,
+    /// its nearest hull first, each below the least distance so far: the minimum is the same,
+    /// bit for bit, at a fraction of the planes.
+    double signedDistanceBelow(const Vec3& p, double above) const;
     /// The support function: the farthest the shape reaches along `direction` (part frame, unit),
     /// max over its points of p . direction. A part's width along d is support(d) + support(-d).
     double support(const Vec3& direction) const;

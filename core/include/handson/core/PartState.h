@@ -107,7 +107,9 @@ struct PartWatch {
     bool carried = false;
     double lastCarried = -1e9;
     int carrierSide = 0;
-    Grip carrierGrip;  ///< the grip at its tightest while carrying
+    Grip carrierGrip;           ///< the grip at its tightest while carrying
+    double carriedSince = 0.0;  ///< s, when this carry began
+    bool carriedHeld = false;   ///< the grasp held it at some time during this carry
     /// the part left a hand still closed at this time (s): a drop if it then falls
     std::optional<double> leftClosedHand;
     bool wasInContact = false;

@@ -42,6 +42,11 @@ struct ScriptAction {
     bool power = false;
     std::optional<Vec3> barAxis;
     std::optional<double> barDiameter;
+    /// Reach with both hands (version 2, "palms"): the palms press along this horizontal
+    /// direction (world; the left hand on its negative side) through palmsAt (the part's frame),
+    /// instead of across x through the part's bounds' centre
+    std::optional<Vec3> palmsAcross;
+    std::optional<Vec3> palmsAt;
     Vec3 turnAxis = Vec3::UnitY();  ///< Turn (version 2: any axis; 1: the vertical)
     /// version 2: the hand it moves (a two-hand script: both unless it says; one-hand: its own)
     std::optional<ScriptHand> hand;
