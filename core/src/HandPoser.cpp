@@ -49,6 +49,21 @@ HandPose HandPose::fromGrip(const Pose& palm, double grip, double pinch) {
     return p;
 }
 
+HandPose HandPose::lateral(const Pose& palm, double closing) {
+    closing = std::clamp(closing, 0.0, kPressedPinch);
+    HandPose p = fromGrip(palm, kLateralCurl, 0.0);
+    // the thumb from beside the index (its tip 3 cm off the index's side) to its pad on the
+    // middle phalanx's radial side (found by search over the thumb's joints on the default
+    // hand: within 1.2 mm of where its pad meets that side); pressed, its last joint bends on
+    FingerPose& thumb = p.fingers[0];
+    const double on = std::min(closing, 1.0), pressing = closing - on;
+    thumb.spread = lerp(degToRad(15), degToRad(-20), on);
+    thumb.flex = {
+        degToRad(-15), 0.0,
+        lerp(degToRad(10), degToRad(50), on) + pressing / (kPressedPinch - 1.0) * degToRad(10)};
+    return p;
+}
+
 TrackedHand poseHand(const HandDimensions& dims, Side side, const HandPose& pose) {
     TrackedHand hand;
     hand.side = side;

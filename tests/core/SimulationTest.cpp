@@ -433,6 +433,82 @@ TEST(AssistedGrasp, TwoHandsPressingOpposingFacesLiftACrateTogether) {
     EXPECT_LT(sim.metrics().maxBonePenetration, kMaxBonePenetration);
 }
 
+// The lateral (key) pinch: a 70 x 25 x 2 mm steel plate (27 g, a key or a card) lies with 25 mm
+// of its end over the edge of a stand; the hand, thumb up and fingers curled, has the index's
+// side under the plate's end, and the thumb swings in onto its top. The thumb and the index
+// oppose across the plate: it is grasped and lifted 8 cm off the stand, held by the thumb and
+// the index alone, and set back down when the thumb lets go.
+TEST(AssistedGrasp, ALateralPinchHoldsAPlateBetweenTheThumbAndTheSideOfTheIndex) {
+    const HandDimensions dims = HandDimensions::defaultAdult();
+    // where the thumb's pad meets the index's middle phalanx, in the palm's frame
+    const TrackedHand closed = poseHand(dims, Side::Right, HandPose::lateral(Pose{}, 1.0));
+    const Vec3 middle = 0.5 * (closed.fingers[1].joints[kPip] + closed.fingers[1].joints[kDip]);
+    const Vec3 across = Vec3::UnitX();  // from the index's side to the thumb
+    const double plateHalf = 0.001;
+    const Vec3 gap = middle + across * (dims.capsuleRadius(1, 1) + plateHalf);
+    // the plate leaves the hand away from the palm, in the plane across the pinch
+    Vec3 away = gap - across * across.dot(gap);
+    away.normalize();
+    // the hand turned thumb up (the palm's x to world +y), the plate running off along world +x
+    Mat3 local, world;
+    local << across, away, across.cross(away);
+    world << Vec3::UnitY(), Vec3::UnitX(), Vec3::UnitY().cross(Vec3::UnitX());
+    Pose palm;
+    palm.rotation = Quat(Mat3(world * local.transpose())).normalized();
+    const double top = 0.1;  // the stand's top: the plate's underside
+    palm.position = Vec3(0.0, top + plateHalf, 0.0) - palm.rotation * gap;
+    const Vec3 gapWorld = palm.position + palm.rotation * gap;  // (0, top + 1 mm, 0)
+
+    Simulation sim;
+    BodyDescription stand;
+    stand.name = "stand";
+    stand.mass = 0.0;
+    stand.shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3(0.03, 0.5 * top, 0.03)}});
+    stand.pose.position = Vec3(gapWorld.x() + 0.015 + 0.03, 0.5 * top, gapWorld.z());
+    sim.addPart(stand);
+    BodyDescription plate;
+    plate.name = "plate";
+    plate.mass = 0.07 * 0.025 * 0.002 * 7850;
+    plate.shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3(0.035, plateHalf, 0.0125)}});
+    plate.pose.position = Vec3(gapWorld.x() - 0.01 + 0.035, gapWorld.y(), gapWorld.z());
+    const PartId id = sim.addPart(plate);
+
+    HandScript hand(Side::Right);
+    auto lifted = [&](double dy) {
+        Pose p = palm;
+        p.position.y() += dy;
+        return p;
+    };
+    hand.key(0.0, HandPose::lateral(palm, 0.3));
+    hand.key(0.8, HandPose::lateral(palm, 0.3));
+    hand.key(1.3, HandPose::lateral(palm, kPressedPinch));
+    hand.key(1.6, HandPose::lateral(palm, kPressedPinch));
+    hand.key(2.6, HandPose::lateral(lifted(0.08), kPressedPinch));
+    hand.key(3.4, HandPose::lateral(lifted(0.08), kPressedPinch));
+    hand.key(4.4, HandPose::lateral(lifted(0.0), kPressedPinch));
+    hand.key(4.9, HandPose::lateral(lifted(0.0), 0.3));
+    hand.holdUntil(5.5);
+    bool heldUp = true, onlyThumbAndIndex = true;
+    double highest = 0.0;
+    for (const HandFrame& f : scriptFrames({&hand}, 110.0)) {
+        sim.push(f);
+        if (f.timestamp > 2.6 && f.timestamp < 3.4) {
+            heldUp = heldUp && isHeld(sim.status(id).state);
+            for (const Contact& c : sim.contacts()) {
+                if (c.part == id && boneFinger(c.bone) > 1) onlyThumbAndIndex = false;
+            }
+        }
+        highest = std::max(highest, sim.physics().pose(id).position.y());
+    }
+    EXPECT_TRUE(heldUp) << "held through the lift";
+    EXPECT_GT(highest, top + 0.07);
+    EXPECT_TRUE(onlyThumbAndIndex) << "the middle finger, ring or little finger touched it";
+    EXPECT_FALSE(isHeld(sim.status(id).state)) << "the thumb let go";
+    EXPECT_NEAR(sim.physics().pose(id).position.y(), top + plateHalf, 0.003);  // back down
+    EXPECT_EQ(sim.metrics().drops, 0);
+    EXPECT_EQ(sim.metrics().flings, 0);
+}
+
 BodyDescription cubeAt(const Vec3& position, const std::string& name = "cube") {
     BodyDescription d;
     d.name = name;

@@ -259,6 +259,38 @@ TEST(GraspMatrix, AHandleIsCarriedInAHookOnTheFingers) {
     }
 }
 
+// The lateral (key) pinch: an 80 mm plate taken by its rim off a tall stand, the hand turned
+// thumb up, the index's side under the rim and the thumb's pad on it; light, steel and heavy
+// (17, 100 and 301 g), at 2 m/s and through a dropout. It is carried by the thumb and the index
+// alone and set down on a stand like it. Coming in level with the plate, the index's knuckle
+// knocked it 8 mm off its stand's centre and it tipped off the other stand when let go; it
+// comes in 5 mm lower and rises under the rim. Gesture binding takes none: closing a key pinch
+// is not closing the hand.
+TEST(GraspMatrix, APlatesRimIsTakenInAKeyPinchBetweenTheThumbAndTheIndexsSide) {
+    for (const Cell& c : {Cell{Family::Plate, 0.08, 0.0167467, GraspType::Lateral, 2.0, 0.0},
+                          Cell{Family::Plate, 0.08, 0.10048, GraspType::Lateral, 1.0, 0.15},
+                          Cell{Family::Plate, 0.08, 0.30144, GraspType::Lateral, 0.2, 0.0}}) {
+        SCOPED_TRACE(c.label());
+        EXPECT_TRUE(physicallyHoldable(c));
+        const Outcome o = runCell(c, M::Ours);
+        EXPECT_TRUE(o.success) << "placed " << o.placeError * 1000 << " mm off";
+        EXPECT_EQ(o.drops, 0);
+        EXPECT_EQ(o.flings, 0);
+        EXPECT_EQ(o.digitsCarrying, 0b000011u);  // the thumb and the index only
+    }
+    EXPECT_FALSE(
+        runCell({Family::Plate, 0.08, 0.10048, GraspType::Lateral, 1.0, 0.0}, M::Gesture).success);
+    // only plates wide enough for the index under the rim beside the stand, up to 10 cm
+    long lateral = 0;
+    for (const Cell& c : standardMatrix()) {
+        if (c.grasp != GraspType::Lateral) continue;
+        ++lateral;
+        EXPECT_EQ(c.family, Family::Plate);
+        EXPECT_EQ(c.size, 0.08);
+    }
+    EXPECT_EQ(lateral, 18);  // 3 masses x 3 speeds x 2 dropouts
+}
+
 // A handle's bar pinched across and carried along the pinch at 1 m/s, and the 4.4 kg handle
 // in a power grasp through a dropout. The bar sat 1.1 mm toward the index after the grasp, the
 // thumb's skin on it by one particle; in the carry's acceleration the bar shifted a millimetre

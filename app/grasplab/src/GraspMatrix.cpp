@@ -54,6 +54,11 @@ struct GripPlan {
     double thumbShare = 1.0;
     // a tripod: the middle finger flexes with the index
     bool tripod = false;
+    // a lateral pinch: the hand posed by HandPose::lateral, the pinch its closing; it comes in
+    // this far below where it closes (the index's side slides in under the part's rim, clear
+    // of its edge) and rises into place
+    bool lateral = false;
+    Vec3 under = Vec3::Zero();
     Vec3 retreat = Vec3::Zero();  // how it leaves (world)
     // a pinch closing: the palm and the pinch from open (first) to closed (last); the palm
     // moves as the fingers close so that the tips' midpoint stays on the grip point (as a
@@ -146,6 +151,32 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
             p.retreat = palm.rotation * Vec3::UnitY() * 0.06;  // back out the way it came
             break;
         }
+        case HandGrip::Kind::Lateral: {
+            // the thumb up across the part's faces (the palm's x along the grip's axis), the
+            // hand beside the rim (the part runs off away from it, against the approach), where
+            // the thumb's pad meets the index's middle phalanx at the grip point: the part's
+            // face on the index's side
+            const TrackedHand closed = poseHand(dims, g.side, HandPose::lateral(Pose{}, 1.0));
+            const FingerJoints& index = closed.fingers[1];
+            const Vec3 middle = 0.5 * (index.joints[kPip] + index.joints[kDip]);
+            const Vec3 across = g.side == Side::Right ? Vec3(Vec3::UnitX()) : Vec3(-Vec3::UnitX());
+            const Vec3 gap = middle + across * (dims.capsuleRadius(1, 1) + 0.5 * g.width);
+            Vec3 away = gap - across * across.dot(gap);
+            away.normalize();
+            Mat3 local, world;
+            local << across, away, across.cross(away);
+            const Vec3 into = -approach;
+            world << axis, into, axis.cross(into);
+            p.palm.rotation = Quat(Mat3(world * local.transpose())).normalized();
+            p.palm.position = centre - p.palm.rotation * gap;
+            p.lateral = true;
+            p.openGrip = p.closedGrip = kLateralCurl;
+            p.openPinch = 0.3;
+            p.closedPinch = kPressedPinch;
+            p.under = -0.005 * axis;
+            p.retreat = 0.06 * approach;  // back out past the rim
+            break;
+        }
         case HandGrip::Kind::Press: {
             // the palm flat on the face, fingers pointing away from the user, back of the hand out
             const Vec3 n = axis;
@@ -179,6 +210,7 @@ std::optional<double> digitUnder(const HandGrip& g, const Pose& partPose) {
         return dims.capsuleRadius(0, 2);
     if (g.kind == HandGrip::Kind::Power || g.kind == HandGrip::Kind::Hook)
         return dims.capsuleRadius(1, 2);
+    if (g.kind == HandGrip::Kind::Lateral) return dims.capsuleRadius(1, 1);
     return std::nullopt;
 }
 
@@ -193,7 +225,8 @@ bool setDownOnStands(const Specimen& sp) {
     if (sp.stands.empty()) return false;
     for (const HandGrip& g : sp.grips) {
         const std::optional<double> radius = digitUnder(g, sp.pose);
-        if (!radius || g.kind != HandGrip::Kind::Pinch) return false;
+        if (!radius || (g.kind != HandGrip::Kind::Pinch && g.kind != HandGrip::Kind::Lateral))
+            return false;
         const Vec3 at = sp.pose.toTransform() * g.centre;
         for (const Fixture& f : sp.stands) {
             Eigen::AlignedBox3d box = f.shape.bounds();
@@ -271,6 +304,8 @@ std::string_view graspTypeName(GraspType g) {
             return "two hands";
         case GraspType::Hook:
             return "hook";
+        case GraspType::Lateral:
+            return "lateral";
     }
     return "?";
 }
@@ -286,7 +321,8 @@ bool physicallyHoldable(const Cell& c) {
     if (sp.grips.empty()) return false;
     switch (c.grasp) {
         case GraspType::Pinch:
-        case GraspType::Tripod: {
+        case GraspType::Tripod:
+        case GraspType::Lateral: {
             // the pads hold up to ~2 kg; a part pinched at its rim far from its centre twists out
             const double lever = sp.grips[0].centre.norm();
             return c.mass <= 2.0 && c.mass * lever <= 0.03;
@@ -378,16 +414,22 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
         // the hand at `palm`, closed by `grip` and `pinch`, its thumb out when open if the plan
         // says so
         const auto keyAt = [&](double time, const Pose& palm, double grip, double pinch) {
-            HandPose pose = p.thumbOut
+            HandPose pose = p.lateral ? HandPose::lateral(palm, pinch)
+                            : p.thumbOut
                                 ? powerPose(palm, grip, grip == p.openGrip ? 0.0 : p.thumbShare)
                                 : HandPose::fromGrip(palm, grip, pinch);
             if (p.tripod) pose.fingers[2].flex = pose.fingers[1].flex;
             s.key(time, pose);
         };
         double t = t0;
-        keyAt(t, p.approach, p.openGrip, p.openPinch);
+        keyAt(t, moved(p.approach, p.under), p.openGrip, p.openPinch);
         if (p.closing.empty()) {
-            keyAt(t += 0.7, p.palm, p.openGrip, p.openPinch);
+            if (p.under.squaredNorm() > 0.0) {
+                keyAt(t += 0.7, moved(p.palm, p.under), p.openGrip, p.openPinch);
+                keyAt(t += 0.3, p.palm, p.openGrip, p.openPinch);
+            } else {
+                keyAt(t += 0.7, p.palm, p.openGrip, p.openPinch);
+            }
             keyAt(t += 0.35, p.palm, p.closedGrip, p.closedPinch);
         } else {
             keyAt(t += 0.7, p.closing.front().palm, p.openGrip, p.openPinch);

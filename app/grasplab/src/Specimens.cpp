@@ -238,6 +238,29 @@ Specimen makeSpecimen(Family family, double s, GraspType grasp) {
         }
         case Family::Plate: {  // s x s, thickness 2 % of s (>= 2 mm), on a stand
             const double t = std::max(0.02 * s, 0.002);
+            if (grasp == GraspType::Lateral) {
+                // a key pinch of its rim: the index's side under it 8 mm in from the edge, the
+                // thumb on top, the hand turned thumb up beside it; on a stand tall enough for
+                // the curled fingers below the index (6 cm), and narrow enough to leave the
+                // index's width free under the rim
+                constexpr double kInset = 0.008, kLateralStand = 0.09;
+                const double standHalf = 0.12 * s;
+                if (0.5 * s - standHalf < kInset + 0.0095 || s > 0.1) break;
+                sp.shape = box(Vec3(0.5 * s, 0.5 * t, 0.5 * s));
+                sp.stands.push_back({box(Vec3(standHalf, 0.5 * kLateralStand, standHalf)),
+                                     at(Vec3(0, 0.5 * kLateralStand, 0))});
+                sp.standHeight = kLateralStand;
+                sp.pose = at(Vec3(0, kLateralStand + 0.5 * t, 0));
+                HandGrip g;
+                g.kind = HandGrip::Kind::Lateral;
+                g.side = Side::Right;
+                g.centre = Vec3(0.5 * s - kInset, 0, 0);
+                g.axis = Vec3::UnitY();
+                g.approach = Vec3::UnitX();
+                g.width = t;
+                sp.grips = {g};
+                break;
+            }
             flatOnStand(sp, box(Vec3(0.5 * s, 0.5 * t, 0.5 * s)),
                         box(Vec3(0.12 * s, 0.5 * kStandHeight, 0.12 * s)), s, t, grasp, 0.006);
             break;

@@ -14,12 +14,13 @@ namespace handson::grasplab {
 /// One hand's grip on a specimen, in the part's frame (so that it follows where the part
 /// settled).
 struct HandGrip {
-    enum class Kind { Pinch, Power, Press, Hook };
+    enum class Kind { Pinch, Power, Press, Hook, Lateral };
     Kind kind = Kind::Pinch;
     Side side = Side::Right;
     Vec3 centre = Vec3::Zero();  ///< pinch: between the pads; power: on the bar's axis; press:
                                  ///< the contact point on the face
-    /// pinch: thumb to index; power: the bar's axis; press: the face's outward normal
+    /// pinch: thumb to index; power: the bar's axis; press: the face's outward normal; lateral:
+    /// from the index's side to the thumb (across the part's faces)
     Vec3 axis = Vec3::UnitX();
     Vec3 palmFacing = -Vec3::UnitY();  ///< pinch: where the palm faces
     Vec3 approach = Vec3::UnitY();     ///< the hand comes from this side (unit)

@@ -14,6 +14,8 @@ struct FingerPose {
 /// Pinch beyond 1 (tips meeting): the pads pressed into each other, as fingers squeeze a
 /// washer or a thin plate. The index bends on past its pinch (the thumb stays).
 constexpr double kPressedPinch = 1.1;
+/// The fingers' curl in a lateral pinch (HandPose::lateral), as a grip.
+constexpr double kLateralCurl = 0.8;
 
 struct HandPose {
     Pose palm;  ///< world pose of the palm frame
@@ -23,6 +25,12 @@ struct HandPose {
     /// tips meet; up to kPressedPinch: the pads pressed). The two blend: pinch overrides the
     /// thumb and index.
     static HandPose fromGrip(const Pose& palm, double grip, double pinch = 0.0);
+    /// A lateral (key) pinch closed by `closing` (0 open .. 1 the thumb's pad on the radial
+    /// side of the index's middle phalanx; up to kPressedPinch: pressed): the four fingers
+    /// curled (grip kLateralCurl), the thumb swung in from beside the index. What it holds (a
+    /// key, a card, a plate's rim) lies between the thumb's pad and the index's side, its faces
+    /// across the palm's x axis.
+    static HandPose lateral(const Pose& palm, double closing);
 };
 
 /// Joint positions of a hand with dimensions `dims` (right-hand coordinates, mirrored for a

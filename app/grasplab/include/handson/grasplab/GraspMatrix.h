@@ -33,9 +33,10 @@ enum class GraspType {
     Power,    ///< palm on the part, fingers wrapped round it (bars, handles, balls)
     TwoHand,  ///< both hands: a pinch each at either end, or the palms pressing opposite faces
     Hook,     ///< fingers curled under a handle, the palm and thumb off it (a case carried)
+    Lateral,  ///< the thumb's pad on the side of the curled index (a key, a plate's rim)
 };
-constexpr GraspType kGraspTypes[] = {GraspType::Pinch, GraspType::Tripod, GraspType::Power,
-                                     GraspType::TwoHand, GraspType::Hook};
+constexpr GraspType kGraspTypes[] = {GraspType::Pinch,   GraspType::Tripod, GraspType::Power,
+                                     GraspType::TwoHand, GraspType::Hook,   GraspType::Lateral};
 std::string_view graspTypeName(GraspType g);
 
 /// One trial of the matrix.
