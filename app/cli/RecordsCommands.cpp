@@ -10,6 +10,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "Commands.h"
 
@@ -34,7 +36,7 @@ namespace {
 
 constexpr const char* kExperimentUsage =
     "usage: handson-cli experiment --report DIR [--trainees N] [--trials K] [--tasks LIST]\n"
-    "                              [--methods LIST] [--seed S] [--db URL] [--quiet]\n"
+    "                              [--methods LIST] [--seed S] [--jobs N] [--db URL] [--quiet]\n"
     "\n"
     "Runs the paper's comparison with synthetic trainees: N trainees x K trials x tasks x\n"
     "methods, every trial written to the records, and writes a report in DIR: index.html with\n"
@@ -47,6 +49,9 @@ constexpr const char* kExperimentUsage =
     "                 all (default all; 'handson-cli scenes' lists them)\n"
     "  --methods LIST comma-separated of ours, physics, gesture, controller (default all four)\n"
     "  --seed S       the experiment's seed (default 1): the same seed, the same trials\n"
+    "  --jobs N       trials simulated at once, one thread each (default: the machine's\n"
+    "                 cores); the records are written in the plan's order and do not depend\n"
+    "                 on it\n"
     "  --db URL       the records (default $HANDSON_DB, else the user's SQLite file):\n"
     "                 sqlite:PATH or postgresql://USER[:PASSWORD]@HOST[:PORT]/DATABASE\n"
     "  --quiet        no progress bar\n";
@@ -139,6 +144,7 @@ void drawProgress(const records::ExperimentProgress& p, bool tty) {
 
 int experimentCommand(const std::vector<std::string>& args) {
     long trainees = 2, trials = 1, seed = 1;
+    long jobs = std::max(1L, static_cast<long>(std::thread::hardware_concurrency()));
     std::string tasksText = "all", methodsText = "ours,physics,gesture,controller", db, reportDir;
     bool quiet = false;
     std::string command = "handson-cli experiment";
@@ -169,6 +175,11 @@ int experimentCommand(const std::vector<std::string>& args) {
                 std::fprintf(stderr, "handson-cli experiment: --seed needs a whole number >= 0\n");
                 return kExitUsage;
             }
+        } else if (a == "--jobs" && value) {
+            if (!wholeNumber(args[++i], 1, 256, &jobs)) {
+                std::fprintf(stderr, "handson-cli experiment: --jobs needs 1 to 256\n");
+                return kExitUsage;
+            }
         } else if (a == "--tasks" && value) {
             tasksText = args[++i];
         } else if (a == "--methods" && value) {
@@ -193,6 +204,7 @@ int experimentCommand(const std::vector<std::string>& args) {
     plan.trainees = static_cast<int>(trainees);
     plan.trials = static_cast<int>(trials);
     plan.seed = static_cast<unsigned>(seed);
+    plan.jobs = static_cast<int>(jobs);
     try {
         for (const std::string& m : splitList(methodsText))
             plan.methods.push_back(methodFromName(m));

@@ -225,6 +225,48 @@ TEST_P(Experiment, TheReportSaysWhatTheDatabaseHolds) {
     }
 }
 
+// --jobs: trials simulated on two threads give the records one thread gives, trial for trial
+// (every measure, the stored input, the events), saved in the plan's order; only the clock
+// times differ (and the export lists trials by when they began).
+TEST(ExperimentJobs, TwoThreadsStoreWhatOneStores) {
+    test::TempDir dir;
+    std::map<int, std::vector<std::vector<std::string>>> trials, events;
+    for (int jobs : {1, 2}) {
+        const std::string url =
+            "sqlite:" + (dir.path() / ("j" + std::to_string(jobs) + ".sqlite")).string();
+        std::string out;
+        const int status = runCli(
+            "experiment --trainees 2 --tasks workbench,fasteners --methods "
+            "ours,controller --seed 5 --quiet --jobs " +
+                std::to_string(jobs) + " --db '" + url + "' --report " +
+                (dir.path() / ("r" + std::to_string(jobs))).string(),
+            &out, dir.path() / "err.txt");
+        ASSERT_EQ(status, 0) << out << slurp(dir.path() / "err.txt");
+        // in the order they were saved (rowid), not by their ids
+        trials[jobs] = rawQuery(
+            url,
+            "SELECT t.name, r.scene, r.task, r.method, r.trial_number, r.completion_time_s, "
+            "r.success, r.steps_completed, r.frame_rate_hz, r.frames, r.drops, r.flings, "
+            "r.wrong_order, r.max_penetration_mm, r.max_slip_mm, r.input_format, "
+            "r.input_description, r.input_data FROM trials r JOIN trainees t ON t.id = "
+            "r.trainee_id ORDER BY r.rowid");
+        events[jobs] = rawQuery(url,
+                                "SELECT r.rowid, e.seq, e.time_s, e.kind, e.step, e.part, "
+                                "e.detail FROM trial_events e JOIN trials r ON r.id = "
+                                "e.trial_id ORDER BY r.rowid, e.seq");
+    }
+    ASSERT_EQ(trials[1].size(), 8u);  // 2 trainees x 2 tasks x 2 methods
+    EXPECT_EQ(trials[1], trials[2]);
+    EXPECT_GT(events[1].size(), 40u);
+    EXPECT_EQ(events[1], events[2]);
+    // and a count it cannot use is refused
+    std::string out;
+    EXPECT_EQ(runCli("experiment --jobs 0 --report " + (dir.path() / "r0").string(), &out,
+                     dir.path() / "err.txt"),
+              2);
+    EXPECT_NE(slurp(dir.path() / "err.txt").find("--jobs needs 1 to 256"), std::string::npos);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, Experiment,
                          ::testing::Values(Backend::Sqlite, Backend::Postgres), test::backendName);
 

@@ -5,10 +5,15 @@
 #include <handson/trial/TrialRun.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <exception>
 #include <fstream>
+#include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace handson::records {
 namespace {
@@ -96,6 +101,7 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
         throw std::invalid_argument(
             "an experiment needs at least one trainee, trial, task and "
             "method");
+    if (plan.jobs < 1) throw std::invalid_argument("an experiment needs at least one job");
     const auto start = std::chrono::steady_clock::now();
     const auto seconds = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -105,37 +111,129 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
     p.total = plan.trainees * plan.trials * static_cast<int>(plan.tasks.size()) *
               static_cast<int>(plan.methods.size());
     const std::string workstation = plan.workstation.empty() ? workstationName() : plan.workstation;
+
+    // the plan's trials in order: trainee, trial, task, method
+    struct Planned {
+        int trainee = 0, trial = 0;
+        const ExperimentTask* task = nullptr;
+        InteractionMethod method = InteractionMethod::Ours;
+        unsigned seed = 0;
+    };
+    std::vector<Planned> planned;
     for (int i = 0; i < plan.trainees; ++i) {
-        const Trainee trainee = records.ensureTrainee(syntheticTraineeName(plan.seed, i));
-        const Session session = records.startSession(trainee.id, workstation);
         for (int k = 0; k < plan.trials; ++k) {
-            const unsigned seed = traineeSeed(plan.seed, i, k);
             for (const ExperimentTask& task : plan.tasks) {
-                for (InteractionMethod method : plan.methods) {
-                    p.current = trainee.name + " · " + task.scene.name + "/" + task.task + " · " +
-                                std::string(methodName(method)) + " · trial " +
-                                std::to_string(k + 1);
-                    p.elapsedS = seconds();
-                    p.remainingS = p.done > 0 ? p.elapsedS / p.done * (p.total - p.done) : 0.0;
-                    if (progress) progress(p);
-                    const TrialInput input = scriptTrialInput(task.scriptText, task.scriptFile,
-                                                              task.scene, method, seed, task.task);
-                    const std::string startedAt = utcNow();
-                    const TrialReport report = runTrial(task.scene, task.task, input, method);
-                    TrialRecord record = recordFromReport(
-                        report, trainee.id, session.id,
-                        storeScript(task.scriptText, task.scriptFile, seed, input.description));
-                    record.startedAt = startedAt;
-                    record.endedAt = utcNow();
-                    record.workstation = workstation;
-                    const SaveResult saved = records.saveTrial(std::move(record));
-                    result.trialIds.push_back(saved.trialId);
-                    if (saved.where == SaveResult::Where::Queued) ++result.queued;
-                    ++p.done;
-                }
+                for (InteractionMethod method : plan.methods)
+                    planned.push_back({i, k, &task, method, traineeSeed(plan.seed, i, k)});
             }
         }
     }
+    // what a trial gives: its input and report, or the error it threw
+    struct Done {
+        TrialInput input;
+        TrialReport report;
+        std::string startedAt, endedAt;
+        std::exception_ptr error;
+    };
+    const auto simulate = [&](const Planned& t) {
+        Done d;
+        try {
+            d.input = scriptTrialInput(t.task->scriptText, t.task->scriptFile, t.task->scene,
+                                       t.method, t.seed, t.task->task);
+            d.startedAt = utcNow();
+            d.report = runTrial(t.task->scene, t.task->task, d.input, t.method);
+            d.endedAt = utcNow();
+        } catch (...) {
+            d.error = std::current_exception();
+        }
+        return d;
+    };
+
+    // with several jobs, threads simulate the trials ahead (at most 2 x jobs beyond the next to
+    // be saved, so that finished trials waiting for an earlier one stay few); this thread saves
+    // them in order
+    const std::size_t jobs = std::min(static_cast<std::size_t>(plan.jobs), planned.size());
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::vector<std::optional<Done>> finished(planned.size());
+    std::size_t next = 0, saving = 0;
+    bool stop = false;
+    std::vector<std::thread> workers;
+    if (jobs > 1) {
+        for (std::size_t w = 0; w < jobs; ++w) {
+            workers.emplace_back([&] {
+                for (;;) {
+                    std::size_t mine = 0;
+                    {
+                        std::unique_lock<std::mutex> lock(mutex);
+                        changed.wait(lock, [&] {
+                            return stop || next >= planned.size() || next < saving + 2 * jobs;
+                        });
+                        if (stop || next >= planned.size()) return;
+                        mine = next++;
+                    }
+                    Done d = simulate(planned[mine]);
+                    std::lock_guard<std::mutex> lock(mutex);
+                    finished[mine] = std::move(d);
+                    changed.notify_all();
+                }
+            });
+        }
+    }
+    const auto joinAll = [&] {
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            stop = true;
+        }
+        changed.notify_all();
+        for (std::thread& w : workers)
+            w.join();
+        workers.clear();
+    };
+
+    std::optional<Trainee> trainee;
+    std::optional<Session> session;
+    try {
+        for (std::size_t n = 0; n < planned.size(); ++n) {
+            const Planned& t = planned[n];
+            if (!trainee || t.trainee != planned[n - 1].trainee) {
+                trainee = records.ensureTrainee(syntheticTraineeName(plan.seed, t.trainee));
+                session = records.startSession(trainee->id, workstation);
+            }
+            p.current = trainee->name + " · " + t.task->scene.name + "/" + t.task->task + " · " +
+                        std::string(methodName(t.method)) + " · trial " +
+                        std::to_string(t.trial + 1);
+            p.elapsedS = seconds();
+            p.remainingS = p.done > 0 ? p.elapsedS / p.done * (p.total - p.done) : 0.0;
+            if (progress) progress(p);
+            Done d;
+            if (jobs > 1) {
+                std::unique_lock<std::mutex> lock(mutex);
+                changed.wait(lock, [&] { return finished[n].has_value(); });
+                d = std::move(*finished[n]);
+                finished[n].reset();
+                saving = n + 1;
+                changed.notify_all();
+            } else {
+                d = simulate(t);
+            }
+            if (d.error) std::rethrow_exception(d.error);
+            TrialRecord record = recordFromReport(
+                d.report, trainee->id, session->id,
+                storeScript(t.task->scriptText, t.task->scriptFile, t.seed, d.input.description));
+            record.startedAt = d.startedAt;
+            record.endedAt = d.endedAt;
+            record.workstation = workstation;
+            const SaveResult saved = records.saveTrial(std::move(record));
+            result.trialIds.push_back(saved.trialId);
+            if (saved.where == SaveResult::Where::Queued) ++result.queued;
+            ++p.done;
+        }
+    } catch (...) {
+        joinAll();
+        throw;
+    }
+    joinAll();
     p.elapsedS = result.elapsedS = seconds();
     p.remainingS = 0.0;
     p.current.clear();

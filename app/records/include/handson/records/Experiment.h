@@ -31,6 +31,10 @@ struct ExperimentPlan {
     std::vector<InteractionMethod> methods;
     unsigned seed = 1;
     std::string workstation;  ///< empty: this machine's name
+    /// trials simulated at once, on as many threads; each trial alone (its own scene, hands and
+    /// physics), saved to the records by the calling thread in the plan's order, so that the
+    /// records are the same whatever the count
+    int jobs = 1;
 };
 
 /// The synthetic trainee seed of trainee `trainee` (0-based) in trial `trial` of experiment
@@ -52,8 +56,10 @@ struct ExperimentResult {
     double elapsedS = 0.0;
 };
 
-/// Runs the plan, saving each trial as it finishes. `progress` is called before each trial and
-/// once at the end. Throws std::invalid_argument for an empty plan.
+/// Runs the plan, saving each trial as it finishes, in the plan's order. `progress` is called
+/// before each trial is saved (with one job: before it runs) and once at the end. Throws
+/// std::invalid_argument for an empty plan or fewer than one job; a trial that throws stops the
+/// experiment with its error once the trials before it are saved.
 ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
                                const std::function<void(const ExperimentProgress&)>& progress = {});
 
