@@ -302,11 +302,8 @@ int runCommand(const std::vector<std::string>& args) {
             // the part's simulation id, found on the first frame
             trace = [&tracePart, id = std::optional<PartId>(), started = std::optional<Quat>()](
                         const SceneInstance& instance, const TaskRunner&) mutable {
-                if (!id) {
-                    for (const ScenePart& p : instance.parts())
-                        if (p.id == tracePart) id = p.simId;
-                }
-                if (id) traceLine(instance.simulation(), *id, started);
+                if (!id) id = instance.part(tracePart).simId;
+                traceLine(instance.simulation(), *id, started);
             };
         }
         const TrialReport r = runTrial(scene, taskId, trial, method, trace);

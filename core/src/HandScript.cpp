@@ -212,6 +212,24 @@ HandPose powerPose(const Pose& palm, double grip, double thumbShare) {
     return pose;
 }
 
+Pose lateralPalm(const HandDimensions& dims, Side side, const Vec3& centre, const Vec3& across,
+                 const Vec3& into, double width) {
+    const TrackedHand closed = poseHand(dims, side, HandPose::lateral(Pose{}, 1.0));
+    const FingerJoints& index = closed.fingers[1];
+    const Vec3 middle = 0.5 * (index.joints[kPip] + index.joints[kDip]);
+    const Vec3 thumbward = side == Side::Right ? Vec3(Vec3::UnitX()) : Vec3(-Vec3::UnitX());
+    const Vec3 gap = middle + thumbward * (dims.capsuleRadius(1, 1) + 0.5 * width);
+    Vec3 away = gap - thumbward * thumbward.dot(gap);
+    away.normalize();
+    Mat3 local, world;
+    local << thumbward, away, thumbward.cross(away);
+    world << across, into, across.cross(into);
+    Pose palm;
+    palm.rotation = Quat(Mat3(world * local.transpose())).normalized();
+    palm.position = centre - palm.rotation * gap;
+    return palm;
+}
+
 PowerGrip powerGripFor(const HandDimensions& dims, Side side, const Vec3& centre,
                        const Vec3& barAxis, double diameter, double squeeze) {
     // the palm on the bar, facing down, the bar across the hand below the knuckles

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -180,8 +181,7 @@ ConvexHullShape ConvexHullShape::fromPoints(const std::vector<Vec3>& cloud) {
     // distance asked only below some bound stops (signedDistanceBelow); the maximum over the
     // planes does not depend on their order
     std::vector<std::size_t> order(shape.faces.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-        order[k] = k;
+    std::iota(order.begin(), order.end(), std::size_t{0});
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t x, std::size_t y) { return faceArea[x] > faceArea[y]; });
     std::vector<std::pair<Vec3, Vec3>> sorted;
@@ -392,7 +392,7 @@ void sampleInto(const PartShape& shape, double spacing, SurfaceSamples& out) {
                         bool buried = false;
                         for (std::size_t j = 0; j < c.children.size() && !buried; ++j) {
                             if (j == i) continue;
-                            const auto& [otherPose, other] = c.children[j];
+                            const PartShape* other = c.children[j].second.get();
                             const Transform& toOther = toChild[j];
                             buried = other->signedDistanceBelow(toOther * p, -step) < -step ||
                                      other->signedDistanceBelow(toOther * (p + step * n),

@@ -457,11 +457,15 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
         for (const SceneObject& p : scene.parts)
             parts[p.id] = p.pose;
     }
+    // a scene object's world bounds at `pose`
+    auto boundsAt = [](const SceneObject& o, const Pose& pose) {
+        return worldBounds(*partAsset(o.geometry)->collision, pose);
+    };
     // the world bounds of the part an action reaches for, where the script believes it is
     auto boundsOfPart = [&](const ScriptAction& a) {
         const SceneObject* part = scene.part(a.part);
         if (!part) fail(a, "reach: no part \"" + a.part + "\" in scene " + scene.name);
-        return worldBounds(*partAsset(part->geometry)->collision, parts[a.part]);
+        return boundsAt(*part, parts[a.part]);
     };
     // the target an action carries to, and the way a part comes into it
     auto targetOf = [&](const ScriptAction& a) -> const Target& {
@@ -474,7 +478,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
     };
     std::vector<Eigen::AlignedBox3d> fixtureBounds;
     for (const SceneObject& f : scene.fixtures)
-        fixtureBounds.push_back(worldBounds(*partAsset(f.geometry)->collision, f.pose));
+        fixtureBounds.push_back(boundsAt(f, f.pose));
     // The height a palm must travel at from `from` to `to` to pass over the fixtures and the
     // parts (where the script believes they are) in its way, carrying `carried` (its bounds
     // where they are as it sets off; none for an empty hand), or none where the straight line
@@ -515,7 +519,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             over(b);
         for (const SceneObject& o : scene.parts) {
             if (o.id == held) continue;
-            over(worldBounds(*partAsset(o.geometry)->collision, parts[o.id]));
+            over(boundsAt(o, parts[o.id]));
         }
         if (need && *need - std::max(from.y(), to.y()) > kMostLift) return std::nullopt;
         return need;
@@ -653,9 +657,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                         const std::optional<double>& given) {
         std::optional<Eigen::AlignedBox3d> carried;
         if (!h.held.empty()) {
-            const SceneObject* part = scene.part(h.held);
-            carried = worldBounds(*partAsset(part->geometry)->collision,
-                                  compose(h.now.palm, h.partInPalm));
+            carried = boundsAt(*scene.part(h.held), compose(h.now.palm, h.partInPalm));
         }
         travelTogether({&h}, {to}, grip, {pinch}, given, h.held, carried);
     };
@@ -810,8 +812,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     std::vector<Eigen::AlignedBox3d> others;
                     for (const SceneObject& o : scene.parts) {
                         if (o.id == a.part || o.fixture) continue;
-                        const Eigen::AlignedBox3d box =
-                            worldBounds(*partAsset(o.geometry)->collision, parts[o.id]);
+                        const Eigen::AlignedBox3d box = boundsAt(o, parts[o.id]);
                         if (!box.intersects(b)) others.push_back(box);
                     }
                     const auto room = [&](const Pinch& p) {
@@ -1128,10 +1129,9 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     return p;
                 };
                 const double grip = gesture ? 1.0 : 0.1;
-                const SceneObject* part = scene.part(pair.held);
                 travelPair(above, grip, a.seconds, pair.held,
-                           worldBounds(*partAsset(part->geometry)->collision,
-                                       compose(tracks[0].now.palm, pair.partInPalm[0])));
+                           boundsAt(*scene.part(pair.held),
+                                    compose(tracks[0].now.palm, pair.partInPalm[0])));
                 both(0.3, above, grip);
                 both(0.8, place, grip);
                 parts[pair.held] = target.pose;

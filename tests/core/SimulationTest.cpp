@@ -439,25 +439,13 @@ TEST(AssistedGrasp, TwoHandsPressingOpposingFacesLiftACrateTogether) {
 // oppose across the plate: it is grasped and lifted 8 cm off the stand, held by the thumb and
 // the index alone, and set back down when the thumb lets go.
 TEST(AssistedGrasp, ALateralPinchHoldsAPlateBetweenTheThumbAndTheSideOfTheIndex) {
-    const HandDimensions dims = HandDimensions::defaultAdult();
-    // where the thumb's pad meets the index's middle phalanx, in the palm's frame
-    const TrackedHand closed = poseHand(dims, Side::Right, HandPose::lateral(Pose{}, 1.0));
-    const Vec3 middle = 0.5 * (closed.fingers[1].joints[kPip] + closed.fingers[1].joints[kDip]);
-    const Vec3 across = Vec3::UnitX();  // from the index's side to the thumb
     const double plateHalf = 0.001;
-    const Vec3 gap = middle + across * (dims.capsuleRadius(1, 1) + plateHalf);
-    // the plate leaves the hand away from the palm, in the plane across the pinch
-    Vec3 away = gap - across * across.dot(gap);
-    away.normalize();
-    // the hand turned thumb up (the palm's x to world +y), the plate running off along world +x
-    Mat3 local, world;
-    local << across, away, across.cross(away);
-    world << Vec3::UnitY(), Vec3::UnitX(), Vec3::UnitY().cross(Vec3::UnitX());
-    Pose palm;
-    palm.rotation = Quat(Mat3(world * local.transpose())).normalized();
     const double top = 0.1;  // the stand's top: the plate's underside
-    palm.position = Vec3(0.0, top + plateHalf, 0.0) - palm.rotation * gap;
-    const Vec3 gapWorld = palm.position + palm.rotation * gap;  // (0, top + 1 mm, 0)
+    // the hand turned thumb up (across the plate: world +y), the plate running off along world
+    // +x, the thumb's pad meeting the index's side on the plate's mid-plane
+    const Vec3 gapWorld(0.0, top + plateHalf, 0.0);
+    const Pose palm = lateralPalm(HandDimensions::defaultAdult(), Side::Right, gapWorld,
+                                  Vec3::UnitY(), Vec3::UnitX(), 2.0 * plateHalf);
 
     Simulation sim;
     BodyDescription stand;

@@ -156,19 +156,7 @@ GripPlan plan(const HandGrip& g, const Pose& partPose, double squeeze, Interacti
             // hand beside the rim (the part runs off away from it, against the approach), where
             // the thumb's pad meets the index's middle phalanx at the grip point: the part's
             // face on the index's side
-            const TrackedHand closed = poseHand(dims, g.side, HandPose::lateral(Pose{}, 1.0));
-            const FingerJoints& index = closed.fingers[1];
-            const Vec3 middle = 0.5 * (index.joints[kPip] + index.joints[kDip]);
-            const Vec3 across = g.side == Side::Right ? Vec3(Vec3::UnitX()) : Vec3(-Vec3::UnitX());
-            const Vec3 gap = middle + across * (dims.capsuleRadius(1, 1) + 0.5 * g.width);
-            Vec3 away = gap - across * across.dot(gap);
-            away.normalize();
-            Mat3 local, world;
-            local << across, away, across.cross(away);
-            const Vec3 into = -approach;
-            world << axis, into, axis.cross(into);
-            p.palm.rotation = Quat(Mat3(world * local.transpose())).normalized();
-            p.palm.position = centre - p.palm.rotation * gap;
+            p.palm = lateralPalm(dims, g.side, centre, axis, -approach, g.width);
             p.lateral = true;
             p.openGrip = p.closedGrip = kLateralCurl;
             p.openPinch = 0.3;

@@ -96,6 +96,12 @@ struct PowerGrip {
 /// `centre` (world).
 PowerGrip powerGripFor(const HandDimensions& dims, Side side, const Vec3& centre,
                        const Vec3& barAxis, double diameter, double squeeze = 0.002);
+/// The palm of a lateral (key) pinch (HandPose::lateral) closed on a part `width` thick at
+/// `centre` (world): the palm's x along `across` (world, from the index's side to the thumb:
+/// across the part's faces), the part running off from the hand along `into` (world, level
+/// with its faces), where the thumb's pad meets the index's middle phalanx at `centre`.
+Pose lateralPalm(const HandDimensions& dims, Side side, const Vec3& centre, const Vec3& across,
+                 const Vec3& into, double width);
 /// The power grasp `g` closed to a fist (gesture binding's grab): the grip 1, the thumb as far
 /// as it then comes onto the bar.
 PowerGrip closedToFist(const HandDimensions& dims, Side side, PowerGrip g, double squeeze = 0.002);
