@@ -23,10 +23,19 @@ target_link_libraries(scene_file_bench PRIVATE handson::scenes benchmark::benchm
                                                benchmark::benchmark_main)
 handson_target_defaults(scene_file_bench)
 
+# real scenes frame by frame: the built-in reference trials, generated benches of 30 to 300
+# resting parts idle and with a hand at work, and Bullet alone on the same benches
+add_executable(scene_bench SceneBenchmark.cpp)
+target_link_libraries(scene_bench PRIVATE handson::trial benchmark::benchmark
+                                          benchmark::benchmark_main)
+handson_target_defaults(scene_bench)
+
 # frames a second of each built-in scene with the hand moving, drawn offscreen (needs X: Xvfb)
 add_executable(render_bench RenderBenchmark.cpp)
 target_link_libraries(render_bench PRIVATE handson::view handson::trial handson::display Qt5::Core
+                                           VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
                                            benchmark::benchmark)
+vtk_module_autoinit(TARGETS render_bench MODULES VTK::RenderingOpenGL2)
 handson_target_defaults(render_bench)
 
 # a smoke run with the tests: the suites still build and run (no timing is asserted)
@@ -38,6 +47,9 @@ if(HANDSON_BUILD_TESTS)
   add_test(NAME devices_bench_smoke COMMAND devices_bench --benchmark_min_time=0.01)
   add_test(NAME scene_file_bench_smoke
            COMMAND scene_file_bench --benchmark_min_time=0.01 --benchmark_filter=/1000$)
+  add_test(NAME scene_bench_smoke
+           COMMAND scene_bench --benchmark_min_time=0.01
+                   --benchmark_filter=ReferenceTrial/workbench|Bench/parts:30/hand:0|BulletOnly/parts:30)
   add_test(NAME render_bench_smoke
            COMMAND render_bench --benchmark_min_time=0.01 --benchmark_filter=workbench$)
 endif()

@@ -21,6 +21,7 @@ int validateCommand(const std::vector<std::string>& args);
 int runCommand(const std::vector<std::string>& args);
 int scenesCommand(const std::vector<std::string>& args);
 int experimentCommand(const std::vector<std::string>& args);
+int mergeCommand(const std::vector<std::string>& args);
 int exportCommand(const std::vector<std::string>& args);
 int trainerCommand(const std::vector<std::string>& args);
 int renderCommand(const std::vector<std::string>& args);

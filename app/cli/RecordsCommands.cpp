@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
@@ -37,11 +38,15 @@ namespace {
 constexpr const char* kExperimentUsage =
     "usage: handson-cli experiment --report DIR [--trainees N] [--trials K] [--tasks LIST]\n"
     "                              [--methods LIST] [--seed S] [--jobs N] [--db URL] [--quiet]\n"
+    "                              [--shard K/N]\n"
     "\n"
     "Runs the paper's comparison with synthetic trainees: N trainees x K trials x tasks x\n"
     "methods, every trial written to the records, and writes a report in DIR: index.html with\n"
     "the summary tables and bar charts (charts/*.png), summary.json with the exact numbers,\n"
-    "summary.csv and trials.csv. Progress and the time left go to stderr.\n"
+    "summary.csv and trials.csv. Progress and the time left go to stderr. A trial the records\n"
+    "hold already (the same trainee, task, method and trial number) is not run again: an\n"
+    "interrupted experiment started again runs what is missing, and one whose trials are all\n"
+    "stored (merged shards) only writes the report.\n"
     "\n"
     "  --trainees N   synthetic trainees (default 2; the paper had 32)\n"
     "  --trials K     trials of each task with each method per trainee (default 1; paper 3)\n"
@@ -54,7 +59,19 @@ constexpr const char* kExperimentUsage =
     "                 on it\n"
     "  --db URL       the records (default $HANDSON_DB, else the user's SQLite file):\n"
     "                 sqlite:PATH or postgresql://USER[:PASSWORD]@HOST[:PORT]/DATABASE\n"
+    "  --shard K/N    run only shard K of N of the plan (every N-th trial from the K-th), e.g.\n"
+    "                 one task of a Slurm job array; the shards' records go to one server or\n"
+    "                 are merged ('handson-cli merge'); --report is optional with a shard\n"
     "  --quiet        no progress bar\n";
+
+constexpr const char* kMergeUsage =
+    "usage: handson-cli merge --into URL FROM_URL...\n"
+    "\n"
+    "Copies every trainee and trial (steps, events, questionnaire, stored input) of each FROM\n"
+    "database into the --into database, keeping the trials' ids, numbers and times: the records\n"
+    "of experiment shards (--shard K/N) made one. A trial the target has already is skipped, so\n"
+    "merging twice stores once. Trainer accounts are not copied. URLs as for --db (a bare path\n"
+    "is a SQLite file).\n";
 
 constexpr const char* kExportUsage =
     "usage: handson-cli export --out DIR [--format csv|json] [--pseudonymise] [--db URL]\n"
@@ -145,6 +162,7 @@ void drawProgress(const records::ExperimentProgress& p, bool tty) {
 int experimentCommand(const std::vector<std::string>& args) {
     long trainees = 2, trials = 1, seed = 1;
     long jobs = std::max(1L, static_cast<long>(std::thread::hardware_concurrency()));
+    long shard = 1, shards = 1;
     std::string tasksText = "all", methodsText = "ours,physics,gesture,controller", db, reportDir;
     bool quiet = false;
     std::string command = "handson-cli experiment";
@@ -180,6 +198,18 @@ int experimentCommand(const std::vector<std::string>& args) {
                 std::fprintf(stderr, "handson-cli experiment: --jobs needs 1 to 256\n");
                 return kExitUsage;
             }
+        } else if (a == "--shard" && value) {
+            const std::string& v = args[++i];
+            const auto slash = v.find('/');
+            if (slash == std::string::npos ||
+                !wholeNumber(v.substr(slash + 1), 1, 100000, &shards) ||
+                !wholeNumber(v.substr(0, slash), 1, shards, &shard)) {
+                std::fprintf(stderr,
+                             "handson-cli experiment: --shard needs K/N with 1 <= K <= N, not "
+                             "'%s'\n",
+                             v.c_str());
+                return kExitUsage;
+            }
         } else if (a == "--tasks" && value) {
             tasksText = args[++i];
         } else if (a == "--methods" && value) {
@@ -195,7 +225,7 @@ int experimentCommand(const std::vector<std::string>& args) {
             return kExitUsage;
         }
     }
-    if (reportDir.empty()) {
+    if (reportDir.empty() && shards == 1) {
         std::fprintf(stderr, "handson-cli experiment: --report DIR is required\n\n%s",
                      kExperimentUsage);
         return kExitUsage;
@@ -205,6 +235,8 @@ int experimentCommand(const std::vector<std::string>& args) {
     plan.trials = static_cast<int>(trials);
     plan.seed = static_cast<unsigned>(seed);
     plan.jobs = static_cast<int>(jobs);
+    plan.shard = static_cast<int>(shard);
+    plan.shards = static_cast<int>(shards);
     try {
         for (const std::string& m : splitList(methodsText))
             plan.methods.push_back(methodFromName(m));
@@ -224,6 +256,8 @@ int experimentCommand(const std::vector<std::string>& args) {
     planText += " x ";
     for (std::size_t i = 0; i < plan.methods.size(); ++i)
         planText += (i ? ", " : "") + std::string(methodName(plan.methods[i]));
+    if (shards > 1)
+        planText += " (shard " + std::to_string(shard) + "/" + std::to_string(shards) + ")";
 
     auto recordsDb = records::Records::open(db.empty() ? records::defaultDatabaseUrl() : db);
     std::fprintf(stderr, "experiment: %s; records %s%s\n", planText.c_str(),
@@ -257,6 +291,15 @@ int experimentCommand(const std::vector<std::string>& args) {
                      run.queued, run.trialIds.size(), recordsDb->url().redacted().c_str());
         return kExitInputError;
     }
+    if (run.present > 0)
+        std::fprintf(stderr,
+                     "experiment: %d of %zu trials were in the records already, not run again\n",
+                     run.present, run.trialIds.size());
+    if (reportDir.empty()) {
+        std::printf("experiment: %d trials run in %s (%s), %d stored before\n", run.run,
+                    clock(run.elapsedS).c_str(), recordsDb->url().redacted().c_str(), run.present);
+        return kExitOk;
+    }
     report::ReportInfo info;
     info.command = command;
     info.trainees = reported;
@@ -279,6 +322,66 @@ int experimentCommand(const std::vector<std::string>& args) {
                     100.0 * r.success.mean.value_or(0.0), time, r.drops.mean.value_or(0.0));
     }
     return kExitOk;
+}
+
+int mergeCommand(const std::vector<std::string>& args) {
+    std::string into;
+    std::vector<std::string> from;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a == "--help" || a == "-h") {
+            std::fputs(kMergeUsage, stdout);
+            return kExitOk;
+        } else if (a == "--into" && i + 1 < args.size()) {
+            into = args[++i];
+        } else if (a.rfind("--", 0) == 0) {
+            std::fprintf(stderr, "handson-cli merge: unknown option or missing value '%s'\n\n%s",
+                         records::redactSecrets(a).c_str(), kMergeUsage);
+            return kExitUsage;
+        } else {
+            from.push_back(a);
+        }
+    }
+    if (into.empty() || from.empty()) {
+        std::fprintf(
+            stderr,
+            "handson-cli merge: --into URL and at least one database to merge are needed\n\n%s",
+            kMergeUsage);
+        return kExitUsage;
+    }
+    auto target = records::Records::open(into);
+    if (!target->connected()) {
+        std::fprintf(stderr, "handson-cli merge: %s cannot be reached; nothing merged\n",
+                     target->url().redacted().c_str());
+        return kExitInputError;
+    }
+    int queued = 0;
+    for (const std::string& url : from) {
+        const records::DatabaseUrl parsed = records::parseDatabaseUrl(url);
+        if (parsed.redacted() == target->url().redacted()) {
+            std::fprintf(stderr, "handson-cli merge: %s is the target itself\n",
+                         parsed.redacted().c_str());
+            return kExitUsage;
+        }
+        if (parsed.kind == records::DatabaseUrl::Kind::Sqlite &&
+            !std::ifstream(parsed.path).good()) {
+            std::fprintf(stderr, "handson-cli merge: %s: no such database file\n",
+                         parsed.path.c_str());
+            return kExitInputError;
+        }
+        auto source = records::Records::open(url);
+        if (!source->connected()) {
+            std::fprintf(stderr, "handson-cli merge: %s cannot be reached\n",
+                         source->url().redacted().c_str());
+            return kExitInputError;
+        }
+        const records::MergeResult m = records::mergeRecords(*source, *target);
+        queued += m.queued;
+        std::printf("merge: %s: %d trainees, %d trials copied, %d already there%s\n",
+                    source->url().redacted().c_str(), m.trainees, m.copied, m.present,
+                    m.queued ? (", " + std::to_string(m.queued) + " to the outbox").c_str() : "");
+    }
+    return queued ? kExitInputError : kExitOk;
 }
 
 int exportCommand(const std::vector<std::string>& args) {

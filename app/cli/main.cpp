@@ -26,6 +26,7 @@ constexpr const char* kUsage =
     "  run       run one trial of a task headless, from a hand script or a recording\n"
     "  experiment  the comparison of methods with synthetic trainees, into the records, with\n"
     "            a report (HTML, charts, summary)\n"
+    "  merge     copy the records of experiment shards (or any databases) into one\n"
     "  export    export the records (CSV or JSON, pseudonymised if asked): trainers only\n"
     "  trainer   add a trainer account to the records\n"
     "  render    draw a scene (its task's targets, the hand, overlays) offscreen into a PNG\n"
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
         if (command == "scenes") return handson::cli::scenesCommand(args);
         if (command == "run") return handson::cli::runCommand(args);
         if (command == "experiment") return handson::cli::experimentCommand(args);
+        if (command == "merge") return handson::cli::mergeCommand(args);
         if (command == "export") return handson::cli::exportCommand(args);
         if (command == "trainer") return handson::cli::trainerCommand(args);
         if (command == "render") return handson::cli::renderCommand(args);

@@ -2,6 +2,8 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
+#include <map>
 #include <stdexcept>
 
 namespace handson {
@@ -56,12 +58,47 @@ Vec3 centreOfVolume(const PartShape& shape) {
 // step let it. Against the bench and the primitives a hull collides `margin` outside its
 // points; two hulls clip against each other without their margins (a hull set on a hull
 // settles up to two margins lower, measured: 2 mm for 1 mm margins).
-std::unique_ptr<btCollisionShape> polyhedral(std::unique_ptr<btConvexHullShape> h, double margin) {
-    h->recalcLocalAabb();
+// The margin goes first: the hull caches its bounds with the margin of the moment (measured:
+// set after, Bullet's 4 cm default stayed in them, and an 8 mm pin's bounds were 88 mm across,
+// overlapping every neighbour's on a 6 cm grid: pairs collided each substep, one island).
+std::unique_ptr<btCollisionShape> polyhedral(std::unique_ptr<btConvexHullShape> h, double margin,
+                                             bool padded = false) {
+    if (padded) h->recalcLocalAabb();
     h->setMargin(margin);
+    if (!padded) h->recalcLocalAabb();
     h->initializePolyhedralFeatures();
     return h;
 }
+
+// Contacts break (and are made) within a threshold Bullet derives from a shape's bounds: its
+// bounding sphere's reach times gContactBreakingThreshold. The shapes' bounds once carried
+// Bullet's 4 cm default margin (above), and the contact thresholds every part was tuned with
+// came from those padded bounds. The bounds are tight now; each manifold keeps the threshold
+// of the padded shape, worked out once per part (PhysicsWorld::addPart), so that contacts
+// behave as they were tuned, while the broadphase and islands see the true bounds.
+class ThresholdDispatcher : public btCollisionDispatcher {
+  public:
+    using btCollisionDispatcher::btCollisionDispatcher;
+    std::map<const btCollisionShape*, double> thresholds;
+
+    btPersistentManifold* getNewManifold(const btCollisionObject* a,
+                                         const btCollisionObject* b) override {
+        btPersistentManifold* m = btCollisionDispatcher::getNewManifold(a, b);
+        const auto ia = thresholds.find(a->getCollisionShape());
+        const auto ib = thresholds.find(b->getCollisionShape());
+        if (ia == thresholds.end() && ib == thresholds.end()) return m;
+        const double ta =
+            ia != thresholds.end()
+                ? ia->second
+                : a->getCollisionShape()->getContactBreakingThreshold(gContactBreakingThreshold);
+        const double tb =
+            ib != thresholds.end()
+                ? ib->second
+                : b->getCollisionShape()->getContactBreakingThreshold(gContactBreakingThreshold);
+        m->setContactBreakingThreshold(std::min(ta, tb));
+        return m;
+    }
+};
 
 // m: Bullet's rolling and spinning friction (a torque of this lever times the normal force,
 // combined with the other body's friction)
@@ -98,7 +135,7 @@ struct PhysicsWorld::Impl {
 
     PhysicsSettings settings;
     btDefaultCollisionConfiguration configuration;
-    btCollisionDispatcher dispatcher{&configuration};
+    ThresholdDispatcher dispatcher{&configuration};
     // sweep and prune over a 200 m workshop: Bullet's dynamic AABB tree fattens every box by
     // 5 cm, which joins parts 2 cm apart into one island that no part can leave to sleep
     // (measured: 100 resting boxes kept awake by one pushed block)
@@ -124,8 +161,8 @@ struct PhysicsWorld::Impl {
     }
 
     std::unique_ptr<btCollisionShape> makeShape(
-        const PartShape& shape, double margin,
-        std::vector<std::unique_ptr<btCollisionShape>>& keep) {
+        const PartShape& shape, double margin, std::vector<std::unique_ptr<btCollisionShape>>& keep,
+        bool padded = false) {
         std::unique_ptr<btCollisionShape> s;
         if (const auto* b = std::get_if<BoxShape>(&shape.geometry)) {
             s = std::make_unique<btBoxShape>(bt(b->halfExtents));
@@ -138,18 +175,18 @@ struct PhysicsWorld::Impl {
             auto h = std::make_unique<btConvexHullShape>();
             for (const Vec3& p : prism(c->radius - m, c->halfHeight - m))
                 h->addPoint(bt(p), false);
-            return polyhedral(std::move(h), m);
+            return polyhedral(std::move(h), m, padded);
         } else if (const auto* cap = std::get_if<CapsuleShape>(&shape.geometry)) {
             s = std::make_unique<btCapsuleShape>(cap->radius, 2.0 * cap->halfHeight);
         } else if (const auto* hull = std::get_if<ConvexHullShape>(&shape.geometry)) {
             auto h = std::make_unique<btConvexHullShape>();
             for (const Vec3& p : hull->points)
                 h->addPoint(bt(p), false);
-            return polyhedral(std::move(h), margin);
+            return polyhedral(std::move(h), margin, padded);
         } else if (const auto* compound = std::get_if<CompoundShape>(&shape.geometry)) {
             auto c2 = std::make_unique<btCompoundShape>();
             for (const auto& [pose, child] : compound->children) {
-                auto childShape = makeShape(*child, margin, keep);
+                auto childShape = makeShape(*child, margin, keep, padded);
                 c2->addChildShape(bt(pose), childShape.get());
                 keep.push_back(std::move(childShape));
             }
@@ -171,6 +208,9 @@ PhysicsWorld::PhysicsWorld(const PhysicsSettings& settings) : impl_(std::make_un
     gContactBreakingThreshold = 0.005;
     impl_->settings = settings;
     impl_->world.setGravity(bt(settings.gravity));
+    // only moving bodies' bounds are brought up to date each step (a sleeping part does not
+    // move; one given a pose is woken, and its bounds follow)
+    impl_->world.setForceUpdateAllAabbs(false);
     if (settings.bench) {
         impl_->benchShape = std::make_unique<btBoxShape>(bt(settings.benchHalfExtents));
         impl_->benchShape->setMargin(0.001);
@@ -197,23 +237,36 @@ PartId PhysicsWorld::addPart(const BodyDescription& d) {
     Impl::Part p;
     p.description = d;
     const Vec3 com = centreOfVolume(*d.shape);
-    auto inner = impl_->makeShape(*d.shape, d.margin, p.children);
-    if (com.norm() > 1e-9) {
-        // shift the shape so that the body's origin is its centre of mass
+    // the body's shape, shifted so that its origin is the centre of mass; `padded`: with the
+    // bounds it once had (Bullet's default margin in them), for its contact threshold only
+    const auto bodyShape = [&](std::vector<std::unique_ptr<btCollisionShape>>& keep,
+                               bool padded) -> std::unique_ptr<btCollisionShape> {
+        auto inner = impl_->makeShape(*d.shape, d.margin, keep, padded);
+        if (com.norm() <= 1e-9) return inner;
         auto shifted = std::make_unique<btCompoundShape>();
+        // unpadded, a compound's bounds take its margin, not Bullet's 4 cm default
+        if (!padded) shifted->setMargin(d.margin);
         btTransform t;
         t.setIdentity();
         t.setOrigin(bt(-com));
         shifted->addChildShape(t, inner.get());
-        p.children.push_back(std::move(inner));
-        p.shape = std::move(shifted);
-    } else {
-        p.shape = std::move(inner);
+        keep.push_back(std::move(inner));
+        return shifted;
+    };
+    p.shape = bodyShape(p.children, false);
+    // Bullet takes a hull's or compound's inertia from its bounds (as a box), and the padded
+    // bounds are what every part was tuned with (a small part turns as a larger box would):
+    // its inertia and contact threshold come from the padded shape
+    btVector3 inertia(0, 0, 0);
+    {
+        std::vector<std::unique_ptr<btCollisionShape>> scratch;
+        const auto padded = bodyShape(scratch, true);
+        impl_->dispatcher.thresholds[p.shape.get()] =
+            padded->getContactBreakingThreshold(gContactBreakingThreshold);
+        if (d.mass > 0.0) padded->calculateLocalInertia(d.mass, inertia);
     }
     p.partInBody.setIdentity();
     p.partInBody.setOrigin(bt(-com));
-    btVector3 inertia(0, 0, 0);
-    if (d.mass > 0.0) p.shape->calculateLocalInertia(d.mass, inertia);
     btTransform bodyPose = bt(d.pose) * p.partInBody.inverse();
     p.motion = std::make_unique<btDefaultMotionState>(bodyPose);
     btRigidBody::btRigidBodyConstructionInfo info(d.mass, p.motion.get(), p.shape.get(), inertia);
@@ -383,8 +436,18 @@ std::optional<PhysicsWorld::RayHit> PhysicsWorld::rayTest(const Vec3& from, cons
 }
 
 void PhysicsWorld::step(double dt) {
+    // a world whose every movable part sleeps has nothing to step: a Bullet step would only
+    // walk the sleeping bodies and their pairs (exactly: nothing moves, nothing wakes; a force,
+    // a velocity or a pose given to a part wakes it first). Resting parts then cost nothing.
+    bool awake = false;
+    for (const Impl::Part& p : impl_->parts) {
+        if (p.body->getInvMass() != 0.0 && p.body->isActive()) {
+            awake = true;
+            break;
+        }
+    }
     // maxSubSteps 0: exactly one step of dt, no interpolation, no wall clock
-    impl_->world.stepSimulation(dt, 0, dt);
+    if (awake) impl_->world.stepSimulation(dt, 0, dt);
     impl_->time += dt;
 }
 

@@ -267,6 +267,114 @@ TEST(ExperimentJobs, TwoThreadsStoreWhatOneStores) {
     EXPECT_NE(slurp(dir.path() / "err.txt").find("--jobs needs 1 to 256"), std::string::npos);
 }
 
+// --shard K/N and merge: a plan run as three shards into three databases, one after another,
+// merged into one, gives the records and the report one run gives; merging again copies
+// nothing; the experiment over the merged records runs nothing and only writes the report.
+TEST(ExperimentShards, ThreeShardsMergedStoreAndReportWhatOneRunDoes) {
+    test::TempDir dir;
+    const std::string plan =
+        "experiment --trainees 2 --tasks workbench,fasteners --methods ours,controller --seed 5 "
+        "--quiet --jobs 2 ";
+    const auto db = [&](const std::string& name) {
+        return "sqlite:" + (dir.path() / (name + ".sqlite")).string();
+    };
+    const auto cli = [&](const std::string& args, std::string* out) {
+        out->clear();
+        return runCli(args, out, dir.path() / "err.txt");
+    };
+    std::string out;
+    ASSERT_EQ(cli(plan + "--db '" + db("one") + "' --report " + (dir.path() / "r1").string(), &out),
+              0)
+        << out << slurp(dir.path() / "err.txt");
+    for (int k = 1; k <= 3; ++k) {
+        ASSERT_EQ(cli(plan + "--shard " + std::to_string(k) + "/3 --db '" +
+                          db("s" + std::to_string(k)) + "'",
+                      &out),
+                  0)
+            << out << slurp(dir.path() / "err.txt");
+    }
+    // 8 trials in turn over 3 shards: 3, 3 and 2
+    EXPECT_EQ(rawQuery(db("s1"), "SELECT COUNT(*) FROM trials").at(0).at(0), "3");
+    EXPECT_EQ(rawQuery(db("s3"), "SELECT COUNT(*) FROM trials").at(0).at(0), "2");
+    const std::string shards = db("s1") + " " + db("s2") + " " + db("s3");
+    ASSERT_EQ(cli("merge --into '" + db("merged") + "' " + shards, &out), 0)
+        << slurp(dir.path() / "err.txt");
+    EXPECT_NE(out.find("3 trials copied, 0 already there"), std::string::npos) << out;
+    ASSERT_EQ(cli("merge --into '" + db("merged") + "' " + shards, &out), 0);
+    EXPECT_NE(out.find("0 trials copied, 3 already there"), std::string::npos) << out;
+
+    const std::string trials =
+        "SELECT t.name, r.scene, r.task, r.method, r.trial_number, r.completion_time_s, "
+        "r.success, r.steps_completed, r.frame_rate_hz, r.frames, r.drops, r.flings, "
+        "r.wrong_order, r.max_penetration_mm, r.max_slip_mm, r.input_format, "
+        "r.input_description, r.input_data FROM trials r JOIN trainees t ON t.id = "
+        "r.trainee_id ORDER BY t.name, r.scene, r.task, r.method, r.trial_number";
+    const std::string events =
+        "SELECT t.name, r.scene, r.task, r.method, e.seq, e.time_s, e.kind, e.step, e.part, "
+        "e.detail FROM trial_events e JOIN trials r ON r.id = e.trial_id JOIN trainees t ON "
+        "t.id = r.trainee_id ORDER BY t.name, r.scene, r.task, r.method, r.trial_number, e.seq";
+    const auto one = rawQuery(db("one"), trials);
+    ASSERT_EQ(one.size(), 8u);
+    EXPECT_EQ(rawQuery(db("merged"), trials), one);
+    EXPECT_GT(rawQuery(db("one"), events).size(), 40u);
+    EXPECT_EQ(rawQuery(db("merged"), events), rawQuery(db("one"), events));
+
+    // the report over the merged records: nothing run again, the numbers of one run
+    ASSERT_EQ(
+        cli(plan + "--db '" + db("merged") + "' --report " + (dir.path() / "r2").string(), &out), 0)
+        << slurp(dir.path() / "err.txt");
+    EXPECT_NE(slurp(dir.path() / "err.txt").find("8 of 8 trials were in the records already"),
+              std::string::npos)
+        << slurp(dir.path() / "err.txt");
+    EXPECT_EQ(rawQuery(db("merged"), "SELECT COUNT(*) FROM trials").at(0).at(0), "8");
+    const auto r1 = nlohmann::json::parse(slurp(dir.path() / "r1" / "summary.json"));
+    const auto r2 = nlohmann::json::parse(slurp(dir.path() / "r2" / "summary.json"));
+    EXPECT_EQ(r1.at("trials"), 8);
+    EXPECT_EQ(r2.at("trials"), r1.at("trials"));
+    EXPECT_EQ(r2.at("plan"), r1.at("plan"));
+    EXPECT_EQ(r2.at("summary"), r1.at("summary"));
+    EXPECT_EQ(slurp(dir.path() / "r2" / "summary.csv"), slurp(dir.path() / "r1" / "summary.csv"));
+
+    // a shard outside its count, and merging into a database from itself, are refused
+    EXPECT_EQ(cli(plan + "--shard 4/3 --db '" + db("x") + "'", &out), 2);
+    EXPECT_NE(slurp(dir.path() / "err.txt").find("--shard needs K/N"), std::string::npos);
+    EXPECT_EQ(cli("merge --into '" + db("merged") + "' '" + db("merged") + "'", &out), 2);
+    EXPECT_EQ(
+        cli("merge --into '" + db("merged") + "' " + (dir.path() / "none.sqlite").string(), &out),
+        1);
+    EXPECT_NE(slurp(dir.path() / "err.txt").find("no such database file"), std::string::npos);
+}
+
+// An experiment stopped part way and started again runs only the trials that are missing.
+TEST(ExperimentResume, ARunStartedAgainRunsOnlyWhatIsMissing) {
+    test::TempDir dir;
+    const std::string url = "sqlite:" + (dir.path() / "r.sqlite").string();
+    const std::string plan =
+        "experiment --tasks workbench --methods ours,controller --seed 3 "
+        "--quiet --jobs 1 --db '" +
+        url + "' ";
+    std::string out;
+    // the first trainee's two trials, as if the run had stopped there
+    ASSERT_EQ(runCli(plan + "--trainees 1 --report " + (dir.path() / "a").string(), &out,
+                     dir.path() / "err.txt"),
+              0);
+    const auto first = rawQuery(url, "SELECT id FROM trials ORDER BY rowid");
+    ASSERT_EQ(first.size(), 2u);
+    out.clear();
+    ASSERT_EQ(runCli(plan + "--trainees 2 --report " + (dir.path() / "b").string(), &out,
+                     dir.path() / "err.txt"),
+              0)
+        << slurp(dir.path() / "err.txt");
+    EXPECT_NE(slurp(dir.path() / "err.txt").find("2 of 4 trials were in the records already"),
+              std::string::npos);
+    const auto all = rawQuery(url, "SELECT id FROM trials ORDER BY rowid");
+    ASSERT_EQ(all.size(), 4u);
+    EXPECT_EQ(all[0], first[0]);
+    EXPECT_EQ(all[1], first[1]);
+    const auto b = nlohmann::json::parse(slurp(dir.path() / "b" / "summary.json"));
+    EXPECT_EQ(b.at("trials"), 4);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, Experiment,
                          ::testing::Values(Backend::Sqlite, Backend::Postgres), test::backendName);
 

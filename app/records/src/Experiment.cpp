@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -102,14 +103,16 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
             "an experiment needs at least one trainee, trial, task and "
             "method");
     if (plan.jobs < 1) throw std::invalid_argument("an experiment needs at least one job");
+    if (plan.shards < 1 || plan.shard < 1 || plan.shard > plan.shards)
+        throw std::invalid_argument("shard " + std::to_string(plan.shard) + "/" +
+                                    std::to_string(plan.shards) + " is not one of 1.." +
+                                    std::to_string(plan.shards));
     const auto start = std::chrono::steady_clock::now();
     const auto seconds = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     ExperimentResult result;
     ExperimentProgress p;
-    p.total = plan.trainees * plan.trials * static_cast<int>(plan.tasks.size()) *
-              static_cast<int>(plan.methods.size());
     const std::string workstation = plan.workstation.empty() ? workstationName() : plan.workstation;
 
     // the plan's trials in order: trainee, trial, task, method
@@ -118,16 +121,43 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
         const ExperimentTask* task = nullptr;
         InteractionMethod method = InteractionMethod::Ours;
         unsigned seed = 0;
+        std::size_t slot = 0;  // its place in result.trialIds
+    };
+    // what the records hold already, by trainee (nothing known while they cannot be reached:
+    // then every trial runs, and goes to the outbox, which skips what the server has)
+    std::map<int, std::map<std::string, std::string>> stored;
+    const auto storedOf = [&](int trainee) -> const std::map<std::string, std::string>& {
+        auto it = stored.find(trainee);
+        if (it != stored.end()) return it->second;
+        auto& keys = stored[trainee];
+        if (records.connected()) {
+            if (auto t = records.traineeByName(syntheticTraineeName(plan.seed, trainee)))
+                keys = records.storedTrialKeys(t->id);
+        }
+        return keys;
     };
     std::vector<Planned> planned;
+    long place = 0;
     for (int i = 0; i < plan.trainees; ++i) {
         for (int k = 0; k < plan.trials; ++k) {
             for (const ExperimentTask& task : plan.tasks) {
-                for (InteractionMethod method : plan.methods)
-                    planned.push_back({i, k, &task, method, traineeSeed(plan.seed, i, k)});
+                for (InteractionMethod method : plan.methods) {
+                    if (place++ % plan.shards != plan.shard - 1) continue;
+                    const auto& keys = storedOf(i);
+                    const auto there = keys.find(trialKey(task.scene.name, task.task,
+                                                          std::string(methodName(method)), k + 1));
+                    result.trialIds.push_back(there == keys.end() ? "" : there->second);
+                    if (there != keys.end()) {
+                        ++result.present;
+                        continue;
+                    }
+                    planned.push_back({i, k, &task, method, traineeSeed(plan.seed, i, k),
+                                       result.trialIds.size() - 1});
+                }
             }
         }
     }
+    p.total = static_cast<int>(planned.size());
     // what a trial gives: its input and report, or the error it threw
     struct Done {
         TrialInput input;
@@ -152,7 +182,8 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
     // with several jobs, threads simulate the trials ahead (at most 2 x jobs beyond the next to
     // be saved, so that finished trials waiting for an earlier one stay few); this thread saves
     // them in order
-    const std::size_t jobs = std::min(static_cast<std::size_t>(plan.jobs), planned.size());
+    const std::size_t jobs =
+        std::max<std::size_t>(1, std::min(static_cast<std::size_t>(plan.jobs), planned.size()));
     std::mutex mutex;
     std::condition_variable changed;
     std::vector<std::optional<Done>> finished(planned.size());
@@ -224,9 +255,11 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
             record.startedAt = d.startedAt;
             record.endedAt = d.endedAt;
             record.workstation = workstation;
+            record.trialNumber = t.trial + 1;
             const SaveResult saved = records.saveTrial(std::move(record));
-            result.trialIds.push_back(saved.trialId);
+            result.trialIds[t.slot] = saved.trialId;
             if (saved.where == SaveResult::Where::Queued) ++result.queued;
+            ++result.run;
             ++p.done;
         }
     } catch (...) {

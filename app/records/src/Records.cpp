@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include "Connection.h"
 #include "Schema.h"
@@ -509,6 +510,44 @@ int Records::nextTrialNumber(const std::string& traineeId, const std::string& sc
         "? AND task = ? AND method = ?",
         {q(traineeId), q(scene), q(task), q(method)});
     return r.next() ? r.value(0).toInt() : 1;
+}
+
+std::string trialKey(const std::string& scene, const std::string& task, const std::string& method,
+                     int trialNumber) {
+    return scene + "/" + task + "/" + method + "/" + std::to_string(trialNumber);
+}
+
+MergeResult mergeRecords(Records& from, Records& into) {
+    MergeResult result;
+    for (const Trainee& source : from.trainees()) {
+        ++result.trainees;
+        const Trainee target = into.ensureTrainee(source.name);
+        std::set<std::string> present;
+        for (const auto& [key, id] : into.storedTrialKeys(target.id))
+            present.insert(id);
+        for (TrialRecord& t : from.trials(from.asTrainee(source.id), {}, true)) {
+            if (present.count(t.id)) {
+                ++result.present;
+                continue;
+            }
+            t.traineeId = target.id;
+            const SaveResult saved = into.saveTrial(std::move(t));
+            ++(saved.where == SaveResult::Where::Queued ? result.queued : result.copied);
+        }
+    }
+    return result;
+}
+
+std::map<std::string, std::string> Records::storedTrialKeys(const std::string& traineeId) {
+    impl_->requireConnected();
+    QSqlQuery r = impl_->main.exec(
+        "SELECT scene, task, method, trial_number, id FROM trials WHERE trainee_id = ?",
+        {q(traineeId)});
+    std::map<std::string, std::string> out;
+    while (r.next())
+        out[trialKey(s(r.value(0)), s(r.value(1)), s(r.value(2)), r.value(3).toInt())] =
+            s(r.value(4));
+    return out;
 }
 
 SaveResult Records::saveTrial(TrialRecord t) {

@@ -7,6 +7,7 @@
 #include <handson/snapshot/WindowPng.h>
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCubeSource.h>
@@ -28,6 +29,7 @@
 #include <array>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -41,6 +43,11 @@ constexpr std::array<double, 3> kGhost{0.55, 0.72, 1.0};
 constexpr std::array<double, 3> kGhostDone{0.2, 0.85, 0.35};
 constexpr std::array<double, 3> kSkin{0.93, 0.75, 0.64};
 constexpr std::array<double, 3> kBench{0.55, 0.43, 0.32};
+// the hand's shadow on the bench: the bench's colour darkened (opaque: no sorting)
+constexpr std::array<double, 3> kShadow{0.30, 0.235, 0.175};
+constexpr double kShadowLift = 0.0008;  // m above the bench top (no z-fighting)
+constexpr double kCameraAngle = 40.0;   // degrees, vertical
+constexpr double kFitMargin = 0.92;     // the work area fills at most this share of the view
 
 /// Poses an actor: its user matrix (made on first use, then only overwritten: this runs for
 /// every part on every frame).
@@ -172,6 +179,41 @@ struct HandActor {
     Ptr<vtkPoints> points;
     Ptr<vtkPolyData> poly;
     Ptr<vtkActor> actor;
+    // its shadow: the same triangles with every vertex dropped onto the bench
+    Ptr<vtkPoints> shadowPoints;
+    Ptr<vtkPolyData> shadowPoly;
+    Ptr<vtkActor> shadow;
+};
+
+/// The camera of a preset fitted to the view's shape: moved back along its line of sight until
+/// the work area (the task's parts where they rest and its targets) fits both the view's height
+/// and its width, never closer than the preset. Keeps fitting while the user leaves the camera
+/// where the fit put it.
+struct CameraFit {
+    bool active = false;
+    Vec3 eye = Vec3::Zero(), target = Vec3::Zero();
+    std::vector<Vec3> corners;   ///< of the work area
+    Vec3 placed = Vec3::Zero();  ///< where the last fit put the camera
+    double aspect = 0.0;         ///< the aspect it was fitted to
+
+    /// The eye for a view of `viewAspect` (width / height).
+    Vec3 eyeFor(double viewAspect) const {
+        const Vec3 back = (eye - target).normalized();
+        const Vec3 forward = -back;
+        Vec3 right = forward.cross(Vec3::UnitY());
+        if (right.norm() < 1e-9) right = Vec3::UnitX();
+        right.normalize();
+        const Vec3 up = right.cross(forward);
+        const double tv = std::tan(0.5 * kCameraAngle * kPi / 180.0) * kFitMargin;
+        const double th = tv * viewAspect;
+        double d = (eye - target).norm();
+        for (const Vec3& c : corners) {
+            const Vec3 rel = c - target;
+            const double z = rel.dot(back);
+            d = std::max({d, z + std::abs(rel.dot(right)) / th, z + std::abs(rel.dot(up)) / tv});
+        }
+        return target + d * back;
+    }
 };
 
 }  // namespace
@@ -246,7 +288,13 @@ struct SceneView::Impl {
     std::array<HandActor, 2> hands{};
     Ptr<vtkActor> bench;
     Lines particles{4.0, 1.0}, bones{1.0, 7.0}, contacts{6.0, 2.5}, pair{12.0, 3.5};
+    Lines drop{7.0, 1.5};  // the palm's drop line to the bench, and its foot
     Overlays overlays;
+    bool depthCues = true;
+    bool benchShown = false;
+    std::optional<Task> task;  // the task setScene was given
+    CameraFit fit;
+    vtkNew<vtkCallbackCommand> beforeRender;
 
     Impl() {
         renderer->GradientBackgroundOn();
@@ -257,6 +305,29 @@ struct SceneView::Impl {
         lights->AddLightsToRenderer(renderer);
         renderer->SetTwoSidedLighting(true);
         renderer->UseFXAAOff();
+        // the camera fits the view's shape at every render (a resized window included)
+        beforeRender->SetClientData(this);
+        beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+            static_cast<Impl*>(self)->fitCamera();
+        });
+        renderer->AddObserver(vtkCommand::StartEvent, beforeRender);
+    }
+
+    void fitCamera() {
+        if (!fit.active) return;
+        vtkCamera* camera = renderer->GetActiveCamera();
+        double p[3];
+        camera->GetPosition(p);
+        if ((Vec3(p[0], p[1], p[2]) - fit.placed).norm() > 1e-9) {
+            fit.active = false;  // the user moved the camera: theirs now
+            return;
+        }
+        const double aspect = renderer->GetTiledAspectRatio();
+        if (!(aspect > 0.0) || aspect == fit.aspect) return;
+        fit.aspect = aspect;
+        fit.placed = fit.eyeFor(aspect);
+        camera->SetPosition(fit.placed.x(), fit.placed.y(), fit.placed.z());
+        renderer->ResetCameraClippingRange();
     }
 
     void clear() {
@@ -265,7 +336,8 @@ struct SceneView::Impl {
         ghosts.clear();
         hands = {};
         bench = nullptr;
-        for (Lines* l : {&particles, &bones, &contacts, &pair}) {
+        fit = {};
+        for (Lines* l : {&particles, &bones, &contacts, &pair, &drop}) {
             l->clear();
             l->done();
         }
@@ -298,6 +370,8 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
         v.bench->GetProperty()->SetAmbient(0.2);
         v.renderer->AddActor(v.bench);
     }
+    v.benchShown = scene.bench;
+    v.task = task ? std::optional<Task>(*task) : std::nullopt;
     std::map<const PartAsset*, Ptr<vtkPolyData>> polys;  // shared geometries, one poly each
     const auto polyFor = [&](const PartAsset& model) {
         auto& p = polys[&model];
@@ -337,7 +411,7 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
             v.ghosts.push_back(g);
         }
     }
-    for (Lines* l : {&v.particles, &v.bones, &v.contacts, &v.pair}) {
+    for (Lines* l : {&v.particles, &v.bones, &v.contacts, &v.pair, &v.drop}) {
         l->actor->SetVisibility(false);
         v.renderer->AddActor(l->actor);
     }
@@ -349,6 +423,10 @@ void SceneView::setOverlays(const Overlays& overlays) {
     impl_->overlays = overlays;
 }
 
+void SceneView::setDepthCues(bool on) {
+    impl_->depthCues = on;
+}
+
 void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) {
     Impl& v = *impl_;
     const Simulation& sim = instance.simulation();
@@ -356,9 +434,13 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
     for (PartActor& a : v.parts) {
         setPose(a.actor, sim.physics().pose(a.sim));
         std::array<double, 3> c = a.colour;
-        if (o.graspState && !a.fixture)
-            c = graspStateColour(static_cast<int>(sim.status(a.sim).state));
+        const GraspState state = a.fixture ? GraspState::Free : sim.status(a.sim).state;
+        if (o.graspState && !a.fixture) c = graspStateColour(static_cast<int>(state));
         a.actor->GetProperty()->SetColor(c[0], c[1], c[2]);
+        // a part the hand touches or holds lights up a little: what is in contact, at a glance
+        const bool touched =
+            v.depthCues && state != GraspState::Free && state != GraspState::Released;
+        a.actor->GetProperty()->SetAmbient(touched ? 0.42 : 0.12);
     }
     for (Ghost& g : v.ghosts) {
         const bool done =
@@ -375,6 +457,8 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
         const bool show = h.active && h.model;
         if (show && a.model != h.model.get()) {
             if (a.actor) v.renderer->RemoveActor(a.actor);
+            if (a.shadow) v.renderer->RemoveActor(a.shadow);
+            a.shadow = nullptr;
             RenderMesh rest;
             rest.vertices = h.model->skin.restVertices;
             rest.triangles = h.model->skin.triangles;
@@ -386,6 +470,22 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
             a.actor->PickableOff();
             v.renderer->AddActor(a.actor);
         }
+        if (show && !a.shadow && v.benchShown) {
+            a.shadowPoints = Ptr<vtkPoints>::New();
+            a.shadowPoints->DeepCopy(a.points);
+            a.shadowPoly = Ptr<vtkPolyData>::New();
+            a.shadowPoly->SetPoints(a.shadowPoints);
+            a.shadowPoly->SetPolys(a.poly->GetPolys());
+            auto mapper = Ptr<vtkPolyDataMapper>::New();
+            mapper->SetInputData(a.shadowPoly);
+            a.shadow = Ptr<vtkActor>::New();
+            a.shadow->SetMapper(mapper);
+            a.shadow->GetProperty()->SetColor(kShadow[0], kShadow[1], kShadow[2]);
+            a.shadow->GetProperty()->LightingOff();
+            a.shadow->PickableOff();
+            v.renderer->AddActor(a.shadow);
+        }
+        if (a.shadow) a.shadow->SetVisibility(show && v.depthCues);
         if (!a.actor) continue;
         a.actor->SetVisibility(show);
         if (!show) continue;
@@ -401,6 +501,15 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
         }
         a.points->Modified();
         a.poly->Modified();
+        if (a.shadow && v.depthCues) {
+            // straight down (the light overhead), on the bench top: where the hand is over
+            for (vtkIdType i = 0; i < n; ++i) {
+                const Vec3& p = skin[static_cast<std::size_t>(i)];
+                a.shadowPoints->SetPoint(i, p.x(), kShadowLift, p.z());
+            }
+            a.shadowPoints->Modified();
+            a.shadowPoly->Modified();
+        }
     }
 
     // overlays
@@ -408,9 +517,19 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
     v.bones.clear();
     v.contacts.clear();
     v.pair.clear();
+    v.drop.clear();
     for (Side side : kSides) {
         const HandState& h = sim.hands().hand(side);
         if (!h.active || !h.model) continue;
+        if (v.depthCues && v.benchShown) {
+            // the palm's drop line: how high above the bench, and over which point of it
+            const Vec3 palm = h.pose.bones[kPalmBone].position;
+            if (palm.y() > kShadowLift) {
+                const Vec3 foot(palm.x(), kShadowLift, palm.z());
+                v.drop.line(palm, foot, {250, 250, 235});
+                v.drop.point(foot, {250, 250, 235});
+            }
+        }
         if (o.particles) {
             for (const Vec3& p : h.particles.position)
                 v.particles.point(p, {40, 200, 255});
@@ -446,7 +565,8 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
     v.bones.actor->SetVisibility(o.bones);
     v.contacts.actor->SetVisibility(o.contacts);
     v.pair.actor->SetVisibility(o.graspPair);
-    for (Lines* l : {&v.particles, &v.bones, &v.contacts, &v.pair})
+    v.drop.actor->SetVisibility(v.depthCues && v.benchShown);
+    for (Lines* l : {&v.particles, &v.bones, &v.contacts, &v.pair, &v.drop})
         l->done();
 }
 
@@ -470,11 +590,42 @@ void SceneView::setCamera(CameraPreset preset, const SceneInstance& instance,
         target = focus;
         eye = focus + 0.28 * back;
     }
+    CameraFit& fit = impl_->fit;
+    fit = {};
+    if (preset != CameraPreset::CloseUp) {
+        // the work area: the task's parts where they lie now and its targets (every movable
+        // part when there is no task), each as its bounding box
+        const Task* task = runner ? &runner->task() : (impl_->task ? &*impl_->task : nullptr);
+        const auto add = [&](const PartAsset& asset, const Pose& pose) {
+            const Eigen::AlignedBox3d b = asset.mesh.bounds();
+            const Transform t = pose.toTransform();
+            for (int k = 0; k < 8; ++k)
+                fit.corners.push_back(t *
+                                      b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+        };
+        for (const ScenePart& p : instance.parts()) {
+            if (p.fixture) continue;
+            bool inTask = !task;
+            for (std::size_t i = 0; task && i < task->steps.size(); ++i)
+                inTask = inTask || task->steps[i].part == p.id;
+            if (!inTask) continue;
+            add(*p.asset, instance.simulation().physics().pose(p.simId));
+            for (std::size_t i = 0; task && i < task->steps.size(); ++i) {
+                if (task->steps[i].part != p.id || task->steps[i].action != StepAction::Place)
+                    continue;
+                if (const Target* t = scene.target(task->steps[i].target)) add(*p.asset, t->pose);
+            }
+        }
+        fit.active = !fit.corners.empty();
+        fit.eye = eye;
+        fit.target = target;
+        fit.placed = eye;
+    }
     vtkCamera* camera = impl_->renderer->GetActiveCamera();
     camera->SetPosition(eye.x(), eye.y(), eye.z());
     camera->SetFocalPoint(target.x(), target.y(), target.z());
     camera->SetViewUp(0.0, 1.0, 0.0);
-    camera->SetViewAngle(40.0);
+    camera->SetViewAngle(kCameraAngle);
     impl_->renderer->ResetCameraClippingRange();
 }
 

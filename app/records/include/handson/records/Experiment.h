@@ -35,6 +35,10 @@ struct ExperimentPlan {
     /// physics), saved to the records by the calling thread in the plan's order, so that the
     /// records are the same whatever the count
     int jobs = 1;
+    /// this run's share of the plan: shard K of N (1-based) takes the trials whose place in
+    /// the plan's order is K-1 modulo N; shards are independent and their records merge
+    /// (mergeRecords) into what one run stores
+    int shard = 1, shards = 1;
 };
 
 /// The synthetic trainee seed of trainee `trainee` (0-based) in trial `trial` of experiment
@@ -51,15 +55,21 @@ struct ExperimentProgress {
 };
 
 struct ExperimentResult {
-    std::vector<std::string> trialIds;  ///< in the order run
-    int queued = 0;                     ///< trials that went to the outbox
+    /// the trials of the plan (of this shard), in the plan's order: run now or found stored
+    std::vector<std::string> trialIds;
+    int run = 0;      ///< trials simulated now
+    int present = 0;  ///< trials the records had already (same trainee, task, method, number)
+    int queued = 0;   ///< trials that went to the outbox
     double elapsedS = 0.0;
 };
 
-/// Runs the plan, saving each trial as it finishes, in the plan's order. `progress` is called
-/// before each trial is saved (with one job: before it runs) and once at the end. Throws
-/// std::invalid_argument for an empty plan or fewer than one job; a trial that throws stops the
-/// experiment with its error once the trials before it are saved.
+/// Runs the plan, saving each trial as it finishes, in the plan's order. A trial is numbered by
+/// its trial in the plan (1..trials), and one the records hold already (the same trainee,
+/// scene, task, method and number) is not run again: an experiment interrupted and started
+/// again runs only what is missing. `progress` is called before each trial is saved (with one
+/// job: before it runs) and once at the end. Throws std::invalid_argument for an empty plan,
+/// fewer than one job or a shard outside 1..N; a trial that throws stops the experiment with
+/// its error once the trials before it are saved.
 ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
                                const std::function<void(const ExperimentProgress&)>& progress = {});
 

@@ -8,6 +8,7 @@
 #include <handson/records/Database.h>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -170,6 +171,9 @@ class Records {
     /// 1 + the trials this trainee has of the task with the method.
     int nextTrialNumber(const std::string& traineeId, const std::string& scene,
                         const std::string& task, const std::string& method);
+    /// The ids of the trials this trainee has, by "SCENE/TASK/METHOD/NUMBER" (trialKey: what
+    /// a resumed experiment skips). Throws DatabaseError while the database cannot be reached.
+    std::map<std::string, std::string> storedTrialKeys(const std::string& traineeId);
     /// Writes the trial (steps, events, questionnaire) in one transaction; first sends whatever
     /// waits in the outbox. Never loses the trial: when it cannot be written it is queued.
     SaveResult saveTrial(TrialRecord trial);
@@ -211,6 +215,23 @@ class Records {
     explicit Records(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;
 };
+
+struct MergeResult {
+    int trainees = 0;  ///< of the source
+    int copied = 0;    ///< trials written
+    int present = 0;   ///< trials the target had already (by id): skipped
+    int queued = 0;    ///< trials that went to the target's outbox
+};
+
+/// Copies every trainee of `from` (by name) and all their trials (steps, events, questionnaire,
+/// stored input) into `into`, keeping each trial's id, number, session and times; a trial
+/// `into` has already is skipped, so that merging twice stores once. Trainer accounts are not
+/// copied. Merges the shards of an experiment (`experiment --shard K/N`) into one database.
+MergeResult mergeRecords(Records& from, Records& into);
+
+/// "SCENE/TASK/METHOD/NUMBER": a trial's place in a trainee's plan.
+std::string trialKey(const std::string& scene, const std::string& task, const std::string& method,
+                     int trialNumber);
 
 /// A new random UUID (version 4), lower case.
 std::string newUuid();

@@ -63,7 +63,14 @@ class SceneView {
     void update(const SceneInstance& instance, const TaskRunner* runner);
     void setOverlays(const Overlays& overlays);
     const Overlays& overlays() const;
+    /// The depth cues a desktop user needs to place the hand (on by default): the hands'
+    /// shadows on the bench, the palm's drop line to it, and parts the hand touches or holds
+    /// lit up.
+    void setDepthCues(bool on);
     /// Points the camera. CloseUp looks at `focus` (world, m) when given a runner's current part.
+    /// Trainee and Overview are fitted to the view's shape at every render: moved back along
+    /// their line of sight until the task's parts and targets fit the view's width and height
+    /// (never closer than the preset), for as long as the user leaves the camera there.
     void setCamera(CameraPreset preset, const SceneInstance& instance, const TaskRunner* runner);
 
     /// The renderer, to add to a render window (the GUI's widget).
