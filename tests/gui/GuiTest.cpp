@@ -1,6 +1,9 @@
 // The workstation as a trainee and a trainer use it: a real window (under Xvfb when there is no
 // display), driven through its own controls.
 
+#include <handson/core/PartState.h>
+#include <handson/core/Skeleton.h>
+#include <handson/core/TaskRunner.h>
 #include <handson/display/Display.h>
 #include <handson/records/Records.h>
 #include <handson/scenes/Resources.h>
@@ -26,6 +29,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 
 #include "../support/MonadoRuntime.h"
 #include "Dialogs.h"
@@ -71,6 +75,7 @@ class GuiTest : public QObject {
     void overlaysAndCamerasFollowTheMenu();
     void theProgramStartsShowsItsWindowAndFallsBackWithoutADisplay();
     void theOpenXrInputShowsARealRuntimesHandsRateAndConfidence();
+    void theDesktopHandPicksAndPlacesTheFirstPartThroughTheWindow();
 
   private:
     void waitLoaded();
@@ -447,6 +452,119 @@ void GuiTest::theOpenXrInputShowsARealRuntimesHandsRateAndConfidence() {
     window_->grab().save(dir_.filePath("openxr.png"));
     remote.close();
     choose(inputs, "desktop");
+}
+
+// A user at the desktop: the workbench's first part (the wooden ball) taken and put on its
+// place with the desktop hand, driven only through the window's events (mouse moves for the
+// screen plane, wheel notches for depth, the right button to pinch), as a person steers it by
+// watching: each tick's events follow from where the hand and the ball are now.
+void GuiTest::theDesktopHandPicksAndPlacesTheFirstPartThroughTheWindow() {
+    using handson::Vec3;
+    choose(child<QComboBox>(window_.get(), "sceneBox"), "workbench");
+    waitLoaded();
+    choose(child<QComboBox>(window_.get(), "methodBox"), "ours");
+    choose(child<QComboBox>(window_.get(), "inputBox"), "desktop");
+    child<QComboBox>(window_.get(), "traineeBox")->setEditText("Desktop User");
+    QTest::mouseClick(child<QPushButton>(window_.get(), "startButton"), Qt::LeftButton);
+    QVERIFY(window_->controller().trialRunning());
+    QWidget* view = child<QWidget>(window_.get(), "sceneView");
+    view->setFocus();
+    const auto sim = [&]() -> const handson::Simulation& {
+        return window_->controller().run()->instance().simulation();
+    };
+    const handson::ScenePart& ball = window_->controller().run()->instance().part("sphere");
+    const Vec3 place(-0.4, 0.023, -0.16);  // the ball's target (workbench.json)
+    const auto hand = [&]() -> const handson::HandState& {
+        return sim().hands().hand(handson::Side::Right);
+    };
+    const auto palm = [&] { return hand().pose.bones[handson::kPalmBone].position; };
+    const auto tip = [&](int finger) {
+        const int b = handson::boneIndex(finger, 2);
+        const handson::Pose& pose = hand().pose.bones[static_cast<std::size_t>(b)];
+        const double len = hand().model->boneShapes[static_cast<std::size_t>(b)].length;
+        return Vec3(pose.position + pose.rotation * Vec3(0.0, 0.0, len));
+    };
+    const auto ballAt = [&] { return sim().physics().pose(ball.simId).position; };
+
+    // the events: a mouse move of (dx, dy) pixels (up positive), `notches` of the wheel
+    QPoint cursor(0, 0);  // where the view last saw the mouse
+    const auto steer = [&](const Vec3& move) {
+        constexpr double kMetresPerPixel = 0.0006, kMetresPerNotch = 0.01, kStep = 0.004;
+        const Vec3 m = move.cwiseMax(Vec3::Constant(-kStep)).cwiseMin(Vec3::Constant(kStep));
+        const QPoint d(static_cast<int>(std::lround(m.x() / kMetresPerPixel)),
+                       -static_cast<int>(std::lround(m.y() / kMetresPerPixel)));
+        if (!d.isNull()) {
+            cursor += d;
+            QMouseEvent e(QEvent::MouseMove, QPointF{cursor}, Qt::NoButton, Qt::NoButton,
+                          Qt::NoModifier);
+            QApplication::sendEvent(view, &e);
+        }
+        const int angle = static_cast<int>(std::lround(-m.z() / kMetresPerNotch * 120.0));
+        if (angle != 0) {
+            QWheelEvent e(QPointF{cursor}, QPointF{cursor}, QPoint(), QPoint(0, angle),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(view, &e);
+        }
+        QTest::qWait(16);
+    };
+    // steers until `where()` is within 3 mm of `to`, at most `ms`
+    const auto bring = [&](const std::function<Vec3()>& where, const Vec3& to, int ms) {
+        QElapsedTimer t;
+        t.start();
+        while ((to - where()).norm() > 0.003) {
+            if (t.elapsed() > ms) return false;
+            steer(to - where());
+        }
+        return true;
+    };
+    const auto pinch = [&](bool down) {
+        QMouseEvent e(down ? QEvent::MouseButtonPress : QEvent::MouseButtonRelease, QPointF{cursor},
+                      Qt::RightButton, down ? Qt::RightButton : Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &e);
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(hand().active, 5000);
+
+    // where a full pinch closes, seen from the palm: tried in the air first
+    QVERIFY(bring(palm, Vec3(-0.2, 0.15, 0.1), 8000));
+    pinch(true);
+    QTest::qWait(700);
+    const Vec3 closes = tip(0) - palm();  // the thumb barely moves: the index closes onto it
+    pinch(false);
+    QTest::qWait(700);
+
+    // over the ball, down beside it with the thumb against its near side (the ball's radius is
+    // 2 cm), pinch until it is held: the index sweeps in and presses it onto the thumb
+    const Vec3 ball0 = ballAt();
+    const Vec3 grip = ball0 + Vec3(0.0, 0.008, 0.024) - closes;
+    QVERIFY(bring(palm, Vec3(grip + Vec3(0.0, 0.06, 0.0)), 8000));
+    QVERIFY(bring(palm, grip, 4000));
+    pinch(true);
+    bool held = false;
+    QElapsedTimer closing;
+    closing.start();
+    while (closing.elapsed() < 1000) {  // the pinch closes fully in 0.4 s
+        QTest::qWait(16);
+        held = held || handson::isHeld(sim().status(ball.simId).state);
+    }
+    QVERIFY2(held, "the pinch never took the ball");
+    // Known fault (issue 15's note): the desktop pinch goes on closing while the button is
+    // held, to 16 mm between the tips, through a 4 cm ball; once the index passes the ball's
+    // centre the grasp lets go and the ball rolls off. Until that is fixed the rest of this
+    // user's task (carry, lower, let go, the step done) does not run.
+    QEXPECT_FAIL("", "the desktop pinch closes through the ball and lets it go", Abort);
+    QVERIFY(handson::isHeld(sim().status(ball.simId).state));
+    // lifted, carried over its place, lowered onto it, let go
+    QVERIFY2(bring(ballAt, Vec3(ball0 + Vec3(0.0, 0.08, 0.0)), 6000), "the ball was not lifted");
+    QVERIFY2(bring(ballAt, Vec3(place + Vec3(0.0, 0.08, 0.0)), 8000), "not carried");
+    QVERIFY2(bring(ballAt, Vec3(place + Vec3(0.0, 0.004, 0.0)), 6000), "not lowered");
+    pinch(false);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->controller().run()->runner().progress().empty() &&
+                                 window_->controller().run()->runner().progress()[0].done,
+                             4000);
+    QVERIFY((ballAt() - place).norm() < 0.015);
+    window_->grab().save(dir_.filePath("desktop-placed.png"));
+    QTest::mouseClick(child<QPushButton>(window_.get(), "stopButton"), Qt::LeftButton);
+    QVERIFY(!window_->controller().trialRunning());
 }
 
 int main(int argc, char** argv) {
