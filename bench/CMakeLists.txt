@@ -51,5 +51,5 @@ if(HANDSON_BUILD_TESTS)
            COMMAND scene_bench --benchmark_min_time=0.01
                    --benchmark_filter=ReferenceTrial/workbench|Bench/parts:30/hand:0|BulletOnly/parts:30)
   add_test(NAME render_bench_smoke
-           COMMAND render_bench --benchmark_min_time=0.01 --benchmark_filter=workbench$)
+           COMMAND render_bench --benchmark_min_time=0.01 --benchmark_filter=/workbench/real_time$)
 endif()
