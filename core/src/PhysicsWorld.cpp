@@ -100,10 +100,6 @@ class ThresholdDispatcher : public btCollisionDispatcher {
     }
 };
 
-// a part left alone near where it was put settles (startAtRestSleepAfter) for this long
-constexpr double kSettleTime = 3.0;     // s of world time
-constexpr double kSettleReach = 0.002;  // m from where it was added
-
 // m: Bullet's rolling and spinning friction (a torque of this lever times the normal force,
 // combined with the other body's friction)
 constexpr double kRollingFriction = 0.002;
@@ -135,12 +131,6 @@ struct PhysicsWorld::Impl {
         std::unique_ptr<btRigidBody> body;
         btTransform partInBody;  // the part frame seen from the body (centre of mass) frame
         bool locked = false;     // lock() put it into a target for good
-        // still settling where it was put: nothing but the world has moved it yet (no force,
-        // velocity or pose given), it lies within kSettleReach of where it was added, and
-        // the world is younger than kSettleTime. Such a part sleeps after
-        // startAtRestSleepAfter of rest, not Bullet's 2 s.
-        bool settling = true;
-        btVector3 addedAt{0, 0, 0};
     };
 
     PhysicsSettings settings;
@@ -289,7 +279,6 @@ PartId PhysicsWorld::addPart(const BodyDescription& d) {
     p.body = std::make_unique<btRigidBody>(info);
     p.body->setUserIndex(static_cast<int>(impl_->parts.size()));
     p.body->setSleepingThresholds(impl_->settings.sleepLinear, impl_->settings.sleepAngular);
-    p.addedAt = p.body->getCenterOfMassPosition();
     // small fast parts: sweep them so they cannot tunnel through the bench
     const Eigen::AlignedBox3d b = d.shape->bounds();
     const double smallest = b.sizes().minCoeff();
@@ -356,7 +345,6 @@ Eigen::AlignedBox3d PhysicsWorld::bounds(PartId id) const {
 
 void PhysicsWorld::applyForce(PartId id, const Vec3& force, const Vec3& worldPoint,
                               double torqueScale) {
-    impl_->at(id).settling = false;
     btRigidBody& b = *impl_->at(id).body;
     if (b.getInvMass() == 0.0) return;
     // wake it if it sleeps; forcing activation on every push would keep the whole world awake
@@ -386,7 +374,6 @@ Vec3 PhysicsWorld::centreOfMass(PartId id) const {
 
 void PhysicsWorld::setVelocity(PartId id, const Vec3& linear, const Vec3& angular) {
     Impl::Part& p = impl_->at(id);
-    p.settling = false;
     btRigidBody& b = *p.body;
     if (b.getInvMass() == 0.0) return;
     b.activate(true);
@@ -398,7 +385,6 @@ void PhysicsWorld::setVelocity(PartId id, const Vec3& linear, const Vec3& angula
 
 void PhysicsWorld::setPose(PartId id, const Pose& pose) {
     Impl::Part& p = impl_->at(id);
-    p.settling = false;
     const btTransform t = bt(pose) * p.partInBody.inverse();
     p.body->setWorldTransform(t);
     p.body->setInterpolationWorldTransform(t);
@@ -423,7 +409,6 @@ void PhysicsWorld::lock(PartId id, const Pose& pose) {
 }
 
 void PhysicsWorld::setGravityEnabled(PartId id, bool enabled) {
-    impl_->at(id).settling = false;
     btRigidBody& b = *impl_->at(id).body;
     if (enabled) {
         b.setFlags(b.getFlags() & ~BT_DISABLE_WORLD_GRAVITY);
@@ -455,18 +440,10 @@ void PhysicsWorld::step(double dt) {
     // walk the sleeping bodies and their pairs (exactly: nothing moves, nothing wakes; a force,
     // a velocity or a pose given to a part wakes it first). Resting parts then cost nothing.
     bool awake = false;
-    const double rest = std::max(0.0, gDeactivationTime - impl_->settings.startAtRestSleepAfter);
-    for (Impl::Part& p : impl_->parts) {
-        if (p.body->getInvMass() == 0.0 || !p.body->isActive()) continue;
-        awake = true;
-        if (!p.settling) continue;
-        if (impl_->time > kSettleTime ||
-            (p.body->getCenterOfMassPosition() - p.addedAt).length() > kSettleReach) {
-            p.settling = false;
-        } else if (p.body->getDeactivationTime() < rest) {
-            // settling where it was put: rest for startAtRestSleepAfter puts it to sleep
-            // (Bullet sets the clock back to zero whenever it moves faster than the thresholds)
-            p.body->setDeactivationTime(rest);
+    for (const Impl::Part& p : impl_->parts) {
+        if (p.body->getInvMass() != 0.0 && p.body->isActive()) {
+            awake = true;
+            break;
         }
     }
     // maxSubSteps 0: exactly one step of dt, no interpolation, no wall clock

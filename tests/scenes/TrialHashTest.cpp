@@ -121,23 +121,23 @@ TEST_P(ReferenceTrial, MatchesItsPinnedHash) {
 using M = InteractionMethod;
 INSTANTIATE_TEST_SUITE_P(
     BuiltIn, ReferenceTrial,
-    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x12387eb35ed80935ull},
-                      Case{"workbench", "place-all", M::Physics, 0x571bb618679548c2ull},
-                      Case{"workbench", "place-all", M::Gesture, 0x2c4feb6bd450e53full},
-                      Case{"workbench", "place-all", M::Controller, 0x452cae52b39502a4ull},
-                      Case{"a320-engine", "igniter-plug", M::Ours, 0x3848171a0ef172fdull},
-                      Case{"a320-engine", "igniter-plug", M::Physics, 0xfa31e6b5aee97405ull},
-                      Case{"a320-engine", "igniter-plug", M::Gesture, 0x8b051f5291b3e424ull},
-                      Case{"a320-engine", "igniter-plug", M::Controller, 0x618def4865f8442aull},
-                      Case{"a320-engine", "oil-filter-cover", M::Ours, 0x17cb368fc49550d1ull},
-                      Case{"a320-engine", "oil-filter-cover", M::Physics, 0x13937d3f5602ac6aull},
-                      Case{"a320-engine", "oil-filter-cover", M::Gesture, 0xbe7002cc84685afbull},
-                      Case{"a320-engine", "oil-filter-cover", M::Controller, 0xa8cbee7ee4c6be96ull},
-                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0x9aa2d068994d3a66ull},
-                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0xcdc271f8cbf91c81ull},
-                      Case{"race-car", "front-hubs-and-wing", M::Gesture, 0x18bfa833046a8046ull},
+    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x3dead343196fe9a1ull},
+                      Case{"workbench", "place-all", M::Physics, 0xe9034821fbadb3b3ull},
+                      Case{"workbench", "place-all", M::Gesture, 0xbeebd9c8e93b3229ull},
+                      Case{"workbench", "place-all", M::Controller, 0x629b595213a29bebull},
+                      Case{"a320-engine", "igniter-plug", M::Ours, 0x0c2e2cf76361ceb8ull},
+                      Case{"a320-engine", "igniter-plug", M::Physics, 0xab0e756f40ca8c09ull},
+                      Case{"a320-engine", "igniter-plug", M::Gesture, 0x389549029db1db76ull},
+                      Case{"a320-engine", "igniter-plug", M::Controller, 0xf3dff7bfc9391322ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Ours, 0x2882acd729f02a93ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Physics, 0xf1ab90bacef47b83ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Gesture, 0xed3b2e41816761bdull},
+                      Case{"a320-engine", "oil-filter-cover", M::Controller, 0x9281cf880cc903c2ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0xc5b2d1503400f06dull},
+                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0xadb7bd2856a3ccbcull},
+                      Case{"race-car", "front-hubs-and-wing", M::Gesture, 0x9737a4aae692f10eull},
                       Case{"race-car", "front-hubs-and-wing", M::Controller,
-                           0x314b12cc0d666036ull}),
+                           0x5c5752ea6448b3fcull}),
     caseName);
 
 TEST(RecordedTrial, ARealRecordingDrivingTheWorkbenchMatchesItsPinnedHash) {
@@ -152,7 +152,7 @@ TEST(RecordedTrial, ARealRecordingDrivingTheWorkbenchMatchesItsPinnedHash) {
         trialHash(scene, "place-all", input, InteractionMethod::Ours, nullptr);
     std::printf("[ pinned ] grab.jsonl on workbench: 0x%016llxull, %ld frames\n",
                 static_cast<unsigned long long>(h), frames);
-    expectPinned(h, again, 0xbe8a321992aac7c4ull, frames);
+    expectPinned(h, again, 0x8ddff0a2f217c6d4ull, frames);
 }
 
 }  // namespace

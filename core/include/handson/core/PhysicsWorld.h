@@ -31,12 +31,6 @@ struct PhysicsSettings {
     double benchFriction = 0.7;
     double sleepLinear = 0.01;  ///< m/s below which a resting part may sleep
     double sleepAngular = 0.1;  ///< rad/s below which a resting part may sleep
-    /// s; a part left alone where it was put (nothing but the world has moved it, it lies
-    /// within 2 mm of where it was added, in the world's first 3 s) sleeps once it has been at
-    /// rest this long. A scene's parts are declared where they rest: without this, every
-    /// trial's first 2 s (Bullet's deactivation time) cost what awake parts cost. Any other
-    /// part waits Bullet's 2 s.
-    double startAtRestSleepAfter = 0.1;
 };
 
 class PhysicsWorld {
