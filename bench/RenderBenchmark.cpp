@@ -38,15 +38,20 @@
 namespace handson {
 namespace {
 
-void BM_SceneFrame(benchmark::State& state, const std::string& sceneName, const std::string& task,
-                   const std::string& overlays) {
-    const SceneDescription scene = findScene(sceneName);
+// The frames of `task`'s reference hand script, in memory.
+TrialInput referenceInput(const SceneDescription& scene, const std::string& task) {
     const std::string file = referenceScript(scene.name, task);
     std::ifstream in(file);
     std::ostringstream text;
     text << in.rdbuf();
-    const TrialInput input = materialized(
+    return materialized(
         scriptTrialInput(text.str(), file, scene, InteractionMethod::Ours, std::nullopt));
+}
+
+void BM_SceneFrame(benchmark::State& state, const std::string& sceneName, const std::string& task,
+                   const std::string& overlays) {
+    const SceneDescription scene = findScene(sceneName);
+    const TrialInput input = referenceInput(scene, task);
     static view::SceneView* view = new view::SceneView;  // one offscreen window a process
     view->setOverlays(view::Overlays::parse(overlays));
     auto run = std::make_unique<TrialRun>(scene, task, InteractionMethod::Ours, "");
@@ -109,12 +114,7 @@ void place(vtkActor* actor, const Pose& pose) {
 
 void BM_BareVtk(benchmark::State& state, const std::string& sceneName, const std::string& task) {
     const SceneDescription scene = findScene(sceneName);
-    const std::string file = referenceScript(scene.name, task);
-    std::ifstream in(file);
-    std::ostringstream text;
-    text << in.rdbuf();
-    const TrialInput input = materialized(
-        scriptTrialInput(text.str(), file, scene, InteractionMethod::Ours, std::nullopt));
+    const TrialInput input = referenceInput(scene, task);
     auto run = std::make_unique<TrialRun>(scene, task, InteractionMethod::Ours, "");
     auto cursor = std::make_unique<FrameCursor>(input);
     // the window and a renderer of plain actors, built for this scene

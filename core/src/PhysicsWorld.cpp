@@ -65,7 +65,8 @@ std::unique_ptr<btCollisionShape> polyhedral(std::unique_ptr<btConvexHullShape> 
                                              bool padded = false) {
     if (padded) h->recalcLocalAabb();
     h->setMargin(margin);
-    if (!padded) h->recalcLocalAabb();
+    if (padded) return h;  // read for its bounds only: no faces to clip with
+    h->recalcLocalAabb();
     h->initializePolyhedralFeatures();
     return h;
 }
