@@ -11,7 +11,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCubeSource.h>
-#include <vtkLightKit.h>
+#include <vtkLight.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -42,12 +42,16 @@ using Ptr = vtkSmartPointer<T>;
 constexpr std::array<double, 3> kGhost{0.55, 0.72, 1.0};
 constexpr std::array<double, 3> kGhostDone{0.2, 0.85, 0.35};
 constexpr std::array<double, 3> kSkin{0.93, 0.75, 0.64};
-constexpr std::array<double, 3> kBench{0.55, 0.43, 0.32};
+// the bench top is flat and lit from one direction: drawn in the colour it has under the light
+constexpr std::array<double, 3> kBench{0.694, 0.533, 0.376};
 // the hand's shadow on the bench: the bench's colour darkened (opaque: no sorting)
 constexpr std::array<double, 3> kShadow{0.30, 0.235, 0.175};
 constexpr double kShadowLift = 0.0008;  // m above the bench top (no z-fighting)
 constexpr double kCameraAngle = 40.0;   // degrees, vertical
 constexpr double kFitMargin = 0.92;     // the work area fills at most this share of the view
+// shading of parts under the one light (a headlight): faces turned from the viewer keep an
+// ambient share of their colour, the touched and held ones more
+constexpr double kAmbient = 0.28, kAmbientTouched = 0.55, kDiffuse = 0.78;
 
 /// Poses an actor: its user matrix (made on first use, then only overwritten: this runs for
 /// every part on every frame).
@@ -101,8 +105,8 @@ Ptr<vtkActor> meshActor(const Ptr<vtkPolyData>& poly, const std::array<double, 3
     actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
     actor->GetProperty()->SetSpecular(0.25);
     actor->GetProperty()->SetSpecularPower(30.0);
-    actor->GetProperty()->SetDiffuse(0.85);
-    actor->GetProperty()->SetAmbient(0.12);
+    actor->GetProperty()->SetDiffuse(kDiffuse);
+    actor->GetProperty()->SetAmbient(kAmbient);
     return actor;
 }
 
@@ -169,6 +173,10 @@ struct PartActor {
     bool fixture = false;
 };
 
+// A target's ghost: the part's mesh, see-through. Drawn in the opaque pass after everything
+// else (front faces only, blended over what is already drawn): VTK's own translucent pass is
+// order-independent translucency, whose full-screen buffers cost a software rasteriser more
+// than the rest of the frame. Front faces of one colour blend the same in any order.
 struct Ghost {
     std::size_t step = 0;
     Ptr<vtkActor> actor;
@@ -300,9 +308,11 @@ struct SceneView::Impl {
         renderer->GradientBackgroundOn();
         renderer->SetBackground(0.16, 0.18, 0.21);
         renderer->SetBackground2(0.42, 0.46, 0.52);
-        vtkNew<vtkLightKit> lights;
-        lights->SetKeyLightIntensity(0.9);
-        lights->AddLightsToRenderer(renderer);
+        // one light at the eye: the cheapest lighting VTK's shaders have (every further light,
+        // or one from elsewhere, costs a software rasteriser a third more a frame)
+        vtkNew<vtkLight> headlight;
+        headlight->SetLightTypeToHeadlight();
+        renderer->AddLight(headlight);
         renderer->SetTwoSidedLighting(true);
         renderer->UseFXAAOff();
         // the camera fits the view's shape at every render (a resized window included)
@@ -342,6 +352,14 @@ struct SceneView::Impl {
             l->done();
         }
     }
+
+    /// Puts the ghosts last in the renderer's list (the opaque pass draws in that order).
+    void ghostsLast() {
+        for (Ghost& g : ghosts) {
+            renderer->RemoveActor(g.actor);
+            renderer->AddActor(g.actor);
+        }
+    }
 };
 
 SceneView::SceneView() : impl_(std::make_unique<Impl>()) {}
@@ -367,7 +385,7 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
         v.bench = Ptr<vtkActor>::New();
         v.bench->SetMapper(mapper);
         v.bench->GetProperty()->SetColor(kBench[0], kBench[1], kBench[2]);
-        v.bench->GetProperty()->SetAmbient(0.2);
+        v.bench->GetProperty()->LightingOff();
         v.renderer->AddActor(v.bench);
     }
     v.benchShown = scene.bench;
@@ -405,9 +423,10 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
             g.actor = meshActor(polyFor(*part->asset), kGhost);
             g.actor->GetProperty()->SetOpacity(0.32);
             g.actor->GetProperty()->SetSpecular(0.0);
+            g.actor->GetProperty()->BackfaceCullingOn();
+            g.actor->ForceOpaqueOn();
             setPose(g.actor, target->pose);
             g.actor->PickableOff();
-            v.renderer->AddActor(g.actor);
             v.ghosts.push_back(g);
         }
     }
@@ -415,6 +434,8 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
         l->actor->SetVisibility(false);
         v.renderer->AddActor(l->actor);
     }
+    for (Ghost& g : v.ghosts)
+        v.renderer->AddActor(g.actor);
     setCamera(CameraPreset::Trainee, instance, nullptr);
     update(instance, nullptr);
 }
@@ -440,7 +461,7 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
         // a part the hand touches or holds lights up a little: what is in contact, at a glance
         const bool touched =
             v.depthCues && state != GraspState::Free && state != GraspState::Released;
-        a.actor->GetProperty()->SetAmbient(touched ? 0.42 : 0.12);
+        a.actor->GetProperty()->SetAmbient(touched ? kAmbientTouched : kAmbient);
     }
     for (Ghost& g : v.ghosts) {
         const bool done =
@@ -451,6 +472,7 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
     }
 
     // the hands' skin
+    bool added = false;  // an actor added: the ghosts go last again
     for (Side side : kSides) {
         const HandState& h = sim.hands().hand(side);
         HandActor& a = v.hands[static_cast<std::size_t>(side)];
@@ -469,6 +491,7 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
             a.actor->GetProperty()->SetSpecular(0.1);
             a.actor->PickableOff();
             v.renderer->AddActor(a.actor);
+            added = true;
         }
         if (show && !a.shadow && v.benchShown) {
             a.shadowPoints = Ptr<vtkPoints>::New();
@@ -484,6 +507,7 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
             a.shadow->GetProperty()->LightingOff();
             a.shadow->PickableOff();
             v.renderer->AddActor(a.shadow);
+            added = true;
         }
         if (a.shadow) a.shadow->SetVisibility(show && v.depthCues);
         if (!a.actor) continue;
@@ -511,6 +535,8 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
             a.shadowPoly->Modified();
         }
     }
+
+    if (added) v.ghostsLast();
 
     // overlays
     v.particles.clear();
