@@ -111,6 +111,26 @@ bool gripTooWeak(const StepContext& ctx, const PartModel& model, const PartState
 
 }  // namespace
 
+PinchOnPart pinchOnPart(const StepContext& ctx, const PartModel& model, Side side) {
+    PinchOnPart on;
+    const HandState& hand = ctx.hands.hand(side);
+    if (!hand.active) return on;
+    const Transform toPart = ctx.physics.pose(model.id).toTransform().inverse();
+    const auto inside = [&](const Vec3& p) {
+        return model.shape->signedDistanceBelow(p, 0.0) < 0.0;
+    };
+    const Vec3 thumb = toPart * hand.tracked.joint(0, kTip);
+    on.through = inside(thumb);
+    for (int finger = 1; finger <= 2; ++finger) {
+        const Vec3 tip = toPart * hand.tracked.joint(finger, kTip);
+        on.through = on.through || inside(tip);
+        for (int k = 1; k < 10 && !on.across; ++k)
+            on.across = inside(thumb + (tip - thumb) * (0.1 * k));
+    }
+    on.across = on.across || on.through;
+    return on;
+}
+
 std::array<BoneContactTotal, kFingerCount + 1> digitTotals(
     const std::array<BoneContactTotal, kBoneCount>& bones) {
     std::array<BoneContactTotal, kFingerCount + 1> digit{};
@@ -307,7 +327,18 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             const bool bound = st.state == GraspState::Bound;
             // (or a holder's fingers still hook it)
             const bool holderHooks = (st.heldBy[0] && hooking[0]) || (st.heldBy[1] && hooking[1]);
-            if (bound || holderHooks ||
+            // (or a holder's pinch closes on it or through it)
+            bool pinching = false;
+            for (Side s : kSides) {
+                const auto i = static_cast<std::size_t>(sideIndex(s));
+                part.hold.squeezedNow[i] = false;
+                if (!st.heldBy[i]) continue;
+                const PinchOnPart on = pinchOnPart(ctx, model, s);
+                pinching = pinching || on.across;
+                part.hold.squeezedNow[i] = on.through;
+                part.hold.squeezed[i] = part.hold.squeezed[i] || on.through;
+            }
+            if (bound || holderHooks || pinching ||
                 enclosed(part, st.heldBy, ctx.physics.bounds(model.id).center()))
                 t.lastOpposition = time;
             if (time - t.lastOpposition > settings.releaseAfterSeconds) {

@@ -1,3 +1,4 @@
+#include <handson/core/AssistedGrasp.h>
 #include <handson/core/Contacts.h>
 #include <handson/core/StepContext.h>
 #include <handson/core/SurfaceIndex.h>
@@ -158,6 +159,12 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         PartState& state = ctx.parts[index];
         const Eigen::AlignedBox3d partBox = physics.bounds(part.id);
         if (!handBox.intersects(partBox)) continue;
+        // fingers opening out of a part they had squeezed into pass through it until they are out
+        bool& passing = state.hold.passThrough[static_cast<std::size_t>(sideIndex(side))];
+        if (passing && !isHeld(state.status.state)) {
+            if (pinchOnPart(ctx, part, side).across) continue;
+            passing = false;
+        }
         const bool held = isHeld(state.status.state);
         // a held part's reach takes in the particles near it (keepGap), not only those on it
         const double reachOut = held ? r + settings.keepGap : r;

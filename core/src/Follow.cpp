@@ -179,6 +179,10 @@ void adaptOffsets(StepContext& ctx, const PartModel& model, PartState& part, dou
         // simply parented to the hand
         Pose& offset = part.hold.offset[i];
         Pose adapted = interpolate(offset, relative, ctx.settings.offsetAdaptRate * dt);
+        // a pinch squeezed through the part pushes it with the skin that gave, one side
+        // harder than the other: the part stays where the fingers took it (they may still
+        // turn it)
+        if (part.hold.squeezedNow[static_cast<std::size_t>(i)]) adapted.position = offset.position;
         // the grip may turn a part, but slowly: an offset that followed any spin would let
         // contact torques spin a small part up without limit
         const double turned = offset.rotation.angularDistance(adapted.rotation);

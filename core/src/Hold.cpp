@@ -11,6 +11,7 @@ void takeOffset(StepContext& ctx, PartState& part, Side side, const Pose& anchor
     part.hold.offset[i] = compose(inverse(anchor), pose);
     part.hold.gripAtGrasp[i] = ctx.effectors.grip(side);
     part.hold.slipReference[i] = part.hold.offset[i].position;
+    part.hold.squeezed[i] = part.hold.squeezedNow[i] = part.hold.passThrough[i] = false;
     part.hold.previousPads[i].reset();
     part.status.heldBy[i] = true;
 }
@@ -68,6 +69,10 @@ void endHold(StepContext& ctx, const PartModel& model, PartState& part, double t
         ctx.physics.setVelocity(model.id, v, w);
     }
     part.hold.releaseVelocity = v;
+    for (std::size_t i = 0; i < 2; ++i) {
+        part.hold.passThrough[i] = leaving[i] && part.hold.squeezed[i];
+        part.hold.squeezed[i] = part.hold.squeezedNow[i] = false;
+    }
     part.hold.unbound = false;
     part.status.heldBy = {};
     part.status.state = GraspState::Released;

@@ -49,6 +49,32 @@ TEST(AssistedGrasp, PinchLiftHoldCarryAndPlaceWithoutDropFlingOrSlip) {
     }
 }
 
+// A user who goes on closing the pinch once the part is taken (a tracked hand squeezing, the
+// desktop hand's pinch held down) closes the tracked fingers through it: the part stays held,
+// is carried and put down where the hand puts it, and stays there when the hand opens (the
+// fingers leaving it do not push it away). The skin gives under such a squeeze, so its
+// penetration is not bounded here.
+TEST(AssistedGrasp, APinchThatClosesOnThroughThePartKeepsHoldingIt) {
+    for (const test::TrialPart& part : test::graspParts()) {
+        for (double speed : {0.5, 1.5}) {
+            SCOPED_TRACE(part.name + " squeezed, carried at " + std::to_string(speed) + " m/s");
+            TrialOptions o;
+            o.carrySpeed = speed;
+            o.squeezeThrough = true;
+            const test::TrialResult r = pinchLiftCarryPlace(part, o);
+            const SimulationMetrics& m = r.metrics;
+            EXPECT_TRUE(r.graspedWhileHolding) << "let go during the 3 s hold";
+            EXPECT_NEAR(r.liftedHeight, part.pose.position.y() + 0.1, 0.015);
+            EXPECT_EQ(m.drops, 0);
+            EXPECT_EQ(m.flings, 0);
+            EXPECT_EQ(m.releases, 1);
+            EXPECT_LT((r.placed - r.carryTarget).norm(), 0.02);
+            EXPECT_NEAR(r.placed.y(), part.pose.position.y(), 0.002);
+            EXPECT_LT(r.finalSpeed, 0.02);
+        }
+    }
+}
+
 // A fixture, or a part the task runner has locked into its target, is pinched like any other:
 // it is touched, never held, and counts in no grasp, release or drop.
 TEST(AssistedGrasp, AStaticOrLockedPartIsNeverGraspable) {

@@ -547,11 +547,8 @@ void GuiTest::theDesktopHandPicksAndPlacesTheFirstPartThroughTheWindow() {
         held = held || handson::isHeld(sim().status(ball.simId).state);
     }
     QVERIFY2(held, "the pinch never took the ball");
-    // Known fault (issue 15's note): the desktop pinch goes on closing while the button is
-    // held, to 16 mm between the tips, through a 4 cm ball; once the index passes the ball's
-    // centre the grasp lets go and the ball rolls off. Until that is fixed the rest of this
-    // user's task (carry, lower, let go, the step done) does not run.
-    QEXPECT_FAIL("", "the desktop pinch closes through the ball and lets it go", Abort);
+    // the desktop pinch goes on closing while the button is held, to 16 mm between the tips,
+    // through the 4 cm ball: it is held all the same
     QVERIFY(handson::isHeld(sim().status(ball.simId).state));
     // lifted, carried over its place, lowered onto it, let go
     QVERIFY2(bring(ballAt, Vec3(ball0 + Vec3(0.0, 0.08, 0.0)), 6000), "the ball was not lifted");

@@ -60,6 +60,10 @@ struct TrialOptions {
     double holdSeconds = 3.0;
     std::optional<std::pair<double, double>> dropout;  ///< during the hold, relative to its start
     double rate = 110.0;
+    /// The pinch goes on closing once it has taken the part, to a full pinch (tips ~18 mm apart)
+    /// and held so through the lift, hold and carry: a user squeezing through the part, as a
+    /// tracked hand or the desktop hand's held pinch does.
+    bool squeezeThrough = false;
     /// Called once the part is in the simulation (to lock it, say).
     std::function<void(Simulation&, PartId)> prepare;
 };
@@ -83,6 +87,7 @@ inline TrialResult pinchLiftCarryPlace(const TrialPart& part, const TrialOptions
     const PinchGrip open = pinchGripFor(dims, Side::Right, part.width + 0.03, 0.0);
     const Vec3 centre = part.pose.position + part.grip;
     const Pose palm = palmForGrip(grip, centre, Vec3::UnitX());
+    const double held = o.squeezeThrough ? std::max(grip.pinch, 1.0) : grip.pinch;
     auto at = [&](const Vec3& offset) {
         Pose p = palm;
         p.position += offset;
@@ -96,14 +101,15 @@ inline TrialResult pinchLiftCarryPlace(const TrialPart& part, const TrialOptions
     script.key(t += 1.0, at(Vec3::Zero()), 0.0, open.pinch);
     script.key(t += 0.4, at(Vec3::Zero()), 0.0, grip.pinch);
     script.key(t += 0.2, at(Vec3::Zero()), 0.0, grip.pinch);
-    script.key(t += 0.8, at(lift), 0.0, grip.pinch);
+    if (o.squeezeThrough) script.key(t += 0.3, at(Vec3::Zero()), 0.0, held);
+    script.key(t += 0.8, at(lift), 0.0, held);
     const double holdStart = t;
-    script.key(t += o.holdSeconds, at(lift), 0.0, grip.pinch);
+    script.key(t += o.holdSeconds, at(lift), 0.0, held);
     const double holdEnd = t;
     // eased: the peak speed is 1.5 times the mean
-    script.key(t += 1.5 * o.carryDistance / o.carrySpeed, at(lift + carry), 0.0, grip.pinch);
-    script.key(t += 0.3, at(lift + carry), 0.0, grip.pinch);
-    script.key(t += 0.8, at(carry + Vec3(0, 0.002, 0)), 0.0, grip.pinch);
+    script.key(t += 1.5 * o.carryDistance / o.carrySpeed, at(lift + carry), 0.0, held);
+    script.key(t += 0.3, at(lift + carry), 0.0, held);
+    script.key(t += 0.8, at(carry + Vec3(0, 0.002, 0)), 0.0, held);
     script.key(t += 0.4, at(carry + Vec3(0, 0.002, 0)), 0.0, open.pinch);
     script.key(t += 0.6, at(carry + Vec3(0, 0.12, 0)), 0.0, open.pinch);
     script.key(t += 1.5, at(carry + Vec3(0, 0.12, 0)), 0.0, open.pinch);

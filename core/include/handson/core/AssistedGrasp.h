@@ -19,6 +19,19 @@
 namespace handson {
 
 struct PartModel;
+struct StepContext;
+
+/// How hand `side`'s pinch lies on a part, from its tracked tips (where the user's fingers are,
+/// not where the skin stopped): `across`, the line from the thumb's tip to the index's or the
+/// middle finger's passes through the part (sampled at nine points): the part is between them;
+/// `through`, one of those tips is itself inside the part: the pinch is squeezed past where the
+/// skin gives, as a user who goes on closing it does (a tracked hand squeezing, the desktop
+/// hand's pinch held down). A flat hand on a face has neither.
+struct PinchOnPart {
+    bool across = false;
+    bool through = false;
+};
+PinchOnPart pinchOnPart(const StepContext& ctx, const PartModel& model, Side side);
 
 /// N: the grip force of `hands` (left, right) on the part, the sum of their PartContacts::grip.
 double gripForce(const PartState& part, const std::array<bool, 2>& hands);

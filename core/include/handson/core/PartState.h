@@ -93,6 +93,13 @@ struct HoldOffsets {
     /// the thumb's and the index's tips in the palm frame at the previous substep, per side,
     /// while they pinch the part (for the rolling between them, Follow.h)
     std::array<std::optional<std::pair<Vec3, Vec3>>, 2> previousPads{};
+    /// per side: whether its pinch is squeezed through the part now (PinchOnPart::through, as
+    /// the grasp last saw it), and whether it was at any time of this hold
+    std::array<bool, 2> squeezedNow{}, squeezed{};
+    /// per side: let go by a pinch that had been squeezed through it, whose tips still straddle
+    /// it: that hand's skin passes through the part until they are out of it (the fingers
+    /// opening out of a part they went into do not shove it away)
+    std::array<bool, 2> passThrough{};
     /// m, the palms' distance when two hands came to hold the part together
     std::optional<double> palmsApartAtGrasp;
     /// m/s, the velocity a part let go left with (its holders' motion, Hold.h): while it is
