@@ -195,7 +195,9 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
             std::optional<int> q = part.surface->nearestWithin(local, r + samples.spacing);
             if (!q) {
                 // deeper inside than the search reaches: find the way out, searching no farther
-                // than the surface is (the shape's distance bounds it)
+                // than the surface is (the shape's distance bounds it); a point outside the
+                // part's bounds is outside it
+                if (!part.localBounds.contains(local)) continue;
                 const double inside = -part.shape->signedDistanceBelow(local, 0.0);
                 if (inside <= 0.0) continue;
                 q = part.surface->nearestWithin(local, inside + 2.0 * samples.spacing);

@@ -133,9 +133,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"a320-engine", "oil-filter-cover", M::Physics, 0xf1ab90bacef47b83ull},
                       Case{"a320-engine", "oil-filter-cover", M::Gesture, 0xed3b2e41816761bdull},
                       Case{"a320-engine", "oil-filter-cover", M::Controller, 0x9281cf880cc903c2ull},
-                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0xc5b2d1503400f06dull},
-                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0xadb7bd2856a3ccbcull},
-                      Case{"race-car", "front-hubs-and-wing", M::Gesture, 0x9737a4aae692f10eull},
+                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0x16c4450bc5967805ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0xd5611c9b5031dc45ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Gesture, 0x418d75449618285aull},
                       Case{"race-car", "front-hubs-and-wing", M::Controller,
                            0x5c5752ea6448b3fcull}),
     caseName);
