@@ -23,6 +23,14 @@ target_link_libraries(scene_file_bench PRIVATE handson::scenes benchmark::benchm
                                                benchmark::benchmark_main)
 handson_target_defaults(scene_file_bench)
 
+# the surface index's queries, the grid against the FLANN kd-tree it replaced (same samples,
+# same queries, one run); FLANN is header-only and needs lz4 only
+add_executable(surface_bench SurfaceIndexBenchmark.cpp)
+target_link_libraries(surface_bench PRIVATE handson::core PkgConfig::LZ4 benchmark::benchmark
+                                            benchmark::benchmark_main)
+target_include_directories(surface_bench SYSTEM PRIVATE ${FLANN_INCLUDE_DIR})
+handson_target_defaults(surface_bench)
+
 # real scenes frame by frame: the built-in reference trials, generated benches of 30 to 300
 # resting parts idle and with a hand at work, and Bullet alone on the same benches
 add_executable(scene_bench SceneBenchmark.cpp)
@@ -47,6 +55,7 @@ if(HANDSON_BUILD_TESTS)
   add_test(NAME devices_bench_smoke COMMAND devices_bench --benchmark_min_time=0.01)
   add_test(NAME scene_file_bench_smoke
            COMMAND scene_file_bench --benchmark_min_time=0.01 --benchmark_filter=/1000$)
+  add_test(NAME surface_bench_smoke COMMAND surface_bench --benchmark_min_time=0.01)
   add_test(NAME scene_bench_smoke
            COMMAND scene_bench --benchmark_min_time=0.01
                    --benchmark_filter=ReferenceTrial/workbench|Bench/parts:30/hand:0|BulletOnly/parts:30)

@@ -1,6 +1,6 @@
 # handson::core — the simulation: hand model, skinning, particles, frame mapping and checks,
 # rigid parts, surface samples and contacts.
-# Depends on Eigen, Bullet and FLANN (both private: their types never reach a public header).
+# Depends on Eigen and Bullet (private: its types never reach a public header).
 # No Qt, no VTK, no I/O.
 add_library(handson_core
   src/AssistedGrasp.cpp
@@ -40,7 +40,6 @@ add_library(handson_core
 )
 add_library(handson::core ALIAS handson_core)
 target_include_directories(handson_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(handson_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::BULLET PkgConfig::LZ4)
-target_include_directories(handson_core SYSTEM PRIVATE ${FLANN_INCLUDE_DIR})
+target_link_libraries(handson_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::BULLET)
 target_compile_features(handson_core PUBLIC cxx_std_17)
 handson_target_defaults(handson_core)

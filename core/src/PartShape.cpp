@@ -3,6 +3,7 @@
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -318,10 +319,20 @@ double PartShape::signedDistanceBelow(const Vec3& p, double above) const {
                    [&](const CompoundShape& c) {
                        // the minimum over the children, the nearest hull asked first; the
                        // others need only say whether they come nearer
-                       auto local = [&](std::size_t k) {
+                       // p in each child's frame, worked out once (up to kCached children:
+                       // the rotation is most of the cost of a compound's distance)
+                       constexpr std::size_t kCached = 32;
+                       std::array<Vec3, kCached> cached;
+                       const bool cache = c.children.size() <= kCached;
+                       auto transform = [&](std::size_t k) {
                            const Pose& pose = c.children[k].first;
                            return Vec3(pose.rotation.conjugate() * (p - pose.position));
                        };
+                       if (cache) {
+                           for (std::size_t k = 0; k < c.children.size(); ++k)
+                               cached[k] = transform(k);
+                       }
+                       auto local = [&](std::size_t k) { return cache ? cached[k] : transform(k); };
                        std::size_t first = 0;
                        double nearest = std::numeric_limits<double>::infinity();
                        for (std::size_t k = 0; k < c.children.size(); ++k) {

@@ -2,7 +2,7 @@
 // An index over a part's surface samples, queried with points in the part's frame: a uniform
 // grid of cells about three sample spacings wide (exact: every query visits every cell its ball
 // overlaps). It replaced a FLANN single kd-tree, whose traversal was half of a trial's time
-// (docs/performance.md); the same queries, in a fifth of the time.
+// (docs/performance.md); the same queries, each in about half the time.
 
 #include <handson/core/PartShape.h>
 
