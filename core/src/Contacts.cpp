@@ -158,9 +158,13 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         const PartModel& part = ctx.models[index];
         PartState& state = ctx.parts[index];
         const Eigen::AlignedBox3d partBox = physics.bounds(part.id);
-        if (!handBox.intersects(partBox)) continue;
-        // fingers opening out of a part they had squeezed into pass through it until they are out
+        // fingers opening out of a part they had squeezed into pass through it until they are
+        // out (or the hand is away from it: a hand that comes back touches it again)
         bool& passing = state.hold.passThrough[static_cast<std::size_t>(sideIndex(side))];
+        if (!handBox.intersects(partBox)) {
+            passing = false;
+            continue;
+        }
         if (passing && !isHeld(state.status.state)) {
             if (pinchOnPart(ctx, part, side).across) continue;
             passing = false;
