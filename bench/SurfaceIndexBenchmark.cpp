@@ -126,13 +126,28 @@ struct Flann {
 
 const char* kParts[] = {"cube_50mm", "wheel_16_hulls", "panel_1200mm"};
 
+// One benchmark's part: its samples, the queries, both indexes, and which one is measured.
+struct Setup {
+    bool grid;
+    SurfaceSamples samples;
+    std::vector<Query> queries;
+    SurfaceIndex index;
+    Flann flann;
+    Setup(const benchmark::State& state, bool within)
+        : grid(state.range(1) == 0),
+          samples(sampleSurface(shapeFor(static_cast<int>(state.range(0))), kSpacing)),
+          queries(queriesFor(samples, within)),
+          index(samples),
+          flann(samples) {}
+    std::string label(const benchmark::State& state) const {
+        return std::string(kParts[state.range(0)]) + (grid ? " grid" : " flann kd-tree") + ", " +
+               std::to_string(samples.size()) + " samples";
+    }
+};
+
 void BM_Nearest(benchmark::State& state) {
-    const bool grid = state.range(1) == 0;
-    const SurfaceSamples samples =
-        sampleSurface(shapeFor(static_cast<int>(state.range(0))), kSpacing);
-    const std::vector<Query> queries = queriesFor(samples, false);
-    const SurfaceIndex index(samples);
-    const Flann flann(samples);
+    const Setup setup(state, false);
+    const auto& [grid, samples, queries, index, flann] = setup;
     std::size_t i = 0;
     long hits = 0;
     for (auto _ : state) {
@@ -147,17 +162,12 @@ void BM_Nearest(benchmark::State& state) {
         }
     }
     benchmark::DoNotOptimize(hits);
-    state.SetLabel(std::string(kParts[state.range(0)]) + (grid ? " grid" : " flann kd-tree") +
-                   ", " + std::to_string(samples.size()) + " samples");
+    state.SetLabel(setup.label(state));
 }
 
 void BM_AllWithin(benchmark::State& state) {
-    const bool grid = state.range(1) == 0;
-    const SurfaceSamples samples =
-        sampleSurface(shapeFor(static_cast<int>(state.range(0))), kSpacing);
-    const std::vector<Query> queries = queriesFor(samples, true);
-    const SurfaceIndex index(samples);
-    const Flann flann(samples);
+    const Setup setup(state, true);
+    const auto& [grid, samples, queries, index, flann] = setup;
     std::vector<int> out;
     std::size_t i = 0;
     for (auto _ : state) {
@@ -172,7 +182,7 @@ void BM_AllWithin(benchmark::State& state) {
         }
         benchmark::DoNotOptimize(out.data());
     }
-    state.SetLabel(std::string(kParts[state.range(0)]) + (grid ? " grid" : " flann kd-tree"));
+    state.SetLabel(setup.label(state));
 }
 
 BENCHMARK(BM_Nearest)->ArgNames({"part", "flann"})->ArgsProduct({{0, 1, 2}, {0, 1}});

@@ -83,20 +83,30 @@ struct SurfaceIndex::Impl {
         return c[0] + dims[0] * (c[1] + dims[1] * c[2]);
     }
 
+    /// The cells of the box round the ball (p, radius), clipped to the grid, in `lo`..`hi`;
+    /// false when the ball misses the grid (or p is not a point, or the radius is negative).
+    bool ballBox(const Vec3& p, double radius, std::array<long, 3>& lo,
+                 std::array<long, 3>& hi) const {
+        if (!p.allFinite() || !(radius >= 0.0)) return false;
+        for (int k = 0; k < 3; ++k) {
+            const auto kk = static_cast<std::size_t>(k);
+            const double u = (p[k] - origin[k]) / cell;
+            const double a = std::max(std::floor(u - radius / cell), 0.0);
+            const double b =
+                std::min(std::floor(u + radius / cell), static_cast<double>(dims[kk] - 1));
+            if (a > b) return false;
+            lo[kk] = static_cast<long>(a);
+            hi[kk] = static_cast<long>(b);
+        }
+        return true;
+    }
+
     /// Calls visit(run begin, run end) for the cells the ball (p, radius) overlaps, in order;
     /// nothing when the ball misses the grid.
     template <class Visit>
     void cellsNear(const Vec3& p, double radius, Visit&& visit) const {
-        if (!p.allFinite() || !(radius >= 0.0)) return;
         std::array<long, 3> lo{}, hi{};
-        for (int k = 0; k < 3; ++k) {
-            const auto kk = static_cast<std::size_t>(k);
-            const double a = std::floor((p[k] - radius - origin[k]) / cell);
-            const double b = std::floor((p[k] + radius - origin[k]) / cell);
-            if (b < 0.0 || a > static_cast<double>(dims[kk] - 1)) return;
-            lo[kk] = static_cast<long>(std::max(a, 0.0));
-            hi[kk] = static_cast<long>(std::min(b, static_cast<double>(dims[kk] - 1)));
-        }
+        if (!ballBox(p, radius, lo, hi)) return;
         for (long z = lo[2]; z <= hi[2]; ++z) {
             for (long y = lo[1]; y <= hi[1]; ++y) {
                 const long row = dims[0] * (y + dims[1] * z);
@@ -118,7 +128,8 @@ SurfaceIndex& SurfaceIndex::operator=(SurfaceIndex&&) noexcept = default;
 std::optional<int> SurfaceIndex::nearestWithin(const Vec3& p, double radius) const {
     if (samples_.size() == 0) return std::nullopt;
     const Impl& g = *impl_;
-    if (!p.allFinite() || !(radius >= 0.0)) return std::nullopt;
+    std::array<long, 3> lo{}, hi{}, centre{};
+    if (!g.ballBox(p, radius, lo, hi)) return std::nullopt;
     double best = radius * radius;  // strictly within
     std::uint32_t found = std::numeric_limits<std::uint32_t>::max();
     const Vec3* points = g.points.data();
@@ -134,17 +145,11 @@ std::optional<int> SurfaceIndex::nearestWithin(const Vec3& p, double radius) con
     // the cells in rings round the one p is in (unclamped: p may lie outside the grid), ring
     // after ring: a cell of ring k + 1 is at least k cells from p, so once a sample that near is
     // found no farther ring can hold a nearer one. The ball's box bounds every ring.
-    std::array<long, 3> centre{}, lo{}, hi{};
-    for (int k = 0; k < 3; ++k) {
-        const auto kk = static_cast<std::size_t>(k);
-        const double u = (p[k] - g.origin[k]) / g.cell;
-        const double a = std::max(std::floor(u - radius / g.cell), 0.0);
-        const double b =
-            std::min(std::floor(u + radius / g.cell), static_cast<double>(g.dims[kk] - 1));
-        if (a > b) return std::nullopt;  // the ball misses the grid
-        lo[kk] = static_cast<long>(a);
-        hi[kk] = static_cast<long>(b);
-        centre[kk] = static_cast<long>(std::clamp(std::floor(u), a - 1.0, b + 1.0));
+    for (std::size_t k = 0; k < 3; ++k) {
+        const int kk = static_cast<int>(k);
+        const double cell = std::floor((p[kk] - g.origin[kk]) / g.cell);
+        centre[k] = static_cast<long>(
+            std::clamp(cell, static_cast<double>(lo[k] - 1), static_cast<double>(hi[k] + 1)));
     }
     long rings = 0;
     for (std::size_t k = 0; k < 3; ++k)

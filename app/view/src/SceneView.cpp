@@ -434,8 +434,7 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
         l->actor->SetVisibility(false);
         v.renderer->AddActor(l->actor);
     }
-    for (Ghost& g : v.ghosts)
-        v.renderer->AddActor(g.actor);
+    v.ghostsLast();
     setCamera(CameraPreset::Trainee, instance, nullptr);
     update(instance, nullptr);
 }
