@@ -288,6 +288,23 @@ BENCHMARK(BM_Bench)
     ->Args({300, 1})
     ->Unit(benchmark::kMillisecond);
 
+// A generated bench loaded: its parts built and settled (SceneInstance), what a user waits
+// for when the scene opens and a trial starts; reports the seconds it settled.
+void BM_BenchLoad(benchmark::State& state) {
+    const SceneDescription scene = generatedBench(static_cast<int>(state.range(0)));
+    for (auto _ : state) {
+        SceneInstance instance(scene);
+        benchmark::DoNotOptimize(instance.simulation().physics().partCount());
+        state.counters["awake"] = instance.simulation().physics().awakeParts();
+    }
+}
+BENCHMARK(BM_BenchLoad)
+    ->ArgNames({"parts"})
+    ->Arg(30)
+    ->Arg(100)
+    ->Arg(300)
+    ->Unit(benchmark::kMillisecond);
+
 void BM_BenchBulletOnly(benchmark::State& state) {
     const int parts = static_cast<int>(state.range(0));
     Settled bench = settledBench(parts);

@@ -440,20 +440,29 @@ void PhysicsWorld::step(double dt) {
     // a world whose every movable part sleeps has nothing to step: a Bullet step would only
     // walk the sleeping bodies and their pairs (exactly: nothing moves, nothing wakes; a force,
     // a velocity or a pose given to a part wakes it first). Resting parts then cost nothing.
-    bool awake = false;
-    for (const Impl::Part& p : impl_->parts) {
-        if (p.body->getInvMass() != 0.0 && p.body->isActive()) {
-            awake = true;
-            break;
-        }
-    }
     // maxSubSteps 0: exactly one step of dt, no interpolation, no wall clock
-    if (awake) impl_->world.stepSimulation(dt, 0, dt);
+    if (awakeParts() > 0) impl_->world.stepSimulation(dt, 0, dt);
     impl_->time += dt;
 }
 
 double PhysicsWorld::time() const {
     return impl_->time;
+}
+
+int PhysicsWorld::awakeParts() const {
+    int n = 0;
+    for (const Impl::Part& p : impl_->parts)
+        n += p.body->getInvMass() != 0.0 && p.body->isActive();
+    return n;
+}
+
+double PhysicsWorld::settle(double dt, double maxSeconds) {
+    const double start = impl_->time;
+    while (awakeParts() > 0 && impl_->time - start + 0.5 * dt < maxSeconds)
+        step(dt);
+    const double stepped = impl_->time - start;
+    impl_->time = 0.0;
+    return stepped;
 }
 
 }  // namespace handson

@@ -85,6 +85,10 @@ SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& 
         addLocated(o);
     for (const SceneObject& o : scene.fixtures)
         addLocated(o);
+    // A trial begins with the scene at rest: its parts settle (Bullet alone, before any hand)
+    // and sleep, instead of every part staying awake through the trial's first two seconds
+    // (measured: 100 bench parts awake cost 2.2 ms a frame, asleep 0.05).
+    simulation_->physics().settle(settings.substep, kRestSeconds);
 }
 
 std::map<std::string, PartId> SceneInstance::movableParts() const {

@@ -168,5 +168,62 @@ TEST(BuiltInScenes, EveryPartLeftAloneStaysWhereItIsFor30Seconds) {
     }
 }
 
+// A scene begins at rest (issue 15: every part awake for a trial's first two seconds cost a
+// 100-part bench 2.2 ms a frame): its parts settle alone before the trial and sleep, and the
+// trial's clock starts at 0. Every built-in scene is declared near rest: its parts begin asleep
+// within 5 mm of where the scene puts them (the A320's new plug and the race car's steering
+// wheel are declared 3 mm above where they come to lie).
+TEST(SceneRest, EveryBuiltInSceneBeginsAsleepWhereItIsDeclared) {
+    for (const std::string& name : builtInScenes()) {
+        SCOPED_TRACE(name);
+        const SceneDescription scene = findScene(name);
+        SceneInstance instance(scene);
+        const PhysicsWorld& physics = instance.simulation().physics();
+        EXPECT_EQ(physics.time(), 0.0);
+        EXPECT_EQ(physics.awakeParts(), 0);
+        for (const SceneObject& o : scene.parts) {
+            const double moved =
+                (physics.pose(instance.part(o.id).simId).position - o.pose.position).norm();
+            EXPECT_LT(moved, 0.005) << o.id << " moved " << moved * 1000.0 << " mm";
+        }
+    }
+}
+
+SceneDescription restScene(bool bench) {
+    std::string json = R"({"format": "handson-scene", "version": 1, "name": "rest",)";
+    if (!bench) json += R"( "bench": false,)";
+    json += R"( "parts": [
+        {"id": "dropped", "shape": {"type": "box", "width": 0.03, "height": 0.03, "depth": 0.03},
+         "density": 700, "pose": {"position": [0.1, 0.08, 0.0]}},
+        {"id": "lying", "shape": {"type": "hex_bolt", "diameter": 0.008, "length": 0.025,
+         "head_width": 0.013, "head_height": 0.0053}, "density": 7850,
+         "pose": {"position": [-0.1, 0.0068, 0.0], "rotation_deg": [0, 0, 90]}}]})";
+    return parseScene(json, "rest.json");
+}
+
+// A part declared in the air falls onto the bench before the trial, and sleeps there; a bolt
+// laid on its side tips onto its shank first.
+TEST(SceneRest, APartDeclaredInTheAirBeginsOnTheBenchAsleep) {
+    SceneInstance instance(restScene(true));
+    const PhysicsWorld& physics = instance.simulation().physics();
+    EXPECT_EQ(physics.time(), 0.0);
+    EXPECT_EQ(physics.awakeParts(), 0);
+    const PartId dropped = instance.part("dropped").simId;
+    EXPECT_NEAR(physics.bounds(dropped).min().y(), 0.0, 0.0015);
+    EXPECT_NEAR(physics.pose(dropped).position.x(), 0.1, 0.001);
+    EXPECT_TRUE(physics.isAsleep(dropped));
+    EXPECT_TRUE(physics.isAsleep(instance.part("lying").simId));
+}
+
+// With no bench under them, parts cannot come to rest: the settling gives up after
+// kRestSeconds and the trial begins with them awake (falling), its clock still at 0.
+TEST(SceneRest, PartsThatCannotComeToRestBeginAwake) {
+    SceneInstance instance(restScene(false));
+    const PhysicsWorld& physics = instance.simulation().physics();
+    EXPECT_EQ(physics.time(), 0.0);
+    EXPECT_EQ(physics.awakeParts(), 2);
+    EXPECT_LT(physics.pose(instance.part("dropped").simId).position.y(), -1.0);
+}
+
 }  // namespace
 }  // namespace handson

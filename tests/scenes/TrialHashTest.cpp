@@ -121,23 +121,23 @@ TEST_P(ReferenceTrial, MatchesItsPinnedHash) {
 using M = InteractionMethod;
 INSTANTIATE_TEST_SUITE_P(
     BuiltIn, ReferenceTrial,
-    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x3dead343196fe9a1ull},
-                      Case{"workbench", "place-all", M::Physics, 0xe9034821fbadb3b3ull},
-                      Case{"workbench", "place-all", M::Gesture, 0xbeebd9c8e93b3229ull},
-                      Case{"workbench", "place-all", M::Controller, 0x629b595213a29bebull},
-                      Case{"a320-engine", "igniter-plug", M::Ours, 0x0c2e2cf76361ceb8ull},
-                      Case{"a320-engine", "igniter-plug", M::Physics, 0xab0e756f40ca8c09ull},
-                      Case{"a320-engine", "igniter-plug", M::Gesture, 0x389549029db1db76ull},
-                      Case{"a320-engine", "igniter-plug", M::Controller, 0xf3dff7bfc9391322ull},
-                      Case{"a320-engine", "oil-filter-cover", M::Ours, 0x2882acd729f02a93ull},
-                      Case{"a320-engine", "oil-filter-cover", M::Physics, 0xf1ab90bacef47b83ull},
-                      Case{"a320-engine", "oil-filter-cover", M::Gesture, 0xed3b2e41816761bdull},
-                      Case{"a320-engine", "oil-filter-cover", M::Controller, 0x9281cf880cc903c2ull},
-                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0x16c4450bc5967805ull},
-                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0xd5611c9b5031dc45ull},
-                      Case{"race-car", "front-hubs-and-wing", M::Gesture, 0x418d75449618285aull},
+    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0xecfebbefe5576a3full},
+                      Case{"workbench", "place-all", M::Physics, 0xc54ca8e44ba6610dull},
+                      Case{"workbench", "place-all", M::Gesture, 0xccdaf58e26f480bbull},
+                      Case{"workbench", "place-all", M::Controller, 0x4b8c04d43f67c149ull},
+                      Case{"a320-engine", "igniter-plug", M::Ours, 0x14835ba0c4e76830ull},
+                      Case{"a320-engine", "igniter-plug", M::Physics, 0x57ea8719739d86e1ull},
+                      Case{"a320-engine", "igniter-plug", M::Gesture, 0x0562b1a717db02feull},
+                      Case{"a320-engine", "igniter-plug", M::Controller, 0xb5e5c2b4896f07aaull},
+                      Case{"a320-engine", "oil-filter-cover", M::Ours, 0x1714d1ebb09c1085ull},
+                      Case{"a320-engine", "oil-filter-cover", M::Physics, 0xde16797a2583a61bull},
+                      Case{"a320-engine", "oil-filter-cover", M::Gesture, 0xb9e1b6a7fab0712eull},
+                      Case{"a320-engine", "oil-filter-cover", M::Controller, 0xed45749fd0f0c35bull},
+                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0xaa7d59916cec246aull},
+                      Case{"race-car", "front-hubs-and-wing", M::Physics, 0x71c369ff30324d06ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Gesture, 0xaadc1647b260c1d9ull},
                       Case{"race-car", "front-hubs-and-wing", M::Controller,
-                           0x5c5752ea6448b3fcull}),
+                           0xc4f90c57c6156687ull}),
     caseName);
 
 TEST(RecordedTrial, ARealRecordingDrivingTheWorkbenchMatchesItsPinnedHash) {
@@ -152,7 +152,7 @@ TEST(RecordedTrial, ARealRecordingDrivingTheWorkbenchMatchesItsPinnedHash) {
         trialHash(scene, "place-all", input, InteractionMethod::Ours, nullptr);
     std::printf("[ pinned ] grab.jsonl on workbench: 0x%016llxull, %ld frames\n",
                 static_cast<unsigned long long>(h), frames);
-    expectPinned(h, again, 0x8ddff0a2f217c6d4ull, frames);
+    expectPinned(h, again, 0x8cac25c99c643f7dull, frames);
 }
 
 }  // namespace

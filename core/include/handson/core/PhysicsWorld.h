@@ -98,6 +98,15 @@ class PhysicsWorld {
     void step(double dt);
     double time() const;
 
+    /// Steps the world alone, `dt` at a time, until every movable part sleeps or `maxSeconds`
+    /// have passed, then sets the clock back to 0: parts placed on the bench begin at rest and
+    /// asleep, as they would after lying there untouched (a part placed in the air falls
+    /// first; one that has not come to rest by then begins awake, where it got to). Returns
+    /// the seconds stepped.
+    double settle(double dt, double maxSeconds);
+    /// The movable parts awake now.
+    int awakeParts() const;
+
   private:
     struct Impl;
     std::unique_ptr<Impl> impl_;

@@ -30,6 +30,10 @@ struct ScenePart {
 /// Throws SceneError (for mesh import problems, naming the file) or std::invalid_argument.
 std::shared_ptr<const PartAsset> partAsset(const PartGeometry& geometry);
 
+/// The longest a new scene settles before its trial begins (s; Bullet puts a body to sleep
+/// after 2 s below its thresholds): what has not come to rest by then begins awake.
+constexpr double kRestSeconds = 4.0;
+
 class SceneInstance {
   public:
     explicit SceneInstance(const SceneDescription& scene, const HandSettings& settings = {});
