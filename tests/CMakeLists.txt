@@ -155,7 +155,7 @@ handson_add_test(scenes_tests
   LIBS handson::scenes handson::devices)  # the tests read recordings; scenes never link devices
 
 handson_add_test(builtin_scenes_tests
-  SOURCES scenes/BuiltInScenesTest.cpp scenes/CrowdTest.cpp
+  SOURCES scenes/BuiltInScenesTest.cpp scenes/CrowdTest.cpp scenes/TraineeTest.cpp
   LIBS handson::trial)
 
 # pinned hashes of whole trials (the constants hold for the optimised build)

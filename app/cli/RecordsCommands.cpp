@@ -38,7 +38,7 @@ namespace {
 constexpr const char* kExperimentUsage =
     "usage: handson-cli experiment --report DIR [--trainees N] [--trials K] [--tasks LIST]\n"
     "                              [--methods LIST] [--seed S] [--jobs N] [--db URL] [--quiet]\n"
-    "                              [--shard K/N]\n"
+    "                              [--shard K/N] [--protocol paper] [--open-loop]\n"
     "\n"
     "Runs the paper's comparison with synthetic trainees: N trainees x K trials x tasks x\n"
     "methods, every trial written to the records, and writes a report in DIR: index.html with\n"
@@ -62,6 +62,11 @@ constexpr const char* kExperimentUsage =
     "  --shard K/N    run only shard K of N of the plan (every N-th trial from the K-th), e.g.\n"
     "                 one task of a Slurm job array; the shards' records go to one server or\n"
     "                 are merged ('handson-cli merge'); --report is optional with a shard\n"
+    "  --protocol paper  the paper's plan: 32 trainees x 3 trials x every task x the four\n"
+    "                 methods (options given besides it win)\n"
+    "  --open-loop    trainees that replay the reference script whatever happens (before\n"
+    "                 issue 16); by default a trainee watches the scene, grasps again a part\n"
+    "                 it dropped and places again what missed\n"
     "  --quiet        no progress bar\n";
 
 constexpr const char* kMergeUsage =
@@ -164,7 +169,9 @@ int experimentCommand(const std::vector<std::string>& args) {
     long jobs = std::max(1L, static_cast<long>(std::thread::hardware_concurrency()));
     long shard = 1, shards = 1;
     std::string tasksText = "all", methodsText = "ours,physics,gesture,controller", db, reportDir;
-    bool quiet = false;
+    bool quiet = false, openLoop = false;
+    std::string protocol;
+    bool traineesGiven = false, trialsGiven = false, tasksGiven = false, methodsGiven = false;
     std::string command = "handson-cli experiment";
     for (const std::string& a : args)
         command += " " + a;
@@ -178,12 +185,25 @@ int experimentCommand(const std::vector<std::string>& args) {
             return kExitOk;
         } else if (a == "--quiet") {
             quiet = true;
+        } else if (a == "--open-loop") {
+            openLoop = true;
+        } else if (a == "--protocol" && value) {
+            protocol = args[++i];
+            if (protocol != "paper") {
+                std::fprintf(stderr,
+                             "handson-cli experiment: --protocol knows 'paper' (32 trainees x 3 "
+                             "trials x every task x the four methods), not '%s'\n",
+                             protocol.c_str());
+                return kExitUsage;
+            }
         } else if (a == "--trainees" && value) {
+            traineesGiven = true;
             if (!wholeNumber(args[++i], 1, 10000, &trainees)) {
                 std::fprintf(stderr, "handson-cli experiment: --trainees needs 1 to 10000\n");
                 return kExitUsage;
             }
         } else if (a == "--trials" && value) {
+            trialsGiven = true;
             if (!wholeNumber(args[++i], 1, 1000, &trials)) {
                 std::fprintf(stderr, "handson-cli experiment: --trials needs 1 to 1000\n");
                 return kExitUsage;
@@ -212,8 +232,10 @@ int experimentCommand(const std::vector<std::string>& args) {
             }
         } else if (a == "--tasks" && value) {
             tasksText = args[++i];
+            tasksGiven = true;
         } else if (a == "--methods" && value) {
             methodsText = args[++i];
+            methodsGiven = true;
         } else if (a == "--db" && value) {
             db = args[++i];
         } else if (a == "--report" && value) {
@@ -224,6 +246,14 @@ int experimentCommand(const std::vector<std::string>& args) {
                          records::redactSecrets(a).c_str(), kExperimentUsage);
             return kExitUsage;
         }
+    }
+    if (!protocol.empty()) {
+        // the paper's plan (Sec. 5): 32 subjects x 3 trials of every task with each method;
+        // what the command line names besides wins
+        if (!traineesGiven) trainees = 32;
+        if (!trialsGiven) trials = 3;
+        if (!tasksGiven) tasksText = "all";
+        if (!methodsGiven) methodsText = "ours,physics,gesture,controller";
     }
     if (reportDir.empty() && shards == 1) {
         std::fprintf(stderr, "handson-cli experiment: --report DIR is required\n\n%s",
@@ -237,6 +267,7 @@ int experimentCommand(const std::vector<std::string>& args) {
     plan.jobs = static_cast<int>(jobs);
     plan.shard = static_cast<int>(shard);
     plan.shards = static_cast<int>(shards);
+    plan.closedLoop = !openLoop;
     try {
         for (const std::string& m : splitList(methodsText))
             plan.methods.push_back(methodFromName(m));
@@ -258,6 +289,7 @@ int experimentCommand(const std::vector<std::string>& args) {
         planText += (i ? ", " : "") + std::string(methodName(plan.methods[i]));
     if (shards > 1)
         planText += " (shard " + std::to_string(shard) + "/" + std::to_string(shards) + ")";
+    planText += openLoop ? "; open-loop trainees" : "; closed-loop trainees";
 
     auto recordsDb = records::Records::open(db.empty() ? records::defaultDatabaseUrl() : db);
     std::fprintf(stderr, "experiment: %s; records %s%s\n", planText.c_str(),

@@ -6,11 +6,13 @@
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
+#include <handson/trial/Trainee.h>
 #include <handson/trial/TrialRun.h>
 
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -49,6 +51,7 @@ constexpr const char* kRunUsage =
     "                       [--method ours|physics|gesture|controller] [--trainee-seed N] "
     "[--json]\n"
     "                       [--events] [--trace PART] [--trainee NAME [--db URL]]\n"
+    "                       [--closed-loop [--fumble-at S]]\n"
     "\n"
     "Runs one trial headless and reports: success, completion time, steps done and total (and\n"
     "for each step not done, how far its part was left from its target), drops, flings,\n"
@@ -62,6 +65,10 @@ constexpr const char* kRunUsage =
     "               the task's own reference script\n"
     "  --method     how the hand takes hold of parts (default ours)\n"
     "  --trainee-seed N  a synthetic trainee: the script slower or faster, wandering, with tremor\n"
+    "  --closed-loop  the synthetic trainee (seed --trainee-seed, default 1) follows the hand\n"
+    "               script move by move, watching the scene: it grasps again a part it sees\n"
+    "               left behind, places again what missed, gives up a move after 4 tries\n"
+    "  --fumble-at S  with --closed-loop: the trainee's fingers open for 0.15 s at S seconds\n"
     "  --json       print exactly one JSON object\n"
     "  --events     list every grasp and release too (which part, when), not only the steps\n"
     "  --trace PART  print a line per frame on standard error: PART's grasp state, whether the\n"
@@ -187,6 +194,8 @@ int runCommand(const std::vector<std::string>& args) {
     std::optional<unsigned> seed;
     bool json = false;
     bool allEvents = false;
+    bool closedLoop = false;
+    std::optional<double> fumbleAt;
     bool traineeGiven = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -213,6 +222,17 @@ int runCommand(const std::vector<std::string>& args) {
             traineeGiven = true;
         } else if (a == "--db" && value) {
             dbUrl = args[++i];
+        } else if (a == "--closed-loop") {
+            closedLoop = true;
+        } else if (a == "--fumble-at" && value) {
+            char* end = nullptr;
+            const double t = std::strtod(args[i + 1].c_str(), &end);
+            if (*end != '\0' || !(t >= 0.0) || !std::isfinite(t)) {
+                std::fprintf(stderr, "handson-cli run: --fumble-at needs seconds >= 0\n");
+                return kExitUsage;
+            }
+            fumbleAt = t;
+            ++i;
         } else if (a == "--trainee-seed" && value) {
             char* end = nullptr;
             const long n = std::strtol(args[i + 1].c_str(), &end, 10);
@@ -227,6 +247,10 @@ int runCommand(const std::vector<std::string>& args) {
                          records::redactSecrets(a).c_str(), kRunUsage);
             return kExitUsage;
         }
+    }
+    if (fumbleAt && !closedLoop) {
+        std::fprintf(stderr, "handson-cli run: --fumble-at needs --closed-loop\n");
+        return kExitUsage;
     }
     if (sceneName.empty() || taskId.empty() || input.empty()) {
         std::fprintf(stderr, "handson-cli run: --scene, --task and --input are required\n\n%s",
@@ -272,7 +296,23 @@ int runCommand(const std::vector<std::string>& args) {
         }
         TrialInput trial;
         records::StoredInput stored;
-        if (isScript(input)) {
+        std::optional<TraineeTrial> closed;
+        if (closedLoop) {
+            if (!isScript(input)) {
+                std::fprintf(stderr,
+                             "handson-cli run: --closed-loop follows a hand script, not "
+                             "a recording\n");
+                return kExitUsage;
+            }
+            std::ifstream in(input, std::ios::binary);
+            if (!in) throw SceneError(input, 0, 0, "", "no such file, or it cannot be read");
+            std::ostringstream text;
+            text << in.rdbuf();
+            TraineeOptions options;
+            options.seed = seed.value_or(1u);
+            options.fumbleAt = fumbleAt;
+            stored = records::storeTrainee(text.str(), input, taskId, options);
+        } else if (isScript(input)) {
             std::ifstream in(input, std::ios::binary);
             if (!in) throw SceneError(input, 0, 0, "", "no such file, or it cannot be read");
             std::ostringstream text;
@@ -306,13 +346,26 @@ int runCommand(const std::vector<std::string>& args) {
                 traceLine(instance.simulation(), *id, started);
             };
         }
-        const TrialReport r = runTrial(scene, taskId, trial, method, trace);
+        TrialReport r;
+        if (closedLoop) {
+            TraineeOptions options;
+            options.seed = seed.value_or(1u);
+            options.fumbleAt = fumbleAt;
+            std::ifstream in(input, std::ios::binary);
+            std::ostringstream text;
+            text << in.rdbuf();
+            closed = runTraineeTrial(scene, taskId, text.str(), input, method, options, trace);
+            r = closed->report;
+        } else {
+            r = runTrial(scene, taskId, trial, method, trace);
+        }
         std::string savedAs;
         if (db) {
             const records::Trainee who = db->ensureTrainee(trainee);
             const records::Session session = db->startSession(who.id, records::workstationName());
             records::TrialRecord record =
                 records::recordFromReport(r, who.id, session.id, std::move(stored));
+            if (closed) records::addTraineeEvents(record, *closed);
             record.startedAt = startedAt;
             const records::SaveResult saved = db->saveTrial(std::move(record));
             savedAs = saved.trialId + (saved.where == records::SaveResult::Where::Queued
@@ -336,6 +389,13 @@ int runCommand(const std::vector<std::string>& args) {
                 {"frames", r.frames}};
             nlohmann::json o = out;
             if (!savedAs.empty()) o["saved"] = savedAs;
+            if (closed) {
+                o["trainee"] = {{"regrasps", closed->stats.regrasps},
+                                {"replacements", closed->stats.replacements},
+                                {"given_up", closed->stats.givenUp},
+                                {"lost_s", closed->stats.lostS},
+                                {"reaction_s", closed->stats.motor.reaction}};
+            }
             std::cout << o.dump(2) << std::endl;
         } else {
             std::printf("trial: scene %s, task %s, method %s\n  input: %s\n", r.scene.c_str(),
@@ -360,6 +420,18 @@ int runCommand(const std::vector<std::string>& args) {
                         r.stepMsP50, r.stepMsP99);
             std::printf("  frames           %ld\n", r.frames);
             if (!savedAs.empty()) std::printf("  saved            trial %s\n", savedAs.c_str());
+            if (closed) {
+                const TraineeStats& t = closed->stats;
+                std::printf(
+                    "  trainee          %d regrasps, %d placed again, %d given up, %.2f s "
+                    "lost (reaction %.2f s)\n",
+                    t.regrasps, t.replacements, t.givenUp, t.lostS, t.motor.reaction);
+                for (const TraineeEvent& e : closed->events) {
+                    std::printf("  %7.2f s  %-11s %s (%.2f s lost)\n", e.time,
+                                std::string(traineeEventName(e.kind)).c_str(), e.part.c_str(),
+                                e.lost);
+                }
+            }
             for (const TaskEvent& e : r.events) {
                 const bool hold =
                     e.kind == TaskEvent::Kind::Grasp || e.kind == TaskEvent::Kind::Release;

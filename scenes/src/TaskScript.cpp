@@ -218,6 +218,18 @@ ScriptAction action(const Reader& r, const JsonValue& given, const std::string& 
 }
 
 Eigen::AlignedBox3d worldBounds(const PartShape& shape, const Pose& pose) {
+    // round shapes turned have the bounds they had: a ball that rolled is as wide as before (its
+    // local box turned 38 degrees was 56 mm across for a 40 mm ball, and a pinch that wide
+    // never closed on it)
+    if (const auto* sphere = std::get_if<SphereShape>(&shape.geometry)) {
+        const Vec3 r = Vec3::Constant(sphere->radius);
+        return Eigen::AlignedBox3d(pose.position - r, pose.position + r);
+    }
+    if (const auto* capsule = std::get_if<CapsuleShape>(&shape.geometry)) {
+        const Vec3 axis = pose.rotation * Vec3(0.0, capsule->halfHeight, 0.0);
+        const Vec3 reach = axis.cwiseAbs() + Vec3::Constant(capsule->radius);
+        return Eigen::AlignedBox3d(pose.position - reach, pose.position + reach);
+    }
     const Eigen::AlignedBox3d local = shape.bounds();
     Eigen::AlignedBox3d out;
     for (int i = 0; i < 8; ++i) {
@@ -552,8 +564,10 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
         const double mirror = side == Side::Left ? -1.0 : 1.0;
         // both hands: each starts on its own side, 15 cm from the middle
         const double apart = script.twoHands ? 0.15 : 0.0;
-        h.now.palm =
-            palmDown(Vec3(mirror * (script.start.x() + apart), script.start.y(), script.start.z()));
+        const auto& given = script.startPalm[side == Side::Left ? 0 : 1];
+        h.now.palm = given ? *given
+                           : palmDown(Vec3(mirror * (script.start.x() + apart), script.start.y(),
+                                           script.start.z()));
         tracks.push_back(h);
     };
     if (script.twoHands) {
@@ -1284,7 +1298,7 @@ TremorProfile defaultTremor() {
     return p;
 }
 
-CompiledScript syntheticTrainee(const CompiledScript& reference, unsigned seed) {
+CompiledScript syntheticTrainee(const CompiledScript& reference, unsigned seed, unsigned move) {
     CompiledScript out = reference;
     out.seed = seed;
     out.tremorScale = 1.0;
@@ -1292,6 +1306,11 @@ CompiledScript syntheticTrainee(const CompiledScript& reference, unsigned seed) 
     std::normal_distribution<double> normal(0.0, 1.0);
     // a personal pace: log-normal around 1, mostly within 0.75 .. 1.35
     const double pace = std::clamp(std::exp(0.15 * normal(rng)), 0.7, 1.5);
+    if (move != 0) {
+        // one move of a closed-loop trainee: the same pace, its own wandering and tremor
+        rng.seed(seed * 2654435761u + move * 40503u + 977u);
+        out.seed = seed ^ (move * 2246822519u);
+    }
     if (out.secondHand) {
         // two hands move together: one pace for both, the same instants, no wandering of one
         // hand alone (a part held between them would be pulled apart)

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -272,6 +273,96 @@ TEST(Summary, MeansStandardDeviationsAndRatesPerTaskAndMethod) {
     EXPECT_DOUBLE_EQ(*gesture.completionTime.mean, 20.0);
     EXPECT_FALSE(gesture.completionTime.sd);      // one value: no spread
     EXPECT_FALSE(gesture.questionnaire[0].mean);  // nobody answered
+}
+
+// Wilcoxon's signed-rank test against values worked by hand: exact tails from the 2^n sign
+// assignments, mean ranks for ties, the normal approximation beyond 20 pairs.
+TEST(Statistics, TheSignedRankTestGivesTheTextbookValues) {
+    const records::SignedRank all = records::wilcoxonSignedRank({1, 2, 3, 4, 5});
+    EXPECT_EQ(all.n, 5);
+    EXPECT_DOUBLE_EQ(all.wPlus, 15.0);
+    EXPECT_DOUBLE_EQ(all.wMinus, 0.0);
+    EXPECT_DOUBLE_EQ(all.p, 2.0 / 32.0);
+    EXPECT_DOUBLE_EQ(all.effect, 1.0);
+    EXPECT_DOUBLE_EQ(all.medianDifference, 3.0);
+
+    const records::SignedRank one = records::wilcoxonSignedRank({1, -2, 3, 4, 5, 6, 0});
+    EXPECT_EQ(one.n, 6);  // the zero is dropped
+    EXPECT_DOUBLE_EQ(one.wMinus, 2.0);
+    EXPECT_DOUBLE_EQ(one.p, 6.0 / 64.0);  // W+ or W- <= 2: {}, {1}, {2}, on either side
+
+    const records::SignedRank ties = records::wilcoxonSignedRank({1, 1, -1, 2});
+    EXPECT_DOUBLE_EQ(ties.wPlus, 8.0);  // the three 1s share rank 2
+    EXPECT_DOUBLE_EQ(ties.wMinus, 2.0);
+    EXPECT_DOUBLE_EQ(ties.p, 0.5);
+
+    std::vector<double> many;
+    for (int i = 1; i <= 25; ++i)
+        many.push_back(i * 0.1);
+    const records::SignedRank big = records::wilcoxonSignedRank(many);
+    EXPECT_NEAR(big.z, 4.358919705, 1e-8);  // (325 - 162.5 - 0.5) / sqrt(1381.25)
+    EXPECT_NEAR(big.p, 1.30706e-05, 1e-9);
+    EXPECT_NEAR(big.effect, 4.358919705 / 5.0, 1e-8);
+
+    const records::SignedRank none = records::wilcoxonSignedRank({0, 0});
+    EXPECT_EQ(none.n, 0);
+    EXPECT_DOUBLE_EQ(none.p, 1.0);
+}
+
+TEST(Statistics, WilsonsIntervalForSuccessRates) {
+    const auto eight = records::wilsonInterval(8, 10);
+    EXPECT_NEAR(eight[0], 0.4902, 1e-4);
+    EXPECT_NEAR(eight[1], 0.9433, 1e-4);
+    const auto none = records::wilsonInterval(0, 10);
+    EXPECT_DOUBLE_EQ(none[0], 0.0);
+    EXPECT_NEAR(none[1], 0.2775, 1e-4);
+    const auto all = records::wilsonInterval(10, 10);
+    EXPECT_NEAR(all[0], 0.7225, 1e-4);
+    EXPECT_DOUBLE_EQ(all[1], 1.0);
+    EXPECT_EQ(records::wilsonInterval(0, 0), (std::array<double, 2>{0.0, 0.0}));
+}
+
+// Trials are paired by trainee and trial number, successful ones only; the trainee's events
+// give the regrasps per trial.
+TEST(Statistics, MethodsArePairedByTraineeAndTrialAndTheTraineesEventsCounted) {
+    std::vector<records::TrialRecord> trials;
+    const auto add = [&](const std::string& who, int number, const std::string& method,
+                         std::optional<double> time, int regrasps) {
+        records::TrialRecord t;
+        t.scene = "workbench";
+        t.task = "place-all";
+        t.traineeId = who;
+        t.trialNumber = number;
+        t.method = method;
+        t.success = time.has_value();
+        t.completionTime = time;
+        t.input.format = "closed-loop-trainee";
+        for (int i = 0; i < regrasps; ++i)
+            t.events.push_back(
+                records::EventRecord{i, 1.0 + i, "trainee_regrasp", "", "cube", "2.500 s lost"});
+        trials.push_back(t);
+    };
+    add("a", 1, "ours", 10.0, 0);
+    add("a", 1, "gesture", 13.0, 1);
+    add("b", 1, "ours", 11.0, 0);
+    add("b", 1, "gesture", 12.0, 2);
+    add("c", 1, "ours", 12.0, 0);
+    add("c", 1, "gesture", std::nullopt, 3);  // failed: not paired
+    add("c", 2, "gesture", 30.0, 0);          // no ours trial 2: not paired
+    const auto pairs = records::pairedComparisons(trials);
+    ASSERT_EQ(pairs.size(), 1u);
+    EXPECT_EQ(pairs[0].a, "ours");
+    EXPECT_EQ(pairs[0].b, "gesture");
+    EXPECT_EQ(pairs[0].pairs, 2);
+    EXPECT_DOUBLE_EQ(pairs[0].test.medianDifference, 2.0);  // (3 + 1) / 2
+    EXPECT_DOUBLE_EQ(pairs[0].test.wPlus, 3.0);
+    const auto rows = records::summarise(trials);
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[1].method, "gesture");
+    EXPECT_EQ(rows[1].regrasps.n, 4);
+    EXPECT_DOUBLE_EQ(*rows[1].regrasps.mean, 6.0 / 4.0);
+    EXPECT_DOUBLE_EQ(*rows[1].lostS.mean, 2.5 * 6.0 / 4.0);
+    EXPECT_DOUBLE_EQ(*rows[0].regrasps.mean, 0.0);  // closed loop, nothing to do again
 }
 
 TEST(Csv, ParsesRfc4180AndNamesTheLineOfAMistake) {

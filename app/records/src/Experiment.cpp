@@ -162,17 +162,31 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
     struct Done {
         TrialInput input;
         TrialReport report;
+        std::optional<TraineeTrial> trainee;  // closed loop: what the trainee did
         std::string startedAt, endedAt;
         std::exception_ptr error;
     };
     const auto simulate = [&](const Planned& t) {
         Done d;
         try {
-            d.input = scriptTrialInput(t.task->scriptText, t.task->scriptFile, t.task->scene,
-                                       t.method, t.seed, t.task->task);
-            d.startedAt = utcNow();
-            d.report = runTrial(t.task->scene, t.task->task, d.input, t.method);
-            d.endedAt = utcNow();
+            if (plan.closedLoop) {
+                TraineeOptions options;
+                options.seed = t.seed;
+                d.startedAt = utcNow();
+                d.trainee = runTraineeTrial(t.task->scene, t.task->task, t.task->scriptText,
+                                            t.task->scriptFile, t.method, options);
+                d.endedAt = utcNow();
+                d.report = d.trainee->report;
+                d.trainee->input.frames.clear();  // the records keep the trainee, not its frames
+                d.trainee->input.controllers.clear();
+                d.input.description = d.trainee->input.description;
+            } else {
+                d.input = scriptTrialInput(t.task->scriptText, t.task->scriptFile, t.task->scene,
+                                           t.method, t.seed, t.task->task);
+                d.startedAt = utcNow();
+                d.report = runTrial(t.task->scene, t.task->task, d.input, t.method);
+                d.endedAt = utcNow();
+            }
         } catch (...) {
             d.error = std::current_exception();
         }
@@ -249,9 +263,15 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
                 d = simulate(t);
             }
             if (d.error) std::rethrow_exception(d.error);
+            TraineeOptions options;
+            options.seed = t.seed;
             TrialRecord record = recordFromReport(
                 d.report, trainee->id, session->id,
-                storeScript(t.task->scriptText, t.task->scriptFile, t.seed, d.input.description));
+                d.trainee
+                    ? storeTrainee(t.task->scriptText, t.task->scriptFile, t.task->task, options)
+                    : storeScript(t.task->scriptText, t.task->scriptFile, t.seed,
+                                  d.input.description));
+            if (d.trainee) addTraineeEvents(record, *d.trainee);
             record.startedAt = d.startedAt;
             record.endedAt = d.endedAt;
             record.workstation = workstation;

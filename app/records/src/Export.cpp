@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -99,6 +100,7 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
         row.method = std::get<3>(key);
         row.n = static_cast<int>(group.size());
         std::vector<double> success, completion, rate, drops, flings, wrong, slip, pen;
+        std::vector<double> regrasps, replacements, lost, givenUp;
         std::array<std::vector<double>, 4> answers;
         for (const TrialRecord* t : group) {
             success.push_back(t->success ? 1.0 : 0.0);
@@ -112,6 +114,22 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
             wrong.push_back(t->wrongOrder);
             slip.push_back(t->maxSlipMm);
             pen.push_back(t->maxPenetrationMm);
+            double again = 0.0, placed = 0.0, seconds = 0.0, abandoned = 0.0;
+            bool closedLoop = t->input.format == "closed-loop-trainee";
+            for (const EventRecord& e : t->events) {
+                if (e.kind.rfind("trainee_", 0) != 0) continue;
+                closedLoop = true;
+                again += e.kind == "trainee_regrasp";
+                placed += e.kind == "trainee_replace";
+                abandoned += e.kind == "trainee_give_up";
+                seconds += std::strtod(e.detail.c_str(), nullptr);  // "1.234 s lost"
+            }
+            if (closedLoop) {
+                regrasps.push_back(again);
+                replacements.push_back(placed);
+                lost.push_back(seconds);
+                givenUp.push_back(abandoned);
+            }
             if (t->questionnaire) {
                 const Questionnaire& a = *t->questionnaire;
                 answers[0].push_back(a.comprehensibility);
@@ -130,7 +148,127 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
         row.maxPenetration = statOf(pen);
         for (std::size_t i = 0; i < 4; ++i)
             row.questionnaire[i] = statOf(answers[i]);
+        row.regrasps = statOf(regrasps);
+        row.replacements = statOf(replacements);
+        row.lostS = statOf(lost);
+        row.givenUp = statOf(givenUp);
+        const auto ci = wilsonInterval(row.successes, row.n);
+        row.successLow = ci[0];
+        row.successHigh = ci[1];
         out.push_back(std::move(row));
+    }
+    return out;
+}
+
+std::array<double, 2> wilsonInterval(int successes, int n) {
+    if (n <= 0) return {0.0, 0.0};
+    constexpr double z = 1.96;
+    const double nn = n, phat = successes / nn;
+    const double centre = (phat + z * z / (2.0 * nn)) / (1.0 + z * z / nn);
+    const double half =
+        z * std::sqrt(phat * (1.0 - phat) / nn + z * z / (4.0 * nn * nn)) / (1.0 + z * z / nn);
+    return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+SignedRank wilcoxonSignedRank(const std::vector<double>& differences) {
+    SignedRank out;
+    if (!differences.empty()) {
+        std::vector<double> all = differences;
+        std::sort(all.begin(), all.end());
+        const std::size_t m = all.size();
+        out.medianDifference = m % 2 ? all[m / 2] : 0.5 * (all[m / 2 - 1] + all[m / 2]);
+    }
+    std::vector<double> d;
+    for (double x : differences)
+        if (x != 0.0 && std::isfinite(x)) d.push_back(x);
+    out.n = static_cast<int>(d.size());
+    if (d.empty()) return out;
+    std::vector<std::size_t> order(d.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return std::abs(d[a]) < std::abs(d[b]); });
+    std::vector<double> rank(d.size());
+    double tieTerm = 0.0;  // sum of t^3 - t over the groups of tied |d|
+    for (std::size_t i = 0; i < order.size();) {
+        std::size_t j = i;
+        while (j + 1 < order.size() && std::abs(d[order[j + 1]]) == std::abs(d[order[i]]))
+            ++j;
+        const double mean = 0.5 * (static_cast<double>(i + 1) + static_cast<double>(j + 1));
+        for (std::size_t k = i; k <= j; ++k)
+            rank[order[k]] = mean;
+        const double t = static_cast<double>(j - i + 1);
+        tieTerm += t * t * t - t;
+        i = j + 1;
+    }
+    for (std::size_t i = 0; i < d.size(); ++i)
+        (d[i] > 0.0 ? out.wPlus : out.wMinus) += rank[i];
+    const double n = out.n;
+    const double mean = n * (n + 1.0) / 4.0;
+    const double var = n * (n + 1.0) * (2.0 * n + 1.0) / 24.0 - tieTerm / 48.0;
+    const double w = std::min(out.wPlus, out.wMinus);
+    if (var > 0.0) {
+        const double diff = out.wPlus - mean;
+        const double corrected = std::max(0.0, std::abs(diff) - 0.5);
+        out.z = (diff < 0.0 ? -1.0 : 1.0) * corrected / std::sqrt(var);
+    }
+    if (out.n <= 20) {
+        // exact: the distribution of W+ over the 2^n sign assignments of these ranks (doubled,
+        // so that mean ranks of ties stay whole)
+        std::vector<int> twice(d.size());
+        int total = 0;
+        for (std::size_t i = 0; i < d.size(); ++i) {
+            twice[i] = static_cast<int>(std::lround(2.0 * rank[i]));
+            total += twice[i];
+        }
+        std::vector<double> count(static_cast<std::size_t>(total) + 1, 0.0);
+        count.at(0) = 1.0;
+        for (int r : twice) {
+            for (int v = total; v >= r; --v)
+                count[static_cast<std::size_t>(v)] += count[static_cast<std::size_t>(v - r)];
+        }
+        const int observed = static_cast<int>(std::lround(2.0 * w));
+        double tail = 0.0;
+        for (int v = 0; v <= observed; ++v)
+            tail += count[static_cast<std::size_t>(v)];
+        out.p = std::min(1.0, 2.0 * tail / std::ldexp(1.0, out.n));
+        out.effect = (out.wPlus - out.wMinus) / (out.wPlus + out.wMinus);
+    } else {
+        out.p = std::erfc(std::abs(out.z) / std::sqrt(2.0));
+        out.effect = out.z / std::sqrt(n);
+    }
+    return out;
+}
+
+std::vector<PairedComparison> pairedComparisons(const std::vector<TrialRecord>& trials) {
+    // completion time by scene, task, method, then (trainee, trial number)
+    using Task = std::pair<std::string, std::string>;
+    std::map<Task,
+             std::map<std::pair<int, std::string>, std::map<std::pair<std::string, int>, double>>>
+        times;
+    for (const TrialRecord& t : trials) {
+        if (!t.success || !t.completionTime) continue;
+        times[{t.scene, t.task}][{methodRank(t.method), t.method}][{t.traineeId, t.trialNumber}] =
+            *t.completionTime;
+    }
+    std::vector<PairedComparison> out;
+    for (const auto& [task, methods] : times) {
+        for (auto a = methods.begin(); a != methods.end(); ++a) {
+            for (auto b = std::next(a); b != methods.end(); ++b) {
+                PairedComparison c;
+                c.scene = task.first;
+                c.task = task.second;
+                c.a = a->first.second;
+                c.b = b->first.second;
+                std::vector<double> diffs;
+                for (const auto& [who, ta] : a->second) {
+                    const auto tb = b->second.find(who);
+                    if (tb != b->second.end()) diffs.push_back(tb->second - ta);
+                }
+                c.pairs = static_cast<int>(diffs.size());
+                c.test = wilcoxonSignedRank(diffs);
+                out.push_back(std::move(c));
+            }
+        }
     }
     return out;
 }

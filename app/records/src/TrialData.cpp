@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 namespace handson::records {
@@ -16,6 +17,7 @@ namespace {
 
 constexpr const char* kScriptFormat = "hand-script";
 constexpr const char* kFramesFormat = "frames";
+constexpr const char* kTraineeFormat = "closed-loop-trainee";
 
 }  // namespace
 
@@ -24,6 +26,31 @@ StoredInput storeScript(const std::string& scriptText, const std::string& file,
     nlohmann::json j{{"script", scriptText}, {"file", file}};
     j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json(nullptr);
     return StoredInput{kScriptFormat, description, j.dump()};
+}
+
+StoredInput storeTrainee(const std::string& scriptText, const std::string& file,
+                         const std::string& taskId, const TraineeOptions& options) {
+    nlohmann::json j{
+        {"script", scriptText}, {"file", file}, {"task", taskId}, {"seed", options.seed}};
+    j["fumble_at"] = options.fumbleAt ? nlohmann::json(*options.fumbleAt) : nlohmann::json(nullptr);
+    return StoredInput{
+        kTraineeFormat,
+        "closed-loop trainee (seed " + std::to_string(options.seed) + ") following " + file,
+        j.dump()};
+}
+
+void addTraineeEvents(TrialRecord& record, const TraineeTrial& trial) {
+    for (const TraineeEvent& e : trial.events) {
+        char lost[32];
+        std::snprintf(lost, sizeof lost, "%.3f s lost", e.lost);
+        record.events.push_back(
+            EventRecord{0, e.time, std::string(traineeEventName(e.kind)), "", e.part, lost});
+    }
+    std::stable_sort(record.events.begin(), record.events.end(),
+                     [](const EventRecord& a, const EventRecord& b) { return a.time < b.time; });
+    int seq = 0;
+    for (EventRecord& e : record.events)
+        e.seq = seq++;
 }
 
 StoredInput storeFrames(const TrialInput& input) {
@@ -57,6 +84,29 @@ TrialInput restoreInput(const StoredInput& stored, const SceneDescription& scene
         input.description = stored.description;
         return input;
     }
+    if (stored.format == kTraineeFormat) {
+        nlohmann::json j;
+        try {
+            j = nlohmann::json::parse(stored.data);
+        } catch (const nlohmann::json::exception& e) {
+            throw RecordingError(where + ": not JSON: " + e.what());
+        }
+        if (!j.is_object() || !j.contains("script") || !j["script"].is_string() ||
+            !j.contains("file") || !j["file"].is_string() || !j.contains("task") ||
+            !j["task"].is_string() || !j.contains("seed") || !j["seed"].is_number_unsigned())
+            throw RecordingError(where + ": expected {script, file, task, seed, fumble_at}");
+        TraineeOptions options;
+        options.seed = j["seed"].get<unsigned>();
+        if (j.contains("fumble_at") && j["fumble_at"].is_number())
+            options.fumbleAt = j["fumble_at"].get<double>();
+        // the trainee reacts to the scene: its frames are those it gives when run again
+        TrialInput input =
+            runTraineeTrial(scene, j["task"].get<std::string>(), j["script"].get<std::string>(),
+                            j["file"].get<std::string>(), method, options)
+                .input;
+        input.description = stored.description;
+        return input;
+    }
     if (stored.format == kFramesFormat) {
         const QByteArray raw = qUncompress(QByteArray::fromStdString(stored.data));
         if (raw.isEmpty() && !stored.data.empty())
@@ -72,7 +122,7 @@ TrialInput restoreInput(const StoredInput& stored, const SceneDescription& scene
         return input;
     }
     throw RecordingError(where + ": unknown input format '" + stored.format +
-                         "' (hand-script or frames)");
+                         "' (hand-script, closed-loop-trainee or frames)");
 }
 
 double achievedFrameRate(const TrialReport& report) {

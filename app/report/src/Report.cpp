@@ -144,13 +144,39 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
                            {"wrong_order_per_trial", statJson(r.wrongOrder)},
                            {"max_slip_mm", statJson(r.maxSlip)},
                            {"max_penetration_mm", statJson(r.maxPenetration)},
+                           {"success_rate_95ci", {r.successLow, r.successHigh}},
+                           {"trainee",
+                            {{"regrasps_per_trial", statJson(r.regrasps)},
+                             {"replacements_per_trial", statJson(r.replacements)},
+                             {"lost_s_per_trial", statJson(r.lostS)},
+                             {"given_up_per_trial", statJson(r.givenUp)}}},
                            {"questionnaire", q}});
     }
-    const nlohmann::json doc{
-        {"generated_at", generatedAt}, {"command", redactSecrets(info.command)},
-        {"seed", info.seed},           {"plan", info.plan},
-        {"database", info.database},   {"version", info.version},
-        {"trials", trials.size()},     {"summary", summary}};
+    const std::vector<PairedComparison> pairs = pairedComparisons(trials);
+    nlohmann::json paired = nlohmann::json::array();
+    for (const PairedComparison& c : pairs) {
+        paired.push_back({{"scene", c.scene},
+                          {"task", c.task},
+                          {"a", c.a},
+                          {"b", c.b},
+                          {"pairs", c.pairs},
+                          {"median_difference_s", c.test.medianDifference},
+                          {"nonzero", c.test.n},
+                          {"w_plus", c.test.wPlus},
+                          {"w_minus", c.test.wMinus},
+                          {"z", c.test.z},
+                          {"p", c.test.p},
+                          {"effect_size", c.test.effect}});
+    }
+    const nlohmann::json doc{{"generated_at", generatedAt},
+                             {"command", redactSecrets(info.command)},
+                             {"seed", info.seed},
+                             {"plan", info.plan},
+                             {"database", info.database},
+                             {"version", info.version},
+                             {"trials", trials.size()},
+                             {"summary", summary},
+                             {"paired_completion_time", paired}};
     writeWhole("report", out.filePath("summary.json"), doc.dump(2) + "\n");
     result.files.push_back(out.filePath("summary.json").toStdString());
     writeWhole("report", out.filePath("summary.csv"), toCsv(summaryTable(rows)));
@@ -214,9 +240,12 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
             html(generatedAt) + ".<br>Plan: " + html(info.plan) + ".<br>Records: <code>" +
             html(info.database) + "</code>, " + std::to_string(trials.size()) + " trials.</p>\n";
     page +=
-        "<p class=\"note\">The trainees of this experiment are synthetic: each is a task's "
-        "reference hand script varied by a seed (pace, wandering, the tremor measured in real Leap "
-        "Motion recordings); trial <i>k</i> of a trainee uses the same motion with every method. "
+        "<p class=\"note\">The trainees of this experiment are synthetic: each follows a task's "
+        "reference hand script with a seed for its pace, wandering, reaction time and the tremor "
+        "measured in real Leap Motion recordings; a closed-loop trainee watches the scene and "
+        "grasps again a part it dropped, places again what missed, and each method adds its "
+        "motor model (docs/experiment.md); trial <i>k</i> of a trainee has the same seed with "
+        "every method. "
         "The questionnaire columns come only from real trainees who answered after a trial; "
         "synthetic trainees do not answer, so they are empty (—) here unless real trials are "
         "included. Frame rate is the rate the headless trial ran at: the input's, or less when "
@@ -231,17 +260,50 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
     page +=
         "</p>\n<h2>Summary per task and method</h2>\n<table>\n<tr><th class=\"l\">scene / "
         "task</th><th class=\"l\">method</th><th>n</th><th>success rate (%)</th>"
+        "<th>95 % CI (%)</th>"
         "<th>completion time (s)</th><th>frame rate (Hz)</th><th>drops / trial</th>"
         "<th>flings / trial</th><th>wrong order / trial</th><th>max slip (mm)</th>"
         "<th>max penetration (mm)</th></tr>\n";
     for (const SummaryRow& r : rows) {
         page += "<tr><td class=\"l\">" + html(r.scene + " / " + r.task) + "</td><td class=\"l\">" +
                 html(r.method) + "</td><td>" + std::to_string(r.n) + "</td><td>" +
-                meanSd(r.success, 1, 100.0) + "</td><td>" + meanSd(r.completionTime, 2) +
+                meanSd(r.success, 1, 100.0) + "</td><td>" + fixed(100.0 * r.successLow, 1) + "–" +
+                fixed(100.0 * r.successHigh, 1) + "</td><td>" + meanSd(r.completionTime, 2) +
                 " <small>(" + std::to_string(r.completionTime.n) + ")</small></td><td>" +
                 meanSd(r.frameRate, 1) + "</td><td>" + meanSd(r.drops, 2) + "</td><td>" +
                 meanSd(r.flings, 2) + "</td><td>" + meanSd(r.wrongOrder, 2) + "</td><td>" +
                 meanSd(r.maxSlip, 2) + "</td><td>" + meanSd(r.maxPenetration, 2) + "</td></tr>\n";
+    }
+    page +=
+        "</table>\n<h2>What the trainees did (closed-loop trainees)</h2>\n<p>Per trial: grasps "
+        "made again after the trainee saw the part left behind, parts placed again after a "
+        "release that did not do the step, the seconds of those failed attempts, and moves "
+        "given up after four tries.</p>\n<table>\n<tr><th class=\"l\">scene / task</th><th "
+        "class=\"l\">method</th><th>trials</th><th>regrasps</th><th>placed again</th><th>time "
+        "lost (s)</th><th>given up</th></tr>\n";
+    for (const SummaryRow& r : rows) {
+        page += "<tr><td class=\"l\">" + html(r.scene + " / " + r.task) + "</td><td class=\"l\">" +
+                html(r.method) + "</td><td>" + std::to_string(r.regrasps.n) + "</td><td>" +
+                meanSd(r.regrasps, 2) + "</td><td>" + meanSd(r.replacements, 2) + "</td><td>" +
+                meanSd(r.lostS, 2) + "</td><td>" + meanSd(r.givenUp, 2) + "</td></tr>\n";
+    }
+    page +=
+        "</table>\n<h2>Completion time, method against method</h2>\n<p>For each pair of "
+        "methods, the trials both succeeded in, paired by trainee and trial number; the "
+        "difference is the second method's time minus the first's. Wilcoxon signed-rank test, "
+        "two-sided (exact up to 20 non-zero differences, else the normal approximation); effect "
+        "size: the matched-pairs rank-biserial correlation (exact) or r = z / &radic;n.</p>\n"
+        "<table>\n<tr><th class=\"l\">scene / task</th><th class=\"l\">methods</th><th>pairs"
+        "</th><th>median difference (s)</th><th>W+</th><th>W&minus;</th><th>p</th><th>effect "
+        "size</th></tr>\n";
+    for (const PairedComparison& c : pairs) {
+        char p[32];
+        std::snprintf(p, sizeof p, c.test.p < 0.001 ? "%.1e" : "%.3f", c.test.p);
+        page += "<tr><td class=\"l\">" + html(c.scene + " / " + c.task) + "</td><td class=\"l\">" +
+                html(c.b + " vs " + c.a) + "</td><td>" + std::to_string(c.pairs) + "</td><td>" +
+                fixed(c.test.medianDifference, 2) + "</td><td>" + fixed(c.test.wPlus, 1) +
+                "</td><td>" + fixed(c.test.wMinus, 1) + "</td><td>" + (c.pairs ? p : "—") +
+                "</td><td>" + (c.pairs ? fixed(c.test.effect, 2) : "—") + "</td></tr>\n";
     }
     page +=
         "</table>\n<h2>Questionnaire (0–10, real trainees only)</h2>\n<table>\n<tr><th "

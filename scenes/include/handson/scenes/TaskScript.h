@@ -76,6 +76,10 @@ struct TaskScriptFile {
     Side side = Side::Right;
     double rate = 90.0;  ///< Hz of the frames it gives
     Vec3 start{0.0, 0.22, 0.18};
+    /// Not read from a file: where each hand's palm is when the motion begins (left, right),
+    /// instead of palm down at `start` (a closed-loop trainee compiles each move from where its
+    /// hand is).
+    std::array<std::optional<Pose>, 2> startPalm{};
     /// Version 2, "aim": "settled": the script aims at where each part lies after it settled
     /// alone for kSettleSeconds (a part declared a little above the bench, or tipping onto a
     /// flat), not where the scene declares it.
@@ -148,8 +152,10 @@ TremorProfile measureTremor(const std::vector<HandFrame>& frames, Side side);
 TremorProfile defaultTremor();
 
 /// A synthetic trainee of `seed`: the same script slower or faster (a personal pace and a
-/// per-move jitter), with wandering free moves and tremor. Deterministic for a seed.
-CompiledScript syntheticTrainee(const CompiledScript& reference, unsigned seed);
+/// per-move jitter), with wandering free moves and tremor. Deterministic for a seed. `move`
+/// other than 0: one move of a closed-loop trainee (app/trial Trainee.h), the trainee's pace
+/// with that move's own wandering and tremor.
+CompiledScript syntheticTrainee(const CompiledScript& reference, unsigned seed, unsigned move = 0);
 
 /// A compiled script's frames one at a time (with its tremor), each with the wand state that
 /// goes with it: exactly what scriptMotionFrames() and scriptControllerFrames() give, up to

@@ -1,8 +1,9 @@
 #pragma once
 // The paper's comparison, repeated: N synthetic trainees x K trials x tasks x methods, every
-// trial written to the records. A synthetic trainee is a task's reference hand script varied by a
-// seed (pace, wandering, measured tremor: scenes/TaskScript.h); one trainee's trial k uses the
-// same motion for every method, as a subject repeats the same task with each method.
+// trial written to the records. A synthetic trainee is a closed-loop controller following a
+// task's reference hand script (app/trial Trainee.h), with a seed for its pace, wandering,
+// measured tremor and reaction time; one trainee's trial k has the same seed for every method,
+// as a subject repeats the same task with each method, and each method adds its motor model.
 
 #include <handson/core/HandSettings.h>
 #include <handson/records/Records.h>
@@ -39,6 +40,10 @@ struct ExperimentPlan {
     /// the plan's order is K-1 modulo N; shards are independent and their records merge
     /// (mergeRecords) into what one run stores
     int shard = 1, shards = 1;
+    /// closed-loop trainees (app/trial Trainee.h: they watch the scene, grasp again what they
+    /// dropped, place again what missed), or, false, the reference script replayed as a
+    /// seeded variation whatever happens (the trainees before issue 16)
+    bool closedLoop = true;
 };
 
 /// The synthetic trainee seed of trainee `trainee` (0-based) in trial `trial` of experiment

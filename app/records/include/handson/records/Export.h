@@ -39,7 +39,39 @@ struct SummaryRow {
     Stat drops, flings, wrongOrder;     ///< per trial
     Stat maxSlip, maxPenetration;       ///< mm
     std::array<Stat, 4> questionnaire;  ///< kQuestionnaireItems, of the trials answered
+    /// what closed-loop trainees did, per trial (their trainee_* events): grasps made again, parts
+    /// placed again, the seconds of the attempts that failed, and moves given up
+    Stat regrasps, replacements, lostS, givenUp;
+    /// Wilson's 95 % interval of the success rate (of 1)
+    double successLow = 0.0, successHigh = 0.0;
 };
+
+/// Wilson's score interval for `successes` of `n` at 95 % (z = 1.96), of 1: {0, 0} for n = 0.
+std::array<double, 2> wilsonInterval(int successes, int n);
+
+/// The Wilcoxon signed-rank test of paired differences (zeros dropped, ties given mean ranks):
+/// W+ (the sum of the positive differences' ranks), the two-sided p-value (exact for up to 20
+/// pairs, else the normal approximation with tie and continuity corrections), and the effect
+/// size r = z / sqrt(n) (the matched-pairs rank-biserial correlation for n <= 20 instead:
+/// (W+ - W-) / (W+ + W-)). n counts the non-zero differences.
+struct SignedRank {
+    int n = 0;
+    double wPlus = 0.0, wMinus = 0.0;
+    double z = 0.0;
+    double p = 1.0;
+    double effect = 0.0;
+    double medianDifference = 0.0;  ///< of all the pairs given, zeros included
+};
+SignedRank wilcoxonSignedRank(const std::vector<double>& differences);
+
+/// For each scene, task and pair of methods: the completion times of the trials both methods'
+/// trials succeeded in, paired by trainee and trial number (b - a), and their signed-rank test.
+struct PairedComparison {
+    std::string scene, task, a, b;
+    int pairs = 0;  ///< trials both succeeded in
+    SignedRank test;
+};
+std::vector<PairedComparison> pairedComparisons(const std::vector<TrialRecord>& trials);
 
 /// One row per scene, task and method, in the order scene, task, then ours, physics, gesture,
 /// controller (other methods after, by name).

@@ -54,7 +54,9 @@ struct StepRecord {
 struct EventRecord {
     int seq = 0;
     double time = 0.0;  ///< s from the start
-    std::string kind;   ///< step_done, grasp, release, snap, drop, wrong_order, succeeded, failed
+    /// step_done, grasp, release, snap, drop, wrong_order, succeeded, failed; a closed-loop
+    /// trainee's trainee_regrasp, trainee_replace, trainee_give_up
+    std::string kind;
     std::string step, part, detail;
 };
 

@@ -5,6 +5,7 @@
 // recording as its frames (zlib-compressed JSON lines, doubles written to read back exactly).
 
 #include <handson/records/Records.h>
+#include <handson/trial/Trainee.h>
 #include <handson/trial/TrialRun.h>
 
 #include <optional>
@@ -15,6 +16,14 @@ namespace handson::records {
 StoredInput storeScript(const std::string& scriptText, const std::string& file,
                         std::optional<unsigned> seed, const std::string& description);
 StoredInput storeFrames(const TrialInput& input);
+/// A closed-loop trainee's trial (Trainee.h): its script, task and options; restored by running
+/// the trainee again (deterministic), which gives the same frames bit for bit.
+StoredInput storeTrainee(const std::string& scriptText, const std::string& file,
+                         const std::string& taskId, const TraineeOptions& options);
+/// The trainee's regrasps, re-placements and moves given up, added to the record's events
+/// ("trainee_regrasp", "trainee_replace", "trainee_give_up"; detail: the seconds lost), in
+/// time order with the task's own.
+void addTraineeEvents(TrialRecord& record, const TraineeTrial& trial);
 
 /// The input of a stored trial, as it was run. Throws std::runtime_error (RecordingError,
 /// SceneError) naming the trial's input when it cannot be read.

@@ -1,0 +1,75 @@
+#pragma once
+// A closed-loop synthetic trainee (issue 16): a controller, not a tape. It works through a
+// task's reference script one move at a time (reach a part, grasp it, carry it, release it),
+// compiling each move against where the part lies now and from where its hand is, and it
+// watches what a person would see: whether the part moves with the hand while it carries it,
+// and whether the step is done once it let go. A part left behind (dropped, slipped, never
+// held) is grasped again after the trainee's reaction time; a placement that missed is made
+// again; a move that failed kMaxAttempts times is given up; the task's time limit ends it all.
+// Its pace, path, tremor and reaction time come from its seed (bit-exact), and each method
+// adds its motor model (docs/experiment.md: the controller's trigger, gesture binding's full
+// closure).
+
+#include <handson/trial/TrialRun.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace handson {
+
+/// A move is tried at most this often (the first time and the retries).
+constexpr int kMaxAttempts = 4;
+
+/// What one method adds to a trainee's motion (s).
+struct MotorModel {
+    double reaction = 0.24;     ///< seeing that something went wrong to acting on it
+    double graspDwell = 0.0;    ///< closed on the part, before it moves the part
+    double releaseDwell = 0.0;  ///< at the goal, before it lets go
+};
+/// The motor model of trainee `seed` using `method` (docs/experiment.md gives the sources).
+MotorModel motorModel(InteractionMethod method, unsigned seed);
+
+struct TraineeOptions {
+    unsigned seed = 1;
+    /// A lapse, for tests and demonstrations: at this trial time (s) the fingers open for
+    /// 0.15 s, whatever the trainee holds.
+    std::optional<double> fumbleAt;
+};
+
+struct TraineeEvent {
+    enum class Kind { Regrasp, Replace, GiveUp };
+    Kind kind = Kind::Regrasp;
+    double time = 0.0;  ///< s, when the trainee acted on it
+    std::string part;
+    double lost = 0.0;  ///< s of the attempt that failed
+};
+std::string_view traineeEventName(TraineeEvent::Kind kind);  ///< "trainee_regrasp", ...
+
+struct TraineeStats {
+    int regrasps = 0;      ///< moves begun again after the part was seen not to follow the hand
+    int replacements = 0;  ///< moves made again after a release that did not do the step
+    int givenUp = 0;       ///< moves abandoned after kMaxAttempts
+    double lostS = 0.0;    ///< s spent in attempts that failed
+    MotorModel motor;
+};
+
+struct TraineeTrial {
+    TrialReport report;
+    TraineeStats stats;
+    std::vector<TraineeEvent> events;
+    /// The frames (and, for the controller, wand states) it gave: the trial replays from them.
+    TrialInput input;
+};
+
+/// Runs `taskId` of `scene` with `method`, driven by a closed-loop trainee following the hand
+/// script `scriptText` (read from `scriptFile`, for messages). Deterministic for the options.
+/// `afterFrame`, when given, sees the instance after every frame.
+/// Throws SceneError for a script that does not compile, std::invalid_argument for an unknown
+/// task.
+TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& taskId,
+                             const std::string& scriptText, const std::string& scriptFile,
+                             InteractionMethod method, const TraineeOptions& options,
+                             const AfterTrialFrame& afterFrame = {});
+
+}  // namespace handson

@@ -1,0 +1,311 @@
+#include <handson/core/HandPoser.h>
+#include <handson/scenes/SceneInstance.h>
+#include <handson/scenes/TaskScript.h>
+#include <handson/trial/Trainee.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace handson {
+namespace {
+
+// how far (m) the part may drift in the palm's frame while carried before the trainee sees
+// that it does not move with the hand
+constexpr double kLeftBehind = 0.03;
+// s after the fingers closed before the trainee judges whether the part follows (it has
+// begun to lift by then)
+constexpr double kJudgeAfter = 0.3;
+constexpr double kFumbleSeconds = 0.15;
+// s the trainee waits after its last move for the task to end
+constexpr double kAfterLastMove = 3.0;
+
+// A move: the actions from a reach to the release that ends it, or actions outside any reach
+// (waits, poses) played as they are.
+struct Move {
+    std::vector<ScriptAction> actions;
+    std::string part;  // the part it takes; empty: no part
+};
+
+std::vector<Move> movesOf(const std::vector<ScriptAction>& actions) {
+    std::vector<Move> out;
+    Move current;
+    bool open = false;  // a reach begun, its release not yet met
+    const auto flush = [&] {
+        if (!current.actions.empty()) out.push_back(current);
+        current = Move{};
+    };
+    for (const ScriptAction& a : actions) {
+        if (a.kind == ScriptAction::Kind::Reach && !open) {
+            flush();
+            current.part = a.part;
+            open = true;
+        }
+        current.actions.push_back(a);
+        if (a.kind == ScriptAction::Kind::Release && open) {
+            open = false;
+            flush();
+        }
+    }
+    flush();
+    return out;
+}
+
+// Holds the keys from key `at` on `seconds` later, the hand still at key `at - 1` meanwhile.
+void dwellBefore(std::vector<MotionKey>& keys, std::size_t at, double seconds) {
+    if (seconds <= 0.0 || at == 0 || at >= keys.size()) return;
+    MotionKey still = keys[at - 1];
+    still.time += seconds;
+    still.travel = false;
+    for (std::size_t i = at; i < keys.size(); ++i)
+        keys[i].time += seconds;
+    keys.insert(keys.begin() + static_cast<std::ptrdiff_t>(at), still);
+}
+
+// The motor model's dwells put into one hand's keys: after the fingers closed on the part
+// (the first key holding) and before they open at the goal (the first key after not holding).
+void addDwells(std::vector<MotionKey>& keys, const MotorModel& motor) {
+    for (std::size_t i = 1; i < keys.size(); ++i) {
+        if (keys[i].holding && !keys[i - 1].holding) {
+            dwellBefore(keys, i + 1, motor.graspDwell);
+            i += 1;
+        } else if (!keys[i].holding && keys[i - 1].holding) {
+            dwellBefore(keys, i, motor.releaseDwell);
+            i += 1;
+        }
+    }
+}
+
+std::uint64_t mix(std::uint64_t x) {
+    x += 0x9e3779b97f4a7c15ULL;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+}
+
+}  // namespace
+
+std::string_view traineeEventName(TraineeEvent::Kind kind) {
+    switch (kind) {
+        case TraineeEvent::Kind::Regrasp:
+            return "trainee_regrasp";
+        case TraineeEvent::Kind::Replace:
+            return "trainee_replace";
+        case TraineeEvent::Kind::GiveUp:
+            break;
+    }
+    return "trainee_give_up";
+}
+
+MotorModel motorModel(InteractionMethod method, unsigned seed) {
+    MotorModel m;
+    // simple visual reaction time: about 0.24 s (Card, Moran & Newell 1983, the Model Human
+    // Processor: perceive 0.1 + decide 0.07 + act 0.07 s), spread between people
+    std::mt19937 rng(static_cast<std::uint32_t>(mix(seed ^ 0x5eedULL)));
+    std::normal_distribution<double> normal(0.0, 1.0);
+    m.reaction = std::clamp(0.24 + 0.04 * normal(rng), 0.15, 0.40);
+    switch (method) {
+        case InteractionMethod::Controller:
+            // a trigger pressed and released: the keystroke-level model's button press or
+            // release, 0.1 s each (Card, Moran & Newell 1980)
+            m.graspDwell = 0.1;
+            m.releaseDwell = 0.1;
+            break;
+        case InteractionMethod::Gesture:
+            // the hand closed fully and held so until the binding takes, and opened wide to let
+            // go: the recogniser's debounce (0.2 s, an assumption: Leap-style pinch and grab
+            // detectors confirm over a few frames) on top of the closing
+            m.graspDwell = 0.2;
+            m.releaseDwell = 0.1;
+            break;
+        case InteractionMethod::Ours:
+        case InteractionMethod::Physics:
+            break;  // the fingers hold as they close; no confirmation to wait for
+    }
+    return m;
+}
+
+TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& taskId,
+                             const std::string& scriptText, const std::string& scriptFile,
+                             InteractionMethod method, const TraineeOptions& options,
+                             const AfterTrialFrame& afterFrame) {
+    const TaskScriptFile script = parseTaskScript(scriptText, scriptFile);
+    TraineeTrial out;
+    out.stats.motor = motorModel(method, options.seed);
+    const MotorModel& motor = out.stats.motor;
+    out.input.description =
+        "closed-loop trainee (seed " + std::to_string(options.seed) + ") following " + scriptFile;
+    TrialRun run(scene, taskId, method, out.input.description);
+    const Task& task = *scene.task(taskId);
+    const double dt = 1.0 / script.rate;
+    const HandDimensions dims = HandDimensions::defaultAdult();
+    const Side watched = script.twoHands ? Side::Right : script.side;
+    long frameIndex = 0;
+    HandFrame last;
+    ControllerFrame lastWands;
+    bool any = false;
+
+    // one frame into the trial at the next frame time; false once the trial has ended
+    const auto give = [&](HandFrame f, ControllerFrame w) {
+        f.timestamp = static_cast<double>(frameIndex) * dt;
+        ++frameIndex;
+        if (options.fumbleAt && f.timestamp >= *options.fumbleAt &&
+            f.timestamp < *options.fumbleAt + kFumbleSeconds) {
+            for (Side side : kSides) {
+                if (auto& hand = f.hand(side))
+                    hand = poseHand(dims, side, HandPose::fromGrip(hand->palm, 0.0));
+                if (auto& c = w.controllers[static_cast<std::size_t>(side)]) c->trigger = 0.0;
+            }
+        }
+        last = f;
+        lastWands = w;
+        any = true;
+        const long before = run.frames();
+        run.push(f, w);
+        if (run.frames() > before) {  // kept: what the trial took (a frame after its end is not)
+            out.input.frames.push_back(f);
+            if (method == InteractionMethod::Controller) out.input.controllers.push_back(w);
+            if (afterFrame) afterFrame(run.instance(), run.runner());
+        }
+        return !run.finished();
+    };
+    // the hands held still (as last given) for `seconds`
+    const auto holdStill = [&](double seconds) {
+        for (double t = 0.0; t < seconds - 1e-9; t += dt) {
+            if (!give(last, lastWands)) return false;
+        }
+        return true;
+    };
+    // whether the task's steps for `part` are all done
+    const auto partDone = [&](const std::string& part) {
+        const auto& progress = run.runner().progress();
+        for (std::size_t i = 0; i < task.steps.size(); ++i) {
+            if (task.steps[i].part == part && !progress[i].done) return false;
+        }
+        return true;
+    };
+
+    const std::vector<Move> moves = movesOf(script.actions);
+    unsigned moveNumber = 0;
+    for (const Move& move : moves) {
+        if (run.finished()) break;
+        for (int attempt = 0; attempt < kMaxAttempts && !run.finished(); ++attempt) {
+            ++moveNumber;
+            // the move as the trainee sees the scene now: parts where they lie, from its hands
+            TaskScriptFile seg = script;
+            seg.actions = move.actions;
+            seg.aimSettled = false;
+            if (any) {
+                for (Side side : kSides) {
+                    if (const auto& hand = last.hand(side))
+                        seg.startPalm[static_cast<std::size_t>(side)] = hand->palm;
+                }
+            }
+            SceneDescription now = scene;
+            for (SceneObject& o : now.parts)
+                o.pose =
+                    run.instance().simulation().physics().pose(run.instance().part(o.id).simId);
+            CompiledScript c;
+            try {
+                c = syntheticTrainee(compileTaskScript(seg, now, method), options.seed, moveNumber);
+            } catch (const SceneError&) {
+                // a move that cannot be made from here (the part fell where no grip reaches)
+                if (!move.part.empty()) {
+                    ++out.stats.givenUp;
+                    out.events.push_back({TraineeEvent::Kind::GiveUp,
+                                          static_cast<double>(frameIndex) * dt, move.part, 0.0});
+                }
+                break;
+            }
+            addDwells(c.keys, motor);
+            if (c.secondHand) addDwells(c.secondHand->keys, motor);
+            const std::vector<MotionKey>& keys =
+                c.secondHand && watched == c.secondHand->side ? c.secondHand->keys : c.keys;
+            // when the watched hand holds the part, in the move's own time
+            double holdFrom = -1.0, holdTo = -1.0;
+            for (std::size_t i = 1; i < keys.size(); ++i) {
+                if (holdFrom < 0.0 && keys[i].holding && !keys[i - 1].holding)
+                    holdFrom = keys[i].time;
+                if (holdFrom >= 0.0 && !keys[i].holding && keys[i - 1].holding) {
+                    holdTo = keys[i - 1].time;
+                    break;
+                }
+            }
+            const double begun = static_cast<double>(frameIndex) * dt;
+            // frame 0 of the move is where the hand already is: skip it once a hand was given
+            ScriptFrameStream stream(c, std::numeric_limits<double>::infinity(), dims);
+            HandFrame f;
+            ControllerFrame w;
+            if (any) stream.next(f, w);
+            std::optional<Vec3> heldAt;  // the part in the palm's frame, once judged
+            std::optional<double> noticed;
+            bool abandoned = false, ended = false;
+            const PartId part = move.part.empty() ? -1 : run.instance().part(move.part).simId;
+            while (stream.next(f, w)) {
+                const double local = f.timestamp;
+                if (!give(f, w)) {
+                    ended = true;
+                    break;
+                }
+                if (part < 0 || holdFrom < 0.0) continue;
+                const auto& hand = last.hand(watched);
+                if (!hand) continue;
+                const bool carrying = local >= holdFrom + kJudgeAfter && local <= holdTo;
+                if (carrying && !noticed) {
+                    const Vec3 seen = run.instance().simulation().physics().pose(part).position;
+                    const Vec3 inPalm =
+                        hand->palm.rotation.conjugate() * (seen - hand->palm.position);
+                    if (!heldAt) {
+                        heldAt = inPalm;
+                    } else if ((inPalm - *heldAt).norm() > kLeftBehind) {
+                        noticed = last.timestamp;
+                    }
+                }
+                if (noticed && last.timestamp >= *noticed + motor.reaction) {
+                    abandoned = true;
+                    break;
+                }
+            }
+            if (ended) break;
+            if (abandoned) {
+                if (attempt + 1 >= kMaxAttempts) {
+                    ++out.stats.givenUp;
+                    out.events.push_back({TraineeEvent::Kind::GiveUp, last.timestamp, move.part,
+                                          last.timestamp - begun});
+                    out.stats.lostS += last.timestamp - begun;
+                    break;
+                }
+                // the part is not in the hand: open it, and take the part again where it lies
+                ++out.stats.regrasps;
+                const double lost = last.timestamp - begun;
+                out.stats.lostS += lost;
+                out.events.push_back(
+                    {TraineeEvent::Kind::Regrasp, last.timestamp, move.part, lost});
+                continue;
+            }
+            if (move.part.empty()) break;
+            // let go: look whether the step is done (the part settles meanwhile)
+            if (!holdStill(motor.reaction)) break;
+            if (partDone(move.part)) break;
+            if (attempt + 1 >= kMaxAttempts) {
+                ++out.stats.givenUp;
+                out.events.push_back({TraineeEvent::Kind::GiveUp, last.timestamp, move.part,
+                                      last.timestamp - begun});
+                out.stats.lostS += last.timestamp - begun;
+                break;
+            }
+            ++out.stats.replacements;
+            const double lost = last.timestamp - begun;
+            out.stats.lostS += lost;
+            out.events.push_back({TraineeEvent::Kind::Replace, last.timestamp, move.part, lost});
+        }
+    }
+    // the moves are over: the trainee waits, its hands still, for the task to end (at most
+    // kAfterLastMove; a task left undone is a failure either way)
+    if (any && !run.finished())
+        holdStill(std::min(kAfterLastMove, task.timeLimit + dt - last.timestamp));
+    out.report = run.report();
+    return out;
+}
+
+}  // namespace handson

@@ -1,0 +1,107 @@
+// The closed-loop synthetic trainee (issue 16): it does the built-in workbench task from its
+// reference script, re-grasps a part it sees left behind (a forced lapse opens its fingers
+// while it carries the first part), and repeats exactly for a seed.
+
+#include <handson/scenes/Resources.h>
+#include <handson/trial/Trainee.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace handson {
+namespace {
+
+std::string readFile(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+TraineeTrial workbenchTrial(InteractionMethod method, const TraineeOptions& options) {
+    const SceneDescription scene = findScene("workbench");
+    const std::string file = referenceScript("workbench", "place-all");
+    return runTraineeTrial(scene, "place-all", readFile(file), file, method, options);
+}
+
+// the time the trainee first holds `part` (its first grasp event)
+double firstGrasp(const TrialReport& r, const std::string& part) {
+    for (const TaskEvent& e : r.events) {
+        if (e.kind == TaskEvent::Kind::Grasp && e.part == part) return e.time;
+    }
+    return -1.0;
+}
+
+TEST(Trainee, DoesTheWorkbenchTaskWithEveryMethodThatHolds) {
+    for (InteractionMethod m :
+         {InteractionMethod::Ours, InteractionMethod::Gesture, InteractionMethod::Controller}) {
+        SCOPED_TRACE(std::string(methodName(m)));
+        TraineeOptions o;
+        o.seed = 11;
+        const TraineeTrial t = workbenchTrial(m, o);
+        EXPECT_TRUE(t.report.success) << t.report.stepsCompleted << "/" << t.report.stepsTotal;
+        EXPECT_EQ(t.stats.givenUp, 0);
+        EXPECT_EQ(t.input.frames.size(), static_cast<std::size_t>(t.report.frames));
+    }
+}
+
+TEST(Trainee, GraspsAgainAPartItDroppedAndStillDoesTheTask) {
+    TraineeOptions calm;
+    calm.seed = 5;
+    const TraineeTrial reference = workbenchTrial(InteractionMethod::Ours, calm);
+    ASSERT_TRUE(reference.report.success);
+    ASSERT_EQ(reference.stats.regrasps, 0);
+    const std::string first = findScene("workbench").task("place-all")->steps[0].part;
+    const double held = firstGrasp(reference.report, first);
+    ASSERT_GT(held, 0.0);
+
+    TraineeOptions lapse = calm;
+    lapse.fumbleAt = held + 0.8;  // carrying the first part
+    const TraineeTrial t = workbenchTrial(InteractionMethod::Ours, lapse);
+    EXPECT_GE(t.stats.regrasps, 1);
+    ASSERT_FALSE(t.events.empty());
+    EXPECT_EQ(t.events[0].kind, TraineeEvent::Kind::Regrasp);
+    EXPECT_EQ(t.events[0].part, first);
+    EXPECT_GT(t.events[0].lost, 0.0);
+    EXPECT_TRUE(t.report.success) << t.report.stepsCompleted << "/" << t.report.stepsTotal;
+    // the lapse cost time: the regrasp's attempt, the reaction, the reach again
+    EXPECT_GT(t.report.completionTime, reference.report.completionTime + 0.5);
+}
+
+TEST(Trainee, TheSameSeedGivesTheSameTrialBitForBit) {
+    TraineeOptions o;
+    o.seed = 3;
+    o.fumbleAt = 4.0;
+    const TraineeTrial a = workbenchTrial(InteractionMethod::Gesture, o);
+    const TraineeTrial b = workbenchTrial(InteractionMethod::Gesture, o);
+    ASSERT_EQ(a.input.frames.size(), b.input.frames.size());
+    for (std::size_t i = 0; i < a.input.frames.size(); ++i) {
+        ASSERT_EQ(a.input.frames[i].timestamp, b.input.frames[i].timestamp);
+        ASSERT_EQ(a.input.frames[i].right->palm.position, b.input.frames[i].right->palm.position)
+            << "frame " << i;
+    }
+    EXPECT_EQ(a.report.completionTime, b.report.completionTime);
+    EXPECT_EQ(a.stats.regrasps, b.stats.regrasps);
+    EXPECT_EQ(a.stats.lostS, b.stats.lostS);
+    o.seed = 4;
+    const TraineeTrial c = workbenchTrial(InteractionMethod::Gesture, o);
+    EXPECT_NE(a.report.completionTime, c.report.completionTime);
+}
+
+TEST(Trainee, EachMethodAddsItsMotorModel) {
+    const MotorModel ours = motorModel(InteractionMethod::Ours, 9);
+    const MotorModel controller = motorModel(InteractionMethod::Controller, 9);
+    const MotorModel gesture = motorModel(InteractionMethod::Gesture, 9);
+    EXPECT_EQ(ours.reaction, controller.reaction);  // the person, not the method
+    EXPECT_EQ(ours.graspDwell, 0.0);
+    EXPECT_DOUBLE_EQ(controller.graspDwell, 0.1);
+    EXPECT_GT(gesture.graspDwell, controller.graspDwell);
+    EXPECT_NE(motorModel(InteractionMethod::Ours, 10).reaction, ours.reaction);
+    EXPECT_GE(ours.reaction, 0.15);
+    EXPECT_LE(ours.reaction, 0.40);
+}
+
+}  // namespace
+}  // namespace handson
