@@ -221,7 +221,16 @@ TEST_P(Experiment, TheReportSaysWhatTheDatabaseHolds) {
         EXPECT_EQ(again.stepsCompleted, stored.stepsCompleted);
         EXPECT_EQ(again.maxPenetrationMm, stored.maxPenetrationMm);
         EXPECT_EQ(again.maxSlipMm, stored.maxSlipMm);
-        EXPECT_EQ(again.events.size(), stored.events.size());
+        // the stored events are the task's and the closed-loop trainee's (trainee_*)
+        std::size_t taskEvents = 0, traineeEvents = 0;
+        for (const records::EventRecord& e : stored.events)
+            (e.kind.rfind("trainee_", 0) == 0 ? traineeEvents : taskEvents) += 1;
+        EXPECT_EQ(again.events.size(), taskEvents);
+        EXPECT_EQ(stored.input.format, "closed-loop-trainee");
+        // physics never holds a part: its trainee tries every move again, and gives each up
+        if (stored.method == "physics") {
+            EXPECT_GT(traineeEvents, 0u);
+        }
     }
 }
 
