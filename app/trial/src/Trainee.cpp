@@ -176,19 +176,22 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
         }
         return true;
     };
-    // whether the task's steps for `part` are all done
-    const auto partDone = [&](const std::string& part) {
+    // the step a move of `part` serves: the part's first step not done yet (a bolt taken out
+    // and later put back has two), or none
+    const auto stepFor = [&](const std::string& part) -> std::optional<std::size_t> {
         const auto& progress = run.runner().progress();
         for (std::size_t i = 0; i < task.steps.size(); ++i) {
-            if (task.steps[i].part == part && !progress[i].done) return false;
+            if (task.steps[i].part == part && !progress[i].done) return i;
         }
-        return true;
+        return std::nullopt;
     };
 
     const std::vector<Move> moves = movesOf(script.actions);
     unsigned moveNumber = 0;
     for (const Move& move : moves) {
         if (run.finished()) break;
+        const std::optional<std::size_t> serves =
+            move.part.empty() ? std::nullopt : stepFor(move.part);
         for (int attempt = 0; attempt < kMaxAttempts && !run.finished(); ++attempt) {
             ++moveNumber;
             // the move as the trainee sees the scene now: parts where they lie, from its hands
@@ -286,7 +289,7 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
             if (move.part.empty()) break;
             // let go: look whether the step is done (the part settles meanwhile)
             if (!holdStill(motor.reaction)) break;
-            if (partDone(move.part)) break;
+            if (!serves || run.runner().progress()[*serves].done) break;
             if (attempt + 1 >= kMaxAttempts) {
                 ++out.stats.givenUp;
                 out.events.push_back({TraineeEvent::Kind::GiveUp, last.timestamp, move.part,
