@@ -39,6 +39,7 @@ constexpr const char* kExperimentUsage =
     "usage: handson-cli experiment --report DIR [--trainees N] [--trials K] [--tasks LIST]\n"
     "                              [--methods LIST] [--seed S] [--jobs N] [--db URL] [--quiet]\n"
     "                              [--shard K/N] [--protocol paper] [--open-loop]\n"
+    "                              [--ablations LIST|all]\n"
     "\n"
     "Runs the paper's comparison with synthetic trainees: N trainees x K trials x tasks x\n"
     "methods, every trial written to the records, and writes a report in DIR: index.html with\n"
@@ -64,6 +65,9 @@ constexpr const char* kExperimentUsage =
     "                 are merged ('handson-cli merge'); --report is optional with a shard\n"
     "  --protocol paper  the paper's plan: 32 trainees x 3 trials x every task x the four\n"
     "                 methods (options given besides it win)\n"
+    "  --ablations LIST  ablations crossed with ours, each a method 'ours+NAME' in the\n"
+    "                 records and the report: no-bind, block-fast-grasps, eq2-undamped,\n"
+    "                 constant-stiffness, or all (docs/experiment.md)\n"
     "  --open-loop    trainees that replay the reference script whatever happens (before\n"
     "                 issue 16); by default a trainee watches the scene, grasps again a part\n"
     "                 it dropped and places again what missed\n"
@@ -170,7 +174,7 @@ int experimentCommand(const std::vector<std::string>& args) {
     long shard = 1, shards = 1;
     std::string tasksText = "all", methodsText = "ours,physics,gesture,controller", db, reportDir;
     bool quiet = false, openLoop = false;
-    std::string protocol;
+    std::string protocol, ablationsText;
     bool traineesGiven = false, trialsGiven = false, tasksGiven = false, methodsGiven = false;
     std::string command = "handson-cli experiment";
     for (const std::string& a : args)
@@ -185,6 +189,8 @@ int experimentCommand(const std::vector<std::string>& args) {
             return kExitOk;
         } else if (a == "--quiet") {
             quiet = true;
+        } else if (a == "--ablations" && value) {
+            ablationsText = args[++i];
         } else if (a == "--open-loop") {
             openLoop = true;
         } else if (a == "--protocol" && value) {
@@ -272,11 +278,19 @@ int experimentCommand(const std::vector<std::string>& args) {
         for (const std::string& m : splitList(methodsText))
             plan.methods.push_back(methodFromName(m));
         plan.tasks = records::resolveTasks(splitList(tasksText));
+        for (const std::string& a : splitList(ablationsText)) {
+            if (a == "all") {
+                for (const Ablation& known : ablations())
+                    plan.ablations.push_back(known.name);
+            } else {
+                plan.ablations.push_back(methodVariantFromName("ours+" + a).ablation);
+            }
+        }
     } catch (const std::invalid_argument& e) {
         std::fprintf(stderr, "handson-cli experiment: %s\n", e.what());
         return kExitUsage;
     }
-    if (plan.methods.empty() || plan.tasks.empty()) {
+    if ((plan.methods.empty() && plan.ablations.empty()) || plan.tasks.empty()) {
         std::fprintf(stderr, "handson-cli experiment: --tasks and --methods name none\n");
         return kExitUsage;
     }
@@ -287,6 +301,8 @@ int experimentCommand(const std::vector<std::string>& args) {
     planText += " x ";
     for (std::size_t i = 0; i < plan.methods.size(); ++i)
         planText += (i ? ", " : "") + std::string(methodName(plan.methods[i]));
+    for (std::size_t i = 0; i < plan.ablations.size(); ++i)
+        planText += (i || !plan.methods.empty() ? ", ours+" : "ours+") + plan.ablations[i];
     if (shards > 1)
         planText += " (shard " + std::to_string(shard) + "/" + std::to_string(shards) + ")";
     planText += openLoop ? "; open-loop trainees" : "; closed-loop trainees";

@@ -80,6 +80,19 @@ double palmDistance(const StepContext& ctx) {
         .norm();
 }
 
+// Whether a hand touching the part moves faster than blockGraspSpeed (no grasp may begin then:
+// the ablation after Masurovsky et al. 2020).
+bool movingTooFast(const StepContext& ctx, const PartState& part) {
+    const double limit = ctx.settings.blockGraspSpeed;
+    if (!std::isfinite(limit)) return false;
+    for (Side s : kSides) {
+        if (part.contacts.bySide[static_cast<std::size_t>(sideIndex(s))] > 0 &&
+            ctx.effectors.speed(s) > limit)
+            return true;
+    }
+    return false;
+}
+
 // Whether the grip of `hands` is clearly too weak for the part: the friction it gives below
 // weakGripShare of the weight, or (one hand) the moment its pads press back with below
 // weakGripShare of the weight's moment about where it holds. A pinch presses back on a part's
@@ -237,7 +250,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             // enough for the part's weight and its moment (weakGripShare of them at least)
             // or the fingers hook it (its weight rests on them: no friction is asked of them)
             if (((t.opposing && !gripTooWeak(ctx, model, part, t.opposingHands)) || hooked) &&
-                holdable(ctx, model)) {
+                holdable(ctx, model) && !movingTooFast(ctx, part)) {
                 if (!t.oppositionSince) t.oppositionSince = time;
                 if (time - *t.oppositionSince >= settings.graspOnSeconds - 1e-12) {
                     std::array<bool, 2> holders = hooking;

@@ -234,6 +234,46 @@ TEST_P(Experiment, TheReportSaysWhatTheDatabaseHolds) {
     }
 }
 
+// --ablations and --protocol: an ablation is a method of its own in the records
+// ("ours+no-bind"), and its stored trial replays with the ablation's settings; the paper's
+// protocol names its plan, and what the command line gives besides it wins.
+TEST(ExperimentAblations, AnAblationIsStoredAsItsOwnMethodAndReplaysWithItsSettings) {
+    test::TempDir dir;
+    const std::string url = "sqlite:" + (dir.path() / "a.sqlite").string();
+    std::string out;
+    ASSERT_EQ(runCli("experiment --protocol paper --trainees 1 --trials 1 --tasks workbench "
+                     "--methods ours --ablations eq2-undamped --seed 3 --quiet --jobs 2 --db '" +
+                         url + "' --report " + (dir.path() / "r").string(),
+                     &out, dir.path() / "err.txt"),
+              0)
+        << out << slurp(dir.path() / "err.txt");
+    const auto methods = rawQuery(url, "SELECT method, success FROM trials ORDER BY method");
+    ASSERT_EQ(methods.size(), 2u);
+    EXPECT_EQ(methods[0][0], "ours");
+    EXPECT_EQ(methods[1][0], "ours+eq2-undamped");
+    EXPECT_NE(methods[0][1], methods[1][1]);  // the damped form succeeds, the printed one not
+    EXPECT_NE(out.find("ours+eq2-undamped"), std::string::npos);
+    auto db = records::Records::open(url);
+    const auto trainee = rawQuery(url, "SELECT trainee_id FROM trials LIMIT 1").at(0).at(0);
+    for (const records::TrialRecord& stored : db->trials(db->asTrainee(trainee), {}, true)) {
+        const MethodVariant v = methodVariantFromName(stored.method);
+        const TrialInput input =
+            records::restoreInput(stored.input, findScene(stored.scene), v.method);
+        const TrialReport again =
+            runTrial(findScene(stored.scene), stored.task, input, v.method, {}, v.settings());
+        EXPECT_EQ(again.success, stored.success) << stored.method;
+        EXPECT_EQ(again.frames, stored.frames) << stored.method;
+        EXPECT_EQ(again.maxPenetrationMm, stored.maxPenetrationMm) << stored.method;
+    }
+    EXPECT_EQ(runCli("experiment --ablations no-such --report " + (dir.path() / "r2").string(),
+                     &out, dir.path() / "err.txt"),
+              2);
+    EXPECT_NE(slurp(dir.path() / "err.txt").find("no ablation 'no-such'"), std::string::npos);
+    EXPECT_EQ(runCli("experiment --protocol short --report " + (dir.path() / "r3").string(), &out,
+                     dir.path() / "err.txt"),
+              2);
+}
+
 // --jobs: trials simulated on two threads give the records one thread gives, trial for trial
 // (every measure, the stored input, the events), saved in the plan's order; only the clock
 // times differ (and the export lists trials by when they began).

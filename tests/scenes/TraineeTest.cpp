@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -101,6 +102,45 @@ TEST(Trainee, EachMethodAddsItsMotorModel) {
     EXPECT_NE(motorModel(InteractionMethod::Ours, 10).reaction, ours.reaction);
     EXPECT_GE(ours.reaction, 0.15);
     EXPECT_LE(ours.reaction, 0.40);
+}
+
+// The ablations are methods the experiment crosses: named "ours+NAME", each one setting changed.
+TEST(Ablations, EachIsAMethodVariantWithItsOneSettingChanged) {
+    const HandSettings plain = methodVariantFromName("ours").settings();
+    EXPECT_EQ(methodVariantFromName("gesture").method, InteractionMethod::Gesture);
+    const MethodVariant noBind = methodVariantFromName("ours+no-bind");
+    EXPECT_EQ(noBind.name(), "ours+no-bind");
+    EXPECT_TRUE(std::isinf(noBind.settings().bindSpeed));
+    EXPECT_EQ(plain.bindSpeed, HandSettings{}.bindSpeed);
+    EXPECT_EQ(methodVariantFromName("ours+block-fast-grasps").settings().blockGraspSpeed, 0.5);
+    EXPECT_TRUE(std::isinf(plain.blockGraspSpeed));
+    EXPECT_EQ(methodVariantFromName("ours+eq2-undamped").settings().particleUpdate,
+              ParticleUpdate::PaperLiteral);
+    EXPECT_EQ(methodVariantFromName("ours+constant-stiffness").settings().stiffnessGain, 0.0);
+    EXPECT_EQ(ablations().size(), 4u);
+    try {
+        methodVariantFromName("ours+no-such");
+        FAIL() << "an unknown ablation was taken";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("no-such"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("constant-stiffness"), std::string::npos);
+    }
+    EXPECT_THROW(methodVariantFromName("hands+no-bind"), std::invalid_argument);
+}
+
+// Eq. 2 as printed (an undamped spring) lets the skin ring: the trainee cannot keep hold of
+// the workbench's parts and gives them up, where the damped form does the task.
+TEST(Ablations, TheUndampedSkinOfEq2AsPrintedLosesWhatTheDampedOneHolds) {
+    TraineeOptions o;
+    o.seed = 2;
+    const SceneDescription scene = findScene("workbench");
+    const std::string file = referenceScript("workbench", "place-all");
+    const MethodVariant undamped = methodVariantFromName("ours+eq2-undamped");
+    const TraineeTrial t = runTraineeTrial(scene, "place-all", readFile(file), file,
+                                           undamped.method, o, {}, undamped.settings());
+    EXPECT_FALSE(t.report.success);
+    EXPECT_GT(t.stats.regrasps, 0);
+    EXPECT_TRUE(workbenchTrial(InteractionMethod::Ours, o).report.success);
 }
 
 }  // namespace

@@ -98,7 +98,8 @@ std::string syntheticTraineeName(unsigned seed, int trainee) {
 
 ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
                                const std::function<void(const ExperimentProgress&)>& progress) {
-    if (plan.trainees < 1 || plan.trials < 1 || plan.tasks.empty() || plan.methods.empty())
+    if (plan.trainees < 1 || plan.trials < 1 || plan.tasks.empty() ||
+        (plan.methods.empty() && plan.ablations.empty()))
         throw std::invalid_argument(
             "an experiment needs at least one trainee, trial, task and "
             "method");
@@ -119,7 +120,7 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
     struct Planned {
         int trainee = 0, trial = 0;
         const ExperimentTask* task = nullptr;
-        InteractionMethod method = InteractionMethod::Ours;
+        MethodVariant method;
         unsigned seed = 0;
         std::size_t slot = 0;  // its place in result.trialIds
     };
@@ -136,16 +137,21 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
         }
         return keys;
     };
+    std::vector<MethodVariant> variants;
+    for (InteractionMethod m : plan.methods)
+        variants.push_back(MethodVariant{m, ""});
+    for (const std::string& a : plan.ablations)
+        variants.push_back(methodVariantFromName("ours+" + a));
     std::vector<Planned> planned;
     long place = 0;
     for (int i = 0; i < plan.trainees; ++i) {
         for (int k = 0; k < plan.trials; ++k) {
             for (const ExperimentTask& task : plan.tasks) {
-                for (InteractionMethod method : plan.methods) {
+                for (const MethodVariant& method : variants) {
                     if (place++ % plan.shards != plan.shard - 1) continue;
                     const auto& keys = storedOf(i);
-                    const auto there = keys.find(trialKey(task.scene.name, task.task,
-                                                          std::string(methodName(method)), k + 1));
+                    const auto there =
+                        keys.find(trialKey(task.scene.name, task.task, method.name(), k + 1));
                     result.trialIds.push_back(there == keys.end() ? "" : there->second);
                     if (there != keys.end()) {
                         ++result.present;
@@ -173,8 +179,10 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
                 TraineeOptions options;
                 options.seed = t.seed;
                 d.startedAt = utcNow();
+                if (!t.method.ablation.empty()) options.variant = t.method.name();
                 d.trainee = runTraineeTrial(t.task->scene, t.task->task, t.task->scriptText,
-                                            t.task->scriptFile, t.method, options);
+                                            t.task->scriptFile, t.method.method, options, {},
+                                            t.method.settings());
                 d.endedAt = utcNow();
                 d.report = d.trainee->report;
                 d.trainee->input.frames.clear();  // the records keep the trainee, not its frames
@@ -182,9 +190,10 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
                 d.input.description = d.trainee->input.description;
             } else {
                 d.input = scriptTrialInput(t.task->scriptText, t.task->scriptFile, t.task->scene,
-                                           t.method, t.seed, t.task->task);
+                                           t.method.method, t.seed, t.task->task);
                 d.startedAt = utcNow();
-                d.report = runTrial(t.task->scene, t.task->task, d.input, t.method);
+                d.report = runTrial(t.task->scene, t.task->task, d.input, t.method.method, {},
+                                    t.method.settings());
                 d.endedAt = utcNow();
             }
         } catch (...) {
@@ -246,8 +255,7 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
                 session = records.startSession(trainee->id, workstation);
             }
             p.current = trainee->name + " · " + t.task->scene.name + "/" + t.task->task + " · " +
-                        std::string(methodName(t.method)) + " · trial " +
-                        std::to_string(t.trial + 1);
+                        t.method.name() + " · trial " + std::to_string(t.trial + 1);
             p.elapsedS = seconds();
             p.remainingS = p.done > 0 ? p.elapsedS / p.done * (p.total - p.done) : 0.0;
             if (progress) progress(p);
@@ -265,6 +273,7 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
             if (d.error) std::rethrow_exception(d.error);
             TraineeOptions options;
             options.seed = t.seed;
+            if (!t.method.ablation.empty()) options.variant = t.method.name();
             TrialRecord record = recordFromReport(
                 d.report, trainee->id, session->id,
                 d.trainee
@@ -272,6 +281,7 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
                     : storeScript(t.task->scriptText, t.task->scriptFile, t.seed,
                                   d.input.description));
             if (d.trainee) addTraineeEvents(record, *d.trainee);
+            record.method = t.method.name();
             record.startedAt = d.startedAt;
             record.endedAt = d.endedAt;
             record.workstation = workstation;

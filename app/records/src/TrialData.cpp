@@ -33,6 +33,7 @@ StoredInput storeTrainee(const std::string& scriptText, const std::string& file,
     nlohmann::json j{
         {"script", scriptText}, {"file", file}, {"task", taskId}, {"seed", options.seed}};
     j["fumble_at"] = options.fumbleAt ? nlohmann::json(*options.fumbleAt) : nlohmann::json(nullptr);
+    if (!options.variant.empty()) j["method"] = options.variant;
     return StoredInput{
         kTraineeFormat,
         "closed-loop trainee (seed " + std::to_string(options.seed) + ") following " + file,
@@ -99,10 +100,22 @@ TrialInput restoreInput(const StoredInput& stored, const SceneDescription& scene
         options.seed = j["seed"].get<unsigned>();
         if (j.contains("fumble_at") && j["fumble_at"].is_number())
             options.fumbleAt = j["fumble_at"].get<double>();
+        // an ablation's trial replays with its settings
+        MethodVariant variant;
+        variant.method = method;
+        if (j.contains("method") && j["method"].is_string()) {
+            try {
+                variant = methodVariantFromName(j["method"].get<std::string>());
+            } catch (const std::invalid_argument& e) {
+                throw RecordingError(where + ": " + e.what());
+            }
+            options.variant = variant.name();
+        }
         // the trainee reacts to the scene: its frames are those it gives when run again
         TrialInput input =
             runTraineeTrial(scene, j["task"].get<std::string>(), j["script"].get<std::string>(),
-                            j["file"].get<std::string>(), method, options)
+                            j["file"].get<std::string>(), variant.method, options, {},
+                            variant.settings())
                 .input;
         input.description = stored.description;
         return input;

@@ -128,14 +128,14 @@ MotorModel motorModel(InteractionMethod method, unsigned seed) {
 TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& taskId,
                              const std::string& scriptText, const std::string& scriptFile,
                              InteractionMethod method, const TraineeOptions& options,
-                             const AfterTrialFrame& afterFrame) {
+                             const AfterTrialFrame& afterFrame, const HandSettings& settings) {
     const TaskScriptFile script = parseTaskScript(scriptText, scriptFile);
     TraineeTrial out;
     out.stats.motor = motorModel(method, options.seed);
     const MotorModel& motor = out.stats.motor;
     out.input.description =
         "closed-loop trainee (seed " + std::to_string(options.seed) + ") following " + scriptFile;
-    TrialRun run(scene, taskId, method, out.input.description);
+    TrialRun run(scene, taskId, method, out.input.description, settings);
     const Task& task = *scene.task(taskId);
     const double dt = 1.0 / script.rate;
     const HandDimensions dims = HandDimensions::defaultAdult();

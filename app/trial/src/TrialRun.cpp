@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace handson {
@@ -22,7 +23,8 @@ struct TrialRun::Impl {
 };
 
 TrialRun::TrialRun(const SceneDescription& scene, const std::string& taskId,
-                   InteractionMethod method, const std::string& inputDescription)
+                   InteractionMethod method, const std::string& inputDescription,
+                   const HandSettings& base)
     : impl_(std::make_unique<Impl>()) {
     Impl& m = *impl_;
     m.scene = scene;
@@ -35,7 +37,7 @@ TrialRun::TrialRun(const SceneDescription& scene, const std::string& taskId,
                                     "' (it has: " + (known.empty() ? "none" : known) + ")");
     }
     m.method = method;
-    HandSettings settings;
+    HandSettings settings = base;
     settings.method = method;
     m.instance = std::make_unique<SceneInstance>(m.scene, settings);
     Simulation& sim = m.instance->simulation();
@@ -167,12 +169,55 @@ long playFrames(TrialRun& run, FrameCursor& cursor, double until, const std::fun
 
 TrialReport runTrial(const SceneDescription& scene, const std::string& taskId,
                      const TrialInput& input, InteractionMethod method,
-                     const AfterTrialFrame& afterFrame) {
-    TrialRun run(scene, taskId, method, input.description);
+                     const AfterTrialFrame& afterFrame, const HandSettings& settings) {
+    TrialRun run(scene, taskId, method, input.description, settings);
     // frames made one at a time when the input streams: a long script never sits in memory
     FrameCursor cursor(input);
     playFrames(run, cursor, std::numeric_limits<double>::infinity(), {}, afterFrame);
     return run.report();
+}
+
+const std::vector<Ablation>& ablations() {
+    static const std::vector<Ablation> all = {
+        {"no-bind", "no hard bind above gamma: a grasped part is never bound rigidly",
+         [](HandSettings& s) { s.bindSpeed = std::numeric_limits<double>::infinity(); }},
+        {"block-fast-grasps",
+         "no new grasp while the hand moves faster than 0.5 m/s (Masurovsky et al. 2020)",
+         [](HandSettings& s) { s.blockGraspSpeed = 0.5; }},
+        {"eq2-undamped", "eq. 2 as printed: the skin particles' undamped spring",
+         [](HandSettings& s) { s.particleUpdate = ParticleUpdate::PaperLiteral; }},
+        {"constant-stiffness", "skin stiffness held at beta = 0.5 instead of eq. 5's",
+         [](HandSettings& s) { s.stiffnessGain = 0.0; }},
+    };
+    return all;
+}
+
+std::string MethodVariant::name() const {
+    const std::string m(methodName(method));
+    return ablation.empty() ? m : m + "+" + ablation;
+}
+
+HandSettings MethodVariant::settings() const {
+    HandSettings s;
+    s.method = method;
+    for (const Ablation& a : ablations()) {
+        if (a.name == ablation) a.apply(s);
+    }
+    return s;
+}
+
+MethodVariant methodVariantFromName(const std::string& name) {
+    MethodVariant v;
+    const auto plus = name.find('+');
+    v.method = methodFromName(name.substr(0, plus));
+    if (plus == std::string::npos) return v;
+    v.ablation = name.substr(plus + 1);
+    std::string known;
+    for (const Ablation& a : ablations()) {
+        if (a.name == v.ablation) return v;
+        known += (known.empty() ? "" : ", ") + a.name;
+    }
+    throw std::invalid_argument("no ablation '" + v.ablation + "' (there are: " + known + ")");
 }
 
 }  // namespace handson

@@ -5,6 +5,7 @@
 #include <handson/core/DropoutHold.h>
 #include <handson/core/TimestampGuard.h>
 
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -107,7 +108,11 @@ struct HandSettings {
     /// m/s; the most eq. 4 corrects a held part's velocity by, grasped or bound (in free space
     /// a bound part moves with its target and never needs it)
     double maxFollowCorrection = 0.5;
-    double bindSpeed = 1.0;             ///< m/s; gamma: above it a grasped part binds rigidly
+    double bindSpeed = 1.0;  ///< m/s; gamma: above it a grasped part binds rigidly
+    /// m/s; no new grasp begins while a hand touching the part moves faster than this (the
+    /// choice of Masurovsky et al., MTI 2020, against accidental grasps; an ablation: by
+    /// default none is blocked)
+    double blockGraspSpeed = std::numeric_limits<double>::infinity();
     double unbindSpeed = 0.7;           ///< m/s; below it a bound part is grasped again
     double touchReleaseSeconds = 0.05;  ///< no contact this long: a touched part is free again
     /// N; the most one hand squeezes a part with (a strong power grip); the grip force of a

@@ -30,6 +30,9 @@ struct ExperimentPlan {
     int trials = 1;
     std::vector<ExperimentTask> tasks;
     std::vector<InteractionMethod> methods;
+    /// ablations (app/trial TrialRun.h, ablations()) crossed with the assisted grasp: each adds
+    /// the method "ours+NAME" to the plan, after the methods
+    std::vector<std::string> ablations;
     unsigned seed = 1;
     std::string workstation;  ///< empty: this machine's name
     /// trials simulated at once, on as many threads; each trial alone (its own scene, hands and

@@ -32,6 +32,9 @@ MotorModel motorModel(InteractionMethod method, unsigned seed);
 
 struct TraineeOptions {
     unsigned seed = 1;
+    /// the method as the records name it, with its ablation ("ours+no-bind"): kept with the
+    /// stored trial so that it replays with the same settings; empty: the method alone
+    std::string variant;
     /// A lapse, for tests and demonstrations: at this trial time (s) the fingers open for
     /// 0.15 s, whatever the trainee holds.
     std::optional<double> fumbleAt;
@@ -64,12 +67,14 @@ struct TraineeTrial {
 
 /// Runs `taskId` of `scene` with `method`, driven by a closed-loop trainee following the hand
 /// script `scriptText` (read from `scriptFile`, for messages). Deterministic for the options.
-/// `afterFrame`, when given, sees the instance after every frame.
+/// `afterFrame`, when given, sees the instance after every frame; `settings` are the hand's (an
+/// ablation's; its method is `method`).
 /// Throws SceneError for a script that does not compile, std::invalid_argument for an unknown
 /// task.
 TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& taskId,
                              const std::string& scriptText, const std::string& scriptFile,
                              InteractionMethod method, const TraineeOptions& options,
-                             const AfterTrialFrame& afterFrame = {});
+                             const AfterTrialFrame& afterFrame = {},
+                             const HandSettings& settings = {});
 
 }  // namespace handson

@@ -49,7 +49,7 @@ class TrialRun {
   public:
     /// Throws std::invalid_argument for an unknown task.
     TrialRun(const SceneDescription& scene, const std::string& taskId, InteractionMethod method,
-             const std::string& inputDescription);
+             const std::string& inputDescription, const HandSettings& settings = {});
     ~TrialRun();
     TrialRun(const TrialRun&) = delete;
     TrialRun& operator=(const TrialRun&) = delete;
@@ -88,9 +88,33 @@ long playFrames(TrialRun& run, FrameCursor& cursor,
                 const std::function<bool()>& stop = {}, const AfterTrialFrame& afterFrame = {});
 
 /// Runs `taskId` of `scene`. `afterFrame`, when given, sees the instance after every frame.
-/// Throws std::invalid_argument for an unknown task.
+/// `settings`: the hand's (its method is `method`). Throws std::invalid_argument for an unknown
+/// task.
 TrialReport runTrial(const SceneDescription& scene, const std::string& taskId,
                      const TrialInput& input, InteractionMethod method,
-                     const AfterTrialFrame& afterFrame = {});
+                     const AfterTrialFrame& afterFrame = {}, const HandSettings& settings = {});
+
+/// A setting the experiment crosses with the methods (issue 16's ablations): a change to the
+/// hand's settings, named.
+struct Ablation {
+    std::string name;  ///< "no-bind", ...
+    std::string what;  ///< one line for the report
+    std::function<void(HandSettings&)> apply;
+};
+/// no-bind (the hard bind above gamma never happens), block-fast-grasps (no grasp begins while
+/// the hand moves faster than 0.5 m/s: Masurovsky et al. 2020), eq2-undamped (eq. 2 as printed),
+/// constant-stiffness (beta held at 0.5 instead of eq. 5's speed-adaptive one).
+const std::vector<Ablation>& ablations();
+
+/// A method as the experiment and the records name it: "ours", or a method with an ablation,
+/// "ours+no-bind".
+struct MethodVariant {
+    InteractionMethod method = InteractionMethod::Ours;
+    std::string ablation;  ///< empty: none
+    std::string name() const;
+    HandSettings settings() const;  ///< the method's, with the ablation applied
+};
+/// Throws std::invalid_argument naming the method or ablation that is unknown, and what there is.
+MethodVariant methodVariantFromName(const std::string& name);
 
 }  // namespace handson
