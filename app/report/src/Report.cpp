@@ -292,7 +292,10 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
         "methods, the trials both succeeded in, paired by trainee and trial number; the "
         "difference is the second method's time minus the first's. Wilcoxon signed-rank test, "
         "two-sided (exact up to 20 non-zero differences, else the normal approximation); effect "
-        "size: the matched-pairs rank-biserial correlation (exact) or r = z / &radic;n.</p>\n"
+        "size: the matched-pairs rank-biserial correlation (exact) or r = z / &radic;n. With "
+        "synthetic trainees a trainee's trials differ between methods only by the methods' "
+        "mechanics and motor models, so a tiny p says the difference is consistent, not that "
+        "people would show it: repeat the study with real trainees for that.</p>\n"
         "<table>\n<tr><th class=\"l\">scene / task</th><th class=\"l\">methods</th><th>pairs"
         "</th><th>median difference (s)</th><th>W+</th><th>W&minus;</th><th>p</th><th>effect "
         "size</th></tr>\n";
