@@ -2,6 +2,7 @@
 
 #include <handson/records/TrialData.h>
 #include <handson/scenes/Resources.h>
+#include <handson/trial/Seeds.h>
 #include <handson/trial/TrialRun.h>
 
 #include <chrono>
@@ -37,14 +38,6 @@ ExperimentTask makeTask(const SceneDescription& scene, const Task& task) {
                                     " has no reference script to vary");
     t.scriptText = readText(t.scriptFile);
     return t;
-}
-
-/// splitmix64: well-spread seeds from small numbers
-std::uint64_t mix(std::uint64_t x) {
-    x += 0x9e3779b97f4a7c15ULL;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-    return x ^ (x >> 31);
 }
 
 }  // namespace
@@ -85,8 +78,9 @@ std::vector<ExperimentTask> resolveTasks(const std::vector<std::string>& names) 
 }
 
 unsigned traineeSeed(unsigned seed, int trainee, int trial) {
-    const std::uint64_t h = mix(mix(mix(seed) + static_cast<std::uint64_t>(trainee)) +
-                                static_cast<std::uint64_t>(trial));
+    const std::uint64_t h =
+        splitmix64(splitmix64(splitmix64(seed) + static_cast<std::uint64_t>(trainee)) +
+                   static_cast<std::uint64_t>(trial));
     return static_cast<unsigned>(h & 0x7fffffffU);
 }
 

@@ -68,7 +68,8 @@ StoredInput storeFrames(const TrialInput& input) {
 TrialInput restoreInput(const StoredInput& stored, const SceneDescription& scene,
                         InteractionMethod method) {
     const std::string where = "the stored input (" + stored.description + ")";
-    if (stored.format == kScriptFormat) {
+    // a stored script's JSON: an object with its text and file name, at least
+    const auto scriptJson = [&](const char* expected) {
         nlohmann::json j;
         try {
             j = nlohmann::json::parse(stored.data);
@@ -77,7 +78,11 @@ TrialInput restoreInput(const StoredInput& stored, const SceneDescription& scene
         }
         if (!j.is_object() || !j.contains("script") || !j["script"].is_string() ||
             !j.contains("file") || !j["file"].is_string())
-            throw RecordingError(where + ": expected {script, file, seed}");
+            throw RecordingError(where + ": expected " + expected);
+        return j;
+    };
+    if (stored.format == kScriptFormat) {
+        nlohmann::json j = scriptJson("{script, file, seed}");
         std::optional<unsigned> seed;
         if (j.contains("seed") && !j["seed"].is_null()) seed = j["seed"].get<unsigned>();
         TrialInput input = scriptTrialInput(j["script"].get<std::string>(),
@@ -86,16 +91,11 @@ TrialInput restoreInput(const StoredInput& stored, const SceneDescription& scene
         return input;
     }
     if (stored.format == kTraineeFormat) {
-        nlohmann::json j;
-        try {
-            j = nlohmann::json::parse(stored.data);
-        } catch (const nlohmann::json::exception& e) {
-            throw RecordingError(where + ": not JSON: " + e.what());
-        }
-        if (!j.is_object() || !j.contains("script") || !j["script"].is_string() ||
-            !j.contains("file") || !j["file"].is_string() || !j.contains("task") ||
-            !j["task"].is_string() || !j.contains("seed") || !j["seed"].is_number_unsigned())
-            throw RecordingError(where + ": expected {script, file, task, seed, fumble_at}");
+        constexpr const char* kExpected = "{script, file, task, seed, fumble_at}";
+        nlohmann::json j = scriptJson(kExpected);
+        if (!j.contains("task") || !j["task"].is_string() || !j.contains("seed") ||
+            !j["seed"].is_number_unsigned())
+            throw RecordingError(where + ": expected " + kExpected);
         TraineeOptions options;
         options.seed = j["seed"].get<unsigned>();
         if (j.contains("fumble_at") && j["fumble_at"].is_number())

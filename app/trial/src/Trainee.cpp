@@ -1,6 +1,7 @@
 #include <handson/core/HandPoser.h>
 #include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
+#include <handson/trial/Seeds.h>
 #include <handson/trial/Trainee.h>
 
 #include <algorithm>
@@ -76,13 +77,6 @@ void addDwells(std::vector<MotionKey>& keys, const MotorModel& motor) {
     }
 }
 
-std::uint64_t mix(std::uint64_t x) {
-    x += 0x9e3779b97f4a7c15ULL;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-    return x ^ (x >> 31);
-}
-
 }  // namespace
 
 std::string_view traineeEventName(TraineeEvent::Kind kind) {
@@ -101,7 +95,7 @@ MotorModel motorModel(InteractionMethod method, unsigned seed) {
     MotorModel m;
     // simple visual reaction time: about 0.24 s (Card, Moran & Newell 1983, the Model Human
     // Processor: perceive 0.1 + decide 0.07 + act 0.07 s), spread between people
-    std::mt19937 rng(static_cast<std::uint32_t>(mix(seed ^ 0x5eedULL)));
+    std::mt19937 rng(static_cast<std::uint32_t>(splitmix64(seed ^ 0x5eedULL)));
     std::normal_distribution<double> normal(0.0, 1.0);
     m.reaction = std::clamp(0.24 + 0.04 * normal(rng), 0.15, 0.40);
     switch (method) {
@@ -270,37 +264,24 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                 }
             }
             if (ended) break;
-            if (abandoned) {
-                if (attempt + 1 >= kMaxAttempts) {
-                    ++out.stats.givenUp;
-                    out.events.push_back({TraineeEvent::Kind::GiveUp, last.timestamp, move.part,
-                                          last.timestamp - begun});
-                    out.stats.lostS += last.timestamp - begun;
-                    break;
-                }
-                // the part is not in the hand: open it, and take the part again where it lies
-                ++out.stats.regrasps;
-                const double lost = last.timestamp - begun;
-                out.stats.lostS += lost;
-                out.events.push_back(
-                    {TraineeEvent::Kind::Regrasp, last.timestamp, move.part, lost});
-                continue;
+            if (!abandoned) {
+                if (move.part.empty()) break;
+                // let go: look whether the step is done (the part settles meanwhile)
+                if (!holdStill(motor.reaction)) break;
+                if (!serves || run.runner().progress()[*serves].done) break;
             }
-            if (move.part.empty()) break;
-            // let go: look whether the step is done (the part settles meanwhile)
-            if (!holdStill(motor.reaction)) break;
-            if (!serves || run.runner().progress()[*serves].done) break;
-            if (attempt + 1 >= kMaxAttempts) {
-                ++out.stats.givenUp;
-                out.events.push_back({TraineeEvent::Kind::GiveUp, last.timestamp, move.part,
-                                      last.timestamp - begun});
-                out.stats.lostS += last.timestamp - begun;
-                break;
-            }
-            ++out.stats.replacements;
-            const double lost = last.timestamp - begun;
-            out.stats.lostS += lost;
-            out.events.push_back({TraineeEvent::Kind::Replace, last.timestamp, move.part, lost});
+            // the attempt failed: the part is not in the hand (open it, take the part again
+            // where it lies), or the step is not done (make the move again); or, the last
+            // attempt, give the move up
+            const bool finalTry = attempt + 1 >= kMaxAttempts;
+            const TraineeEvent::Kind kind = finalTry    ? TraineeEvent::Kind::GiveUp
+                                            : abandoned ? TraineeEvent::Kind::Regrasp
+                                                        : TraineeEvent::Kind::Replace;
+            ++(finalTry    ? out.stats.givenUp
+               : abandoned ? out.stats.regrasps
+                           : out.stats.replacements);
+            out.stats.lostS += last.timestamp - begun;
+            out.events.push_back({kind, last.timestamp, move.part, last.timestamp - begun});
         }
     }
     // the moves are over: the trainee waits, its hands still, for the task to end (at most
