@@ -58,13 +58,6 @@ class FrameStats {
     long awake_ = 0, contacts_ = 0;
 };
 
-int awakeBodies(const Simulation& sim) {
-    int n = 0;
-    for (int i = 0; i < sim.physics().partCount(); ++i)
-        n += !sim.physics().isStatic(i) && !sim.physics().isAsleep(i);
-    return n;
-}
-
 int handContacts(const Simulation& sim) {
     return static_cast<int>(sim.contacts().size());
 }
@@ -95,7 +88,7 @@ void playTrials(benchmark::State& state, const SceneDescription& scene, const st
         }
         playFrames(*run, *cursor, *cursor->nextTime());
         const Simulation& sim = run->instance().simulation();
-        stats.add(run->lastStepMs(), awakeBodies(sim), handContacts(sim));
+        stats.add(run->lastStepMs(), sim.physics().awakeParts(), handContacts(sim));
     }
     stats.report(state);
 }
@@ -267,7 +260,7 @@ void BM_Bench(benchmark::State& state) {
         for (auto _ : state) {
             const auto t0 = std::chrono::steady_clock::now();
             sim.push(idleHand(bench.time += kFrame));
-            stats.add(msSince(t0), awakeBodies(sim), handContacts(sim));
+            stats.add(msSince(t0), sim.physics().awakeParts(), handContacts(sim));
         }
         stats.report(state);
         return;
@@ -317,7 +310,7 @@ void BM_BenchBulletOnly(benchmark::State& state) {
         bench.time += kFrame;
         while (world.time() + 0.5 * dt < bench.time)
             world.step(dt);
-        stats.add(msSince(t0), awakeBodies(bench.instance->simulation()), 0);
+        stats.add(msSince(t0), bench.instance->simulation().physics().awakeParts(), 0);
     }
     stats.report(state);
 }

@@ -297,28 +297,28 @@ int runCommand(const std::vector<std::string>& args) {
         TrialInput trial;
         records::StoredInput stored;
         std::optional<TraineeTrial> closed;
+        if (closedLoop && !isScript(input)) {
+            std::fprintf(stderr,
+                         "handson-cli run: --closed-loop follows a hand script, not a "
+                         "recording\n");
+            return kExitUsage;
+        }
+        std::string scriptText;
+        TraineeOptions closedOptions;
+        closedOptions.seed = seed.value_or(1u);
+        closedOptions.fumbleAt = fumbleAt;
+        if (isScript(input)) {
+            std::ifstream in(input, std::ios::binary);
+            if (!in) throw SceneError(input, 0, 0, "", "no such file, or it cannot be read");
+            std::ostringstream text;
+            text << in.rdbuf();
+            scriptText = text.str();
+        }
         if (closedLoop) {
-            if (!isScript(input)) {
-                std::fprintf(stderr,
-                             "handson-cli run: --closed-loop follows a hand script, not "
-                             "a recording\n");
-                return kExitUsage;
-            }
-            std::ifstream in(input, std::ios::binary);
-            if (!in) throw SceneError(input, 0, 0, "", "no such file, or it cannot be read");
-            std::ostringstream text;
-            text << in.rdbuf();
-            TraineeOptions options;
-            options.seed = seed.value_or(1u);
-            options.fumbleAt = fumbleAt;
-            stored = records::storeTrainee(text.str(), input, taskId, options);
+            stored = records::storeTrainee(scriptText, input, taskId, closedOptions);
         } else if (isScript(input)) {
-            std::ifstream in(input, std::ios::binary);
-            if (!in) throw SceneError(input, 0, 0, "", "no such file, or it cannot be read");
-            std::ostringstream text;
-            text << in.rdbuf();
-            trial = scriptTrialInput(text.str(), input, scene, method, seed, taskId);
-            stored = records::storeScript(text.str(), input, seed, trial.description);
+            trial = scriptTrialInput(scriptText, input, scene, method, seed, taskId);
+            stored = records::storeScript(scriptText, input, seed, trial.description);
         } else {
             auto source = openRecording(input);
             trial.frames = readAllFrames(*source);
@@ -348,13 +348,8 @@ int runCommand(const std::vector<std::string>& args) {
         }
         TrialReport r;
         if (closedLoop) {
-            TraineeOptions options;
-            options.seed = seed.value_or(1u);
-            options.fumbleAt = fumbleAt;
-            std::ifstream in(input, std::ios::binary);
-            std::ostringstream text;
-            text << in.rdbuf();
-            closed = runTraineeTrial(scene, taskId, text.str(), input, method, options, trace);
+            closed =
+                runTraineeTrial(scene, taskId, scriptText, input, method, closedOptions, trace);
             r = closed->report;
         } else {
             r = runTrial(scene, taskId, trial, method, trace);

@@ -154,6 +154,14 @@ struct PhysicsWorld::Impl {
         if (bench) world.removeRigidBody(bench.get());
     }
 
+    // whether a movable part is awake (the first one found is enough: a substep asks it)
+    bool anyAwake() const {
+        for (const Part& p : parts) {
+            if (p.body->getInvMass() != 0.0 && p.body->isActive()) return true;
+        }
+        return false;
+    }
+
     Part& at(PartId id) {
         if (id < 0 || id >= static_cast<int>(parts.size())) {
             throw std::out_of_range("no part with id " + std::to_string(id));
@@ -441,7 +449,7 @@ void PhysicsWorld::step(double dt) {
     // walk the sleeping bodies and their pairs (exactly: nothing moves, nothing wakes; a force,
     // a velocity or a pose given to a part wakes it first). Resting parts then cost nothing.
     // maxSubSteps 0: exactly one step of dt, no interpolation, no wall clock
-    if (awakeParts() > 0) impl_->world.stepSimulation(dt, 0, dt);
+    if (impl_->anyAwake()) impl_->world.stepSimulation(dt, 0, dt);
     impl_->time += dt;
 }
 
@@ -458,7 +466,7 @@ int PhysicsWorld::awakeParts() const {
 
 double PhysicsWorld::settle(double dt, double maxSeconds) {
     const double start = impl_->time;
-    while (awakeParts() > 0 && impl_->time - start + 0.5 * dt < maxSeconds)
+    while (impl_->anyAwake() && impl_->time - start + 0.5 * dt < maxSeconds)
         step(dt);
     const double stepped = impl_->time - start;
     impl_->time = 0.0;

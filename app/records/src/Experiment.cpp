@@ -158,6 +158,13 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
         }
     }
     p.total = static_cast<int>(planned.size());
+    // a closed-loop trainee's options for a planned trial (an ablation named, to replay with it)
+    const auto optionsOf = [](const Planned& t) {
+        TraineeOptions o;
+        o.seed = t.seed;
+        if (!t.method.ablation.empty()) o.variant = t.method.name();
+        return o;
+    };
     // what a trial gives: its input and report, or the error it threw
     struct Done {
         TrialInput input;
@@ -170,12 +177,9 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
         Done d;
         try {
             if (plan.closedLoop) {
-                TraineeOptions options;
-                options.seed = t.seed;
                 d.startedAt = utcNow();
-                if (!t.method.ablation.empty()) options.variant = t.method.name();
                 d.trainee = runTraineeTrial(t.task->scene, t.task->task, t.task->scriptText,
-                                            t.task->scriptFile, t.method.method, options, {},
+                                            t.task->scriptFile, t.method.method, optionsOf(t), {},
                                             t.method.settings());
                 d.endedAt = utcNow();
                 d.report = d.trainee->report;
@@ -265,15 +269,12 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
                 d = simulate(t);
             }
             if (d.error) std::rethrow_exception(d.error);
-            TraineeOptions options;
-            options.seed = t.seed;
-            if (!t.method.ablation.empty()) options.variant = t.method.name();
-            TrialRecord record = recordFromReport(
-                d.report, trainee->id, session->id,
-                d.trainee
-                    ? storeTrainee(t.task->scriptText, t.task->scriptFile, t.task->task, options)
-                    : storeScript(t.task->scriptText, t.task->scriptFile, t.seed,
-                                  d.input.description));
+            TrialRecord record =
+                recordFromReport(d.report, trainee->id, session->id,
+                                 d.trainee ? storeTrainee(t.task->scriptText, t.task->scriptFile,
+                                                          t.task->task, optionsOf(t))
+                                           : storeScript(t.task->scriptText, t.task->scriptFile,
+                                                         t.seed, d.input.description));
             if (d.trainee) addTraineeEvents(record, *d.trainee);
             record.method = t.method.name();
             record.startedAt = d.startedAt;

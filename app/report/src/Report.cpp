@@ -107,6 +107,12 @@ nlohmann::json statJson(const Stat& s) {
             {"sd", s.sd ? nlohmann::json(*s.sd) : nlohmann::json(nullptr)}};
 }
 
+// A summary row's first cells: its scene / task and its method.
+std::string rowHead(const SummaryRow& r) {
+    return "<tr><td class=\"l\">" + html(r.scene + " / " + r.task) + "</td><td class=\"l\">" +
+           html(r.method) + "</td>";
+}
+
 }  // namespace
 
 std::vector<std::string> reportChartNames() {
@@ -265,8 +271,7 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
         "<th>flings / trial</th><th>wrong order / trial</th><th>max slip (mm)</th>"
         "<th>max penetration (mm)</th></tr>\n";
     for (const SummaryRow& r : rows) {
-        page += "<tr><td class=\"l\">" + html(r.scene + " / " + r.task) + "</td><td class=\"l\">" +
-                html(r.method) + "</td><td>" + std::to_string(r.n) + "</td><td>" +
+        page += rowHead(r) + "<td>" + std::to_string(r.n) + "</td><td>" +
                 meanSd(r.success, 1, 100.0) + "</td><td>" + fixed(100.0 * r.successLow, 1) + "–" +
                 fixed(100.0 * r.successHigh, 1) + "</td><td>" + meanSd(r.completionTime, 2) +
                 " <small>(" + std::to_string(r.completionTime.n) + ")</small></td><td>" +
@@ -282,8 +287,7 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
         "class=\"l\">method</th><th>trials</th><th>regrasps</th><th>placed again</th><th>time "
         "lost (s)</th><th>given up</th></tr>\n";
     for (const SummaryRow& r : rows) {
-        page += "<tr><td class=\"l\">" + html(r.scene + " / " + r.task) + "</td><td class=\"l\">" +
-                html(r.method) + "</td><td>" + std::to_string(r.regrasps.n) + "</td><td>" +
+        page += rowHead(r) + "<td>" + std::to_string(r.regrasps.n) + "</td><td>" +
                 meanSd(r.regrasps, 2) + "</td><td>" + meanSd(r.replacements, 2) + "</td><td>" +
                 meanSd(r.lostS, 2) + "</td><td>" + meanSd(r.givenUp, 2) + "</td></tr>\n";
     }
@@ -315,8 +319,7 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
         page += std::string("<th>") + item + "</th>";
     page += "</tr>\n";
     for (const SummaryRow& r : rows) {
-        page += "<tr><td class=\"l\">" + html(r.scene + " / " + r.task) + "</td><td class=\"l\">" +
-                html(r.method) + "</td><td>" + std::to_string(r.questionnaire[0].n) + "</td>";
+        page += rowHead(r) + "<td>" + std::to_string(r.questionnaire[0].n) + "</td>";
         for (const Stat& s : r.questionnaire)
             page += "<td>" + meanSd(s, 1) + "</td>";
         page += "</tr>\n";

@@ -137,7 +137,6 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
     long frameIndex = 0;
     HandFrame last;
     ControllerFrame lastWands;
-    bool any = false;
 
     // one frame into the trial at the next frame time; false once the trial has ended
     const auto give = [&](HandFrame f, ControllerFrame w) {
@@ -153,7 +152,6 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
         }
         last = f;
         lastWands = w;
-        any = true;
         const long before = run.frames();
         run.push(f, w);
         if (run.frames() > before) {  // kept: what the trial took (a frame after its end is not)
@@ -192,7 +190,7 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
             TaskScriptFile seg = script;
             seg.actions = move.actions;
             seg.aimSettled = false;
-            if (any) {
+            if (frameIndex > 0) {
                 for (Side side : kSides) {
                     if (const auto& hand = last.hand(side))
                         seg.startPalm[static_cast<std::size_t>(side)] = hand->palm;
@@ -233,7 +231,7 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
             ScriptFrameStream stream(c, std::numeric_limits<double>::infinity(), dims);
             HandFrame f;
             ControllerFrame w;
-            if (any) stream.next(f, w);
+            if (frameIndex > 0) stream.next(f, w);
             std::optional<Vec3> heldAt;  // the part in the palm's frame, once judged
             std::optional<double> noticed;
             bool abandoned = false, ended = false;
@@ -286,7 +284,7 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
     }
     // the moves are over: the trainee waits, its hands still, for the task to end (at most
     // kAfterLastMove; a task left undone is a failure either way)
-    if (any && !run.finished())
+    if (frameIndex > 0 && !run.finished())
         holdStill(std::min(kAfterLastMove, task.timeLimit + dt - last.timestamp));
     out.report = run.report();
     return out;
