@@ -388,6 +388,9 @@ int runCommand(const std::vector<std::string>& args) {
                 o["trainee"] = {{"regrasps", closed->stats.regrasps},
                                 {"replacements", closed->stats.replacements},
                                 {"given_up", closed->stats.givenUp},
+                                {"turn_regrasps", closed->stats.turnRegrasps},
+                                {"steps_in", closed->stats.stepsIn},
+                                {"ray_grabs", closed->stats.rayGrabs},
                                 {"lost_s", closed->stats.lostS},
                                 {"reaction_s", closed->stats.motor.reaction}};
             }
@@ -418,9 +421,11 @@ int runCommand(const std::vector<std::string>& args) {
             if (closed) {
                 const TraineeStats& t = closed->stats;
                 std::printf(
-                    "  trainee          %d regrasps, %d placed again, %d given up, %.2f s "
-                    "lost (reaction %.2f s)\n",
-                    t.regrasps, t.replacements, t.givenUp, t.lostS, t.motor.reaction);
+                    "  trainee          %d regrasps, %d placed again, %d given up, %d regrasps "
+                    "to turn, %.2f s lost (reaction %.2f s)\n"
+                    "                   %d steps in or back, %d ray grabs\n",
+                    t.regrasps, t.replacements, t.givenUp, t.turnRegrasps, t.lostS,
+                    t.motor.reaction, t.stepsIn, t.rayGrabs);
                 for (const TraineeEvent& e : closed->events) {
                     std::printf("  %7.2f s  %-11s %s (%.2f s lost)\n", e.time,
                                 std::string(traineeEventName(e.kind)).c_str(), e.part.c_str(),

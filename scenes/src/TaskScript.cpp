@@ -704,6 +704,30 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 const Vec3 size = b.sizes();
                 h.power = false;
                 h.closing.clear();
+                if (a.rayFrom) {
+                    if (method != InteractionMethod::Controller)
+                        fail(a, "reach: only the controller's wand grabs a part by its ray");
+                    // the wand (pointing where the fingers point: the palm's z) turned from
+                    // palm down by the least rotation that points it from its tip at the
+                    // part's centre
+                    const Vec3 tip = pinchGripFor(dims, h.side, 0.04).centre;
+                    Pose palm = palmDown(*a.rayFrom);
+                    const Quat level = palm.rotation;
+                    for (int k = 0; k < 4; ++k) {
+                        const Vec3 from = palm.position + palm.rotation * tip;
+                        const Vec3 to = b.center() - from;
+                        if (to.norm() < 1e-6) break;
+                        palm.rotation =
+                            (Quat::FromTwoVectors(level * Vec3::UnitZ(), to) * level).normalized();
+                    }
+                    h.open = h.closed = pinchGripFor(dims, h.side, 0.04, 0.0);
+                    h.closedGrip = 0.0;
+                    h.graspPalm = palm;
+                    travelTo(h, palm, 0.0, h.open.pinch, a.seconds);
+                    key(h, 0.3, palm, 0.0, h.open.pinch);  // the ray steadied on the part
+                    h.reached = a.part;
+                    break;
+                }
                 if (a.power) {
                     // the palm comes down on the bar, the fingers wrap round it: by default
                     // the part's longer horizontal extent is the bar, through its bounds'
@@ -956,9 +980,33 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 if (target.snap && target.insertionAxis && target.positionTolerance >= 0.025) {
                     place.position += 0.5 * target.positionTolerance * approach;
                 }
+                if (a.maxTurn) {
+                    // more to turn than one grasp turns: turn it that far over where it was
+                    // taken and set it down there
+                    const Pose part = compose(h.now.palm, h.partInPalm);
+                    const Eigen::AngleAxisd need(
+                        (target.pose.rotation * part.rotation.conjugate()).normalized());
+                    if (need.angle() > *a.maxTurn + 1e-9) {
+                        const Quat turn(Eigen::AngleAxisd(*a.maxTurn, need.axis()));
+                        Pose palm;
+                        palm.rotation = (turn * h.now.palm.rotation).normalized();
+                        palm.position =
+                            part.position + turn * (h.now.palm.position - part.position);
+                        key(h, std::max(0.5, *a.maxTurn / (0.5 * kPi)), palm, h.closedGrip,
+                            h.closed.pinch);
+                        Pose down = palm;
+                        down.position.y() = h.graspPalm.position.y() + 0.002;
+                        key(h, 0.8, down, h.closedGrip, h.closed.pinch);
+                        parts[h.held] = compose(down, h.partInPalm);
+                        h.graspPalm = down;
+                        break;
+                    }
+                }
                 Pose above = place;
                 above.position += kHover * approach;
                 travelTo(h, above, h.closedGrip, h.closed.pinch, a.seconds);
+                if (a.extraSeconds > 0.0)
+                    key(h, a.extraSeconds, above, h.closedGrip, h.closed.pinch);
                 key(h, 0.3, above, h.closedGrip, h.closed.pinch);
                 key(h, 0.8, place, h.closedGrip, h.closed.pinch);
                 parts[h.held] = target.pose;

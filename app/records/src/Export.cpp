@@ -100,7 +100,7 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
         row.method = std::get<3>(key);
         row.n = static_cast<int>(group.size());
         std::vector<double> success, completion, rate, drops, flings, wrong, slip, pen;
-        std::vector<double> regrasps, replacements, lost, givenUp;
+        std::vector<double> regrasps, replacements, lost, givenUp, turns, steps, rays;
         std::array<std::vector<double>, 4> answers;
         for (const TrialRecord* t : group) {
             success.push_back(t->success ? 1.0 : 0.0);
@@ -114,7 +114,8 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
             wrong.push_back(t->wrongOrder);
             slip.push_back(t->maxSlipMm);
             pen.push_back(t->maxPenetrationMm);
-            double again = 0.0, placed = 0.0, seconds = 0.0, abandoned = 0.0;
+            double again = 0.0, placed = 0.0, seconds = 0.0, abandoned = 0.0, turned = 0.0,
+                   stepped = 0.0, rayed = 0.0;
             bool closedLoop = t->input.format == "closed-loop-trainee";
             for (const EventRecord& e : t->events) {
                 if (e.kind.rfind("trainee_", 0) != 0) continue;
@@ -122,6 +123,9 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
                 again += e.kind == "trainee_regrasp";
                 placed += e.kind == "trainee_replace";
                 abandoned += e.kind == "trainee_give_up";
+                turned += e.kind == "trainee_regrasp_to_turn";
+                stepped += e.kind == "trainee_step";
+                rayed += e.kind == "trainee_ray_grab";
                 seconds += std::strtod(e.detail.c_str(), nullptr);  // "1.234 s lost"
             }
             if (closedLoop) {
@@ -129,6 +133,9 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
                 replacements.push_back(placed);
                 lost.push_back(seconds);
                 givenUp.push_back(abandoned);
+                turns.push_back(turned);
+                steps.push_back(stepped);
+                rays.push_back(rayed);
             }
             if (t->questionnaire) {
                 const Questionnaire& a = *t->questionnaire;
@@ -152,6 +159,9 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
         row.replacements = statOf(replacements);
         row.lostS = statOf(lost);
         row.givenUp = statOf(givenUp);
+        row.turnRegrasps = statOf(turns);
+        row.steps = statOf(steps);
+        row.rayGrabs = statOf(rays);
         const auto ci = wilsonInterval(row.successes, row.n);
         row.successLow = ci[0];
         row.successHigh = ci[1];

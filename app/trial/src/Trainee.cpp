@@ -77,7 +77,137 @@ void addDwells(std::vector<MotionKey>& keys, const MotorModel& motor) {
     }
 }
 
+// m from the shoulder to where the controller's hand points its ray from (the arm out, not
+// leaning)
+constexpr double kRayArm = 0.55;
+// m: no larger a part turns in the fingers (a screw, a nut, a plug; not a block)
+constexpr double kFingerTurnSize = 0.06;
+// a turn of this little (rad) counts as none
+constexpr double kNoTurn = 1e-3;
+
+// The twist about the vertical of rotation `q` (rad).
+double yawOf(const Quat& q) {
+    const Vec3 x = q * Vec3::UnitX();
+    return std::atan2(-x.z(), x.x());
+}
+
+// What one attempt of a move became under the motor model.
+struct Adapted {
+    bool turnLimited = false;  // its carry turns the part only as far as a grasp turns
+    int steps = 0;             // steps in and back
+    bool ray = false;          // the controller's ray takes the part
+};
+
+// The motor model put into one move's actions, seen against where the parts lie now:
+// - a part or target out of reach: a hand steps in before it reaches (and back when it is
+//   done), the controller's ray takes a far part from where its arm reaches;
+// - a carry that turns the part more than a grasp turns: the fingers turn a small pinched part
+//   (at a cost in time), else the carry turns it as far as a grasp turns and sets it down;
+// - a grip across a direction the script fixed turns with the part (a part set down turned,
+//   or dropped, is taken across its own width again).
+Adapted adaptMove(std::vector<ScriptAction>& actions, const SceneDescription& now,
+                  const SceneDescription& declared, const SceneInstance& instance,
+                  const TaskScriptFile& script, const MotorModel& motor) {
+    Adapted out;
+    const auto reachAt = std::find_if(actions.begin(), actions.end(), [](const ScriptAction& a) {
+        return a.kind == ScriptAction::Kind::Reach;
+    });
+    if (reachAt == actions.end()) return out;
+    ScriptAction& reach = *reachAt;
+    const SceneObject* part = now.part(reach.part);
+    const SceneObject* was = declared.part(reach.part);
+    if (!part || !was) return out;
+    const bool both = script.twoHands && (!reach.hand || *reach.hand == ScriptHand::Both);
+    std::optional<Side> side;
+    if (!both) {
+        side = script.twoHands ? (*reach.hand == ScriptHand::Left ? Side::Left : Side::Right)
+                               : script.side;
+    }
+    const Vec3 shoulder = traineeShoulder(now, side);
+    const Vec3 at = part->pose.position;
+    const bool partFar = (at - shoulder).norm() > motor.reach;
+    const auto carryAt = std::find_if(actions.begin(), actions.end(), [](const ScriptAction& a) {
+        return a.kind == ScriptAction::Kind::Carry;
+    });
+    const Target* target = carryAt == actions.end() ? nullptr : now.target(carryAt->target);
+    const bool targetFar = target && (target->pose.position - shoulder).norm() > motor.reach;
+
+    // the grip turned with the part about the vertical
+    const double yaw = yawOf(part->pose.rotation * was->pose.rotation.conjugate());
+    if ((reach.across || reach.acrossAxis) && std::abs(yaw) > degToRad(1.0)) {
+        const Vec3 axis = reach.acrossAxis       ? *reach.acrossAxis
+                          : *reach.across == 'x' ? Vec3(Vec3::UnitX())
+                                                 : Vec3(Vec3::UnitZ());
+        reach.acrossAxis = Quat(Eigen::AngleAxisd(yaw, Vec3::UnitY())) * axis;
+        reach.across.reset();
+    }
+
+    // the turn the carry needs, and whether one grasp gives it
+    if (carryAt != actions.end() && target) {
+        const double need =
+            Eigen::AngleAxisd(
+                (target->pose.rotation * part->pose.rotation.conjugate()).normalized())
+                .angle();
+        if (need > motor.wristTurn + kNoTurn) {
+            const double size = instance.part(reach.part).asset->mesh.bounds().sizes().maxCoeff();
+            if (motor.inHandTurning && !reach.power && !both && size <= kFingerTurnSize) {
+                carryAt->extraSeconds += (need - motor.wristTurn) / motor.inHandRate;
+            } else {
+                carryAt->maxTurn = motor.wristTurn;
+                out.turnLimited = true;
+            }
+        }
+    }
+
+    // out of reach
+    if (partFar && motor.rayGrab && !both) {
+        reach.rayFrom = shoulder + kRayArm * (at - shoulder).normalized();
+        out.ray = true;
+    }
+    const bool stepIn = partFar && !out.ray;
+    const auto wait = [&](double seconds) {
+        ScriptAction w;
+        w.kind = ScriptAction::Kind::Wait;
+        w.seconds = seconds;
+        w.hand = reach.hand;
+        w.line = reach.line;
+        w.column = reach.column;
+        w.index = reach.index;
+        return w;
+    };
+    // after the grasp: a step back to a target within reach, or in to one out of it; after
+    // the release: back from a target out of reach
+    const bool stepCarrying = (stepIn && !targetFar) || (!stepIn && targetFar && !out.turnLimited);
+    const bool stepBack = targetFar && !out.turnLimited;
+    if (stepCarrying) {
+        const auto grasp = std::find_if(actions.begin(), actions.end(), [](const ScriptAction& a) {
+            return a.kind == ScriptAction::Kind::Grasp;
+        });
+        if (grasp != actions.end()) {
+            actions.insert(grasp + 1, wait(motor.stepSeconds));
+            ++out.steps;
+        }
+    }
+    if (stepBack) {
+        actions.push_back(wait(motor.stepSeconds));
+        ++out.steps;
+    }
+    if (stepIn) {
+        const auto r = std::find_if(actions.begin(), actions.end(), [](const ScriptAction& a) {
+            return a.kind == ScriptAction::Kind::Reach;
+        });
+        actions.insert(r, wait(motor.stepSeconds));
+        ++out.steps;
+    }
+    return out;
+}
+
 }  // namespace
+
+Vec3 traineeShoulder(const SceneDescription& scene, std::optional<Side> side) {
+    const double x = !side ? 0.0 : *side == Side::Left ? -0.18 : 0.18;
+    return {x, 0.50, 0.5 * scene.benchSize.z()};
+}
 
 std::string_view traineeEventName(TraineeEvent::Kind kind) {
     switch (kind) {
@@ -85,6 +215,12 @@ std::string_view traineeEventName(TraineeEvent::Kind kind) {
             return "trainee_regrasp";
         case TraineeEvent::Kind::Replace:
             return "trainee_replace";
+        case TraineeEvent::Kind::TurnRegrasp:
+            return "trainee_regrasp_to_turn";
+        case TraineeEvent::Kind::Step:
+            return "trainee_step";
+        case TraineeEvent::Kind::RayGrab:
+            return "trainee_ray_grab";
         case TraineeEvent::Kind::GiveUp:
             break;
     }
@@ -114,8 +250,12 @@ MotorModel motorModel(InteractionMethod method, unsigned seed) {
             break;
         case InteractionMethod::Ours:
         case InteractionMethod::Physics:
-            break;  // the fingers hold as they close; no confirmation to wait for
+            // the fingers hold as they close (no confirmation to wait for), and they turn a
+            // small part they pinch
+            m.inHandTurning = true;
+            break;
     }
+    m.rayGrab = method == InteractionMethod::Controller;
     return m;
 }
 
@@ -184,9 +324,15 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
         if (run.finished()) break;
         const std::optional<std::size_t> serves =
             move.part.empty() ? std::nullopt : stepFor(move.part);
+        int turns = 0;  // regrasps to turn, which are not failed attempts
         for (int attempt = 0; attempt < kMaxAttempts && !run.finished(); ++attempt) {
             ++moveNumber;
-            // the move as the trainee sees the scene now: parts where they lie, from its hands
+            // the move as the trainee sees the scene now: parts where they lie, from its hands,
+            // as its method's motor model makes it
+            SceneDescription now = scene;
+            for (SceneObject& o : now.parts)
+                o.pose =
+                    run.instance().simulation().physics().pose(run.instance().part(o.id).simId);
             TaskScriptFile seg = script;
             seg.actions = move.actions;
             seg.aimSettled = false;
@@ -196,10 +342,9 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                         seg.startPalm[static_cast<std::size_t>(side)] = hand->palm;
                 }
             }
-            SceneDescription now = scene;
-            for (SceneObject& o : now.parts)
-                o.pose =
-                    run.instance().simulation().physics().pose(run.instance().part(o.id).simId);
+            const double begun = static_cast<double>(frameIndex) * dt;
+            const Adapted adapted =
+                adaptMove(seg.actions, now, scene, run.instance(), script, motor);
             CompiledScript c;
             try {
                 c = syntheticTrainee(compileTaskScript(seg, now, method), options.seed, moveNumber);
@@ -211,6 +356,13 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                                           static_cast<double>(frameIndex) * dt, move.part, 0.0});
                 }
                 break;
+            }
+            out.stats.stepsIn += adapted.steps;
+            for (int k = 0; k < adapted.steps; ++k)
+                out.events.push_back({TraineeEvent::Kind::Step, begun, move.part, 0.0});
+            if (adapted.ray) {
+                ++out.stats.rayGrabs;
+                out.events.push_back({TraineeEvent::Kind::RayGrab, begun, move.part, 0.0});
             }
             addDwells(c.keys, motor);
             if (c.secondHand) addDwells(c.secondHand->keys, motor);
@@ -226,7 +378,6 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                     break;
                 }
             }
-            const double begun = static_cast<double>(frameIndex) * dt;
             // frame 0 of the move is where the hand already is: skip it once a hand was given
             ScriptFrameStream stream(c, std::numeric_limits<double>::infinity(), dims);
             HandFrame f;
@@ -267,6 +418,16 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                 // let go: look whether the step is done (the part settles meanwhile)
                 if (!holdStill(motor.reaction)) break;
                 if (!serves || run.runner().progress()[*serves].done) break;
+                if (adapted.turnLimited && turns < kMaxAttempts) {
+                    // set down turned as far as the grasp turned it: take it again
+                    ++turns;
+                    ++out.stats.turnRegrasps;
+                    out.stats.lostS += last.timestamp - begun;
+                    out.events.push_back({TraineeEvent::Kind::TurnRegrasp, last.timestamp,
+                                          move.part, last.timestamp - begun});
+                    --attempt;
+                    continue;
+                }
             }
             // the attempt failed: the part is not in the hand (open it, take the part again
             // where it lies), or the step is not done (make the move again); or, the last

@@ -58,6 +58,19 @@ struct ScriptAction {
     int line = 0;
     int column = 0;
     int index = 0;  ///< its place in the list, for messages
+
+    // Not read from a file: a closed-loop trainee's motor model (app/trial Trainee.h) sets these.
+    /// Reach: the controller's ray grab. The wand is pointed at the part's centre from a palm
+    /// at `rayFrom` (world) and its trigger pulled there; the part is held where the ray found
+    /// it. Only the controller compiles it.
+    std::optional<Vec3> rayFrom;
+    /// Carry: the hand turns the part by at most this (rad) in one grasp. A carry that needs
+    /// more turns it this far where the part was taken and sets it down there instead (the
+    /// release after it is a regrasp to turn).
+    std::optional<double> maxTurn;
+    /// Carry: s the hand waits over the target before it comes down (the fingers turning the
+    /// part in the hand).
+    double extraSeconds = 0.0;
 };
 
 constexpr double kMinScriptRate = 1.0;        ///< Hz

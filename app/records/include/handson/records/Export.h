@@ -42,6 +42,7 @@ struct SummaryRow {
     /// what closed-loop trainees did, per trial (their trainee_* events): grasps made again, parts
     /// placed again, the seconds of the attempts that failed, and moves given up
     Stat regrasps, replacements, lostS, givenUp;
+    Stat turnRegrasps, steps, rayGrabs;  ///< the motor model's: regrasps to turn, steps, rays
     /// Wilson's 95 % interval of the success rate (of 1)
     double successLow = 0.0, successHigh = 0.0;
 };

@@ -26,7 +26,23 @@ struct MotorModel {
     double reaction = 0.24;     ///< seeing that something went wrong to acting on it
     double graspDwell = 0.0;    ///< closed on the part, before it moves the part
     double releaseDwell = 0.0;  ///< at the goal, before it lets go
+    /// rad: the most one grasp turns a held part (the wrist and forearm); a carry that needs
+    /// more sets the part down turned this far and takes it again (a regrasp to turn)
+    double wristTurn = 100.0 * kPi / 180.0;
+    /// the fingers turn a small pinched part in the hand (the assisted grasp): a turn beyond
+    /// wristTurn costs time at inHandRate (rad/s) instead of a regrasp
+    bool inHandTurning = false;
+    double inHandRate = 0.5 * kPi;
+    /// m, shoulder to a part's centre: farther, a hand steps in first (stepSeconds each way)
+    /// and the controller grabs it with its ray from where its arm reaches (rayFrom)
+    double reach = 1.0;
+    double stepSeconds = 0.55;
+    bool rayGrab = false;
 };
+
+/// Where a trainee standing at the bench's front edge has the shoulder of `side` (both: between
+/// the two), for the reach of the motor model: 0.5 m over the bench top, 0.18 m to its side.
+Vec3 traineeShoulder(const SceneDescription& scene, std::optional<Side> side);
 /// The motor model of trainee `seed` using `method` (docs/experiment.md gives the sources).
 MotorModel motorModel(InteractionMethod method, unsigned seed);
 
@@ -41,7 +57,10 @@ struct TraineeOptions {
 };
 
 struct TraineeEvent {
-    enum class Kind { Regrasp, Replace, GiveUp };
+    /// Regrasp, Replace, GiveUp and TurnRegrasp cost the seconds of their attempt (`lost`);
+    /// Step (a step in or back, out of reach) and RayGrab (the controller's ray took a part out
+    /// of reach) are the motor model at work, lost 0.
+    enum class Kind { Regrasp, Replace, GiveUp, TurnRegrasp, Step, RayGrab };
     Kind kind = Kind::Regrasp;
     double time = 0.0;  ///< s, when the trainee acted on it
     std::string part;
@@ -53,6 +72,9 @@ struct TraineeStats {
     int regrasps = 0;      ///< moves begun again after the part was seen not to follow the hand
     int replacements = 0;  ///< moves made again after a release that did not do the step
     int givenUp = 0;       ///< moves abandoned after kMaxAttempts
+    int turnRegrasps = 0;  ///< parts set down turned as far as a grasp turns, to take again
+    int stepsIn = 0;       ///< steps towards a part or target out of reach (and back)
+    int rayGrabs = 0;      ///< parts out of reach grabbed by the controller's ray
     double lostS = 0.0;    ///< s spent in attempts that failed
     MotorModel motor;
 };
