@@ -45,7 +45,7 @@ target_link_libraries(handson_records
 target_compile_definitions(handson_records PRIVATE HANDSON_VERSION="${PROJECT_VERSION}")
 handson_target_defaults(handson_records)
 # handson_report: the experiment's report (HTML, summary.json, CSV) and its charts (VTK)
-add_library(handson_report report/src/Charts.cpp report/src/Report.cpp)
+add_library(handson_report report/src/Charts.cpp report/src/Figure5.cpp report/src/Report.cpp)
 add_library(handson::report ALIAS handson_report)
 target_include_directories(handson_report PUBLIC report/include)
 target_link_libraries(handson_report

@@ -23,6 +23,7 @@
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -196,6 +197,60 @@ TEST_P(Experiment, TheReportSaysWhatTheDatabaseHolds) {
         }
     }
     EXPECT_TRUE(oursBlue) << "no bar in ours' colour in the success-rate chart";
+
+    // Fig. 5 (SVG): a bar for each method in each of its three panels, its numbers those of
+    // summary.json (so of the database), its height in proportion to them on its panel's axis
+    const std::string svg = slurp(report / "charts" / "fig5.svg");
+    EXPECT_NE(html.find("charts/fig5.svg"), std::string::npos);
+    const std::regex panel(R"re(data-metric="(\w+)" data-axis-top="([0-9.]+)")re");
+    std::map<std::string, double> axisTop;
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), panel);
+         it != std::sregex_iterator(); ++it)
+        axisTop[(*it)[1]] = std::stod((*it)[2]);
+    ASSERT_EQ(axisTop.size(), 3u) << svg.substr(0, 400);
+    const std::regex bar(
+        R"re(<rect class="bar" data-task="([^"]*)" data-method="(\w+)" data-metric="(\w+)" data-value="([-0-9.]+)" data-low="([-0-9.]+)" data-high="([-0-9.]+)" x="[-0-9.]+" y="[-0-9.]+" width="[-0-9.]+" height="([-0-9.]+)")re");
+    std::set<std::string> drawn;
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), bar); it != std::sregex_iterator();
+         ++it) {
+        const std::smatch& m = *it;
+        const std::string method = m[2], metric = m[3];
+        const double value = std::stod(m[4]), low = std::stod(m[5]), high = std::stod(m[6]);
+        const double height = std::stod(m[7]);
+        drawn.insert(method + "/" + metric);
+        EXPECT_EQ(m[1], "workbench / place-all");
+        const auto row = std::find_if(summary.at("summary").begin(), summary.at("summary").end(),
+                                      [&](const auto& r) { return r.at("method") == method; });
+        ASSERT_NE(row, summary.at("summary").end()) << method;
+        if (metric == "success_rate") {
+            EXPECT_NEAR(value, 100.0 * row->at("success_rate").at("mean").get<double>(), 1e-5);
+            EXPECT_NEAR(low, 100.0 * row->at("success_rate_95ci")[0].get<double>(), 1e-5);
+            EXPECT_NEAR(high, 100.0 * row->at("success_rate_95ci")[1].get<double>(), 1e-5);
+        } else {
+            const auto& stat =
+                row->at(metric == "frame_rate" ? "frame_rate_hz" : "completion_time_s");
+            EXPECT_NEAR(value, stat.at("mean").get<double>(), 1e-5) << method << " " << metric;
+            const double sd = stat.at("sd").is_null() ? 0.0 : stat.at("sd").get<double>();
+            EXPECT_NEAR(high - value, sd, 1e-5) << method << " " << metric;
+            EXPECT_NEAR(value - low, sd, 1e-5) << method << " " << metric;
+        }
+        // the plot area is 210 px, 16 of them over the axis top
+        EXPECT_NEAR(height, 194.0 * value / axisTop[metric], 0.01) << method << " " << metric;
+    }
+    for (const auto& row : summary.at("summary")) {
+        const std::string method = row.at("method");
+        EXPECT_TRUE(drawn.count(method + "/frame_rate")) << method;
+        EXPECT_TRUE(drawn.count(method + "/success_rate")) << method;
+        // a method with no successful trial has no completion-time bar, but says n/a
+        EXPECT_EQ(drawn.count(method + "/completion_time") == 1,
+                  !row.at("completion_time_s").at("mean").is_null())
+            << method;
+    }
+    // Table 1: per method, over real trainees' answers only (none here)
+    ASSERT_EQ(summary.at("questionnaire_per_method").size(), 4u);
+    for (const auto& t : summary.at("questionnaire_per_method"))
+        EXPECT_EQ(t.at("answers"), 0) << t.at("method");
+    EXPECT_NE(html.find("Table 1"), std::string::npos);
 
     // a stored trial replays from its stored input to the same result, bit for bit
     auto db = open();

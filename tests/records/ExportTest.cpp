@@ -273,6 +273,19 @@ TEST(Summary, MeansStandardDeviationsAndRatesPerTaskAndMethod) {
     EXPECT_DOUBLE_EQ(*gesture.completionTime.mean, 20.0);
     EXPECT_FALSE(gesture.completionTime.sd);      // one value: no spread
     EXPECT_FALSE(gesture.questionnaire[0].mean);  // nobody answered
+
+    // Table 1: per method over all its tasks (a second task's answer joins ours')
+    add("ours", true, 30.0, 0, 90.0, 10);
+    trials.back().task = "other";
+    const auto table1 = records::questionnairePerMethod(trials);
+    ASSERT_EQ(table1.size(), 2u);
+    EXPECT_EQ(table1[0].first, "gesture");  // the order the trials first name them
+    EXPECT_EQ(table1[0].second[2].n, 0);
+    EXPECT_EQ(table1[1].first, "ours");
+    EXPECT_EQ(table1[1].second[2].n, 3);
+    EXPECT_DOUBLE_EQ(*table1[1].second[2].mean, 8.0);
+    EXPECT_DOUBLE_EQ(*table1[1].second[2].sd, 2.0);
+    EXPECT_DOUBLE_EQ(*table1[1].second[0].mean, 5.0);
 }
 
 // Wilcoxon's signed-rank test against values worked by hand: exact tails from the 2^n sign

@@ -40,9 +40,10 @@ TrialReport trial(const TaskRef& ref, InteractionMethod method, std::optional<un
     return runTrial(scene, ref.task, input, method);
 }
 
-TEST(BuiltInScenes, ThereAreTheFourScenesAndEveryOneLoadsAndBuilds) {
+TEST(BuiltInScenes, ThereAreTheFiveScenesAndEveryOneLoadsAndBuilds) {
     const auto names = builtInScenes();
-    for (const char* expected : {"workbench", "a320-engine", "race-car", "fasteners"}) {
+    for (const char* expected :
+         {"workbench", "a320-engine", "race-car", "fasteners", "service-bench"}) {
         EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
     }
     for (const std::string& name : names) {

@@ -6,6 +6,8 @@
 #include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <sstream>
 
@@ -537,6 +539,69 @@ TEST(TaskScript, TheDefaultTremorIsWhatTheSteadiestRecordingShows) {
     // the moving recordings have more: voluntary motion is in the band too
     auto wave = openRecording((test::recordingsDir() / "wave.jsonl").string());
     EXPECT_GT(measureTremor(readAllFrames(*wave), Side::Right).rms.norm(), 10 * d.rms.norm());
+}
+
+}  // namespace
+}  // namespace handson
+
+namespace handson {
+namespace {
+
+// the palm's turn (rad) from the first key that holds to the last
+double heldTurn(const CompiledScript& c, double* rise = nullptr) {
+    const MotionKey* first = nullptr;
+    const MotionKey* last = nullptr;
+    for (const MotionKey& k : c.keys) {
+        if (!k.holding) continue;
+        if (!first) first = &k;
+        last = &k;
+    }
+    if (!first) return -1.0;
+    if (rise) *rise = last->palm.position.y() - first->palm.position.y();
+    return Eigen::AngleAxisd(last->palm.rotation * first->palm.rotation.conjugate()).angle();
+}
+
+// What a closed-loop trainee's motor model makes of a move (app/trial Trainee.h): a carry that
+// needs more turn than one grasp gives turns the part that far and sets it down where it was
+// taken; a reach by the ray is the controller's, the wand pointed at the part.
+TEST(TaskScript, ACarryTurnsAPartNoFartherThanOneGraspTurns) {
+    const SceneDescription scene = findScene("service-bench");
+    TaskScriptFile f = loadTaskScript(referenceScript("service-bench", "demands"));
+    f.actions.resize(5);  // wait; reach, grasp, carry and release the bolt
+    ASSERT_EQ(f.actions[3].kind, ScriptAction::Kind::Carry);
+    EXPECT_NEAR(heldTurn(compileTaskScript(f, scene, InteractionMethod::Gesture)), kPi, 0.02);
+    f.actions[3].maxTurn = degToRad(100.0);
+    double rise = 1.0;
+    EXPECT_NEAR(heldTurn(compileTaskScript(f, scene, InteractionMethod::Gesture), &rise),
+                degToRad(100.0), 0.02);
+    EXPECT_NEAR(rise, 0.002, 0.001);         // set down where it was taken
+    f.actions[3].maxTurn = degToRad(200.0);  // more than it needs: the carry as before
+    EXPECT_NEAR(heldTurn(compileTaskScript(f, scene, InteractionMethod::Gesture)), kPi, 0.02);
+}
+
+TEST(TaskScript, OnlyTheControllerReachesByItsRay) {
+    const SceneDescription scene = findScene("service-bench");
+    TaskScriptFile f = loadTaskScript(referenceScript("service-bench", "demands"));
+    f.actions.resize(5);
+    const Vec3 from(-0.2, 0.25, 0.55);
+    f.actions[1].rayFrom = from;
+    try {
+        compileTaskScript(f, scene, InteractionMethod::Ours);
+        FAIL() << "a hand grabbed by a ray";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("only the controller"), std::string::npos);
+    }
+    const CompiledScript c = compileTaskScript(f, scene, InteractionMethod::Controller);
+    const auto trigger =
+        std::find_if(c.keys.begin(), c.keys.end(), [](const MotionKey& k) { return k.holding; });
+    ASSERT_NE(trigger, c.keys.end());
+    // the trigger pulled where the arm reaches, the wand pointing at the bolt
+    EXPECT_LT((trigger->palm.position - from).norm(), 1e-9);
+    const Vec3 tip = trigger->palm.position +
+                     trigger->palm.rotation *
+                         pinchGripFor(HandDimensions::defaultAdult(), Side::Right, 0.04).centre;
+    const Vec3 toBolt = (scene.part("bolt")->pose.position - tip).normalized();
+    EXPECT_GT((trigger->palm.rotation * Vec3::UnitZ()).dot(toBolt), std::cos(degToRad(1.0)));
 }
 
 }  // namespace

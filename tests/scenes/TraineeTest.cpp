@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -102,6 +103,92 @@ TEST(Trainee, EachMethodAddsItsMotorModel) {
     EXPECT_NE(motorModel(InteractionMethod::Ours, 10).reaction, ours.reaction);
     EXPECT_GE(ours.reaction, 0.15);
     EXPECT_LE(ours.reaction, 0.40);
+}
+
+TraineeTrial serviceTrial(InteractionMethod method, unsigned seed) {
+    const SceneDescription scene = findScene("service-bench");
+    const std::string file = referenceScript("service-bench", "demands");
+    TraineeOptions o;
+    o.seed = seed;
+    return runTraineeTrial(scene, "demands", readFile(file), file, method, o);
+}
+
+double stepDone(const TrialReport& r, const std::string& step) {
+    for (const TaskEvent& e : r.events) {
+        if (e.kind == TaskEvent::Kind::StepDone && e.step == step) return e.time;
+    }
+    return -1.0;
+}
+
+int eventsOf(const TraineeTrial& t, TraineeEvent::Kind kind, const std::string& part) {
+    return static_cast<int>(std::count_if(t.events.begin(), t.events.end(), [&](const auto& e) {
+        return e.kind == kind && e.part == part;
+    }));
+}
+
+// The service bench's task tells the methods apart for reasons the records name: the bolt
+// must lie the other way round (a half turn), which gesture binding and the controller give
+// only by setting it down turned as far as the wrist turns and taking it again, where the
+// assisted grasp turns it in the fingers; the cap lies out of reach, so a hand steps in and
+// back for it, where the controller's ray takes it from where the arm reaches.
+TEST(Trainee, TheServiceBenchTellsTheMethodsApart) {
+    const TraineeTrial ours = serviceTrial(InteractionMethod::Ours, 3);
+    const TraineeTrial gesture = serviceTrial(InteractionMethod::Gesture, 3);
+    const TraineeTrial controller = serviceTrial(InteractionMethod::Controller, 3);
+    for (const TraineeTrial* t : {&ours, &gesture, &controller}) {
+        SCOPED_TRACE(t->report.method);
+        ASSERT_TRUE(t->report.success) << t->report.stepsCompleted << "/" << t->report.stepsTotal;
+        EXPECT_EQ(t->stats.givenUp, 0);
+    }
+    EXPECT_EQ(ours.stats.turnRegrasps, 0);
+    EXPECT_EQ(gesture.stats.turnRegrasps, 1);  // 180 degrees: one grasp turns 100
+    EXPECT_EQ(controller.stats.turnRegrasps, 1);
+    EXPECT_EQ(eventsOf(gesture, TraineeEvent::Kind::TurnRegrasp, "bolt"), 1);
+    EXPECT_EQ(eventsOf(controller, TraineeEvent::Kind::TurnRegrasp, "bolt"), 1);
+    // the regrasp costs more than the fingers' turning
+    EXPECT_LT(stepDone(ours.report, "bolt") + 2.0, stepDone(gesture.report, "bolt"));
+    EXPECT_LT(stepDone(ours.report, "bolt") + 2.0, stepDone(controller.report, "bolt"));
+
+    EXPECT_EQ(ours.stats.stepsIn, 2);
+    EXPECT_EQ(gesture.stats.stepsIn, 2);
+    EXPECT_EQ(eventsOf(ours, TraineeEvent::Kind::Step, "cap"), 2);
+    EXPECT_EQ(controller.stats.stepsIn, 0);
+    EXPECT_EQ(controller.stats.rayGrabs, 1);
+    EXPECT_EQ(eventsOf(controller, TraineeEvent::Kind::RayGrab, "cap"), 1);
+    EXPECT_EQ(ours.stats.rayGrabs + gesture.stats.rayGrabs, 0);
+    // fetching the cap: the ray saves the steps and most of the way there and back
+    const auto capTime = [](const TrialReport& r) {
+        return stepDone(r, "cap") - stepDone(r, "counterweight");
+    };
+    EXPECT_LT(capTime(controller.report) + 2.0, capTime(ours.report));
+    EXPECT_LT(capTime(controller.report) + 2.0, capTime(gesture.report));
+}
+
+// The reach of the motor model is an assumption (docs/experiment.md); this is what it makes
+// of the built-in scenes: every part within reach of a trainee at the bench but the service
+// bench's cap, which is put out of reach on purpose.
+TEST(Trainee, OnlyTheServiceBenchsCapIsOutOfReach) {
+    const MotorModel motor = motorModel(InteractionMethod::Ours, 1);
+    std::vector<std::string> far;
+    for (const char* name :
+         {"workbench", "fasteners", "a320-engine", "race-car", "service-bench"}) {
+        const SceneDescription scene = findScene(name);
+        for (const SceneObject& o : scene.parts) {
+            double nearest = 1e9;
+            for (const std::optional<Side> side :
+                 {std::optional<Side>(), std::optional<Side>(Side::Left),
+                  std::optional<Side>(Side::Right)})
+                nearest =
+                    std::min(nearest, (o.pose.position - traineeShoulder(scene, side)).norm());
+            if (nearest > motor.reach) far.push_back(std::string(name) + "/" + o.id);
+        }
+        for (const Target& t : scene.targets) {
+            if ((t.pose.position - traineeShoulder(scene, Side::Right)).norm() > motor.reach &&
+                (t.pose.position - traineeShoulder(scene, Side::Left)).norm() > motor.reach)
+                far.push_back(std::string(name) + "/" + t.id);
+        }
+    }
+    EXPECT_EQ(far, std::vector<std::string>{"service-bench/cap"});
 }
 
 // The ablations are methods the experiment crosses: named "ours+NAME", each one setting changed.

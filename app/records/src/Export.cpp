@@ -87,6 +87,29 @@ Stat statOf(const std::vector<double>& values) {
     return s;
 }
 
+std::vector<std::pair<std::string, std::array<Stat, 4>>> questionnairePerMethod(
+    const std::vector<TrialRecord>& trials) {
+    std::vector<std::string> order;
+    std::map<std::string, std::array<std::vector<double>, 4>> answers;
+    for (const TrialRecord& t : trials) {
+        if (!answers.count(t.method)) order.push_back(t.method);
+        auto& a = answers[t.method];
+        if (!t.questionnaire) continue;
+        a[0].push_back(t.questionnaire->comprehensibility);
+        a[1].push_back(t.questionnaire->complexity);
+        a[2].push_back(t.questionnaire->stability);
+        a[3].push_back(t.questionnaire->similarity);
+    }
+    std::vector<std::pair<std::string, std::array<Stat, 4>>> out;
+    for (const std::string& m : order) {
+        std::array<Stat, 4> stats;
+        for (std::size_t i = 0; i < 4; ++i)
+            stats[i] = statOf(answers[m][i]);
+        out.emplace_back(m, stats);
+    }
+    return out;
+}
+
 std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
     using Key = std::tuple<std::string, std::string, int, std::string>;
     std::map<Key, std::vector<const TrialRecord*>> groups;

@@ -11,9 +11,11 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <stdexcept>
 
 #include "Charts.h"
+#include "Figure5.h"
 
 namespace handson::report {
 
@@ -177,6 +179,15 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
                           {"p", c.test.p},
                           {"effect_size", c.test.effect}});
     }
+    // Table 1 of the paper: the questionnaire per method over all its tasks
+    const auto table1 = questionnairePerMethod(trials);
+    nlohmann::json table1Json = nlohmann::json::array();
+    for (const auto& [method, stats] : table1) {
+        nlohmann::json items = nlohmann::json::object();
+        for (std::size_t i = 0; i < 4; ++i)
+            items[kQuestionnaireItems[i]] = statJson(stats[i]);
+        table1Json.push_back({{"method", method}, {"answers", stats[0].n}, {"items", items}});
+    }
     const nlohmann::json doc{{"generated_at", generatedAt},
                              {"command", redactSecrets(info.command)},
                              {"seed", info.seed},
@@ -185,7 +196,8 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
                              {"version", info.version},
                              {"trials", trials.size()},
                              {"summary", summary},
-                             {"paired_completion_time", paired}};
+                             {"paired_completion_time", paired},
+                             {"questionnaire_per_method", table1Json}};
     writeWhole("report", out.filePath("summary.json"), doc.dump(2) + "\n");
     result.files.push_back(out.filePath("summary.json").toStdString());
     writeWhole("report", out.filePath("summary.csv"), toCsv(summaryTable(rows)));
@@ -197,6 +209,10 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
     result.files.push_back(out.filePath("trials.csv").toStdString());
 
     // --- the charts ----------------------------------------------------------------------
+    if (!rows.empty()) {  // Fig. 5: SVG, no X server needed
+        writeWhole("report", out.filePath("charts/fig5.svg"), figure5Svg(rows));
+        result.files.push_back(out.filePath("charts/fig5.svg").toStdString());
+    }
     std::vector<std::pair<ChartSpec, std::string>> charts;
     for (const Metric& m : metrics()) {
         ChartSpec spec;
@@ -333,7 +349,30 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
             page += "<td>" + meanSd(s, 1) + "</td>";
         page += "</tr>\n";
     }
-    page += "</table>\n<h2>Charts</h2>\n";
+    page +=
+        "</table>\n<h2>Table 1: the questionnaire per method (0–10, real trainees only)</h2>\n"
+        "<p>As the paper's Table 1: each item's mean ± standard deviation over every answer "
+        "given after a trial with the method, all tasks together.</p>\n<table>\n<tr><th "
+        "class=\"l\">method</th><th>answers</th>";
+    for (const char* item : kQuestionnaireItems)
+        page += std::string("<th>") + item + "</th>";
+    page += "</tr>\n";
+    for (const auto& [method, stats] : table1) {
+        page += "<tr><td class=\"l\">" + html(method) + "</td><td>" + std::to_string(stats[0].n) +
+                "</td>";
+        for (const Stat& st : stats)
+            page += "<td>" + meanSd(st, 1) + "</td>";
+        page += "</tr>\n";
+    }
+    page += "</table>\n<h2>Fig. 5: completion time, frame rate and success rate</h2>\n";
+    if (!rows.empty()) {
+        page +=
+            "<p>The layout of the paper's Fig. 5, a row per task, in its colours (ours blue, the "
+            "controller orange, gesture binding grey); error bars one standard deviation, for "
+            "the success rate its Wilson 95 % interval.</p>\n<img src=\"charts/fig5.svg\" "
+            "alt=\"Completion time, frame rate and success rate per method and task\">\n";
+    }
+    page += "<h2>Charts</h2>\n";
     if (result.charts) {
         for (const Metric& m : metrics()) {
             page += std::string("<h3>") + m.title + "</h3>\n<img src=\"charts/" + m.name +

@@ -78,6 +78,12 @@ std::vector<PairedComparison> pairedComparisons(const std::vector<TrialRecord>& 
 /// controller (other methods after, by name).
 std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials);
 
+/// The paper's Table 1: per method (in the order the trials first name them), each
+/// questionnaire item over every answered trial with the method, all tasks together. Only real
+/// trainees answer: a method with synthetic trials only has n = 0.
+std::vector<std::pair<std::string, std::array<Stat, 4>>> questionnairePerMethod(
+    const std::vector<TrialRecord>& trials);
+
 /// A table as exported: named columns (units in the names), cells empty, text or numbers.
 struct Table {
     using Cell = std::variant<std::monostate, std::string, double, long long>;
