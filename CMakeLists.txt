@@ -31,6 +31,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(CURL 7.85 REQUIRED)  # the LRS's HTTP(S) (app/xapi)
 # Bullet in double precision: parts are millimetres small and the world is in metres
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 # FLANN's kd-tree is header-only; lz4 is what its headers call (not its hdf5-pulling .pc file)

@@ -58,6 +58,16 @@ vtk_module_autoinit(TARGETS handson_report MODULES VTK::RenderingContextOpenGL2
                     VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 handson_target_defaults(handson_report)
 
+# handson_xapi: learning records for an LRS (xAPI statements, their offline queue, HTTP(S) with
+# libcurl). No VTK, no X server.
+add_library(handson_xapi xapi/src/Statements.cpp xapi/src/Lrs.cpp)
+add_library(handson::xapi ALIAS handson_xapi)
+target_include_directories(handson_xapi PUBLIC xapi/include)
+target_link_libraries(handson_xapi
+  PUBLIC handson::records handson::scenes nlohmann_json::nlohmann_json
+  PRIVATE CURL::libcurl Qt5::Core Qt5::Sql)
+handson_target_defaults(handson_xapi)
+
 # handson_view: the 3-D view of a scene (VTK), for the GUI and handson-cli render
 add_library(handson_view view/src/RenderScene.cpp view/src/SceneView.cpp)
 add_library(handson::view ALIAS handson_view)
@@ -81,9 +91,10 @@ add_executable(handson-cli
   cli/RunCommand.cpp
   cli/ValidateCommand.cpp
   cli/GraspMatrixCommand.cpp
+  cli/XapiCommand.cpp
 )
 target_link_libraries(handson-cli PRIVATE handson::devices handson::scenes handson::records
-                      handson::grasplab
+                      handson::grasplab handson::xapi
                       handson::report handson::view handson::display
                       nlohmann_json::nlohmann_json Qt5::Core)
 handson_target_defaults(handson-cli)
@@ -115,7 +126,8 @@ add_library(handson_gui STATIC
 add_library(handson::gui ALIAS handson_gui)
 target_include_directories(handson_gui PUBLIC gui)
 target_link_libraries(handson_gui
-  PUBLIC handson::records handson::report handson::view handson::devices Qt5::Widgets
+  PUBLIC handson::records handson::report handson::view handson::devices handson::xapi
+         Qt5::Widgets
   PRIVATE handson::display Qt5::Concurrent VTK::GUISupportQt VTK::RenderingOpenGL2
           VTK::CommonCore)
 vtk_module_autoinit(TARGETS handson_gui MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt)

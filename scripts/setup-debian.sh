@@ -27,6 +27,9 @@ packages=(
   libvulkan-dev glslang-tools libudev-dev libbsd-dev libcjson-dev zlib1g-dev mesa-vulkan-drivers
   # the formatting check that runs with the tests
   clang-format-14
+  # learning records: HTTP(S) to the LRS (libcurl); the tests' LRS and xAPI validator run on
+  # Node.js (npm packages pinned by tests/lrs/package-lock.json, installed below)
+  libcurl4-openssl-dev nodejs
 )
 
 missing=()
@@ -36,22 +39,36 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# Debian's nodejs comes without npm (NodeSource's has it built in)
+if ! command -v npm >/dev/null 2>&1 && ! dpkg-query -W -f='${Status}' npm 2>/dev/null | grep -q "install ok installed"; then
+  missing+=(npm)
+fi
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup-debian: all ${#packages[@]} packages already installed"
-  exit 0
-fi
-
-as_root=()
-if [ "$(id -u)" -ne 0 ]; then
-  if command -v sudo >/dev/null 2>&1; then
-    as_root=(sudo)
-  else
-    echo "setup-debian: missing packages (${missing[*]}) and not root, and sudo is not installed" >&2
-    exit 1
+else
+  as_root=()
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then
+      as_root=(sudo)
+    else
+      echo "setup-debian: missing packages (${missing[*]}) and not root, and sudo is not installed" >&2
+      exit 1
+    fi
   fi
+  echo "setup-debian: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  "${as_root[@]}" apt-get update -q
+  "${as_root[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-echo "setup-debian: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-"${as_root[@]}" apt-get update -q
-"${as_root[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+# The tests' learning record store and xAPI validator, exactly as the lockfile pins them (as the
+# user who runs this, never as root through sudo); skipped when what is installed is that lock
+lrs="$(cd "$(dirname "$0")/.." && pwd)/tests/lrs"
+if cmp -s "$lrs/package-lock.json" "$lrs/node_modules/.handson-lock" 2>/dev/null; then
+  echo "setup-debian: the tests' LRS (tests/lrs) is installed"
+else
+  echo "setup-debian: npm ci in tests/lrs (the tests' LRS: xapi-statements, xapi-validation)"
+  (cd "$lrs" && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error)
+  cp "$lrs/package-lock.json" "$lrs/node_modules/.handson-lock"
+fi

@@ -191,6 +191,12 @@ handson_add_records_test(records_export_tests records/ExportTest.cpp)
 handson_add_records_test(records_experiment_tests records/ExperimentTest.cpp)
 add_dependencies(records_experiment_tests handson-cli)
 
+# learning records: xAPI statements, and a real LRS (tests/lrs, installed by the setup script)
+handson_add_records_test(xapi_tests xapi/XapiTest.cpp)
+target_link_libraries(xapi_tests PRIVATE handson::xapi)
+target_compile_definitions(xapi_tests PRIVATE HANDSON_LRS_DIR="${CMAKE_SOURCE_DIR}/tests/lrs")
+add_dependencies(xapi_tests handson-cli)
+
 # the workstation: Qt Test with a real window (an Xvfb of its own when there is no display)
 add_executable(gui_tests gui/GuiTest.cpp)
 set_target_properties(gui_tests PROPERTIES AUTOMOC ON)

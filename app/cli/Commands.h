@@ -11,6 +11,10 @@ constexpr int kExitOk = 0;
 constexpr int kExitInputError = 1;
 constexpr int kExitUsage = 2;
 
+/// A secret from the environment variable `env`, or a line of stdin (not echoed on a terminal,
+/// where `prompt` asks for it).
+std::string readSecret(const char* env, const char* prompt);
+
 /// Whether `text` is a whole number from `lo` to `hi` (then in *out).
 bool wholeNumber(const std::string& text, long lo, long hi, long* out);
 
@@ -26,5 +30,6 @@ int exportCommand(const std::vector<std::string>& args);
 int trainerCommand(const std::vector<std::string>& args);
 int renderCommand(const std::vector<std::string>& args);
 int graspMatrixCommand(const std::vector<std::string>& args);
+int xapiCommand(const std::vector<std::string>& args);
 
 }  // namespace handson::cli

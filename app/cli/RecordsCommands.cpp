@@ -6,6 +6,7 @@
 #include <handson/records/TrialData.h>
 #include <handson/report/Report.h>
 #include <handson/trial/TrialRun.h>
+#include <handson/xapi/Lrs.h>
 
 #include <termios.h>
 #include <unistd.h>
@@ -17,6 +18,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -39,7 +41,7 @@ constexpr const char* kExperimentUsage =
     "usage: handson-cli experiment --report DIR [--trainees N] [--trials K] [--tasks LIST]\n"
     "                              [--methods LIST] [--seed S] [--jobs N] [--db URL] [--quiet]\n"
     "                              [--shard K/N] [--protocol paper] [--open-loop]\n"
-    "                              [--ablations LIST|all]\n"
+    "                              [--ablations LIST|all] [--xapi [--lrs URL]]\n"
     "\n"
     "Runs the paper's comparison with synthetic trainees: N trainees x K trials x tasks x\n"
     "methods, every trial written to the records, and writes a report in DIR: index.html with\n"
@@ -68,6 +70,9 @@ constexpr const char* kExperimentUsage =
     "  --ablations LIST  ablations crossed with ours, each a method 'ours+NAME' in the\n"
     "                 records and the report: no-bind, block-fast-grasps, eq2-undamped,\n"
     "                 constant-stiffness, or all (docs/experiment.md)\n"
+    "  --xapi         send each trial's xAPI statements to the LRS of --lrs or\n"
+    "                 $HANDSON_XAPI_URL as it is stored, through the offline queue beside the\n"
+    "                 database (what waits is sent first; docs/xapi.md)\n"
     "  --open-loop    trainees that replay the reference script whatever happens (before\n"
     "                 issue 16); by default a trainee watches the scene, grasps again a part\n"
     "                 it dropped and places again what missed\n"
@@ -168,13 +173,17 @@ void drawProgress(const records::ExperimentProgress& p, bool tty) {
 
 }  // namespace
 
+std::string readSecret(const char* env, const char* prompt) {
+    return secret(env, prompt);
+}
+
 int experimentCommand(const std::vector<std::string>& args) {
     long trainees = 2, trials = 1, seed = 1;
     long jobs = std::max(1L, static_cast<long>(std::thread::hardware_concurrency()));
     long shard = 1, shards = 1;
     std::string tasksText = "all", methodsText = "ours,physics,gesture,controller", db, reportDir;
-    bool quiet = false, openLoop = false;
-    std::string protocol, ablationsText;
+    bool quiet = false, openLoop = false, sendXapi = false;
+    std::string protocol, ablationsText, lrs;
     bool traineesGiven = false, trialsGiven = false, tasksGiven = false, methodsGiven = false;
     std::string command = "handson-cli experiment";
     for (const std::string& a : args)
@@ -193,6 +202,10 @@ int experimentCommand(const std::vector<std::string>& args) {
             ablationsText = args[++i];
         } else if (a == "--open-loop") {
             openLoop = true;
+        } else if (a == "--xapi") {
+            sendXapi = true;
+        } else if (a == "--lrs" && value) {
+            lrs = args[++i];
         } else if (a == "--protocol" && value) {
             protocol = args[++i];
             if (protocol != "paper") {
@@ -311,11 +324,60 @@ int experimentCommand(const std::vector<std::string>& args) {
     std::fprintf(stderr, "experiment: %s; records %s%s\n", planText.c_str(),
                  recordsDb->url().redacted().c_str(),
                  recordsDb->connected() ? "" : " (unreachable: trials go to the outbox)");
+    // learning records: what waits goes first, then each trial as it is stored
+    std::unique_ptr<xapi::XapiSink> sink;
+    xapi::FlushResult xapiTotal;
+    std::map<std::string, records::Trainee> xapiTrainees;
+    const auto addUp = [&](const xapi::FlushResult& r) {
+        xapiTotal.sent += r.sent;
+        xapiTotal.refused += r.refused;
+        xapiTotal.waiting = r.waiting;
+        xapiTotal.error = r.error;
+        for (const std::string& why : r.refusals)
+            std::fprintf(stderr, "\nhandson-cli experiment: xAPI: %s\n", why.c_str());
+    };
+    if (sendXapi) {
+        xapi::LrsConfig config = xapi::lrsConfigFromEnvironment();
+        if (!lrs.empty()) config.endpoint = lrs;
+        if (config.endpoint.empty()) {
+            std::fprintf(stderr,
+                         "handson-cli experiment: --xapi needs --lrs URL or $HANDSON_XAPI_URL\n");
+            return kExitUsage;
+        }
+        sink = std::make_unique<xapi::XapiSink>(
+            config, xapi::defaultQueuePath(db.empty() ? records::defaultDatabaseUrl() : db));
+        addUp(sink->flush());
+    }
     const bool tty = ::isatty(STDERR_FILENO) != 0;
-    const records::ExperimentResult run =
-        records::runExperiment(*recordsDb, plan, [&](const records::ExperimentProgress& p) {
+    const records::ExperimentResult run = records::runExperiment(
+        *recordsDb, plan,
+        [&](const records::ExperimentProgress& p) {
             if (!quiet) drawProgress(p, tty);
+        },
+        [&](const records::TrialRecord& t, const SceneDescription& scene) {
+            if (!sink) return;
+            auto it = xapiTrainees.find(t.traineeId);
+            if (it == xapiTrainees.end()) {
+                records::Trainee who;
+                who.id = t.traineeId;
+                for (const records::Trainee& known : recordsDb->trainees()) {
+                    if (known.id == t.traineeId) who = known;
+                }
+                it = xapiTrainees.emplace(t.traineeId, who).first;
+            }
+            const std::string pseudonym = sink->config().actor.pseudonymise
+                                              ? recordsDb->pseudonymOf(t.traineeId)
+                                              : std::string();
+            addUp(sink->send(t, it->second, pseudonym, &scene));
         });
+    if (sink) {
+        const xapi::QueueStatus s = sink->status();
+        std::fprintf(stderr,
+                     "experiment: xAPI to %s: %d statements sent, %d refused, %d waiting%s%s\n",
+                     xapi::redactedEndpoint(sink->config().endpoint).c_str(), xapiTotal.sent,
+                     xapiTotal.refused, s.waiting, xapiTotal.error.empty() ? "" : ": ",
+                     xapiTotal.error.c_str());
+    }
 
     // the report from what the records hold (each synthetic trainee may read their own)
     std::vector<records::TrialRecord> stored;

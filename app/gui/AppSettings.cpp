@@ -20,6 +20,11 @@ AppSettings AppSettings::load() {
     a.camera = std::clamp(s.value("camera", 0).toInt(), 0, 2);
     a.language = s.value("language", a.language).toString();
     a.database = s.value("database").toString();
+    a.lrsUrl = s.value("xapi/url").toString();
+    a.lrsKey = s.value("xapi/key").toString();
+    a.lrsSecret = s.value("xapi/secret").toString();
+    a.lrsActor = s.value("xapi/actor", a.lrsActor).toString();
+    a.lrsPseudonymise = s.value("xapi/pseudonymise", false).toBool();
     return a;
 }
 
@@ -48,6 +53,15 @@ void AppSettings::saveDatabase(const QString& url) {
         s.remove("database");
     else
         s.setValue("database", url);
+}
+
+void AppSettings::saveLrs() const {
+    QSettings s;
+    s.setValue("xapi/url", lrsUrl);
+    s.setValue("xapi/key", lrsKey);
+    s.setValue("xapi/secret", lrsSecret);
+    s.setValue("xapi/actor", lrsActor);
+    s.setValue("xapi/pseudonymise", lrsPseudonymise);
 }
 
 QString AppSettings::savedTrainee() {

@@ -20,6 +20,10 @@ struct AppSettings {
     int camera = 0;    ///< 0..2
     QString language = "en";
     QString database;  ///< empty: the workstation's own file
+    /// learning records (xAPI): the LRS's endpoint (empty: none), its key and secret (the
+    /// environment's HANDSON_XAPI_* win), the actor ("account" or "mbox"), pseudonyms
+    QString lrsUrl, lrsKey, lrsSecret, lrsActor = "account";
+    bool lrsPseudonymise = false;
 
     static AppSettings load();
     void save() const;
@@ -28,6 +32,8 @@ struct AppSettings {
     static void saveDatabase(const QString& url);
     /// The trainee last typed (kept when the records are opened anew).
     static QString savedTrainee();
+    /// The LRS settings alone, as the dialog changes them.
+    void saveLrs() const;
 };
 
 }  // namespace handson::gui

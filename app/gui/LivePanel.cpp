@@ -31,10 +31,14 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
     keys_ = new QLabel;
     keys_->setObjectName("keys");
     keys_->setWordWrap(true);
+    xapi_ = new QLabel;
+    xapi_->setObjectName("xapiStatus");
+    xapi_->setWordWrap(true);
     layout->addWidget(live_);
     layout->addWidget(device_);
+    layout->addWidget(xapi_);
     layout->addWidget(keys_);
-    setMaximumHeight(120);
+    setMaximumHeight(140);
     layout->setSpacing(2);
 }
 
@@ -43,6 +47,10 @@ void LivePanel::retranslate() {
         tr("Desktop hand: mouse or WASD/arrows move, wheel or PageUp/PageDown "
            "depth, Space grips, Shift pinches, Q/E R/F Z/C turn, G locks the grip, "
            "H switches hands, Backspace resets; Alt+drag turns the camera. (F1: help)"));
+}
+
+void LivePanel::setXapiStatus(const QString& text) {
+    xapi_->setText(text);
 }
 
 void LivePanel::startUsbScan() {

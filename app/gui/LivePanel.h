@@ -18,11 +18,14 @@ class LivePanel : public QWidget {
     void refresh(const TrialController& controller, double renderRate);
     /// Looks once, in the background, for what is on USB, and shows it under the device.
     void startUsbScan();
+    /// What the learning records' queue holds (the LRS, what waits, why).
+    void setXapiStatus(const QString& text);
 
   private:
     QLabel* live_ = nullptr;
     QLabel* device_ = nullptr;
     QLabel* keys_ = nullptr;
+    QLabel* xapi_ = nullptr;
     QString usb_;
 };
 

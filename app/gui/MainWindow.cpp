@@ -5,13 +5,18 @@
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/SceneInstance.h>
 #include <handson/view/SceneView.h>
+#include <handson/xapi/Lrs.h>
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QCloseEvent>
+#include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QFrame>
 #include <QHBoxLayout>
 #include <QInputDialog>
@@ -137,6 +142,7 @@ void MainWindow::buildMenus() {
     openAction_ = fileMenu_->addAction("", this, &MainWindow::openSceneFile, QKeySequence::Open);
     importAction_ = fileMenu_->addAction("", this, &MainWindow::importPart, QKeySequence("Ctrl+I"));
     databaseAction_ = fileMenu_->addAction("", this, &MainWindow::chooseDatabase);
+    lrsAction_ = fileMenu_->addAction("", this, &MainWindow::chooseLrs);
     exportAction_ =
         fileMenu_->addAction("", this, &MainWindow::exportRecords, QKeySequence("Ctrl+E"));
     fileMenu_->addSeparator();
@@ -228,6 +234,7 @@ void MainWindow::retranslate() {
     openAction_->setText(tr("&Open scene file…"));
     importAction_->setText(tr("&Import a part (STL, OBJ, PLY, PCD)…"));
     databaseAction_->setText(tr("&Records database…"));
+    lrsAction_->setText(tr("&Learning record store (xAPI)…"));
     exportAction_->setText(tr("&Export records…"));
     quitAction_->setText(tr("&Quit"));
     sceneMenu_->setTitle(tr("&Scene"));
@@ -370,6 +377,106 @@ void MainWindow::openRecords(const QString& url) {
             tr("The records cannot be opened, so trials will not be saved: %1").arg(qs(e.what())),
             "error");
     }
+    openXapi();
+}
+
+// --- learning records (xAPI) ------------------------------------------------------------------
+
+void MainWindow::openXapi() {
+    xapi_.reset();
+    const AppSettings s = AppSettings::load();
+    xapi::LrsConfig base;
+    base.endpoint = s.lrsUrl.toStdString();
+    base.key = s.lrsKey.toStdString();
+    base.secret = s.lrsSecret.toStdString();
+    base.actor.kind =
+        s.lrsActor == "mbox" ? xapi::ActorOptions::Kind::Mbox : xapi::ActorOptions::Kind::Account;
+    base.actor.pseudonymise = s.lrsPseudonymise;
+    base.timeoutS = 5.0;
+    const xapi::LrsConfig config = xapi::lrsConfigFromEnvironment(base);
+    if (config.endpoint.empty()) {
+        showXapi();
+        return;
+    }
+    try {
+        const std::string db =
+            dbUrl_.isEmpty() ? records::defaultDatabaseUrl() : dbUrl_.toStdString();
+        xapi_ = std::make_unique<xapi::XapiSink>(config, xapi::defaultQueuePath(db));
+        // what waited since the last session goes first
+        const xapi::FlushResult r = xapi_->flush();
+        showXapi(qs(r.error));
+    } catch (const std::exception& e) {
+        xapi_.reset();
+        showXapi(qs(e.what()));
+    }
+}
+
+void MainWindow::showXapi(const QString& problem) {
+    if (!xapi_) {
+        livePanel_->setXapiStatus(
+            problem.isEmpty() ? tr("Learning records (xAPI): no LRS (File ▸ Learning record store)")
+                              : tr("Learning records (xAPI): off: %1").arg(problem));
+        return;
+    }
+    const xapi::QueueStatus st = xapi_->status();
+    const QString lrs = qs(xapi::redactedEndpoint(xapi_->config().endpoint));
+    QString text =
+        st.waiting == 0
+            ? tr("Learning records (xAPI): all sent to %1 (%2 trials)").arg(lrs).arg(st.trialsSent)
+            : tr("Learning records (xAPI): %1 statements waiting for %2").arg(st.waiting).arg(lrs);
+    if (st.refused > 0) text += " " + tr("(%1 refused by the LRS)").arg(st.refused);
+    if (!problem.isEmpty()) text += ": " + problem;
+    livePanel_->setXapiStatus(text);
+}
+
+QString MainWindow::xapiStatusText() const {
+    const auto* label = livePanel_->findChild<QLabel*>("xapiStatus");
+    return label ? label->text() : QString();
+}
+
+void MainWindow::setLrs(const QString& url, const QString& key, const QString& secret) {
+    AppSettings s = AppSettings::load();
+    s.lrsUrl = url.trimmed();
+    s.lrsKey = key;
+    s.lrsSecret = secret;
+    s.saveLrs();
+    openXapi();
+}
+
+void MainWindow::chooseLrs() {
+    const AppSettings s = AppSettings::load();
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Learning record store (xAPI)"));
+    auto* form = new QFormLayout(&dialog);
+    auto* url = new QLineEdit(s.lrsUrl);
+    url->setPlaceholderText("https://lrs.example.com/data/xAPI/");
+    auto* key = new QLineEdit(s.lrsKey);
+    auto* secret = new QLineEdit(s.lrsSecret);
+    secret->setEchoMode(QLineEdit::Password);
+    auto* actor = new QComboBox;
+    actor->addItem(tr("an account on this workstation"), "account");
+    actor->addItem(tr("the trainee's e-mail address (their name)"), "mbox");
+    actor->setCurrentIndex(s.lrsActor == "mbox" ? 1 : 0);
+    auto* pseudo = new QCheckBox(tr("send pseudonyms, not names"));
+    pseudo->setChecked(s.lrsPseudonymise);
+    form->addRow(tr("xAPI endpoint (empty: none)"), url);
+    form->addRow(tr("Key"), key);
+    form->addRow(tr("Secret"), secret);
+    form->addRow(tr("The trainee as"), actor);
+    form->addRow(pseudo);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    form->addRow(buttons);
+    if (dialog.exec() != QDialog::Accepted) return;
+    AppSettings changed = s;
+    changed.lrsUrl = url->text().trimmed();
+    changed.lrsKey = key->text();
+    changed.lrsSecret = secret->text();
+    changed.lrsActor = actor->currentData().toString();
+    changed.lrsPseudonymise = pseudo->isChecked();
+    changed.saveLrs();
+    openXapi();
 }
 
 records::Records* MainWindow::records() {
@@ -687,6 +794,18 @@ void MainWindow::onTrialFinished(const TrialReport& report, const records::Store
         if (saved.where == records::SaveResult::Where::Queued)
             text += " " + tr("Saved on this workstation; it is sent when the records server is "
                              "back.");
+        if (xapi_ && session_->lastSaved() && session_->trainee()) {
+            const records::TrialRecord& t = *session_->lastSaved();
+            std::string pseudonym;
+            if (xapi_->config().actor.pseudonymise && session_->connected())
+                pseudonym = session_->records()->pseudonymOf(t.traineeId);
+            const xapi::FlushResult r =
+                xapi_->send(t, *session_->trainee(), pseudonym, &controller_->scene());
+            QString problem = qs(r.error);
+            for (const std::string& why : r.refusals)
+                problem += (problem.isEmpty() ? "" : "; ") + qs(why);
+            showXapi(problem);
+        }
     } catch (const std::exception& e) {
         showMessage(text + " " + tr("The trial could not be saved: %1").arg(qs(e.what())), "error");
         return;

@@ -27,6 +27,10 @@ namespace handson::view {
 class SceneView;
 }
 
+namespace handson::xapi {
+class XapiSink;
+}
+
 namespace handson::gui {
 
 class LivePanel;
@@ -78,6 +82,10 @@ class MainWindow : public QMainWindow {
     void setLanguage(const QString& code);  ///< "en" or "zh_CN"
     /// The signed-in trainer's export into `dir` (CSV). False, with a message, otherwise.
     bool exportTo(const QString& dir, bool pseudonymise);
+    /// Learning records: the LRS the trials go to (empty: none), as the settings dialog sets it.
+    void setLrs(const QString& url, const QString& key, const QString& secret);
+    /// What the live panel says of the learning records' queue.
+    QString xapiStatusText() const;
 
   protected:
     void closeEvent(QCloseEvent* event) override;
@@ -114,12 +122,16 @@ class MainWindow : public QMainWindow {
     void openSceneFile();
     void importPart();
     void chooseDatabase();
+    void chooseLrs();
+    void openXapi();
+    void showXapi(const QString& problem = {});
     void showHelp();
     void showAbout();
     void applyOverlays();
 
     std::unique_ptr<TrialController> controller_;
     std::unique_ptr<RecordsSession> session_;
+    std::unique_ptr<xapi::XapiSink> xapi_;  ///< learning records; none without an LRS
     QString dbUrl_;
     QString startedAt_;  ///< when the running trial started (ISO 8601 UTC)
 
@@ -149,6 +161,7 @@ class MainWindow : public QMainWindow {
     QAction* openAction_ = nullptr;
     QAction* importAction_ = nullptr;
     QAction* databaseAction_ = nullptr;
+    QAction* lrsAction_ = nullptr;
     QAction* exportAction_ = nullptr;
     QAction* quitAction_ = nullptr;
     QAction* startAction_ = nullptr;

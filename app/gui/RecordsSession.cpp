@@ -48,11 +48,15 @@ records::SaveResult RecordsSession::saveTrial(const TrialReport& report,
                                               const records::StoredInput& input,
                                               const std::string& startedAt) {
     lastTrialId_.clear();
+    lastSaved_.reset();
     if (!records_ || !trainee_) throw std::runtime_error("the records are not available");
     records::TrialRecord record =
         records::recordFromReport(report, trainee_->id, session_->id, input);
     record.startedAt = startedAt;
+    record.endedAt = records::utcNow();
+    lastSaved_ = record;
     const records::SaveResult saved = records_->saveTrial(std::move(record));
+    lastSaved_->id = saved.trialId;
     lastTrialId_ = saved.where == records::SaveResult::Where::Stored ? saved.trialId : "";
     return saved;
 }

@@ -40,6 +40,8 @@ class RecordsSession {
     /// Saves a finished trial of the chosen trainee.
     records::SaveResult saveTrial(const TrialReport& report, const records::StoredInput& input,
                                   const std::string& startedAt);
+    /// The last trial saved, as it went to the records (its id filled in).
+    const std::optional<records::TrialRecord>& lastSaved() const { return lastSaved_; }
     /// Whether the last trial saved can take its questionnaire (it is stored, not queued).
     bool canAnswer() const { return !lastTrialId_.empty(); }
     void saveAnswers(const records::Questionnaire& answers);
@@ -52,6 +54,7 @@ class RecordsSession {
     std::optional<records::Trainee> trainee_;
     std::optional<records::Session> session_;
     std::string lastTrialId_;
+    std::optional<records::TrialRecord> lastSaved_;
 };
 
 }  // namespace handson::gui

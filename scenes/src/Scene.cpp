@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -188,14 +189,45 @@ Target target(const Reader& r, const JsonValue& v, const std::string& field) {
     return t;
 }
 
+// Texts in other languages: {"zh-CN": "..."}, each key a language tag (RFC 5646: "zh",
+// "zh-CN", "pt-BR"), each text non-empty.
+std::map<std::string, std::string> translations(const Reader& r, const JsonValue& v,
+                                                const std::string& field) {
+    r.object(v, field);
+    std::map<std::string, std::string> out;
+    for (const auto& [tag, text] : v.object) {
+        const std::string f = field + "." + tag;
+        bool ok = tag.size() >= 2 && tag.size() <= 35;
+        std::size_t part = 0;
+        for (std::size_t i = 0; i < tag.size() && ok; ++i) {
+            const char c = tag[i];
+            if (c == '-') {
+                ok = part > 0;
+                part = 0;
+                continue;
+            }
+            const bool alnum =
+                (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (i > 1 && c >= '0' && c <= '9');
+            ok = alnum && ++part <= 8;
+        }
+        if (!ok || part == 0)
+            r.fail(text, f, "expected a language tag such as \"zh-CN\" as the key");
+        out[tag] = r.string(text, f);
+        if (out[tag].empty()) r.fail(text, f, "expected a text");
+    }
+    return out;
+}
+
 Task task(const Reader& r, const JsonValue& v, const std::string& field,
           const SceneDescription& scene) {
     r.object(v, field);
-    r.onlyKeys(v, field, {"id", "title", "time_limit_s", "steps"});
+    r.onlyKeys(v, field, {"id", "title", "titles", "time_limit_s", "steps"});
     Task t;
     t.id = r.id(r.require(v, "id", field), field + ".id");
     t.title = t.id;
     if (const JsonValue* title = v.find("title")) t.title = r.string(*title, field + ".title");
+    if (const JsonValue* titles = v.find("titles"))
+        t.titles = translations(r, *titles, field + ".titles");
     const JsonValue& limit = r.require(v, "time_limit_s", field);
     t.timeLimit =
         r.atMost(limit, field + ".time_limit_s", r.positive(limit, field + ".time_limit_s", "s"),
@@ -209,9 +241,9 @@ Task task(const Reader& r, const JsonValue& v, const std::string& field,
         const JsonValue& s = steps.array[i];
         const std::string sf = field + ".steps[" + std::to_string(i) + "]";
         r.object(s, sf);
-        r.onlyKeys(
-            s, sf,
-            {"id", "instruction", "part", "target", "action", "remove_distance_mm", "after"});
+        r.onlyKeys(s, sf,
+                   {"id", "instruction", "instructions", "part", "target", "action",
+                    "remove_distance_mm", "after"});
         TaskStep step;
         const JsonValue& idValue = r.require(s, "id", sf);
         step.id = r.id(idValue, sf + ".id");
@@ -222,6 +254,8 @@ Task task(const Reader& r, const JsonValue& v, const std::string& field,
         step.instruction = r.string(r.require(s, "instruction", sf), sf + ".instruction");
         if (step.instruction.empty())
             r.fail(s, sf + ".instruction", "expected an instruction text");
+        if (const JsonValue* more = s.find("instructions"))
+            step.instructions = translations(r, *more, sf + ".instructions");
         const JsonValue& partValue = r.require(s, "part", sf);
         step.part = r.id(partValue, sf + ".part");
         if (!scene.part(step.part)) {

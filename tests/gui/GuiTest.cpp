@@ -32,6 +32,7 @@
 #include <functional>
 
 #include "../support/MonadoRuntime.h"
+#include "../support/Ports.h"
 #include "Dialogs.h"
 #include "MainWindow.h"
 #include "TrialController.h"
@@ -132,12 +133,24 @@ void GuiTest::aScriptedTrialSucceedsIsRatedAndListed() {
     auto* trainee = child<QComboBox>(window_.get(), "traineeBox");
     trainee->setEditText("Gui Tester, \"B\"");
     const int rowsBefore = window_->resultRows();
+    // learning records to an LRS that is away: the trial's statements wait in the queue
+    const QString lrs = QString("http://127.0.0.1:%1/xAPI/").arg(handson::test::freeLoopbackPort());
+    window_->setLrs(lrs, "key", "hidden-secret");
+    QVERIFY2(window_->xapiStatusText().contains("all sent to " + lrs),
+             qPrintable(window_->xapiStatusText()));
     QTest::mouseClick(child<QPushButton>(window_.get(), "startButton"), Qt::LeftButton);
     QVERIFY(window_->controller().trialRunning());
     QVERIFY(!child<QPushButton>(window_.get(), "startButton")->isEnabled());
     QTRY_VERIFY_WITH_TIMEOUT(!window_->controller().trialRunning(), 240000);
     QCOMPARE(window_->messageKind(), QString("success"));
     QVERIFY2(window_->messageText().startsWith("Success"), qPrintable(window_->messageText()));
+    QVERIFY2(window_->xapiStatusText().contains("9 statements waiting for " + lrs),
+             qPrintable(window_->xapiStatusText()));
+    QVERIFY2(window_->xapiStatusText().contains("did not answer"),
+             qPrintable(window_->xapiStatusText()));
+    QVERIFY(!window_->xapiStatusText().contains("hidden-secret"));
+    window_->setLrs("", "", "");
+    QVERIFY2(window_->xapiStatusText().contains("no LRS"), qPrintable(window_->xapiStatusText()));
 
     // the questionnaire opens after the trial; answer it with its own controls
     QTRY_VERIFY_WITH_TIMEOUT(window_->questionnaire() != nullptr, 5000);

@@ -32,6 +32,7 @@
 #include "../support/Files.h"
 #include "../support/Recordings.h"
 #include "../support/RecordsBackends.h"
+#include "../support/RunCli.h"
 
 namespace handson {
 namespace {
@@ -43,17 +44,7 @@ class Experiment : public test::BackendTest {};
 
 using test::slurp;
 
-int runCli(const std::string& args, std::string* out, const std::filesystem::path& errFile) {
-    const std::string command = std::string(HANDSON_CLI) + " " + args + " 2>" + errFile.string();
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return -1;
-    char buffer[4096];
-    std::size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0)
-        out->append(buffer, n);
-    const int raw = pclose(pipe);
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
+using test::runCli;
 
 struct Column {
     double mean = 0.0, sd = 0.0;

@@ -160,47 +160,47 @@
 <context>
     <name>handson::gui::LivePanel</name>
     <message>
-        <location filename="../LivePanel.cpp" line="43"/>
+        <location filename="../LivePanel.cpp" line="47"/>
         <source>Desktop hand: mouse or WASD/arrows move, wheel or PageUp/PageDown depth, Space grips, Shift pinches, Q/E R/F Z/C turn, G locks the grip, H switches hands, Backspace resets; Alt+drag turns the camera. (F1: help)</source>
         <translation>桌面手：鼠标或 WASD/方向键移动，滚轮或 PageUp/PageDown 调整深度，空格握拳，Shift 捏合，Q/E R/F Z/C 转动，G 锁定握持，H 切换左右手，Backspace 复位；Alt+拖动旋转相机。（F1：帮助）</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="53"/>
+        <location filename="../LivePanel.cpp" line="61"/>
         <source>USB: cannot be read (%1)</source>
         <translation>USB：无法读取（%1）</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="55"/>
+        <location filename="../LivePanel.cpp" line="63"/>
         <source>USB: no hand tracker attached (%1 devices)</source>
         <translation>USB：未连接手部跟踪器（%1 个设备）</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="61"/>
+        <location filename="../LivePanel.cpp" line="69"/>
         <source>USB: %1 (suggested input: %2)</source>
         <translation>USB：%1（建议输入：%2）</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="70"/>
+        <location filename="../LivePanel.cpp" line="78"/>
         <source>seeking in the replay…</source>
         <translation>正在回放中定位…</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="83"/>
+        <location filename="../LivePanel.cpp" line="91"/>
         <source>view %1 fps · simulation %2 frames/s · %3 ms a frame · %4 contacts · held: %5</source>
         <translation>视图 %1 fps · 仿真 %2 帧/秒 · 每帧 %3 毫秒 · %4 个接触 · 握持：%5</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="89"/>
+        <location filename="../LivePanel.cpp" line="97"/>
         <source>nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="92"/>
+        <location filename="../LivePanel.cpp" line="100"/>
         <source>%1: %2, %3 Hz, confidence %4</source>
         <translation>%1：%2，%3 Hz，置信度 %4</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="100"/>
+        <location filename="../LivePanel.cpp" line="108"/>
         <source>%1: %2 s of %3 s</source>
         <translation>%1：%2 秒 / %3 秒</translation>
     </message>
@@ -208,369 +208,439 @@
 <context>
     <name>handson::gui::MainWindow</name>
     <message>
-        <location filename="../MainWindow.cpp" line="211"/>
+        <location filename="../MainWindow.cpp" line="225"/>
         <source>HandsOn — assembly training</source>
         <translation>HandsOn — 装配培训</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="212"/>
+        <location filename="../MainWindow.cpp" line="226"/>
         <source>Trial</source>
         <translation>试验</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="213"/>
+        <location filename="../MainWindow.cpp" line="227"/>
         <source>Task</source>
         <translation>任务</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="214"/>
+        <location filename="../MainWindow.cpp" line="228"/>
         <source>Live</source>
         <translation>实时</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="215"/>
+        <location filename="../MainWindow.cpp" line="229"/>
         <source>Results</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="219"/>
+        <location filename="../MainWindow.cpp" line="233"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="220"/>
+        <location filename="../MainWindow.cpp" line="234"/>
         <source>&amp;Open scene file…</source>
         <translation>打开场景文件(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="221"/>
+        <location filename="../MainWindow.cpp" line="235"/>
         <source>&amp;Import a part (STL, OBJ, PLY, PCD)…</source>
         <translation>导入零件(&amp;I)（STL、OBJ、PLY、PCD）…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="222"/>
+        <location filename="../MainWindow.cpp" line="236"/>
         <source>&amp;Records database…</source>
         <translation>记录数据库(&amp;R)…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="223"/>
+        <location filename="../MainWindow.cpp" line="237"/>
+        <source>&amp;Learning record store (xAPI)…</source>
+        <translation>学习记录存储 (xAPI)(&amp;L)…</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="238"/>
         <source>&amp;Export records…</source>
         <translation>导出记录(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="224"/>
+        <location filename="../MainWindow.cpp" line="239"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="225"/>
+        <location filename="../MainWindow.cpp" line="240"/>
         <source>&amp;Scene</source>
         <translation>场景(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="226"/>
+        <location filename="../MainWindow.cpp" line="241"/>
         <source>&amp;Trial</source>
         <translation>试验(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="227"/>
+        <location filename="../MainWindow.cpp" line="242"/>
         <source>&amp;Start</source>
         <translation>开始(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="228"/>
+        <location filename="../MainWindow.cpp" line="243"/>
         <source>S&amp;top</source>
         <translation>停止(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="229"/>
+        <location filename="../MainWindow.cpp" line="244"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="230"/>
+        <location filename="../MainWindow.cpp" line="245"/>
         <source>Trainee&apos;s view</source>
         <translation>学员视角</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="231"/>
+        <location filename="../MainWindow.cpp" line="246"/>
         <source>Overview</source>
         <translation>总览</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="232"/>
+        <location filename="../MainWindow.cpp" line="247"/>
         <source>Close-up on the current step</source>
         <translation>当前步骤特写</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="233"/>
+        <location filename="../MainWindow.cpp" line="248"/>
         <source>Overlays</source>
         <translation>叠加显示</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="234"/>
+        <location filename="../MainWindow.cpp" line="249"/>
         <source>Skin particles</source>
         <translation>皮肤粒子</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="234"/>
+        <location filename="../MainWindow.cpp" line="249"/>
         <source>Bone capsules</source>
         <translation>骨骼胶囊</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="235"/>
+        <location filename="../MainWindow.cpp" line="250"/>
         <source>Contacts and normals</source>
         <translation>接触点与法线</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="235"/>
+        <location filename="../MainWindow.cpp" line="250"/>
         <source>Grasp state of each part</source>
         <translation>各零件的抓取状态</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="236"/>
+        <location filename="../MainWindow.cpp" line="251"/>
         <source>Opposing contact pair</source>
         <translation>对向接触对</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="239"/>
+        <location filename="../MainWindow.cpp" line="254"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="240"/>
+        <location filename="../MainWindow.cpp" line="255"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="241"/>
+        <location filename="../MainWindow.cpp" line="256"/>
         <source>Desktop hand and overlays</source>
         <translation>桌面手与叠加显示</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="242"/>
+        <location filename="../MainWindow.cpp" line="257"/>
         <source>&amp;About HandsOn</source>
         <translation>关于 HandsOn(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="331"/>
+        <location filename="../MainWindow.cpp" line="346"/>
         <source>A trial is running</source>
         <translation>试验进行中</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="332"/>
+        <location filename="../MainWindow.cpp" line="347"/>
         <source>Quit and drop the trial that is running? It will not be saved.</source>
         <translation>退出并放弃正在进行的试验？它不会被保存。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="354"/>
+        <location filename="../MainWindow.cpp" line="369"/>
         <source>The records server %1 cannot be reached: trials are kept on this workstation and sent when it is back.</source>
         <translation>无法连接记录服务器 %1：试验保存在本工作站，服务器恢复后发送。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="362"/>
+        <location filename="../MainWindow.cpp" line="377"/>
         <source>The records cannot be opened, so trials will not be saved: %1</source>
         <translation>无法打开记录，试验将不会被保存：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="502"/>
+        <location filename="../MainWindow.cpp" line="417"/>
+        <source>Learning records (xAPI): no LRS (File ▸ Learning record store)</source>
+        <translation>学习记录 (xAPI)：未设置 LRS（文件 ▸ 学习记录存储）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="418"/>
+        <source>Learning records (xAPI): off: %1</source>
+        <translation>学习记录 (xAPI)：已关闭：%1</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="425"/>
+        <source>Learning records (xAPI): all sent to %1 (%2 trials)</source>
+        <translation>学习记录 (xAPI)：已全部发送到 %1（%2 次试验）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="426"/>
+        <source>Learning records (xAPI): %1 statements waiting for %2</source>
+        <translation>学习记录 (xAPI)：%1 条语句等待发送到 %2</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="427"/>
+        <source>(%1 refused by the LRS)</source>
+        <translation>（LRS 拒绝了 %1 条）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="449"/>
+        <source>Learning record store (xAPI)</source>
+        <translation>学习记录存储 (xAPI)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="457"/>
+        <source>an account on this workstation</source>
+        <translation>本工作站上的账户</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="458"/>
+        <source>the trainee&apos;s e-mail address (their name)</source>
+        <translation>学员的电子邮件地址（即其姓名）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="460"/>
+        <source>send pseudonyms, not names</source>
+        <translation>发送化名而非姓名</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="462"/>
+        <source>xAPI endpoint (empty: none)</source>
+        <translation>xAPI 端点（留空：不发送）</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="463"/>
+        <source>Key</source>
+        <translation>密钥</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="464"/>
+        <source>Secret</source>
+        <translation>密码</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="465"/>
+        <source>The trainee as</source>
+        <translation>学员身份</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="617"/>
         <source>A scene is still loading.</source>
         <translation>场景仍在加载。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="508"/>
+        <location filename="../MainWindow.cpp" line="623"/>
         <source>Loading %1…</source>
         <translation>正在加载 %1…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="516"/>
-        <location filename="../MainWindow.cpp" line="521"/>
+        <location filename="../MainWindow.cpp" line="631"/>
+        <location filename="../MainWindow.cpp" line="636"/>
         <source>Import a part</source>
         <translation>导入零件</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="517"/>
+        <location filename="../MainWindow.cpp" line="632"/>
         <source>CAD meshes and scans (*.stl *.obj *.ply *.pcd);;All files (*)</source>
         <translation>CAD 网格和扫描 (*.stl *.obj *.ply *.pcd);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="520"/>
+        <location filename="../MainWindow.cpp" line="635"/>
         <source>millimetres</source>
         <translation>毫米</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="520"/>
+        <location filename="../MainWindow.cpp" line="635"/>
         <source>metres</source>
         <translation>米</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="520"/>
+        <location filename="../MainWindow.cpp" line="635"/>
         <source>inches</source>
         <translation>英寸</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="521"/>
+        <location filename="../MainWindow.cpp" line="636"/>
         <source>The file&apos;s unit:</source>
         <translation>文件单位：</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="546"/>
+        <location filename="../MainWindow.cpp" line="661"/>
         <source>The scene cannot be loaded: %1</source>
         <translation>无法加载场景：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="553"/>
+        <location filename="../MainWindow.cpp" line="668"/>
         <source>The scene cannot be shown: %1</source>
         <translation>无法显示场景：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="569"/>
+        <location filename="../MainWindow.cpp" line="684"/>
         <source>%1 loaded</source>
         <translation>%1 已加载</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="376"/>
+        <location filename="../MainWindow.cpp" line="491"/>
         <source>Records database</source>
         <translation>记录数据库</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="377"/>
+        <location filename="../MainWindow.cpp" line="492"/>
         <source>sqlite:PATH, or postgresql://USER:PASSWORD@HOST:PORT/DATABASE (empty: this workstation&apos;s file)</source>
         <translation>sqlite:路径，或 postgresql://用户:密码@主机:端口/数据库（留空：本工作站的文件）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="577"/>
+        <location filename="../MainWindow.cpp" line="692"/>
         <source>Open a scene file</source>
         <translation>打开场景文件</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="578"/>
+        <location filename="../MainWindow.cpp" line="693"/>
         <source>HandsOn scenes (*.json)</source>
         <translation>HandsOn 场景 (*.json)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="617"/>
+        <location filename="../MainWindow.cpp" line="732"/>
         <source>Play a recording</source>
         <translation>播放录制文件</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="618"/>
+        <location filename="../MainWindow.cpp" line="733"/>
         <source>Hand recordings (*.jsonl *.json.lz *.lz);;All files (*)</source>
         <translation>手部录制 (*.jsonl *.json.lz *.lz);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="628"/>
+        <location filename="../MainWindow.cpp" line="743"/>
         <source>This input cannot be used: %1</source>
         <translation>无法使用此输入：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="398"/>
+        <location filename="../MainWindow.cpp" line="513"/>
         <source>next: trial %1 of this task with this method</source>
         <translation>下一次：此任务此方法的第 %1 次试验</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="642"/>
+        <location filename="../MainWindow.cpp" line="757"/>
         <source>Type or choose the trainee&apos;s name first.</source>
         <translation>请先输入或选择学员姓名。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="663"/>
+        <location filename="../MainWindow.cpp" line="778"/>
         <source>The trial was stopped; it is not saved.</source>
         <translation>试验已停止，未保存。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="672"/>
+        <location filename="../MainWindow.cpp" line="787"/>
         <source>(Not saved: the records are not available.)</source>
         <translation>（未保存：记录不可用。）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="680"/>
+        <location filename="../MainWindow.cpp" line="795"/>
         <source>Saved on this workstation; it is sent when the records server is back.</source>
         <translation>已保存在本工作站；记录服务器恢复后发送。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="683"/>
+        <location filename="../MainWindow.cpp" line="810"/>
         <source>The trial could not be saved: %1</source>
         <translation>无法保存试验：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="698"/>
+        <location filename="../MainWindow.cpp" line="825"/>
         <source>The answers cannot be saved while the trial waits to be sent.</source>
         <translation>试验等待发送期间无法保存答卷。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="703"/>
+        <location filename="../MainWindow.cpp" line="830"/>
         <source>Thank you: the answers are saved.</source>
         <translation>谢谢：答卷已保存。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="705"/>
+        <location filename="../MainWindow.cpp" line="832"/>
         <source>The answers could not be saved: %1</source>
         <translation>无法保存答卷：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="425"/>
+        <location filename="../MainWindow.cpp" line="540"/>
         <source>Trainer account %1 created: the first of these records.</source>
         <translation>已创建培训师账户 %1：这些记录的第一个账户。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="438"/>
-        <location filename="../MainWindow.cpp" line="451"/>
+        <location filename="../MainWindow.cpp" line="553"/>
+        <location filename="../MainWindow.cpp" line="566"/>
         <source>Only a signed-in trainer may export.</source>
         <translation>只有已登录的培训师可以导出。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="441"/>
+        <location filename="../MainWindow.cpp" line="556"/>
         <source>Export the records into</source>
         <translation>将记录导出到</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="444"/>
+        <location filename="../MainWindow.cpp" line="559"/>
         <source>Pseudonymise?</source>
         <translation>匿名化？</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="445"/>
+        <location filename="../MainWindow.cpp" line="560"/>
         <source>Replace trainee names by pseudonyms (for sharing outside the company)?</source>
         <translation>用化名替换学员姓名（用于在公司外部共享）？</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="458"/>
+        <location filename="../MainWindow.cpp" line="573"/>
         <source>Exported %1 trials into %2.</source>
         <translation>已将 %1 次试验导出到 %2。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="461"/>
+        <location filename="../MainWindow.cpp" line="576"/>
         <source>The export failed: %1</source>
         <translation>导出失败：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="713"/>
+        <location filename="../MainWindow.cpp" line="840"/>
         <source>Choose a trial in the list to replay it.</source>
         <translation>请在列表中选择要回放的试验。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="729"/>
+        <location filename="../MainWindow.cpp" line="856"/>
         <source>Replaying trial %1 of %2 (%3).</source>
         <translation>正在回放第 %1 次试验：%2（%3）。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="734"/>
+        <location filename="../MainWindow.cpp" line="861"/>
         <source>This trial cannot be replayed: %1</source>
         <translation>无法回放此试验：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="762"/>
+        <location filename="../MainWindow.cpp" line="889"/>
         <source>HandsOn help</source>
         <translation>HandsOn 帮助</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="773"/>
+        <location filename="../MainWindow.cpp" line="900"/>
         <source>About HandsOn</source>
         <translation>关于 HandsOn</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="774"/>
+        <location filename="../MainWindow.cpp" line="901"/>
         <source>&lt;h3&gt;HandsOn %1&lt;/h3&gt;&lt;p&gt;Assembly training with a physics-based virtual hand: a rigid capsule skeleton, a skinned mesh and physical particles on the skin, with an assisted grasp.&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3 · Eigen %4.%5.%6&lt;/p&gt;</source>
         <translation>&lt;h3&gt;HandsOn %1&lt;/h3&gt;&lt;p&gt;基于物理的虚拟手装配培训：刚性胶囊骨架、蒙皮网格和皮肤上的物理粒子，并带有辅助抓取。&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3 · Eigen %4.%5.%6&lt;/p&gt;</translation>
     </message>

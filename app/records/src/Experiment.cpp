@@ -90,8 +90,10 @@ std::string syntheticTraineeName(unsigned seed, int trainee) {
     return name;
 }
 
-ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
-                               const std::function<void(const ExperimentProgress&)>& progress) {
+ExperimentResult runExperiment(
+    Records& records, const ExperimentPlan& plan,
+    const std::function<void(const ExperimentProgress&)>& progress,
+    const std::function<void(const TrialRecord&, const SceneDescription&)>& onStored) {
     if (plan.trainees < 1 || plan.trials < 1 || plan.tasks.empty() ||
         (plan.methods.empty() && plan.ablations.empty()))
         throw std::invalid_argument(
@@ -281,8 +283,14 @@ ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
             record.endedAt = d.endedAt;
             record.workstation = workstation;
             record.trialNumber = t.trial + 1;
+            std::optional<TrialRecord> kept;
+            if (onStored) kept = record;
             const SaveResult saved = records.saveTrial(std::move(record));
             result.trialIds[t.slot] = saved.trialId;
+            if (onStored) {
+                kept->id = saved.trialId;
+                onStored(*kept, t.task->scene);
+            }
             if (saved.where == SaveResult::Where::Queued) ++result.queued;
             ++result.run;
             ++p.done;

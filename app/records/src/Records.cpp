@@ -1,4 +1,5 @@
 #include <handson/core/PrintableText.h>
+#include <handson/records/Export.h>
 #include <handson/records/Password.h>
 #include <handson/records/Records.h>
 
@@ -911,6 +912,15 @@ std::string Records::pseudonymSalt(const Viewer& viewer) {
         throw DatabaseError("records database " + impl_->main.url().redacted() +
                             ": no pseudonym salt (schema older than version 2?)");
     return s(r.value(0));
+}
+
+std::string Records::pseudonymOf(const std::string& traineeId) {
+    impl_->requireConnected();
+    QSqlQuery r = impl_->main.exec("SELECT value FROM settings WHERE key = ?", {"pseudonym_salt"});
+    if (!r.next())
+        throw DatabaseError("records database " + impl_->main.url().redacted() +
+                            ": no pseudonym salt (schema older than version 2?)");
+    return pseudonym(s(r.value(0)), traineeId);
 }
 
 }  // namespace handson::records

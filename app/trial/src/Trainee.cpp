@@ -105,7 +105,7 @@ struct Adapted {
 //   (at a cost in time), else the carry turns it as far as a grasp turns and sets it down;
 // - a grip across a direction the script fixed turns with the part (a part set down turned,
 //   or dropped, is taken across its own width again).
-Adapted adaptMove(std::vector<ScriptAction>& actions, const SceneDescription& now,
+Adapted adaptMove(std::vector<ScriptAction>& actions, SceneDescription& now,
                   const SceneDescription& declared, const SceneInstance& instance,
                   const TaskScriptFile& script, const MotorModel& motor) {
     Adapted out;
@@ -129,7 +129,12 @@ Adapted adaptMove(std::vector<ScriptAction>& actions, const SceneDescription& no
     const auto carryAt = std::find_if(actions.begin(), actions.end(), [](const ScriptAction& a) {
         return a.kind == ScriptAction::Kind::Carry;
     });
-    const Target* target = carryAt == actions.end() ? nullptr : now.target(carryAt->target);
+    Target* target = nullptr;
+    if (carryAt != actions.end()) {
+        for (Target& t : now.targets) {
+            if (t.id == carryAt->target) target = &t;
+        }
+    }
     const bool targetFar = target && (target->pose.position - shoulder).norm() > motor.reach;
 
     // the grip turned with the part about the vertical
@@ -142,12 +147,22 @@ Adapted adaptMove(std::vector<ScriptAction>& actions, const SceneDescription& no
         reach.across.reset();
     }
 
-    // the turn the carry needs, and whether one grasp gives it
+    // the turn the carry needs (as far as the target asks: a target of any orientation none,
+    // one with an insertion axis the axis lined up, the twist about it free), and whether one
+    // grasp gives it; the move is compiled against the target turned so
     if (carryAt != actions.end() && target) {
-        const double need =
-            Eigen::AngleAxisd(
-                (target->pose.rotation * part->pose.rotation.conjugate()).normalized())
-                .angle();
+        double need = 0.0;
+        Quat wanted = part->pose.rotation;
+        if (target->angleTolerance && target->insertionAxis) {
+            const Vec3 a = part->pose.rotation * Vec3::UnitY();
+            const Vec3 b = target->pose.rotation * Vec3::UnitY();
+            need = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+            wanted = (Quat::FromTwoVectors(a, b) * part->pose.rotation).normalized();
+        } else if (target->angleTolerance) {
+            need = part->pose.rotation.angularDistance(target->pose.rotation);
+            wanted = target->pose.rotation;
+        }
+        target->pose.rotation = wanted;
         if (need > motor.wristTurn + kNoTurn) {
             const double size = instance.part(reach.part).asset->mesh.bounds().sizes().maxCoeff();
             if (motor.inHandTurning && !reach.power && !both && size <= kFingerTurnSize) {

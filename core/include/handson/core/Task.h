@@ -5,6 +5,7 @@
 
 #include <handson/core/Math.h>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct TaskStep {
     std::string target;              ///< the target's id, for Place
     double removeDistance = 0.10;    ///< m, for Remove
     std::vector<std::string> after;  ///< ids of the steps that must be done first
+    /// the instruction in other languages, by language tag ("zh-CN"): learning records carry
+    /// them (app/xapi)
+    std::map<std::string, std::string> instructions;
 };
 
 struct Task {
@@ -40,6 +44,7 @@ struct Task {
     std::string title;
     double timeLimit = 300.0;  ///< s, > 0
     std::vector<TaskStep> steps;
+    std::map<std::string, std::string> titles;  ///< the title in other languages, by tag
 };
 
 }  // namespace handson

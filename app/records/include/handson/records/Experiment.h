@@ -78,7 +78,12 @@ struct ExperimentResult {
 /// job: before it runs) and once at the end. Throws std::invalid_argument for an empty plan,
 /// fewer than one job or a shard outside 1..N; a trial that throws stops the experiment with
 /// its error once the trials before it are saved.
-ExperimentResult runExperiment(Records& records, const ExperimentPlan& plan,
-                               const std::function<void(const ExperimentProgress&)>& progress = {});
+/// `stored`, when given, is called on the calling thread with each trial run now once it is
+/// saved (stored or queued; its id filled in) and its task's scene: what sends it to a learning
+/// record store (app/xapi).
+ExperimentResult runExperiment(
+    Records& records, const ExperimentPlan& plan,
+    const std::function<void(const ExperimentProgress&)>& progress = {},
+    const std::function<void(const TrialRecord&, const SceneDescription&)>& stored = {});
 
 }  // namespace handson::records

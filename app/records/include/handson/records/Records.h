@@ -55,7 +55,8 @@ struct EventRecord {
     int seq = 0;
     double time = 0.0;  ///< s from the start
     /// step_done, grasp, release, snap, drop, wrong_order, succeeded, failed; a closed-loop
-    /// trainee's trainee_regrasp, trainee_replace, trainee_give_up
+    /// trainee's trainee_regrasp, trainee_replace, trainee_give_up,
+    /// trainee_regrasp_to_turn, trainee_step, trainee_ray_grab
     std::string kind;
     std::string step, part, detail;
 };
@@ -209,6 +210,9 @@ class Records {
     std::vector<Trainee> allTrainees(const Viewer& viewer);
     /// The database's secret salt for pseudonyms (trainer only; never exported).
     std::string pseudonymSalt(const Viewer& viewer);
+    /// The trainee's pseudonym (records::pseudonym with the database's salt, which stays
+    /// inside): what learning records name a trainee by when the trainer asks (app/xapi).
+    std::string pseudonymOf(const std::string& traineeId);
 
   private:
     std::pair<int, double> signInFailures();  ///< in a row, and the last one's Unix time

@@ -7,8 +7,9 @@
 // held) is grasped again after the trainee's reaction time; a placement that missed is made
 // again; a move that failed kMaxAttempts times is given up; the task's time limit ends it all.
 // Its pace, path, tremor and reaction time come from its seed (bit-exact), and each method
-// adds its motor model (docs/experiment.md: the controller's trigger, gesture binding's full
-// closure).
+// adds its motor model (docs/experiment.md: the controller's trigger and its ray grab for parts
+// out of reach, gesture binding's full closure, one grasp's turn of the wrist and the assisted
+// grasp's turning in the fingers, a step in for a part out of reach).
 
 #include <handson/trial/TrialRun.h>
 
