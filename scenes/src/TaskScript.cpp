@@ -1227,11 +1227,14 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 };
                 both(
                     0.3, [](std::size_t, const Pose& p) { return p; }, 0.0);
-                both(a.seconds.value_or(0.5), apart, 0.0);
+                // let go here: a wand's trigger with the fingers, before the palms part (held
+                // on while they part, the wand that holds the part dragged it 10 cm off its
+                // seat: the controller binds a part to one wand)
                 for (Track& h : tracks) {
                     h.now.holding = false;
                     h.keys->back().holding = false;
                 }
+                both(a.seconds.value_or(0.5), apart, 0.0);
                 both(
                     0.6,
                     [](std::size_t, const Pose& p) {

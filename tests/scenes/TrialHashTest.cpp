@@ -136,7 +136,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"race-car", "front-hubs-and-wing", M::Ours, 0xaa7d59916cec246aull},
                       Case{"race-car", "front-hubs-and-wing", M::Physics, 0x71c369ff30324d06ull},
                       Case{"race-car", "front-hubs-and-wing", M::Gesture, 0xaadc1647b260c1d9ull},
-                      Case{"race-car", "front-hubs-and-wing", M::Controller, 0xc4f90c57c6156687ull},
+                      Case{"race-car", "front-hubs-and-wing", M::Controller, 0xb666372f57117b5bull},
                       Case{"service-bench", "demands", M::Ours, 0x1f003121839fd852ull},
                       Case{"service-bench", "demands", M::Physics, 0x3e0384d9d878cf8dull},
                       Case{"service-bench", "demands", M::Gesture, 0x8cfbe4b5631652b1ull},
