@@ -7,6 +7,8 @@ file(GLOB_RECURSE sources
   ${SOURCE_DIR}/app/*.h ${SOURCE_DIR}/app/*.cpp
   ${SOURCE_DIR}/tests/*.h ${SOURCE_DIR}/tests/*.cpp
   ${SOURCE_DIR}/bench/*.h ${SOURCE_DIR}/bench/*.cpp)
+# not ours: the npm packages of the tests' LRS (tests/lrs/node_modules)
+list(FILTER sources EXCLUDE REGEX "/node_modules/")
 set(bad "")
 foreach(f IN LISTS sources)
   execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror ${f}
