@@ -1,4 +1,5 @@
 #include "Figure5.h"
+#include "Text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,35 +13,6 @@ using records::SummaryRow;
 
 constexpr double kPanelWidth = 300.0, kPanelHeight = 210.0;  // the plot area
 constexpr double kLeft = 60.0, kGap = 50.0, kTop = 86.0, kRowGap = 70.0;
-
-std::string num(double v, int digits = 2) {
-    char b[48];
-    std::snprintf(b, sizeof b, "%.*f", digits, v);
-    return b;
-}
-
-std::string esc(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
 
 // A round axis top at or above `v`: 1, 2, 2.5 or 5 times a power of ten.
 double niceTop(double v) {
@@ -116,29 +88,29 @@ std::string figure5Svg(const std::vector<SummaryRow>& rows) {
     std::string svg =
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg "
         "xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-        num(width, 0) + "\" height=\"" + num(height, 0) + "\" viewBox=\"0 0 " + num(width, 0) +
-        " " + num(height, 0) +
+        fixed(width, 0) + "\" height=\"" + fixed(height, 0) + "\" viewBox=\"0 0 " +
+        fixed(width, 0) + " " + fixed(height, 0) +
         "\" font-family=\"sans-serif\" font-size=\"12\">\n"
         "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
         "<text x=\"" +
-        num(kLeft, 0) +
+        fixed(kLeft, 0) +
         "\" y=\"22\" font-size=\"15\" font-weight=\"bold\">Comparison of the "
         "methods (the layout of the paper's Fig. 5)</text>\n";
     // legend
     double lx = kLeft;
     for (const std::string& m : methods) {
-        svg += "<rect x=\"" + num(lx, 1) + "\" y=\"34\" width=\"12\" height=\"12\" fill=\"" +
-               figure5Colour(m) + "\"/><text x=\"" + num(lx + 16.0, 1) + "\" y=\"45\">" + esc(m) +
-               "</text>\n";
+        svg += "<rect x=\"" + fixed(lx, 1) + "\" y=\"34\" width=\"12\" height=\"12\" fill=\"" +
+               figure5Colour(m) + "\"/><text x=\"" + fixed(lx + 16.0, 1) + "\" y=\"45\">" +
+               html(m) + "</text>\n";
         lx += 24.0 + 7.5 * static_cast<double>(m.size());
     }
-    svg += "<text x=\"" + num(width - 10.0, 0) +
+    svg += "<text x=\"" + fixed(width - 10.0, 0) +
            "\" y=\"45\" text-anchor=\"end\" fill=\"#555\">error bars: 1 SD; success: Wilson "
            "95 % CI</text>\n";
     for (std::size_t t = 0; t < tasks.size(); ++t) {
         const double y0 = kTop + static_cast<double>(t) * (kPanelHeight + kRowGap) + 24.0;
-        svg += "<text x=\"" + num(kLeft - 50.0, 0) + "\" y=\"" + num(y0 - 26.0, 1) +
-               "\" font-weight=\"bold\">" + esc(tasks[t].first) + "</text>\n";
+        svg += "<text x=\"" + fixed(kLeft - 50.0, 0) + "\" y=\"" + fixed(y0 - 26.0, 1) +
+               "\" font-weight=\"bold\">" + html(tasks[t].first) + "</text>\n";
         for (std::size_t p = 0; p < 3; ++p) {
             const double x0 = kLeft + static_cast<double>(p) * (kPanelWidth + kGap);
             std::vector<Bar> bars;
@@ -154,59 +126,61 @@ std::string figure5Svg(const std::vector<SummaryRow>& rows) {
                 return y0 + kPanelHeight -
                        (kPanelHeight - kHeadroom) * std::clamp(v / top, 0.0, 1.0);
             };
-            svg += "<g class=\"panel\" data-task=\"" + esc(tasks[t].first) + "\" data-metric=\"" +
-                   kPanels[p].metric + "\" data-axis-top=\"" + num(top, 6) + "\">\n";
-            svg += "<text x=\"" + num(x0 + 0.5 * kPanelWidth, 1) + "\" y=\"" + num(y0 - 4.0, 1) +
-                   "\" text-anchor=\"middle\">" + kPanels[p].title + " (" + kPanels[p].unit +
-                   ")</text>\n";
+            svg += "<g class=\"panel\" data-task=\"" + html(tasks[t].first) + "\" data-metric=\"" +
+                   kPanels[p].metric + "\" data-axis-top=\"" + fixed(top, 6) + "\">\n";
+            svg += "<text x=\"" + fixed(x0 + 0.5 * kPanelWidth, 1) + "\" y=\"" +
+                   fixed(y0 - 4.0, 1) + "\" text-anchor=\"middle\">" + kPanels[p].title + " (" +
+                   kPanels[p].unit + ")</text>\n";
             for (int k = 0; k <= 4; ++k) {  // the axis and its ticks
                 const double v = top * k / 4.0;
                 const double y = yOf(v);
-                svg += "<line x1=\"" + num(x0, 1) + "\" y1=\"" + num(y, 2) + "\" x2=\"" +
-                       num(x0 + kPanelWidth, 1) + "\" y2=\"" + num(y, 2) +
-                       "\" stroke=\"#e4e4e4\"/><text x=\"" + num(x0 - 4.0, 1) + "\" y=\"" +
-                       num(y + 4.0, 2) + "\" text-anchor=\"end\" fill=\"#555\">" +
-                       num(v, std::abs(v - std::round(v)) < 1e-9 ? 0 : 1) + "</text>\n";
+                svg += "<line x1=\"" + fixed(x0, 1) + "\" y1=\"" + fixed(y, 2) + "\" x2=\"" +
+                       fixed(x0 + kPanelWidth, 1) + "\" y2=\"" + fixed(y, 2) +
+                       "\" stroke=\"#e4e4e4\"/><text x=\"" + fixed(x0 - 4.0, 1) + "\" y=\"" +
+                       fixed(y + 4.0, 2) + "\" text-anchor=\"end\" fill=\"#555\">" +
+                       fixed(v, std::abs(v - std::round(v)) < 1e-9 ? 0 : 1) + "</text>\n";
             }
-            svg += "<line x1=\"" + num(x0, 1) + "\" y1=\"" + num(y0 + 8.0, 1) + "\" x2=\"" +
-                   num(x0, 1) + "\" y2=\"" + num(y0 + kPanelHeight, 1) +
-                   "\" stroke=\"#333\"/><line x1=\"" + num(x0, 1) + "\" y1=\"" +
-                   num(y0 + kPanelHeight, 1) + "\" x2=\"" + num(x0 + kPanelWidth, 1) + "\" y2=\"" +
-                   num(y0 + kPanelHeight, 1) + "\" stroke=\"#333\"/>\n";
+            svg += "<line x1=\"" + fixed(x0, 1) + "\" y1=\"" + fixed(y0 + 8.0, 1) + "\" x2=\"" +
+                   fixed(x0, 1) + "\" y2=\"" + fixed(y0 + kPanelHeight, 1) +
+                   "\" stroke=\"#333\"/><line x1=\"" + fixed(x0, 1) + "\" y1=\"" +
+                   fixed(y0 + kPanelHeight, 1) + "\" x2=\"" + fixed(x0 + kPanelWidth, 1) +
+                   "\" y2=\"" + fixed(y0 + kPanelHeight, 1) + "\" stroke=\"#333\"/>\n";
             const double slot =
                 kPanelWidth / static_cast<double>(std::max<std::size_t>(1, bars.size()));
             const double w = std::min(46.0, 0.7 * slot);
             for (std::size_t b = 0; b < bars.size(); ++b) {
                 const Bar& bar = bars[b];
                 const double cx = x0 + slot * (static_cast<double>(b) + 0.5);
-                svg += "<text x=\"" + num(cx, 1) + "\" y=\"" + num(y0 + kPanelHeight + 15.0, 1) +
-                       "\" text-anchor=\"middle\" font-size=\"11\">" + esc(bar.method) +
-                       "</text>\n";
+                svg +=
+                    "<text x=\"" + fixed(cx, 1) + "\" y=\"" + fixed(y0 + kPanelHeight + 15.0, 1) +
+                    "\" text-anchor=\"middle\" font-size=\"11\">" + html(bar.method) + "</text>\n";
                 if (bar.missing) {
-                    svg += "<text class=\"missing\" x=\"" + num(cx, 1) + "\" y=\"" +
-                           num(y0 + kPanelHeight - 4.0, 1) +
+                    svg += "<text class=\"missing\" x=\"" + fixed(cx, 1) + "\" y=\"" +
+                           fixed(y0 + kPanelHeight - 4.0, 1) +
                            "\" text-anchor=\"middle\" fill=\"#777\" data-method=\"" +
-                           esc(bar.method) + "\">n/a</text>\n";
+                           html(bar.method) + "\">n/a</text>\n";
                     continue;
                 }
                 const double yTop = yOf(bar.value);
-                svg += "<rect class=\"bar\" data-task=\"" + esc(tasks[t].first) +
-                       "\" data-method=\"" + esc(bar.method) + "\" data-metric=\"" +
-                       kPanels[p].metric + "\" data-value=\"" + num(bar.value, 6) +
-                       "\" data-low=\"" + num(bar.low, 6) + "\" data-high=\"" + num(bar.high, 6) +
-                       "\" x=\"" + num(cx - 0.5 * w, 2) + "\" y=\"" + num(yTop, 3) + "\" width=\"" +
-                       num(w, 2) + "\" height=\"" + num(y0 + kPanelHeight - yTop, 3) +
-                       "\" fill=\"" + figure5Colour(bar.method) + "\"/>\n";
+                svg += "<rect class=\"bar\" data-task=\"" + html(tasks[t].first) +
+                       "\" data-method=\"" + html(bar.method) + "\" data-metric=\"" +
+                       kPanels[p].metric + "\" data-value=\"" + fixed(bar.value, 6) +
+                       "\" data-low=\"" + fixed(bar.low, 6) + "\" data-high=\"" +
+                       fixed(bar.high, 6) + "\" x=\"" + fixed(cx - 0.5 * w, 2) + "\" y=\"" +
+                       fixed(yTop, 3) + "\" width=\"" + fixed(w, 2) + "\" height=\"" +
+                       fixed(y0 + kPanelHeight - yTop, 3) + "\" fill=\"" +
+                       figure5Colour(bar.method) + "\"/>\n";
                 const double yLow = yOf(bar.low), yHigh = yOf(bar.high);
                 if (yLow - yHigh > 0.5) {
-                    svg += "<path d=\"M" + num(cx, 2) + " " + num(yLow, 2) + "V" + num(yHigh, 2) +
-                           "M" + num(cx - 6.0, 2) + " " + num(yLow, 2) + "H" + num(cx + 6.0, 2) +
-                           "M" + num(cx - 6.0, 2) + " " + num(yHigh, 2) + "H" + num(cx + 6.0, 2) +
-                           "\" stroke=\"#222\" fill=\"none\"/>\n";
+                    svg += "<path d=\"M" + fixed(cx, 2) + " " + fixed(yLow, 2) + "V" +
+                           fixed(yHigh, 2) + "M" + fixed(cx - 6.0, 2) + " " + fixed(yLow, 2) + "H" +
+                           fixed(cx + 6.0, 2) + "M" + fixed(cx - 6.0, 2) + " " + fixed(yHigh, 2) +
+                           "H" + fixed(cx + 6.0, 2) + "\" stroke=\"#222\" fill=\"none\"/>\n";
                 }
-                svg += "<text x=\"" + num(cx, 1) + "\" y=\"" + num(std::min(yTop, yHigh) - 4.0, 1) +
+                svg += "<text x=\"" + fixed(cx, 1) + "\" y=\"" +
+                       fixed(std::min(yTop, yHigh) - 4.0, 1) +
                        "\" text-anchor=\"middle\" font-size=\"10\" fill=\"#333\">" +
-                       num(bar.value, p == 2 ? 0 : 1) + "</text>\n";
+                       fixed(bar.value, p == 2 ? 0 : 1) + "</text>\n";
             }
             svg += "</g>\n";
         }

@@ -16,6 +16,7 @@
 
 #include "Charts.h"
 #include "Figure5.h"
+#include "Text.h"
 
 namespace handson::report {
 
@@ -64,35 +65,6 @@ int colourOf(const std::string& method) {
         if (method == order[i]) return i;
     }
     return 4;
-}
-
-std::string html(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
-
-std::string fixed(double v, int digits) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-    return buf;
 }
 
 /// "12.34 ± 1.20", "12.34" (one value), or "—" (none).

@@ -1,4 +1,5 @@
 #include <handson/core/HandPoser.h>
+#include <handson/core/TaskRunner.h>
 #include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
 #include <handson/trial/Seeds.h>
@@ -151,15 +152,16 @@ Adapted adaptMove(std::vector<ScriptAction>& actions, SceneDescription& now,
     // one with an insertion axis the axis lined up, the twist about it free), and whether one
     // grasp gives it; the move is compiled against the target turned so
     if (carryAt != actions.end() && target) {
-        double need = 0.0;
+        // (the angle as the task runner judges it)
+        const double need =
+            target->angleTolerance ? TaskRunner::offTarget(part->pose, *target).second : 0.0;
         Quat wanted = part->pose.rotation;
         if (target->angleTolerance && target->insertionAxis) {
-            const Vec3 a = part->pose.rotation * Vec3::UnitY();
-            const Vec3 b = target->pose.rotation * Vec3::UnitY();
-            need = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
-            wanted = (Quat::FromTwoVectors(a, b) * part->pose.rotation).normalized();
+            wanted = (Quat::FromTwoVectors(part->pose.rotation * Vec3::UnitY(),
+                                           target->pose.rotation * Vec3::UnitY()) *
+                      part->pose.rotation)
+                         .normalized();
         } else if (target->angleTolerance) {
-            need = part->pose.rotation.angularDistance(target->pose.rotation);
             wanted = target->pose.rotation;
         }
         target->pose.rotation = wanted;

@@ -42,10 +42,6 @@ std::size_t collect(char* data, std::size_t size, std::size_t n, void* out) {
     return size * n;
 }
 
-std::string utcNow() {
-    return records::utcNow();
-}
-
 // statements in a POST: small enough for any LRS's body limit
 constexpr int kBatch = 50;
 
@@ -203,7 +199,7 @@ bool StatementQueue::enqueue(const std::string& endpoint, const std::string& tri
     QSqlDatabase db = QSqlDatabase::database(q(connection_));
     db.transaction();
     try {
-        const std::string now = utcNow();
+        const std::string now = records::utcNow();
         int seq = 0;
         for (const json& s : statements) {
             run(connection_, path_,
@@ -253,7 +249,7 @@ FlushResult StatementQueue::flush(const LrsClient& client) {
             if (left.value(0).toInt() == 0) {
                 run(connection_, path_,
                     "INSERT OR IGNORE INTO sent (endpoint, trial_id, sent_at) VALUES (?, ?, ?)",
-                    {q(endpoint), q(t), q(utcNow())});
+                    {q(endpoint), q(t), q(records::utcNow())});
             }
         }
     };
@@ -301,7 +297,7 @@ FlushResult StatementQueue::flush(const LrsClient& client) {
                     run(connection_, path_,
                         "INSERT OR REPLACE INTO refused (statement_id, endpoint, trial_id, body, "
                         "refused_at, message) VALUES (?, ?, ?, ?, ?, ?)",
-                        {q(i.id), q(endpoint), q(i.trial), q(i.body), q(utcNow()),
+                        {q(i.id), q(endpoint), q(i.trial), q(i.body), q(records::utcNow()),
                          q("HTTP " + std::to_string(one.status) + ": " + one.message())});
                     remove(i);
                     ++out.refused;

@@ -114,13 +114,15 @@ TaskNames taskNames(const SceneDescription& scene, const std::string& taskId) {
 
 std::vector<json> trialStatements(const StatementInput& in, const ActorOptions& options) {
     const records::TrialRecord& t = *in.trial;
-    // the actor
+    // the actor: an account on the home page (the trainee's id, or their pseudonym), or an
+    // e-mail address
+    if (options.pseudonymise && in.pseudonym.empty())
+        throw StatementError("trial " + t.id + ": no pseudonym to send instead of the trainee");
+    const std::string home = options.homePage.empty()
+                                 ? std::string(kXapiBase) + "workstation/" + encode(t.workstation)
+                                 : options.homePage;
     json actor = {{"objectType", "Agent"}};
     if (options.pseudonymise) {
-        const std::string home =
-            options.homePage.empty()
-                ? std::string(kXapiBase) + "workstation/" + encode(t.workstation)
-                : options.homePage;
         actor["account"] = {{"homePage", home}, {"name", in.pseudonym}};
     } else if (options.kind == ActorOptions::Kind::Mbox) {
         if (!looksLikeEmail(in.trainee.name)) {
@@ -131,15 +133,9 @@ std::vector<json> trialStatements(const StatementInput& in, const ActorOptions& 
         actor["name"] = in.trainee.name;
         actor["mbox"] = "mailto:" + in.trainee.name;
     } else {
-        const std::string home =
-            options.homePage.empty()
-                ? std::string(kXapiBase) + "workstation/" + encode(t.workstation)
-                : options.homePage;
         actor["name"] = in.trainee.name;
         actor["account"] = {{"homePage", home}, {"name", t.traineeId}};
     }
-    if (options.pseudonymise && in.pseudonym.empty())
-        throw StatementError("trial " + t.id + ": no pseudonym to send instead of the trainee");
 
     const std::string taskId = taskActivityId(t.scene, t.task);
     LanguageMap taskName = in.names.task;
