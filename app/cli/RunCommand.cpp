@@ -391,6 +391,7 @@ int runCommand(const std::vector<std::string>& args) {
                                 {"turn_regrasps", closed->stats.turnRegrasps},
                                 {"steps_in", closed->stats.stepsIn},
                                 {"ray_grabs", closed->stats.rayGrabs},
+                                {"reaims", closed->stats.reaims},
                                 {"lost_s", closed->stats.lostS},
                                 {"reaction_s", closed->stats.motor.reaction}};
             }
@@ -423,9 +424,9 @@ int runCommand(const std::vector<std::string>& args) {
                 std::printf(
                     "  trainee          %d regrasps, %d placed again, %d given up, %d regrasps "
                     "to turn, %.2f s lost (reaction %.2f s)\n"
-                    "                   %d steps in or back, %d ray grabs\n",
+                    "                   %d steps in or back, %d ray grabs, %d carries aimed anew\n",
                     t.regrasps, t.replacements, t.givenUp, t.turnRegrasps, t.lostS,
-                    t.motor.reaction, t.stepsIn, t.rayGrabs);
+                    t.motor.reaction, t.stepsIn, t.rayGrabs, t.reaims);
                 for (const TraineeEvent& e : closed->events) {
                     std::printf("  %7.2f s  %-11s %s (%.2f s lost)\n", e.time,
                                 std::string(traineeEventName(e.kind)).c_str(), e.part.c_str(),

@@ -759,7 +759,11 @@ void MainWindow::startTrial() {
         return;
     }
     onTraineeChosen();
-    if (controller_->input() == InputKind::Replay) onInputChosen();
+    if (controller_->input() == InputKind::Replay) {
+        // a replay took the replayed trial's method (and ablation): the trial is the panel's
+        onMethodChosen();
+        onInputChosen();
+    }
     try {
         controller_->startTrial();
     } catch (const std::exception& e) {
@@ -849,7 +853,7 @@ void MainWindow::replaySelected() {
         } else if (trial->task != controller_->task()) {
             controller_->setTask(trial->task);
         }
-        controller_->setMethod(methodFromName(trial->method));
+        controller_->setVariant(methodVariantFromName(trial->method));
         controller_->setInput(InputKind::Replay, {}, {}, &trial->input);
         resultsPanel_->replay().begin(controller_->inputDuration());
         controller_->startTrial();

@@ -67,7 +67,14 @@ void TrialController::setTask(const std::string& taskId) {
 }
 
 void TrialController::setMethod(InteractionMethod method) {
-    method_ = method;
+    MethodVariant alone;
+    alone.method = method;
+    setVariant(alone);
+}
+
+void TrialController::setVariant(const MethodVariant& variant) {
+    method_ = variant.method;
+    settings_ = variant.settings();
     counting_ = false;
     recompileScript();  // a hand script pinches differently with gesture binding
     resetRun();
@@ -188,8 +195,8 @@ void TrialController::resetRun() {
     pendingSeek_.reset();
     if (scene_.name.empty()) return;
     // the new run before the old one goes: the part models stay cached between them
-    auto fresh =
-        std::make_unique<TrialRun>(scene_, task_, method_, inputDescription().toStdString());
+    auto fresh = std::make_unique<TrialRun>(scene_, task_, method_,
+                                            inputDescription().toStdString(), settings_);
     run_ = std::move(fresh);
     ++generation_;
     next_ = 0;
@@ -234,14 +241,14 @@ void TrialController::startSeek(double seconds) {
     seeking_ = true;
     seekCancel_ = std::make_shared<std::atomic<bool>>(false);
     seekWatcher_.setFuture(QtConcurrent::run([held, from, seconds, frames = frames_, scene = scene_,
-                                              task = task_, method = method_,
+                                              task = task_, method = method_, settings = settings_,
                                               description = inputDescription().toStdString(),
                                               cancel = seekCancel_, token = seekToken_]() {
         std::unique_ptr<TrialRun> run = std::move(*held);
         auto out = std::make_shared<SeekResult>();
         out->token = token;
         out->fresh = !run;
-        if (!run) run = std::make_unique<TrialRun>(scene, task, method, description);
+        if (!run) run = std::make_unique<TrialRun>(scene, task, method, description, settings);
         FrameCursor cursor(*frames, from);
         playFrames(*run, cursor, seconds, [&cancel] { return cancel->load(); });
         const std::size_t next = cursor.index();

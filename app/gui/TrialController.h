@@ -36,7 +36,11 @@ class TrialController : public QObject {
     /// is compiled again for the scene, task and method). Throws std::invalid_argument.
     void setScene(const SceneDescription& scene, const std::string& taskId);
     void setTask(const std::string& taskId);
+    /// The method alone (its own hand settings).
     void setMethod(InteractionMethod method);
+    /// A method with an ablation's settings ("ours+no-bind"): how a stored ablation trial
+    /// replays. setMethod() goes back to the method alone.
+    void setVariant(const MethodVariant& variant);
     /// Chooses the input. Script: the task's reference script (varied as trainee `seed` when
     /// given). Recording: `file`. Replay: `stored` (a trial from the records). Throws
     /// std::runtime_error with a message for an input that cannot be used (a broken file, no
@@ -63,6 +67,7 @@ class TrialController : public QObject {
     bool paused() const { return paused_; }
     InputKind input() const { return input_; }
     InteractionMethod method() const { return method_; }
+    const HandSettings& handSettings() const { return settings_; }
     const SceneDescription& scene() const { return scene_; }
     const std::string& task() const { return task_; }
     const TrialRun* run() const { return run_.get(); }
@@ -104,6 +109,7 @@ class TrialController : public QObject {
     SceneDescription scene_;
     std::string task_;
     InteractionMethod method_ = InteractionMethod::Ours;
+    HandSettings settings_;  // the hand's: the method's own, or an ablation's (setVariant)
     InputKind input_ = InputKind::Desktop;
     std::unique_ptr<TrialRun> run_;
     long generation_ = 0;

@@ -224,6 +224,16 @@ void GuiTest::aScriptedTrialSucceedsIsRatedAndListed() {
     QVERIFY(poses() == reached);  // bit for bit, however the seeks went
     child<QPushButton>(window_.get(), "pauseButton")->setChecked(false);
     window_->controller().abortTrial();
+    // an ablation's trial replays with its settings ("ours+no-bind": no hard bind), and the
+    // next trial is the panel's method alone again
+    window_->controller().setVariant(handson::methodVariantFromName("ours+no-bind"));
+    QCOMPARE(window_->controller().method(), handson::InteractionMethod::Ours);
+    QVERIFY(std::isinf(window_->controller().handSettings().bindSpeed));
+    QVERIFY(window_->controller().run() != nullptr);
+    QVERIFY(std::isinf(window_->controller().run()->instance().simulation().settings().bindSpeed));
+    choose(child<QComboBox>(window_.get(), "methodBox"), "gesture");
+    choose(child<QComboBox>(window_.get(), "methodBox"), "ours");
+    QVERIFY(!std::isinf(window_->controller().handSettings().bindSpeed));
     choose(child<QComboBox>(window_.get(), "inputBox"), "desktop");
     choose(child<QComboBox>(window_.get(), "speedBox"), "1");
 }

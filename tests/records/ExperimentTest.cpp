@@ -7,6 +7,7 @@
 #include <handson/records/Records.h>
 #include <handson/records/TrialData.h>
 #include <handson/scenes/Resources.h>
+#include <handson/trial/Trainee.h>
 #include <handson/trial/TrialRun.h>
 
 #include <QColor>
@@ -503,6 +504,50 @@ TEST(StoredInput, ARealRecordingIsKeptFrameForFrameAndReplaysTheSame) {
     unknown.format = "mp4";
     EXPECT_THROW(records::restoreInput(unknown, scene, InteractionMethod::Ours),
                  std::runtime_error);
+}
+
+// A closed-loop trial replays by running its trainee again; trainees that aim a carry anew
+// (a part their grasp moved, "reaim") came later, so a trial stored before them, its input
+// without "reaim", replays as the trainee that made it moved: its hands where it planned.
+TEST(StoredInput, ATraineeTrialStoredBeforeReaimsReplaysWithoutThem) {
+    const SceneDescription scene = findScene("race-car");
+    const std::string file = referenceScript("race-car", "front-hubs-and-wing");
+    nlohmann::json script = nlohmann::json::parse(slurp(file));
+    nlohmann::json actions = nlohmann::json::array();
+    const auto isWheel = [](const nlohmann::json& a) {
+        const auto part = a.find("part");
+        return part != a.end() && *part == "wheel-fl";
+    };
+    for (const auto& a : script.at("actions")) {
+        // the left front wheel's move, with both hands: gesture binding's fingers push it
+        if (isWheel(a)) actions.clear();
+        actions.push_back(a);
+        if (a.at("do") == "release" && isWheel(actions[0])) break;
+    }
+    ASSERT_EQ(actions.size(), 4u);
+    script["actions"] = actions;
+    const std::string text = script.dump();
+    TraineeOptions options;
+    options.seed = 2;
+    const TraineeTrial aimed = runTraineeTrial(scene, "front-hubs-and-wing", text, "wheel.json",
+                                               InteractionMethod::Gesture, options);
+    options.reaim = false;
+    const TraineeTrial blind = runTraineeTrial(scene, "front-hubs-and-wing", text, "wheel.json",
+                                               InteractionMethod::Gesture, options);
+    ASSERT_GE(aimed.stats.reaims, 1);
+    ASSERT_NE(aimed.input.frames.size(), blind.input.frames.size());
+
+    options.reaim = true;
+    records::StoredInput stored =
+        records::storeTrainee(text, "wheel.json", "front-hubs-and-wing", options);
+    nlohmann::json data = nlohmann::json::parse(stored.data);
+    EXPECT_EQ(data.at("reaim"), true);
+    data.erase("reaim");  // as stored before
+    stored.data = data.dump();
+    const TrialInput old = records::restoreInput(stored, scene, InteractionMethod::Gesture);
+    ASSERT_EQ(old.frames.size(), blind.input.frames.size());
+    for (std::size_t i = 0; i < old.frames.size(); ++i)
+        ASSERT_EQ(handFrameToJson(old.frames[i]), handFrameToJson(blind.input.frames[i])) << i;
 }
 
 }  // namespace

@@ -353,6 +353,9 @@ TEST(Statistics, MethodsArePairedByTraineeAndTrialAndTheTraineesEventsCounted) {
         for (int i = 0; i < regrasps; ++i)
             t.events.push_back(
                 records::EventRecord{i, 1.0 + i, "trainee_regrasp", "", "cube", "2.500 s lost"});
+        if (method == "gesture")  // a carry aimed anew: counted, and no time lost
+            t.events.push_back(
+                records::EventRecord{regrasps, 9.0, "trainee_reaim", "", "cube", "0.000 s lost"});
         trials.push_back(t);
     };
     add("a", 1, "ours", 10.0, 0);
@@ -376,6 +379,8 @@ TEST(Statistics, MethodsArePairedByTraineeAndTrialAndTheTraineesEventsCounted) {
     EXPECT_DOUBLE_EQ(*rows[1].regrasps.mean, 6.0 / 4.0);
     EXPECT_DOUBLE_EQ(*rows[1].lostS.mean, 2.5 * 6.0 / 4.0);
     EXPECT_DOUBLE_EQ(*rows[0].regrasps.mean, 0.0);  // closed loop, nothing to do again
+    EXPECT_DOUBLE_EQ(*rows[1].reaims.mean, 1.0);
+    EXPECT_DOUBLE_EQ(*rows[0].reaims.mean, 0.0);
 }
 
 TEST(Csv, ParsesRfc4180AndNamesTheLineOfAMistake) {

@@ -167,6 +167,54 @@ TEST(Trainee, TheServiceBenchTellsTheMethodsApart) {
 // The reach of the motor model is an assumption (docs/experiment.md); this is what it makes
 // of the built-in scenes: every part within reach of a trainee at the bench but the service
 // bench's cap, which is put out of reach on purpose.
+// The race car's reference script up to its first wheel (the left hub, then the left wheel
+// with both hands): the rest of the actions left out.
+std::string raceCarToTheFirstWheel() {
+    const std::string text = readFile(referenceScript("race-car", "front-hubs-and-wing"));
+    const std::size_t cut = text.find("{\"do\": \"reach\", \"part\": \"nut-fl\"");
+    const std::size_t comma = text.rfind(',', cut);
+    EXPECT_NE(cut, std::string::npos);
+    return text.substr(0, comma) + "\n  ]\n}\n";
+}
+
+// Closing fully to bind, gesture binding's fingers push the race car's wheel some 6 cm before
+// the binding takes it: a trainee that carried its hands where it planned would set the wheel
+// down that far from its 25 mm seat, every attempt (the defect of the first full protocol). It
+// sees where the wheel sits in its hands once it judged the grasp and aims the wheel instead.
+TEST(Trainee, AimsThePartNotItsHandsWhenTheGraspMovedIt) {
+    const SceneDescription scene = findScene("race-car");
+    const std::string script = raceCarToTheFirstWheel();
+    TraineeOptions o;
+    o.seed = 1;
+    const TraineeTrial aimed =
+        runTraineeTrial(scene, "front-hubs-and-wing", script, "race-car-to-the-first-wheel.json",
+                        InteractionMethod::Gesture, o);
+    o.reaim = false;
+    const TraineeTrial blind =
+        runTraineeTrial(scene, "front-hubs-and-wing", script, "race-car-to-the-first-wheel.json",
+                        InteractionMethod::Gesture, o);
+    EXPECT_GT(stepDone(aimed.report, "hub-fl"), 0.0);
+    EXPECT_GT(stepDone(aimed.report, "wheel-fl"), 0.0);
+    EXPECT_EQ(eventsOf(aimed, TraineeEvent::Kind::Reaim, "wheel-fl"), 1);
+    EXPECT_EQ(aimed.stats.reaims, 1);
+    EXPECT_EQ(aimed.stats.regrasps + aimed.stats.replacements + aimed.stats.givenUp, 0);
+    // the same grasp aimed by the hands misses, and again on every attempt
+    EXPECT_GT(stepDone(blind.report, "hub-fl"), 0.0);
+    EXPECT_LT(stepDone(blind.report, "wheel-fl"), 0.0);
+    EXPECT_EQ(blind.stats.reaims, 0);
+    EXPECT_EQ(eventsOf(blind, TraineeEvent::Kind::GiveUp, "wheel-fl"), 1);
+    // the hub's carry, where the grasp did not move it, is the same in both
+    EXPECT_EQ(stepDone(aimed.report, "hub-fl"), stepDone(blind.report, "hub-fl"));
+    // the ours trainee's soft grasp sits the wheel where the move planned, within its
+    // accuracy: no re-aim
+    o.reaim = true;
+    const TraineeTrial ours =
+        runTraineeTrial(scene, "front-hubs-and-wing", script, "race-car-to-the-first-wheel.json",
+                        InteractionMethod::Ours, o);
+    EXPECT_GT(stepDone(ours.report, "wheel-fl"), 0.0);
+    EXPECT_EQ(ours.stats.reaims, 0);
+}
+
 TEST(Trainee, OnlyTheServiceBenchsCapIsOutOfReach) {
     const MotorModel motor = motorModel(InteractionMethod::Ours, 1);
     std::vector<std::string> far;

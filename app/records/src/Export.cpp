@@ -123,7 +123,7 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
         row.method = std::get<3>(key);
         row.n = static_cast<int>(group.size());
         std::vector<double> success, completion, rate, drops, flings, wrong, slip, pen;
-        std::vector<double> regrasps, replacements, lost, givenUp, turns, steps, rays;
+        std::vector<double> regrasps, replacements, lost, givenUp, turns, steps, rays, reaims;
         std::array<std::vector<double>, 4> answers;
         for (const TrialRecord* t : group) {
             success.push_back(t->success ? 1.0 : 0.0);
@@ -138,7 +138,7 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
             slip.push_back(t->maxSlipMm);
             pen.push_back(t->maxPenetrationMm);
             double again = 0.0, placed = 0.0, seconds = 0.0, abandoned = 0.0, turned = 0.0,
-                   stepped = 0.0, rayed = 0.0;
+                   stepped = 0.0, rayed = 0.0, aimed = 0.0;
             bool closedLoop = t->input.format == "closed-loop-trainee";
             for (const EventRecord& e : t->events) {
                 if (e.kind.rfind("trainee_", 0) != 0) continue;
@@ -149,6 +149,7 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
                 turned += e.kind == "trainee_regrasp_to_turn";
                 stepped += e.kind == "trainee_step";
                 rayed += e.kind == "trainee_ray_grab";
+                aimed += e.kind == "trainee_reaim";
                 seconds += std::strtod(e.detail.c_str(), nullptr);  // "1.234 s lost"
             }
             if (closedLoop) {
@@ -159,6 +160,7 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
                 turns.push_back(turned);
                 steps.push_back(stepped);
                 rays.push_back(rayed);
+                reaims.push_back(aimed);
             }
             if (t->questionnaire) {
                 const Questionnaire& a = *t->questionnaire;
@@ -185,6 +187,7 @@ std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& trials) {
         row.turnRegrasps = statOf(turns);
         row.steps = statOf(steps);
         row.rayGrabs = statOf(rays);
+        row.reaims = statOf(reaims);
         const auto ci = wilsonInterval(row.successes, row.n);
         row.successLow = ci[0];
         row.successHigh = ci[1];

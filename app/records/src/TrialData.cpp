@@ -34,6 +34,7 @@ StoredInput storeTrainee(const std::string& scriptText, const std::string& file,
         {"script", scriptText}, {"file", file}, {"task", taskId}, {"seed", options.seed}};
     j["fumble_at"] = options.fumbleAt ? nlohmann::json(*options.fumbleAt) : nlohmann::json(nullptr);
     if (!options.variant.empty()) j["method"] = options.variant;
+    j["reaim"] = options.reaim;
     return StoredInput{
         kTraineeFormat,
         "closed-loop trainee (seed " + std::to_string(options.seed) + ") following " + file,
@@ -100,6 +101,8 @@ TrialInput restoreInput(const StoredInput& stored, const SceneDescription& scene
         options.seed = j["seed"].get<unsigned>();
         if (j.contains("fumble_at") && j["fumble_at"].is_number())
             options.fumbleAt = j["fumble_at"].get<double>();
+        // a trial stored before trainees re-aimed a carry (no "reaim") replays without it
+        options.reaim = j.contains("reaim") && j["reaim"].is_boolean() && j["reaim"].get<bool>();
         // an ablation's trial replays with its settings
         MethodVariant variant;
         variant.method = method;

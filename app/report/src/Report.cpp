@@ -132,7 +132,8 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
                              {"given_up_per_trial", statJson(r.givenUp)},
                              {"regrasps_to_turn_per_trial", statJson(r.turnRegrasps)},
                              {"steps_per_trial", statJson(r.steps)},
-                             {"ray_grabs_per_trial", statJson(r.rayGrabs)}}},
+                             {"ray_grabs_per_trial", statJson(r.rayGrabs)},
+                             {"reaims_per_trial", statJson(r.reaims)}}},
                            {"questionnaire", q}});
     }
     const std::vector<PairedComparison> pairs = pairedComparisons(trials);
@@ -277,16 +278,18 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
         "them to be taken again (a method that cannot turn a part in the fingers), the seconds "
         "of all those attempts, moves given up after four tries; and what the motor model did "
         "without a failure: steps towards a part or target out of reach (and back), and parts "
-        "out of reach taken by the controller's ray.</p>\n<table>\n<tr><th class=\"l\">scene / "
+        "out of reach taken by the controller's ray, and carries aimed anew for a part the grasp "
+        "had moved in the hand (so that the part, not the hand, lands on the "
+        "goal).</p>\n<table>\n<tr><th class=\"l\">scene / "
         "task</th><th class=\"l\">method</th><th>trials</th><th>regrasps</th><th>placed "
         "again</th><th>regrasps to turn</th><th>time lost (s)</th><th>given up</th><th>steps</"
-        "th><th>ray grabs</th></tr>\n";
+        "th><th>ray grabs</th><th>re-aims</th></tr>\n";
     for (const SummaryRow& r : rows) {
         page += rowHead(r) + "<td>" + std::to_string(r.regrasps.n) + "</td><td>" +
                 meanSd(r.regrasps, 2) + "</td><td>" + meanSd(r.replacements, 2) + "</td><td>" +
                 meanSd(r.turnRegrasps, 2) + "</td><td>" + meanSd(r.lostS, 2) + "</td><td>" +
                 meanSd(r.givenUp, 2) + "</td><td>" + meanSd(r.steps, 2) + "</td><td>" +
-                meanSd(r.rayGrabs, 2) + "</td></tr>\n";
+                meanSd(r.rayGrabs, 2) + "</td><td>" + meanSd(r.reaims, 2) + "</td></tr>\n";
     }
     page +=
         "</table>\n<h2>Completion time, method against method</h2>\n<p>For each pair of "

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 
 namespace handson {
@@ -219,6 +220,45 @@ Adapted adaptMove(std::vector<ScriptAction>& actions, SceneDescription& now,
     return out;
 }
 
+// A trainee re-aims a carry whose part would land farther than this share of its target's
+// tolerance (the marker it sees) from where the move aimed it; nearer, its own accuracy rules.
+constexpr double kReaimShare = 0.4;
+
+// The part was taken `seen` in the palm's frame where the move planned `planned` (the fingers
+// pushed it as they closed, the wand took it off centre): the keys of both hands after the
+// segment under way at `local` move by the miss, so that the part, held as it is, lands where
+// the move aimed it. Only the position is aimed anew (the targets' angle tolerances are wide,
+// and a turn of the hands would unsettle a soft grasp). False when the miss is within
+// `kReaimShare` of `tolerance` (m).
+bool reaim(CompiledScript& c, double local, Side watched, const Transform& planned,
+           const Transform& seen, double tolerance) {
+    std::vector<MotionKey>& keys =
+        c.secondHand && watched == c.secondHand->side ? c.secondHand->keys : c.keys;
+    // the last key holding the part: where it is let go
+    std::optional<std::size_t> end;
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+        if (keys[i].holding && keys[i].time > local) end = i;
+        if (end && !keys[i + 1].holding) break;
+    }
+    if (!end) return false;
+    const auto under =
+        std::find_if(keys.begin(), keys.end(), [&](const MotionKey& k) { return k.time > local; });
+    if (under == keys.end()) return false;
+    const double from = under->time;  // the segment under way ends here: the keys after move
+    if (keys[*end].time <= from) return false;
+    const Transform palm = keys[*end].palm.toTransform();
+    const Vec3 miss = (palm * planned).translation() - (palm * seen).translation();
+    if (miss.norm() <= kReaimShare * tolerance) return false;
+    const auto move = [&](std::vector<MotionKey>& track) {
+        for (MotionKey& k : track) {
+            if (k.time > from + 1e-9) k.palm.position += miss;
+        }
+    };
+    move(c.keys);
+    if (c.secondHand) move(c.secondHand->keys);
+    return true;
+}
+
 }  // namespace
 
 Vec3 traineeShoulder(const SceneDescription& scene, std::optional<Side> side) {
@@ -238,6 +278,8 @@ std::string_view traineeEventName(TraineeEvent::Kind kind) {
             return "trainee_step";
         case TraineeEvent::Kind::RayGrab:
             return "trainee_ray_grab";
+        case TraineeEvent::Kind::Reaim:
+            return "trainee_reaim";
         case TraineeEvent::Kind::GiveUp:
             break;
     }
@@ -395,16 +437,42 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                     break;
                 }
             }
+            // where the move aims the part: the part as it lay when the move was made, in the
+            // palm's frame where the watched hand closes on it
+            std::optional<Transform> plannedInPalm;
+            double tolerance = 0.0;  // m, the carry's target's
+            for (const ScriptAction& a : seg.actions) {
+                if (a.kind != ScriptAction::Kind::Carry) continue;
+                for (const Target& t : now.targets) {
+                    if (t.id == a.target) tolerance = t.positionTolerance;
+                }
+            }
+            if (holdFrom >= 0.0 && !move.part.empty()) {
+                if (const SceneObject* p = now.part(move.part)) {
+                    for (const MotionKey& k : keys) {
+                        if (k.time == holdFrom) {
+                            plannedInPalm = k.palm.toTransform().inverse() * p->pose.toTransform();
+                            break;
+                        }
+                    }
+                }
+            }
             // frame 0 of the move is where the hand already is: skip it once a hand was given
-            ScriptFrameStream stream(c, std::numeric_limits<double>::infinity(), dims);
+            auto stream = std::make_unique<ScriptFrameStream>(
+                c, std::numeric_limits<double>::infinity(), dims);
+            long streamed = 0;  // frames taken from the stream
             HandFrame f;
             ControllerFrame w;
-            if (frameIndex > 0) stream.next(f, w);
+            if (frameIndex > 0) {
+                stream->next(f, w);
+                ++streamed;
+            }
             std::optional<Vec3> heldAt;  // the part in the palm's frame, once judged
             std::optional<double> noticed;
             bool abandoned = false, ended = false;
             const PartId part = move.part.empty() ? -1 : run.instance().part(move.part).simId;
-            while (stream.next(f, w)) {
+            while (stream->next(f, w)) {
+                ++streamed;
                 const double local = f.timestamp;
                 if (!give(f, w)) {
                     ended = true;
@@ -420,6 +488,22 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                         hand->palm.rotation.conjugate() * (seen - hand->palm.position);
                     if (!heldAt) {
                         heldAt = inPalm;
+                        // the grasp is judged: aim the part, not the hand, at the goal
+                        const Transform seenInPalm =
+                            hand->palm.toTransform().inverse() *
+                            run.instance().simulation().physics().pose(part).toTransform();
+                        if (options.reaim && plannedInPalm && tolerance > 0.0 &&
+                            reaim(c, local, watched, *plannedInPalm, seenInPalm, tolerance)) {
+                            ++out.stats.reaims;
+                            out.events.push_back(
+                                {TraineeEvent::Kind::Reaim, last.timestamp, move.part, 0.0});
+                            stream = std::make_unique<ScriptFrameStream>(
+                                c, std::numeric_limits<double>::infinity(), dims);
+                            HandFrame skipped;
+                            ControllerFrame skippedWands;
+                            for (long k = 0; k < streamed; ++k)
+                                stream->next(skipped, skippedWands);
+                        }
                     } else if ((inPalm - *heldAt).norm() > kLeftBehind) {
                         noticed = last.timestamp;
                     }

@@ -43,6 +43,7 @@ struct SummaryRow {
     /// placed again, the seconds of the attempts that failed, and moves given up
     Stat regrasps, replacements, lostS, givenUp;
     Stat turnRegrasps, steps, rayGrabs;  ///< the motor model's: regrasps to turn, steps, rays
+    Stat reaims;  ///< carries aimed anew for a part the grasp moved (trainee_reaim)
     /// Wilson's 95 % interval of the success rate (of 1)
     double successLow = 0.0, successHigh = 0.0;
 };

@@ -56,7 +56,7 @@ struct EventRecord {
     double time = 0.0;  ///< s from the start
     /// step_done, grasp, release, snap, drop, wrong_order, succeeded, failed; a closed-loop
     /// trainee's trainee_regrasp, trainee_replace, trainee_give_up,
-    /// trainee_regrasp_to_turn, trainee_step, trainee_ray_grab
+    /// trainee_regrasp_to_turn, trainee_step, trainee_ray_grab, trainee_reaim
     std::string kind;
     std::string step, part, detail;
 };

@@ -22,7 +22,7 @@ StoredInput storeTrainee(const std::string& scriptText, const std::string& file,
                          const std::string& taskId, const TraineeOptions& options);
 /// The trainee's regrasps, re-placements and moves given up, added to the record's events
 /// ("trainee_regrasp", "trainee_replace", "trainee_give_up", "trainee_regrasp_to_turn",
-/// "trainee_step", "trainee_ray_grab"; detail: the seconds lost), in
+/// "trainee_step", "trainee_ray_grab", "trainee_reaim"; detail: the seconds lost), in
 /// time order with the task's own.
 void addTraineeEvents(TrialRecord& record, const TraineeTrial& trial);
 

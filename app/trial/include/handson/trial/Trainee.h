@@ -55,13 +55,19 @@ struct TraineeOptions {
     /// A lapse, for tests and demonstrations: at this trial time (s) the fingers open for
     /// 0.15 s, whatever the trainee holds.
     std::optional<double> fumbleAt;
+    /// Once it judged a grasp, the trainee aims the part, not its hand, at the goal: a part
+    /// taken off where the move planned (pushed by the closing fingers) moves the rest of the
+    /// carry by the miss (`trainee_reaim`). False, for tests: the hand goes where it planned.
+    bool reaim = true;
 };
 
 struct TraineeEvent {
     /// Regrasp, Replace, GiveUp and TurnRegrasp cost the seconds of their attempt (`lost`);
     /// Step (a step in or back, out of reach) and RayGrab (the controller's ray took a part out
     /// of reach) are the motor model at work, lost 0.
-    enum class Kind { Regrasp, Replace, GiveUp, TurnRegrasp, Step, RayGrab };
+    /// Reaim (the part sat in the hand other than the move planned, so the carry was aimed
+    /// anew to land the part, not the hand, at the goal) is lost 0 too.
+    enum class Kind { Regrasp, Replace, GiveUp, TurnRegrasp, Step, RayGrab, Reaim };
     Kind kind = Kind::Regrasp;
     double time = 0.0;  ///< s, when the trainee acted on it
     std::string part;
@@ -76,6 +82,7 @@ struct TraineeStats {
     int turnRegrasps = 0;  ///< parts set down turned as far as a grasp turns, to take again
     int stepsIn = 0;       ///< steps towards a part or target out of reach (and back)
     int rayGrabs = 0;      ///< parts out of reach grabbed by the controller's ray
+    int reaims = 0;        ///< carries aimed anew for a part taken off where the move planned
     double lostS = 0.0;    ///< s spent in attempts that failed
     MotorModel motor;
 };
