@@ -157,6 +157,8 @@ handson_add_test(scenes_tests
 handson_add_test(builtin_scenes_tests
   SOURCES scenes/BuiltInScenesTest.cpp scenes/CrowdTest.cpp scenes/TraineeTest.cpp
   LIBS handson::trial)
+# (tests/scenes/untuned: a scene and script written after the trainee's motor models)
+target_compile_definitions(builtin_scenes_tests PRIVATE HANDSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # pinned hashes of whole trials (the constants hold for the optimised build)
 handson_add_test(trial_hash_tests

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace handson {
@@ -213,6 +214,43 @@ TEST(Trainee, AimsThePartNotItsHandsWhenTheGraspMovedIt) {
                         InteractionMethod::Ours, o);
     EXPECT_GT(stepDone(ours.report, "wheel-fl"), 0.0);
     EXPECT_EQ(ours.stats.reaims, 0);
+}
+
+// A scene written as a new user would, after the motor models were built and never tuned
+// for (tests/scenes/untuned): a 4 mm dowel pin, a 2.8 kg block, a 32 cm shift rod that must lie
+// the other way (a 120 degree turn as the task judges it), a nut to lay upside down, and a seal
+// kit at the back of a 1.4 m deep bench. Each method does the task, for the reasons its motor
+// model names. (It found that a long part set down turned was pinched across its length on the
+// next grasp: the trainee now grips a turned part across its own width.)
+TEST(Trainee, DoesASceneItWasNotTunedOn) {
+    const std::string dir = std::string(HANDSON_SOURCE_DIR) + "/tests/scenes/untuned/";
+    const SceneDescription scene = loadScene(dir + "gearbox.json");
+    const std::string file = dir + "gearbox-strip.json";
+    const std::string script = readFile(file);
+    std::map<InteractionMethod, TraineeTrial> by;
+    for (InteractionMethod m :
+         {InteractionMethod::Ours, InteractionMethod::Gesture, InteractionMethod::Controller}) {
+        SCOPED_TRACE(std::string(methodName(m)));
+        TraineeOptions o;
+        o.seed = 2;
+        const TraineeTrial t = runTraineeTrial(scene, "strip", script, file, m, o);
+        EXPECT_TRUE(t.report.success) << t.report.stepsCompleted << "/" << t.report.stepsTotal;
+        EXPECT_EQ(t.stats.givenUp, 0);
+        // the rod is too long to turn in the fingers: every method sets it down turned and
+        // takes it again; the nut is turned in the fingers by the assisted grasp only
+        EXPECT_EQ(eventsOf(t, TraineeEvent::Kind::TurnRegrasp, "rod"), 1);
+        EXPECT_EQ(eventsOf(t, TraineeEvent::Kind::TurnRegrasp, "nut"),
+                  m == InteractionMethod::Ours ? 0 : 1);
+        // the seal kit is out of reach: the controller's ray takes it, a hand steps for it
+        EXPECT_EQ(eventsOf(t, TraineeEvent::Kind::RayGrab, "seals"),
+                  m == InteractionMethod::Controller ? 1 : 0);
+        EXPECT_EQ(eventsOf(t, TraineeEvent::Kind::Step, "seals"),
+                  m == InteractionMethod::Controller ? 0 : 2);
+        by.emplace(m, t);
+    }
+    // the controller is fastest: the ray saves it the steps, the wand no dwell of a gesture
+    EXPECT_LT(by.at(InteractionMethod::Controller).report.completionTime,
+              by.at(InteractionMethod::Gesture).report.completionTime);
 }
 
 TEST(Trainee, OnlyTheServiceBenchsCapIsOutOfReach) {

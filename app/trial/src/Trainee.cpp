@@ -139,14 +139,31 @@ Adapted adaptMove(std::vector<ScriptAction>& actions, SceneDescription& now,
     }
     const bool targetFar = target && (target->pose.position - shoulder).norm() > motor.reach;
 
-    // the grip turned with the part about the vertical
+    // the grip turned with the part about the vertical: across the direction the script fixed,
+    // or else across the part's own narrower width as it was declared (the compiler's default,
+    // across the narrower extent of its bounds as it lies now, would pinch a long part set
+    // down turned across its length: a 32 cm rod at 100 degrees was 72 mm across the bench's x)
     const double yaw = yawOf(part->pose.rotation * was->pose.rotation.conjugate());
-    if ((reach.across || reach.acrossAxis) && std::abs(yaw) > degToRad(1.0)) {
-        const Vec3 axis = reach.acrossAxis       ? *reach.acrossAxis
-                          : *reach.across == 'x' ? Vec3(Vec3::UnitX())
-                                                 : Vec3(Vec3::UnitZ());
-        reach.acrossAxis = Quat(Eigen::AngleAxisd(yaw, Vec3::UnitY())) * axis;
-        reach.across.reset();
+    if (std::abs(yaw) > degToRad(1.0) && !reach.power) {
+        const Quat turn(Eigen::AngleAxisd(yaw, Vec3::UnitY()));
+        if (reach.across || reach.acrossAxis) {
+            const Vec3 axis = reach.acrossAxis       ? *reach.acrossAxis
+                              : *reach.across == 'x' ? Vec3(Vec3::UnitX())
+                                                     : Vec3(Vec3::UnitZ());
+            reach.acrossAxis = turn * axis;
+            reach.across.reset();
+        } else if (!reach.palmFacing) {
+            const Eigen::AlignedBox3d local = instance.part(reach.part).asset->mesh.bounds();
+            Eigen::AlignedBox3d asDeclared;
+            for (int corner = 0; corner < 8; ++corner)
+                asDeclared.extend(
+                    was->pose.rotation *
+                    local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+            const Vec3 size = asDeclared.sizes();
+            const bool acrossX = size.x() <= size.z();
+            reach.acrossAxis = turn * (acrossX ? Vec3(Vec3::UnitX()) : Vec3(Vec3::UnitZ()));
+            if (!reach.gripWidth) reach.gripWidth = acrossX ? size.x() : size.z();
+        }
     }
 
     // the turn the carry needs (as far as the target asks: a target of any orientation none,
