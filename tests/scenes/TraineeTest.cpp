@@ -104,6 +104,11 @@ TEST(Trainee, EachMethodAddsItsMotorModel) {
     EXPECT_NE(motorModel(InteractionMethod::Ours, 10).reaction, ours.reaction);
     EXPECT_GE(ours.reaction, 0.15);
     EXPECT_LE(ours.reaction, 0.40);
+    // accuracy: the person's, spread between people about 3 mm
+    EXPECT_EQ(ours.aimSd, gesture.aimSd);
+    EXPECT_NE(motorModel(InteractionMethod::Ours, 10).aimSd, ours.aimSd);
+    EXPECT_GE(ours.aimSd, 0.0015);
+    EXPECT_LE(ours.aimSd, 0.006);
 }
 
 TraineeTrial serviceTrial(InteractionMethod method, unsigned seed) {

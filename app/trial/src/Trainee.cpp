@@ -166,6 +166,11 @@ Adapted adaptMove(std::vector<ScriptAction>& actions, SceneDescription& now,
         }
     }
 
+    // a part lying tipped over (knocked down, dropped) is not pinched as deep below its top as
+    // the script pinches it standing: the default depth (half its height, at most 2 cm)
+    const Vec3 up = part->pose.rotation * Vec3::UnitY(), upWas = was->pose.rotation * Vec3::UnitY();
+    if (reach.depth && up.dot(upWas) < std::cos(degToRad(30.0))) reach.depth.reset();
+
     // the turn the carry needs (as far as the target asks: a target of any orientation none,
     // one with an insertion axis the axis lined up, the twist about it free), and whether one
     // grasp gives it; the move is compiled against the target turned so
@@ -310,6 +315,11 @@ MotorModel motorModel(InteractionMethod method, unsigned seed) {
     std::mt19937 rng(static_cast<std::uint32_t>(splitmix64(seed ^ 0x5eedULL)));
     std::normal_distribution<double> normal(0.0, 1.0);
     m.reaction = std::clamp(0.24 + 0.04 * normal(rng), 0.15, 0.40);
+    // accuracy: aimed movements end spread about the aim with a standard deviation of about a
+    // quarter of the width people hit 96 % of the time (the effective width We = 4.133 SD;
+    // MacKenzie, Human-Computer Interaction 7, 1992); the built-in targets are 15-30 mm:
+    // 3 mm per axis, spread between people
+    m.aimSd = std::clamp(0.003 * std::exp(0.3 * normal(rng)), 0.0015, 0.006);
     switch (method) {
         case InteractionMethod::Controller:
             // a trigger pressed and released: the keystroke-level model's button press or
@@ -421,6 +431,24 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
             const double begun = static_cast<double>(frameIndex) * dt;
             const Adapted adapted =
                 adaptMove(seg.actions, now, scene, run.instance(), script, motor);
+            // this placement's error: the carry aims where the trainee's accuracy puts it. A
+            // part put down on a spot only: one fitted into a seat along its insertion axis is
+            // guided in by the last, corrective part of the approach (the optimised submovements
+            // of Meyer et al., Psychological Review 95, 1988), and a 3 mm error jammed the
+            // A320's igniter plug and bolts against their ports
+            {
+                std::mt19937 aim(static_cast<std::uint32_t>(splitmix64(
+                    (static_cast<std::uint64_t>(options.seed) << 20) ^ moveNumber ^ 0xa1a1ULL)));
+                std::normal_distribution<double> error(0.0, motor.aimSd);
+                const double dx = error(aim), dz = error(aim);
+                for (const ScriptAction& a : seg.actions) {
+                    if (a.kind != ScriptAction::Kind::Carry) continue;
+                    for (Target& t : now.targets) {
+                        if (t.id == a.target && !t.insertionAxis)
+                            t.pose.position += Vec3(dx, 0.0, dz);
+                    }
+                }
+            }
             CompiledScript c;
             try {
                 c = syntheticTrainee(compileTaskScript(seg, now, method), options.seed, moveNumber);

@@ -24,7 +24,10 @@ constexpr int kMaxAttempts = 4;
 
 /// What one method adds to a trainee's motion (s).
 struct MotorModel {
-    double reaction = 0.24;     ///< seeing that something went wrong to acting on it
+    double reaction = 0.24;  ///< seeing that something went wrong to acting on it
+    /// m, per horizontal axis: the spread of where the trainee puts a part down about where it
+    /// aims (its accuracy; each placement draws its own error)
+    double aimSd = 0.003;
     double graspDwell = 0.0;    ///< closed on the part, before it moves the part
     double releaseDwell = 0.0;  ///< at the goal, before it lets go
     /// rad: the most one grasp turns a held part (the wrist and forearm); a carry that needs
