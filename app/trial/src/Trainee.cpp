@@ -20,6 +20,8 @@ constexpr double kLeftBehind = 0.03;
 // begun to lift by then)
 constexpr double kJudgeAfter = 0.3;
 constexpr double kFumbleSeconds = 0.15;
+// m the part rises with the hand before the trainee looks where it sits in the hand (re-aim)
+constexpr double kLifted = 0.005;
 // s the trainee waits after its last move for the task to end
 constexpr double kAfterLastMove = 3.0;
 
@@ -513,6 +515,11 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                 ++streamed;
             }
             std::optional<Vec3> heldAt;  // the part in the palm's frame, once judged
+            bool aimed = false;          // the carry's aim looked at (once, the part lifted)
+            // m: the part is lifted once this high (5 mm over where it lay when planned)
+            const double liftedAbove = move.part.empty() || !now.part(move.part)
+                                           ? std::numeric_limits<double>::infinity()
+                                           : now.part(move.part)->pose.position.y() + kLifted;
             std::optional<double> noticed;
             bool abandoned = false, ended = false;
             const PartId part = move.part.empty() ? -1 : run.instance().part(move.part).simId;
@@ -533,7 +540,13 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                         hand->palm.rotation.conjugate() * (seen - hand->palm.position);
                     if (!heldAt) {
                         heldAt = inPalm;
-                        // the grasp is judged: aim the part, not the hand, at the goal
+                    } else if ((inPalm - *heldAt).norm() > kLeftBehind) {
+                        noticed = last.timestamp;
+                    }
+                    // once the part is seen lifted with the hand (a part left on the bench is
+                    // no grasp to aim from): aim the part, not the hand, at the goal
+                    if (!noticed && !aimed && seen.y() > liftedAbove) {
+                        aimed = true;
                         const Transform seenInPalm =
                             hand->palm.toTransform().inverse() *
                             run.instance().simulation().physics().pose(part).toTransform();
@@ -549,8 +562,6 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                             for (long k = 0; k < streamed; ++k)
                                 stream->next(skipped, skippedWands);
                         }
-                    } else if ((inPalm - *heldAt).norm() > kLeftBehind) {
-                        noticed = last.timestamp;
                     }
                 }
                 if (noticed && last.timestamp >= *noticed + motor.reaction) {
