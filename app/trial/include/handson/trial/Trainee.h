@@ -3,13 +3,14 @@
 // task's reference script one move at a time (reach a part, grasp it, carry it, release it),
 // compiling each move against where the part lies now and from where its hand is, and it
 // watches what a person would see: whether the part moves with the hand while it carries it,
-// and whether the step is done once it let go. A part left behind (dropped, slipped, never
-// held) is grasped again after the trainee's reaction time; a placement that missed is made
-// again; a move that failed kMaxAttempts times is given up; the task's time limit ends it all.
-// Its pace, path, tremor and reaction time come from its seed (bit-exact), and each method
-// adds its motor model (docs/experiment.md: the controller's trigger and its ray grab for parts
-// out of reach, gesture binding's full closure, one grasp's turn of the wrist and the assisted
-// grasp's turning in the fingers, a step in for a part out of reach).
+// where it sits in the hand once lifted (a part the grasp moved: the carry is aimed anew, so
+// that the part, not the hand, lands on the goal), and whether the step is done once it let go. A
+// part left behind (dropped, slipped, never held) is grasped again after the trainee's reaction
+// time; a placement that missed is made again; a move that failed kMaxAttempts times is given up;
+// the task's time limit ends it all. Its pace, path, tremor, accuracy and reaction time come from
+// its seed (bit-exact), and each method adds its motor model (docs/experiment.md: the controller's
+// trigger and its ray grab for parts out of reach, gesture binding's full closure, one grasp's turn
+// of the wrist and the assisted grasp's turning in the fingers, a step in for a part out of reach).
 
 #include <handson/trial/TrialRun.h>
 
