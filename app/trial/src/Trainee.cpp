@@ -437,7 +437,9 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
             // part put down on a spot only: one fitted into a seat along its insertion axis is
             // guided in by the last, corrective part of the approach (the optimised submovements
             // of Meyer et al., Psychological Review 95, 1988), and a 3 mm error jammed the
-            // A320's igniter plug and bolts against their ports
+            // A320's igniter plug and bolts against their ports. And the tolerance of the
+            // carry's target (m): how far off a part may land before the trainee re-aims
+            double tolerance = 0.0;
             {
                 std::mt19937 aim(static_cast<std::uint32_t>(splitmix64(
                     (static_cast<std::uint64_t>(options.seed) << 20) ^ moveNumber ^ 0xa1a1ULL)));
@@ -446,8 +448,9 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                 for (const ScriptAction& a : seg.actions) {
                     if (a.kind != ScriptAction::Kind::Carry) continue;
                     for (Target& t : now.targets) {
-                        if (t.id == a.target && !t.insertionAxis)
-                            t.pose.position += Vec3(dx, 0.0, dz);
+                        if (t.id != a.target) continue;
+                        if (!t.insertionAxis) t.pose.position += Vec3(dx, 0.0, dz);
+                        tolerance = t.positionTolerance;
                     }
                 }
             }
@@ -476,9 +479,12 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                 c.secondHand && watched == c.secondHand->side ? c.secondHand->keys : c.keys;
             // when the watched hand holds the part, in the move's own time
             double holdFrom = -1.0, holdTo = -1.0;
+            const MotionKey* closes = nullptr;  // the key it closes on the part at
             for (std::size_t i = 1; i < keys.size(); ++i) {
-                if (holdFrom < 0.0 && keys[i].holding && !keys[i - 1].holding)
+                if (holdFrom < 0.0 && keys[i].holding && !keys[i - 1].holding) {
                     holdFrom = keys[i].time;
+                    closes = &keys[i];
+                }
                 if (holdFrom >= 0.0 && !keys[i].holding && keys[i - 1].holding) {
                     holdTo = keys[i - 1].time;
                     break;
@@ -486,24 +492,11 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
             }
             // where the move aims the part: the part as it lay when the move was made, in the
             // palm's frame where the watched hand closes on it
+            const SceneObject* aimedPart = move.part.empty() ? nullptr : now.part(move.part);
             std::optional<Transform> plannedInPalm;
-            double tolerance = 0.0;  // m, the carry's target's
-            for (const ScriptAction& a : seg.actions) {
-                if (a.kind != ScriptAction::Kind::Carry) continue;
-                for (const Target& t : now.targets) {
-                    if (t.id == a.target) tolerance = t.positionTolerance;
-                }
-            }
-            if (holdFrom >= 0.0 && !move.part.empty()) {
-                if (const SceneObject* p = now.part(move.part)) {
-                    for (const MotionKey& k : keys) {
-                        if (k.time == holdFrom) {
-                            plannedInPalm = k.palm.toTransform().inverse() * p->pose.toTransform();
-                            break;
-                        }
-                    }
-                }
-            }
+            if (closes && aimedPart)
+                plannedInPalm =
+                    closes->palm.toTransform().inverse() * aimedPart->pose.toTransform();
             // frame 0 of the move is where the hand already is: skip it once a hand was given
             auto stream = std::make_unique<ScriptFrameStream>(
                 c, std::numeric_limits<double>::infinity(), dims);
@@ -517,9 +510,8 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
             std::optional<Vec3> heldAt;  // the part in the palm's frame, once judged
             bool aimed = false;          // the carry's aim looked at (once, the part lifted)
             // m: the part is lifted once this high (5 mm over where it lay when planned)
-            const double liftedAbove = move.part.empty() || !now.part(move.part)
-                                           ? std::numeric_limits<double>::infinity()
-                                           : now.part(move.part)->pose.position.y() + kLifted;
+            const double liftedAbove = aimedPart ? aimedPart->pose.position.y() + kLifted
+                                                 : std::numeric_limits<double>::infinity();
             std::optional<double> noticed;
             bool abandoned = false, ended = false;
             const PartId part = move.part.empty() ? -1 : run.instance().part(move.part).simId;
@@ -535,7 +527,8 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                 if (!hand) continue;
                 const bool carrying = local >= holdFrom + kJudgeAfter && local <= holdTo;
                 if (carrying && !noticed) {
-                    const Vec3 seen = run.instance().simulation().physics().pose(part).position;
+                    const Pose seenPose = run.instance().simulation().physics().pose(part);
+                    const Vec3& seen = seenPose.position;
                     const Vec3 inPalm =
                         hand->palm.rotation.conjugate() * (seen - hand->palm.position);
                     if (!heldAt) {
@@ -548,8 +541,7 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                     if (!noticed && !aimed && seen.y() > liftedAbove) {
                         aimed = true;
                         const Transform seenInPalm =
-                            hand->palm.toTransform().inverse() *
-                            run.instance().simulation().physics().pose(part).toTransform();
+                            hand->palm.toTransform().inverse() * seenPose.toTransform();
                         if (options.reaim && plannedInPalm && tolerance > 0.0 &&
                             reaim(c, local, watched, *plannedInPalm, seenInPalm, tolerance)) {
                             ++out.stats.reaims;
