@@ -20,6 +20,14 @@ target_include_directories(handson_grasplab PUBLIC grasplab/include)
 target_link_libraries(handson_grasplab PUBLIC handson::core PRIVATE nlohmann_json::nlohmann_json
                       Threads::Threads)
 handson_target_defaults(handson_grasplab)
+# handson_graspreplay: real recorded human grasps (hand-object recordings) played through the
+# virtual hand and scored, for handson-cli grasp-replay, its benchmark and the tests
+add_library(handson_graspreplay graspreplay/src/GraspReplay.cpp)
+add_library(handson::graspreplay ALIAS handson_graspreplay)
+target_include_directories(handson_graspreplay PUBLIC graspreplay/include)
+target_link_libraries(handson_graspreplay PUBLIC handson::core handson::devices
+                      PRIVATE handson::scenes nlohmann_json::nlohmann_json Threads::Threads)
+handson_target_defaults(handson_graspreplay)
 # handson_snapshot: a VTK render window's pixels into a PNG (the scene view's and the charts')
 add_library(handson_snapshot snapshot/src/WindowPng.cpp)
 add_library(handson::snapshot ALIAS handson_snapshot)
@@ -91,10 +99,11 @@ add_executable(handson-cli
   cli/RunCommand.cpp
   cli/ValidateCommand.cpp
   cli/GraspMatrixCommand.cpp
+  cli/GraspReplayCommand.cpp
   cli/XapiCommand.cpp
 )
 target_link_libraries(handson-cli PRIVATE handson::devices handson::scenes handson::records
-                      handson::grasplab handson::xapi
+                      handson::grasplab handson::graspreplay handson::xapi
                       handson::report handson::view handson::display
                       nlohmann_json::nlohmann_json Qt5::Core)
 handson_target_defaults(handson-cli)

@@ -24,6 +24,7 @@ add_library(handson_core
   src/LeapFrame.cpp
   src/Measures.cpp
   src/MountTransform.cpp
+  src/JointHand.cpp
   src/OpenXrHand.cpp
   src/PartShape.cpp
   src/PartState.cpp

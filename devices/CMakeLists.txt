@@ -5,6 +5,7 @@ add_library(handson_devices
   src/DemoMotion.cpp
   src/DesktopHand.cpp
   src/FrameSource.cpp
+  src/HandObjectRecording.cpp
   src/LeapJson.cpp
   src/LeapServiceTracker.cpp
   src/LeapPlayback.cpp

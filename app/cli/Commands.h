@@ -30,6 +30,7 @@ int exportCommand(const std::vector<std::string>& args);
 int trainerCommand(const std::vector<std::string>& args);
 int renderCommand(const std::vector<std::string>& args);
 int graspMatrixCommand(const std::vector<std::string>& args);
+int graspReplayCommand(const std::vector<std::string>& args);
 int xapiCommand(const std::vector<std::string>& args);
 
 }  // namespace handson::cli

@@ -32,6 +32,8 @@ constexpr const char* kUsage =
     "  render    draw a scene (its task's targets, the hand, overlays) offscreen into a PNG\n"
     "  grasp-matrix  what the hand holds: shape families x sizes x masses x grasp types x\n"
     "            carry speeds x dropouts, for every method (docs/grasp-matrix.md)\n"
+    "  grasp-replay  real recorded human grasps (hand joints, object mesh and pose) played\n"
+    "            through the virtual hand with each method, scored (docs/real-grasps.md)\n"
     "  xapi      the trials as xAPI statements: preview them, send them to a learning record\n"
     "            store (LRS), and see its offline queue (docs/xapi.md)\n"
     "\n"
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
         if (command == "trainer") return handson::cli::trainerCommand(args);
         if (command == "render") return handson::cli::renderCommand(args);
         if (command == "grasp-matrix") return handson::cli::graspMatrixCommand(args);
+        if (command == "grasp-replay") return handson::cli::graspReplayCommand(args);
         if (command == "xapi") return handson::cli::xapiCommand(args);
         std::fprintf(stderr, "handson-cli: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return handson::cli::kExitUsage;

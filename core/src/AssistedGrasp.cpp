@@ -275,7 +275,8 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             // motion (the release velocity), though it is no holder by the time the hold ends
             const std::array<bool, 2> holders = st.heldBy;
             if (!holdable(ctx, model)) {
-                endHold(ctx, model, part, time, holders);  // it became static while held
+                // it became static while held
+                endHold(ctx, model, part, time, holders, ReleaseReason::Fixed);
                 break;
             }
             if (t.opposing) {
@@ -298,12 +299,15 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             } else {
                 part.hold.palmsApartAtGrasp.reset();
             }
+            ReleaseReason letGo =
+                st.heldBy[0] || st.heldBy[1] ? ReleaseReason::None : ReleaseReason::PalmsParted;
             double speed = 0.0;
             for (Side s : kSides) {
                 const int i = sideIndex(s);
                 if (!st.heldBy[i]) continue;
                 if (!ctx.hands.hand(s).active) {
                     st.heldBy[i] = false;  // that hand is gone (beyond the tracking hold)
+                    letGo = ReleaseReason::HandGone;
                     continue;
                 }
                 // that hand opened: its pinch parted, or its grab eased, from the firmest it
@@ -312,6 +316,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                 Grip& firmest = part.hold.gripAtGrasp[i];
                 if (ctx.effectors.opened(s, firmest)) {
                     st.heldBy[i] = false;
+                    letGo = ReleaseReason::Opened;
                     continue;
                 }
                 const Grip now = ctx.effectors.grip(s);
@@ -324,12 +329,13 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                     t.lastHolderContact[i] = time;
                 if (time - t.lastHolderContact[i] > settings.releaseAfterSeconds) {
                     st.heldBy[i] = false;
+                    letGo = ReleaseReason::SkinLeft;
                     continue;
                 }
                 speed = std::max(speed, ctx.effectors.speed(s));
             }
             if (!st.heldBy[0] && !st.heldBy[1]) {
-                endHold(ctx, model, part, time, holders);
+                endHold(ctx, model, part, time, holders, letGo);
                 break;
             }
             // still enclosed by its holders (two digits on opposite sides of it): eq. 3's
@@ -355,7 +361,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                 enclosed(part, st.heldBy, ctx.physics.bounds(model.id).center()))
                 t.lastOpposition = time;
             if (time - t.lastOpposition > settings.releaseAfterSeconds) {
-                endHold(ctx, model, part, time, holders);
+                endHold(ctx, model, part, time, holders, ReleaseReason::NotEnclosed);
                 break;
             }
             // the grip clearly too weak for the part's weight, for a while: it slides or
@@ -364,7 +370,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             if (!holderHooks && gripTooWeak(ctx, model, part, st.heldBy)) {
                 if (!t.weakSince) t.weakSince = time;
                 if (time - *t.weakSince > settings.releaseAfterSeconds) {
-                    endHold(ctx, model, part, time, holders);
+                    endHold(ctx, model, part, time, holders, ReleaseReason::TooWeak);
                     break;
                 }
             } else {

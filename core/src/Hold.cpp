@@ -45,13 +45,15 @@ void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side s
     ++ctx.metrics.grasps;
 }
 
-void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time) {
+void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time,
+             ReleaseReason reason) {
     const std::array<bool, 2> holders = part.status.heldBy;
-    endHold(ctx, model, part, time, holders);
+    endHold(ctx, model, part, time, holders, reason);
 }
 
 void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time,
-             const std::array<bool, 2>& leaving) {
+             const std::array<bool, 2>& leaving, ReleaseReason reason) {
+    part.status.releaseReason = reason;
     // a part let go leaves with its holders' motion over the last tens of milliseconds (their
     // mean: two hands letting go together do not slingshot it), never faster than they moved
     Vec3 v = Vec3::Zero();

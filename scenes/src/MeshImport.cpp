@@ -251,6 +251,7 @@ PartAsset importMesh(const std::string& path, double unit, MeshImportInfo* info)
         meta.closed = open == 0;
     }
     const Vec3 c = b.center();
+    meta.centre = c;
     for (Vec3& v : mesh.vertices)
         v -= c;
     PartAsset model;

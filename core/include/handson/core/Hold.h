@@ -23,10 +23,12 @@ void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side s
                const Pose& anchor, GraspState state);
 /// The part is let go at `time` (s) by the hands `leaving` (left, right): Released, gravity
 /// back, and it leaves with their release velocity (Effectors::releaseVelocity, their mean).
+/// `reason` is kept in PartStatus::releaseReason.
 void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time,
-             const std::array<bool, 2>& leaving);
+             const std::array<bool, 2>& leaving, ReleaseReason reason = ReleaseReason::Opened);
 /// The same, let go by the hands holding it now.
-void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time);
+void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time,
+             ReleaseReason reason = ReleaseReason::Opened);
 
 /// Whether a hold may begin on the part: movable and not locked into a target.
 bool holdable(const StepContext& ctx, const PartModel& model);

@@ -23,6 +23,20 @@ enum class GraspState {
 };
 std::string_view graspStateName(GraspState s);
 
+/// Why a hold ended (the assisted grasp's rules; the bindings' own opening for gesture and
+/// controller): what a replay reports for each loss.
+enum class ReleaseReason {
+    None,         ///< not let go yet
+    Opened,       ///< the holder's grip opened (a pinch parted, a grab eased, a trigger let go)
+    SkinLeft,     ///< the holders' skin left the part for releaseAfterSeconds
+    NotEnclosed,  ///< no two digits enclose it any more, for releaseAfterSeconds
+    TooWeak,      ///< the grip is too weak for its weight (and its moment), for a while
+    HandGone,     ///< the holding hand was lost beyond the tracking hold
+    PalmsParted,  ///< two hands holding it parted
+    Fixed,        ///< it became static (locked into its target)
+};
+std::string_view releaseReasonName(ReleaseReason r);
+
 inline bool isHeld(GraspState s) {
     return s == GraspState::Grasped || s == GraspState::Bound;
 }
@@ -42,6 +56,8 @@ struct PartStatus {
     /// exceeds the weight, lagging and sagging below it, dropped below weakGripShare of it
     double gripForce = 0.0;
     double weight = 0.0;
+    /// why the last hold ended (None before any ended)
+    ReleaseReason releaseReason = ReleaseReason::None;
 };
 
 /// Contacts of one hand bone on one part in a substep, weighted by depth (the contact pass

@@ -15,6 +15,9 @@ struct MeshImportInfo {
     std::size_t inputPoints = 0;
     std::size_t inputTriangles = 0;
     bool closed = false;  ///< a closed, consistently wound mesh (its volume is exact)
+    /// m: the point of the file (after the unit) that became the part's origin (the centre of
+    /// its bounds); the file's own origin lies at -centre in the part's frame
+    Vec3 centre = Vec3::Zero();
 };
 
 /// Throws SceneError naming the file: missing or unreadable, an unknown extension, no
