@@ -28,7 +28,8 @@ constexpr const char* kUsage =
     "(subject 01: what the method was decided on; subject 02: reported apart).\n"
     "\n"
     "  FILE|DIR        recordings, or folders searched for them (recursively)\n"
-    "  --method M      ours, physics, gesture, controller, or all (default: ours)\n"
+    "  --method M      ours, physics, gesture, or all of them (default: ours); the controller\n"
+    "                  has no trigger in a recorded hand\n"
     "  --json          print one JSON object (every run and the tallies) instead of the table\n"
     "  --out-json FILE also write that JSON to FILE\n"
     "  --csv FILE      write one row per run to FILE ('-' for stdout)\n"
@@ -106,7 +107,11 @@ int graspReplayCommand(const std::vector<std::string>& args) {
     std::vector<InteractionMethod> methods;
     if (method == "all") {
         methods = {InteractionMethod::Ours, InteractionMethod::Gesture,
-                   InteractionMethod::Physics, InteractionMethod::Controller};
+                   InteractionMethod::Physics};
+    } else if (method == "controller") {
+        std::fprintf(stderr, "grasp-replay: the recordings hold hands, not controllers: the "
+                             "controller has no trigger to press (ours, physics, gesture, all)\n");
+        return kExitUsage;
     } else {
         try {
             methods = {methodFromName(method)};

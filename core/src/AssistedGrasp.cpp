@@ -1,6 +1,9 @@
 #include <handson/core/AssistedGrasp.h>
+#include <handson/core/HandModel.h>
 #include <handson/core/Hold.h>
+#include <handson/core/PartModel.h>
 #include <handson/core/StepContext.h>
+#include <handson/core/SurfaceIndex.h>
 
 #include <algorithm>
 #include <cmath>
@@ -122,6 +125,181 @@ bool gripTooWeak(const StepContext& ctx, const PartModel& model, const PartState
     return part.contacts.grip[side] * settings.graspPatchRadius < settings.weakGripShare * moment;
 }
 
+
+// --- GraspRule::TrackedContacts: the tracked hand's bones against the part ---
+
+// Each bone of a hand against a part, from where the tracker puts it (not where the skin
+// stopped): its gap (m, from the bone's surface to the part's; negative inside), and the nearest
+// surface point and normal there (world). Bones farther than the reach have kNoGap.
+struct BoneReach {
+    double gap = kNoGap;
+    Vec3 point = Vec3::Zero();
+    Vec3 normal = Vec3::Zero();
+};
+using HandReach = std::array<BoneReach, kBoneCount>;
+
+HandReach trackedReach(const StepContext& ctx, const PartModel& model, Side side, double reach) {
+    HandReach out{};
+    const HandState& hand = ctx.hands.hand(side);
+    if (!hand.active || !hand.model) return out;
+    const Transform toWorld = ctx.physics.pose(model.id).toTransform();
+    const Transform toLocal = toWorld.inverse();
+    const Mat3 rotation = toWorld.linear();
+    const SurfaceSamples& samples = model.surface->samples();
+    // a hand whose palm is far from the part reaches none of it
+    const Vec3 palmLocal = toLocal * hand.pose.bones[kPalmBone].position;
+    if (model.localBounds.exteriorDistance(palmLocal) > 0.25) return out;
+    const auto consider = [&](int bone, const Vec3& world, double radius) {
+        const Vec3 local = toLocal * world;
+        if (model.localBounds.exteriorDistance(local) > radius + reach) return;
+        const double d = model.shape->signedDistanceBelow(local, radius + reach);
+        const double gap = d - radius;
+        if (gap > reach || gap >= out[static_cast<std::size_t>(bone)].gap) return;
+        const std::optional<int> q =
+            model.surface->nearestWithin(local, std::abs(d) + 2.0 * samples.spacing);
+        if (!q) return;
+        BoneReach& r = out[static_cast<std::size_t>(bone)];
+        r.gap = gap;
+        r.point = toWorld * samples.points[static_cast<std::size_t>(*q)];
+        r.normal = rotation * samples.normals[static_cast<std::size_t>(*q)];
+    };
+    const HandModel& hm = *hand.model;
+    for (int b = 0; b < kBoneCount; ++b) {
+        const Pose& pose = hand.pose.bones[b];
+        if (b == kPalmBone) {
+            // the palm's skin: its centre and three points toward its sides and the fingers
+            const double half = hm.boneShapes[kPalmBone].radius;
+            for (const Vec3& at : {Vec3(0, -half, 0), Vec3(0.018, -half, 0),
+                                   Vec3(-0.018, -half, 0), Vec3(0, -half, 0.025)})
+                consider(b, pose.position + pose.rotation * at, 0.0);
+            continue;
+        }
+        if (!isCapsuleBone(b)) continue;
+        const BoneShape& shape = hm.boneShapes[b];
+        const Vec3 axis = shape.length * (pose.rotation * Vec3::UnitZ());
+        for (double t : {0.0, 0.5, 1.0})
+            consider(b, pose.position + t * axis, shape.radius);
+    }
+    return out;
+}
+
+// m: the gap of a hand's second-closest digit (the palm and the five fingers, each its closest
+// bone): a grasp needs two
+double secondDigitGap(const HandReach& reach) {
+    std::array<double, kFingerCount + 1> digit;
+    digit.fill(kNoGap);
+    for (int b = 0; b < kBoneCount; ++b) {
+        auto& d = digit[static_cast<std::size_t>(boneFinger(b) + 1)];
+        d = std::min(d, reach[static_cast<std::size_t>(b)].gap);
+    }
+    std::sort(digit.begin(), digit.end());
+    return digit[1];
+}
+
+// N: the most the digits of `reach` within `gap` squeeze with (HandSettings capacities)
+double gripCapacity(const HandSettings& settings, const HandReach& reach, double gap) {
+    std::array<bool, kFingerCount + 1> on{};
+    for (int b = 0; b < kBoneCount; ++b) {
+        if (reach[static_cast<std::size_t>(b)].gap <= gap)
+            on[static_cast<std::size_t>(boneFinger(b) + 1)] = true;
+    }
+    const long fingers = std::count(on.begin() + 1, on.end(), true);
+    if (on[0] && fingers >= 2) return settings.powerCapacity;
+    const long digits = fingers + (on[0] ? 1 : 0);
+    if (digits >= 3) return settings.palmarCapacity;
+    if (digits == 2) return settings.pinchCapacity;
+    return 0.0;
+}
+
+// The tracked bones within `gap` as eq. 3's bone sums, and each hand's four fingers as one
+// group (a power grasp), appended to `sums` from `count`.
+void trackedSums(const HandReach& reach, int side, double gap, BoneContactSum* sums, int& count) {
+    Vec3 groupPoint = Vec3::Zero(), groupNormal = Vec3::Zero();
+    int groupBones = 0;
+    for (int b = 0; b < kBoneCount; ++b) {
+        const BoneReach& r = reach[static_cast<std::size_t>(b)];
+        if (r.gap > gap) continue;
+        sums[count++] = {side, boneFinger(b), r.point, r.normal};
+        if (boneFinger(b) >= 1) {
+            groupPoint += r.point;
+            groupNormal += r.normal;
+            ++groupBones;
+        }
+    }
+    if (groupBones > 1 && groupNormal.norm() > 1e-9)
+        sums[count++] = {side, kFingerGroup, groupPoint / groupBones, groupNormal.normalized()};
+}
+
+// Whether two digits of hand reach `reach` within `gap` lie on opposite sides of `centre`
+// (or face each other): the part is still enclosed
+bool trackedEnclosed(const HandReach& reach, double gap, const Vec3& centre) {
+    std::array<Vec3, kFingerCount + 1> side, normal;
+    std::array<double, kFingerCount + 1> weight{};
+    for (auto& v : side)
+        v.setZero();
+    for (auto& v : normal)
+        v.setZero();
+    for (int b = 0; b < kBoneCount; ++b) {
+        const BoneReach& r = reach[static_cast<std::size_t>(b)];
+        if (r.gap > gap) continue;
+        const auto d = static_cast<std::size_t>(boneFinger(b) + 1);
+        side[d] += r.point - centre;
+        normal[d] += r.normal;
+        weight[d] += 1.0;
+    }
+    for (std::size_t a = 0; a < side.size(); ++a) {
+        for (std::size_t b = a + 1; b < side.size(); ++b) {
+            if (weight[a] <= 0.0 || weight[b] <= 0.0) continue;
+            if (side[a].dot(side[b]) < 0.0 || normal[a].dot(normal[b]) < 0.0) return true;
+        }
+    }
+    return false;
+}
+
+// N: the grip that carries the part by friction between opposing digits (two faces), with the
+// people's safety margin, against its weight and the holders' acceleration `acceleration`
+double gripNeeded(const HandSettings& settings, double mass, const Vec3& gravity,
+                  const Vec3& acceleration) {
+    return settings.gripSafety * mass * (acceleration - gravity).norm() /
+           (2.0 * settings.skinFriction);
+}
+
+// Whether the hands' tracked grip can carry the part: the friction of what they can squeeze
+// with against what it needs, and (one hand) the moment the squeezed pads press back with over
+// a pad's width against the weight's moment about where the hand holds it (a heavy disc
+// pinched at its rim twists out)
+bool trackedTooWeak(const StepContext& ctx, const PartModel& model, const PartState& part,
+                    const std::array<HandReach, 2>& reach, const std::array<double, 2>& gap,
+                    const std::array<bool, 2>& hands, const Vec3& acceleration,
+                    double* needed, double* capacity) {
+    const HandSettings& settings = ctx.settings;
+    double can = 0.0;
+    for (std::size_t s = 0; s < 2; ++s) {
+        if (hands[s]) can += gripCapacity(settings, reach[s], gap[s]);
+    }
+    const double need = gripNeeded(settings, ctx.physics.mass(model.id), ctx.physics.gravity(),
+                                   acceleration);
+    *needed = need;
+    *capacity = can;
+    if (can < need) return true;
+    if (hands[0] == hands[1]) return false;  // two hands: the weight lies between them
+    const std::size_t s = hands[0] ? 0 : 1;
+    Vec3 point = Vec3::Zero();
+    int n = 0;
+    for (const BoneReach& r : reach[s]) {
+        if (r.gap > gap[s]) continue;
+        point += r.point;
+        ++n;
+    }
+    if (n == 0) return true;
+    point /= n;
+    const Vec3 g = ctx.physics.gravity();
+    if (g.squaredNorm() <= 0.0) return false;
+    Vec3 lever = ctx.physics.centreOfMass(model.id) - point;
+    lever -= lever.dot(g) / g.squaredNorm() * g;
+    return can * settings.graspPatchRadius < settings.weakGripShare * part.status.weight * lever.norm();
+}
+
 }  // namespace
 
 PinchOnPart pinchOnPart(const StepContext& ctx, const PartModel& model, Side side) {
@@ -171,8 +349,14 @@ double gripFriction(const HandSettings& settings, const PartState& part,
 }
 
 void AssistedGrasp::update(StepContext& ctx, double time) {
-    for (std::size_t i = 0; i < ctx.parts.size(); ++i)
-        updatePart(ctx, ctx.models[i], ctx.parts[i], time);
+    const bool tracked = graspTest_ && ctx.settings.graspRule == GraspRule::TrackedContacts;
+    for (std::size_t i = 0; i < ctx.parts.size(); ++i) {
+        if (tracked) {
+            updateTracked(ctx, ctx.models[i], ctx.parts[i], time);
+        } else {
+            updatePart(ctx, ctx.models[i], ctx.parts[i], time);
+        }
+    }
 }
 
 void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartState& part,
@@ -368,6 +552,214 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             // twists out
             st.gripForce = gripForce(part, st.heldBy);
             if (!holderHooks && gripTooWeak(ctx, model, part, st.heldBy)) {
+                if (!t.weakSince) t.weakSince = time;
+                if (time - *t.weakSince > settings.releaseAfterSeconds) {
+                    endHold(ctx, model, part, time, holders, ReleaseReason::TooWeak);
+                    break;
+                }
+            } else {
+                t.weakSince.reset();
+            }
+            if (st.state == GraspState::Grasped && speed > settings.bindSpeed) {
+                st.state = GraspState::Bound;
+            } else if (st.state == GraspState::Bound && speed < settings.unbindSpeed) {
+                st.state = GraspState::Grasped;
+                part.hold.unbound = true;
+            }
+            break;
+        }
+    }
+}
+
+void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, PartState& part,
+                                  double time) const {
+    const HandSettings& settings = ctx.settings;
+    PartStatus& st = part.status;
+    GraspTiming& t = part.timing;
+    const bool held = isHeld(st.state);
+    st.weight = ctx.physics.mass(model.id) * ctx.physics.gravity().norm();
+
+    // how far each hand's tracked digits are from the part; a holder keeps the part within
+    // openMargin of the closest it has held it with (and always within trackingGap)
+    const double reachOut = settings.trackingGap + 2.0 * settings.openMargin;
+    std::array<HandReach, 2> reach{};
+    std::array<double, 2> gap{settings.trackingGap, settings.trackingGap};
+    bool near = false;
+    for (Side s : kSides) {
+        const auto i = static_cast<std::size_t>(sideIndex(s));
+        reach[i] = trackedReach(ctx, model, s, reachOut);
+        if (held && st.heldBy[i] && part.hold.closestGap[i] < kNoGap)
+            gap[i] = std::max(gap[i], part.hold.closestGap[i] + settings.openMargin);
+        for (const BoneReach& r : reach[i])
+            near = near || r.gap <= settings.trackingGap;
+    }
+    const bool contact = st.contacts > 0 || near;
+    if (contact) t.lastContact = time;
+
+    // eq. 3 on the tracked bones within reach
+    t.opposing = false;
+    t.opposingHands = {};
+    st.opposition.reset();
+    if (near || held) {
+        std::array<BoneContactSum, 2 * (kBoneCount + 1)> sums{};
+        int count = 0;
+        for (int s = 0; s < 2; ++s)
+            trackedSums(reach[static_cast<std::size_t>(s)], s, gap[static_cast<std::size_t>(s)],
+                        sums.data(), count);
+        const double cosPhi =
+            std::cos(degToRad(held ? settings.keepAngleDeg : settings.graspAngleDeg));
+        const GraspTestResult test =
+            graspTest(sums.data(), count, cosPhi, settings.graspPatchRadius);
+        t.opposing = test.opposing;
+        t.opposingHands = test.hands;
+        st.opposition = test.best;
+    }
+    std::array<bool, 2> hooking{};
+    if (st.contacts > 0) {
+        const Vec3 centre = ctx.physics.centreOfMass(model.id);
+        for (Side s : kSides)
+            hooking[static_cast<std::size_t>(sideIndex(s))] = hooks(ctx, part, s, centre);
+    }
+    const bool hooked = hooking[0] || hooking[1];
+    double needed = 0.0, capacity = 0.0;
+
+    switch (st.state) {
+        case GraspState::Free:
+            if (contact) {
+                st.state = GraspState::Touched;
+                t.stateSince = time;
+            }
+            break;
+        case GraspState::Released:
+            if (time - t.stateSince >= settings.touchReleaseSeconds) {
+                st.state = contact ? GraspState::Touched : GraspState::Free;
+                t.stateSince = time;
+            }
+            break;
+        case GraspState::Touched: {
+            // opposing tracked digits that can carry it (at rest: its weight), or a hook
+            const bool carries =
+                t.opposing && !trackedTooWeak(ctx, model, part, reach, gap, t.opposingHands,
+                                              Vec3::Zero(), &needed, &capacity);
+            if ((carries || hooked) && holdable(ctx, model) && !movingTooFast(ctx, part)) {
+                if (!t.oppositionSince) t.oppositionSince = time;
+                if (time - *t.oppositionSince >= settings.graspOnSeconds - 1e-12) {
+                    beginGrasp(ctx, model, part, carries ? t.opposingHands : hooking);
+                    t.lastHolderContact = {time, time};
+                    t.weakSince.reset();
+                    t.lastOpposition = time;
+                    st.gripForce = std::min(needed, capacity);
+                }
+            } else {
+                t.oppositionSince.reset();
+            }
+            if (!contact && time - t.lastContact > settings.touchReleaseSeconds) {
+                st.state = GraspState::Free;
+                t.stateSince = time;
+            }
+            break;
+        }
+        case GraspState::Grasped:
+        case GraspState::Bound: {
+            const std::array<bool, 2> holders = st.heldBy;
+            if (!holdable(ctx, model)) {
+                endHold(ctx, model, part, time, holders, ReleaseReason::Fixed);
+                break;
+            }
+            if (t.opposing) {
+                for (Side s : kSides) {
+                    const int i = sideIndex(s);
+                    if (t.opposingHands[i] && !st.heldBy[i]) {
+                        addHolder(ctx, model, part, s);
+                        t.lastHolderContact[static_cast<std::size_t>(i)] = time;
+                    }
+                }
+            }
+            ReleaseReason letGo = ReleaseReason::None;
+            if (st.heldBy[0] && st.heldBy[1]) {
+                const double apart = palmDistance(ctx);
+                if (!part.hold.palmsApartAtGrasp) part.hold.palmsApartAtGrasp = apart;
+                if (apart > *part.hold.palmsApartAtGrasp + settings.openAperture) {
+                    st.heldBy = {};
+                    letGo = ReleaseReason::PalmsParted;
+                }
+            } else {
+                part.hold.palmsApartAtGrasp.reset();
+            }
+            double speed = 0.0;
+            Vec3 acceleration = Vec3::Zero();
+            int accelerating = 0;
+            for (Side s : kSides) {
+                const auto i = static_cast<std::size_t>(sideIndex(s));
+                if (!st.heldBy[i]) continue;
+                if (!ctx.hands.hand(s).active) {
+                    st.heldBy[i] = false;
+                    letGo = ReleaseReason::HandGone;
+                    continue;
+                }
+                // tracked anew: another hand than the one that took it
+                if (ctx.effectors.grip(s).activation != part.hold.gripAtGrasp[i].activation) {
+                    st.heldBy[i] = false;
+                    letGo = ReleaseReason::Opened;
+                    continue;
+                }
+                // the hand opened away from the part: its second-closest digit farther than
+                // openMargin beyond the closest it held it with
+                const double d = secondDigitGap(reach[i]);
+                double& closest = part.hold.closestGap[i];
+                closest = std::min(closest, d);
+                if (d > std::max(settings.trackingGap, closest + settings.openMargin)) {
+                    st.heldBy[i] = false;
+                    closest = kNoGap;
+                    letGo = ReleaseReason::Opened;
+                    continue;
+                }
+                gap[i] = std::max(settings.trackingGap, closest + settings.openMargin);
+                // the holder's acceleration, from its palm's velocity over 40 ms or more
+                const Vec3 v = ctx.effectors.releaseVelocity(s);
+                if (part.hold.holderVelocityTime[i] < 0.0) {
+                    part.hold.holderVelocity[i] = v;
+                    part.hold.holderVelocityTime[i] = time;
+                } else if (time - part.hold.holderVelocityTime[i] >= 0.04) {
+                    part.hold.holderAcceleration[i] = (v - part.hold.holderVelocity[i]) /
+                                                      (time - part.hold.holderVelocityTime[i]);
+                    part.hold.holderVelocity[i] = v;
+                    part.hold.holderVelocityTime[i] = time;
+                }
+                acceleration += part.hold.holderAcceleration[i];
+                ++accelerating;
+                speed = std::max(speed, ctx.effectors.speed(s));
+            }
+            if (!st.heldBy[0] && !st.heldBy[1]) {
+                endHold(ctx, model, part, time, holders, letGo);
+                break;
+            }
+            if (accelerating > 0) acceleration /= accelerating;
+            const bool bound = st.state == GraspState::Bound;
+            const bool holderHooks = (st.heldBy[0] && hooking[0]) || (st.heldBy[1] && hooking[1]);
+            bool pinching = false, enclosedNow = false;
+            const Vec3 centre = ctx.physics.bounds(model.id).center();
+            for (Side s : kSides) {
+                const auto i = static_cast<std::size_t>(sideIndex(s));
+                part.hold.squeezedNow[i] = false;
+                if (!st.heldBy[i]) continue;
+                const PinchOnPart on = pinchOnPart(ctx, model, s);
+                pinching = pinching || on.across;
+                part.hold.squeezedNow[i] = on.through;
+                part.hold.squeezed[i] = part.hold.squeezed[i] || on.through;
+                enclosedNow = enclosedNow || trackedEnclosed(reach[i], gap[i], centre);
+            }
+            // (two hands, each on one side of it, enclose it together: t.opposing)
+            if (bound || holderHooks || pinching || enclosedNow || t.opposing)
+                t.lastOpposition = time;
+            if (time - t.lastOpposition > settings.releaseAfterSeconds) {
+                endHold(ctx, model, part, time, holders, ReleaseReason::NotEnclosed);
+                break;
+            }
+            const bool weak = trackedTooWeak(ctx, model, part, reach, gap, st.heldBy,
+                                             acceleration, &needed, &capacity);
+            st.gripForce = std::min(needed, capacity);
+            if (!holderHooks && !bound && weak) {
                 if (!t.weakSince) t.weakSince = time;
                 if (time - *t.weakSince > settings.releaseAfterSeconds) {
                     endHold(ctx, model, part, time, holders, ReleaseReason::TooWeak);

@@ -27,4 +27,16 @@ InteractionMethod methodFromName(const std::string& name) {
                                 "' (ours, physics, gesture or controller)");
 }
 
+std::string_view graspRuleName(GraspRule r) {
+    return r == GraspRule::TrackedContacts ? "tracked-contacts" : "skin-aperture";
+}
+
+GraspRule graspRuleFromName(const std::string& name) {
+    for (GraspRule r : {GraspRule::TrackedContacts, GraspRule::SkinAperture}) {
+        if (graspRuleName(r) == name) return r;
+    }
+    throw std::invalid_argument("unknown grasp rule '" + name +
+                                "' (tracked-contacts or skin-aperture)");
+}
+
 }  // namespace handson

@@ -76,6 +76,9 @@ void endHold(StepContext& ctx, const PartModel& model, PartState& part, double t
         part.hold.squeezed[i] = part.hold.squeezedNow[i] = false;
     }
     part.hold.unbound = false;
+    part.hold.closestGap = {kNoGap, kNoGap};
+    part.hold.holderVelocityTime = {-1.0, -1.0};
+    part.hold.holderAcceleration = {Vec3::Zero(), Vec3::Zero()};
     part.status.heldBy = {};
     part.status.state = GraspState::Released;
     part.timing.stateSince = time;

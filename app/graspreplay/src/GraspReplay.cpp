@@ -103,6 +103,7 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     const Vec3 simStart = sim.physics().pose(id).position;
     std::vector<double> follow, particleDepth, boneDepth, grip, frameMs;
     bool wasHeld = false;
+    double simLift = 0.0;
     for (std::size_t k = 0; k < rec.frames.size(); ++k) {
         const HandObjectFrame& frame = rec.frames[k];
         HandFrame f;
@@ -127,8 +128,7 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
         const bool held = isHeld(st.state);
         if (held && out.firstGrasp < 0.0) out.firstGrasp = frame.time;
         if (personLift > kHeldUp) follow.push_back((simulated - recorded).norm());
-        if (simulated.y() - simStart.y() > 0.0)
-            out.lifted = out.lifted || simulated.y() - simStart.y() >= 0.5 * out.recordedLift;
+        simLift = std::max(simLift, simulated.y() - simStart.y());
         if (wasHeld && !held && personLift > kHeldUp)
             out.losses.push_back({frame.time, std::string(releaseReasonName(st.releaseReason)),
                                   personLift});
@@ -161,6 +161,7 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     }
     // lifted: it rose at least half as high as the person lifted it
     out.personLifted = out.recordedLift >= kPersonLifted;
+    out.lifted = simLift >= 0.5 * out.recordedLift && out.recordedLift > 0.0;
     const Vec3 lastRecorded = partPose(rec.frames.back().object).position;
     out.endError = (sim.physics().pose(id).position - lastRecorded).norm();
     out.heldAtEnd = out.endError <= kEndTolerance;

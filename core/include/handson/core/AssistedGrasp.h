@@ -51,6 +51,9 @@ class AssistedGrasp final : public Interaction {
 
   private:
     void updatePart(StepContext& ctx, const PartModel& model, PartState& part, double time) const;
+    /// GraspRule::TrackedContacts (HandSettings::graspRule): from the tracked hand's geometry
+    void updateTracked(StepContext& ctx, const PartModel& model, PartState& part,
+                       double time) const;
     bool graspTest_;
 };
 

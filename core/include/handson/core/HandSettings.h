@@ -33,6 +33,24 @@ std::string_view methodName(InteractionMethod m);
 /// "ours", "physics", "gesture", "controller"; throws std::invalid_argument otherwise.
 InteractionMethod methodFromName(const std::string& name);
 
+/// How the assisted grasp (method ours) decides that a part is held and let go.
+enum class GraspRule {
+    /// From the tracked hand's geometry against the part (docs/real-grasps.md): a digit counts
+    /// while its tracked bones lie within trackingGap of the surface (real tracking puts the
+    /// fingers 5-10 mm off or inside a held object); eq. 3 on those digits begins a grasp; the
+    /// part stays held while two of them still enclose it and the grip a hand can exert
+    /// carries its weight and the carry's acceleration with friction; a holder lets go when its
+    /// fingers open away from the part (openMargin farther than the closest they held it).
+    TrackedContacts,
+    /// The last round's rule, kept as an ablation: eq. 3 on the skin particles' contacts, the
+    /// grip read from the tracked squeeze, let go when the thumb-index distance opens by
+    /// openAperture (or the grab eases by openGrab).
+    SkinAperture,
+};
+std::string_view graspRuleName(GraspRule r);
+/// "tracked-contacts", "skin-aperture"; throws std::invalid_argument otherwise.
+GraspRule graspRuleFromName(const std::string& name);
+
 struct HandSettings {
     // --- skin A (eq. 1) ---
     int skinVertexCount = 2161;      ///< vertices of the generated skin (paper: 2,161); >= 1,500
@@ -78,6 +96,23 @@ struct HandSettings {
     double maxBoneForce = 6.0;      ///< N per bone and part: bounded, never an infinite push
 
     // --- assisted grasp (eq. 3, eq. 4) ---
+    GraspRule graspRule = GraspRule::TrackedContacts;  ///< see GraspRule
+    /// m: a tracked digit this close to a part's surface (or inside it) touches it for the grasp:
+    /// DexYCB's fitted fingertips sit a median 6-7 mm off a held object's surface (p90 14 mm)
+    double trackingGap = 0.01;
+    /// m: a holder opens when its second-closest digit lies this much farther from the part
+    /// than the closest it has held it with (a pinch opening 15 mm moves each tip 7.5 mm)
+    double openMargin = 0.006;
+    /// N: the most a hand squeezes with, by the digits on the part: two (a tip pinch), three or
+    /// more (a palmar pinch), the palm with fingers (a power grip). Mathiowetz et al. 1985
+    /// (Arch Phys Med Rehabil 66:69), adult norms, women's means rounded down: tip pinch
+    /// 4.5-5 kg, palmar pinch 6.5-7 kg, grip 25-30 kg
+    double pinchCapacity = 45.0;
+    double palmarCapacity = 65.0;
+    double powerCapacity = 250.0;
+    /// the grip a holder applies over the least that carries the part by friction: people
+    /// grip 10-40 % above the slip force (Westling and Johansson 1984, Exp Brain Res 53:277)
+    double gripSafety = 1.4;
     double graspAngleDeg = 35.0;  ///< eq. 3 phi: opposition within this friction-cone angle
     double keepAngleDeg = 45.0;   ///< once grasped, opposition holds up to this angle
     /// A hook (a handle carried in curled fingers, the thumb apart): two or more fingers touch

@@ -95,6 +95,9 @@ struct GraspTiming {
     std::optional<double> weakSince;                      ///< the grip has been too weak since (s)
 };
 
+/// No digit near: the gap of a digit that nothing of is within reach.
+constexpr double kNoGap = 1e9;
+
 /// A hold in progress: where each holder holds the part, set when the hold begins (Hold.h) and
 /// adapted by the follow (Follow.h).
 struct HoldOffsets {
@@ -118,6 +121,14 @@ struct HoldOffsets {
     std::array<bool, 2> passThrough{};
     /// m, the palms' distance when two hands came to hold the part together
     std::optional<double> palmsApartAtGrasp;
+    /// per holding side (GraspRule::TrackedContacts): m, the closest its second-closest tracked
+    /// digit has been to the part in this hold (it opens openMargin beyond it)
+    std::array<double, 2> closestGap{kNoGap, kNoGap};
+    /// per holding side: the palm's velocity (m/s) a substep ago and the acceleration (m/s^2)
+    /// measured from it, over at least 40 ms (what the grip must carry besides the weight)
+    std::array<Vec3, 2> holderVelocity{Vec3::Zero(), Vec3::Zero()};
+    std::array<Vec3, 2> holderAcceleration{Vec3::Zero(), Vec3::Zero()};
+    std::array<double, 2> holderVelocityTime{-1.0, -1.0};
     /// m/s, the velocity a part let go left with (its holders' motion, Hold.h): while it is
     /// Released, the opening hand moves it no faster than this by more than maxTouchSlip
     Vec3 releaseVelocity = Vec3::Zero();
