@@ -62,6 +62,11 @@ handson_add_test(devices_tests
     devices/UsbDiscoveryTest.cpp
   LIBS handson::devices nlohmann_json::nlohmann_json)
 
+handson_add_test(graspreplay_tests
+  SOURCES graspreplay/GraspReplayTest.cpp
+  LIBS handson::graspreplay)
+target_compile_definitions(graspreplay_tests PRIVATE
+  HANDSON_REAL_GRASPS_DIR="${PROJECT_SOURCE_DIR}/../shared/real-grasps")
 handson_add_test(grasplab_tests
   SOURCES grasplab/GraspMatrixTest.cpp
   LIBS handson::grasplab)

@@ -16,7 +16,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: handson-cli grasp-replay FILE|DIR... [--method M|all] [--json] [--csv FILE]\n"
-    "                                [--out-json FILE] [--jobs N] [--trace]\n"
+    "                                [--out-json FILE] [--grasp-rule R] [--jobs N] [--trace]\n"
     "\n"
     "Plays hand-object recordings (a person's 21 hand joints and the object's mesh, mass and\n"
     "pose per frame; docs/real-grasps.md) through the virtual hand: the hand follows the\n"
@@ -33,6 +33,10 @@ constexpr const char* kUsage =
     "  --json          print one JSON object (every run and the tallies) instead of the table\n"
     "  --out-json FILE also write that JSON to FILE\n"
     "  --csv FILE      write one row per run to FILE ('-' for stdout)\n"
+    "  --grasp-rule R  how ours decides what is held: tracked-contacts (default here: the\n"
+    "                  tracked digits within 10 mm of the part) or skin-aperture (the\n"
+    "                  workstation's rule today: the skin's contacts, let go when the pinch\n"
+    "                  opens 15 mm)\n"
     "  --jobs N        runs on N threads (default: the machine's cores); results do not\n"
     "                  depend on it\n"
     "  --trace         print every frame of every run to stderr (one file is best)\n"
@@ -45,8 +49,8 @@ void progress(long done, long total) {
     if (!showProgress) return;
     constexpr int kWidth = 30;
     const int filled = static_cast<int>(kWidth * done / std::max(1L, total));
-    std::fprintf(stderr, "\r  [%.*s%*s] %ld / %ld runs", filled,
-                 "##############################", kWidth - filled, "", done, total);
+    std::fprintf(stderr, "\r  [%.*s%*s] %ld / %ld runs", filled, "##############################",
+                 kWidth - filled, "", done, total);
     if (done == total) std::fputc('\n', stderr);
     std::fflush(stderr);
 }
@@ -58,6 +62,7 @@ int graspReplayCommand(const std::vector<std::string>& args) {
     std::string method = "ours", csv, outJson;
     bool json = false, trace = false;
     long jobs = 0;
+    GraspRule rule = GraspRule::TrackedContacts;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         const auto value = [&](const char* name) -> const std::string* {
@@ -89,6 +94,15 @@ int graspReplayCommand(const std::vector<std::string>& args) {
                 std::fprintf(stderr, "grasp-replay: --jobs must be a whole number from 1 to 256\n");
                 return kExitUsage;
             }
+        } else if (a == "--grasp-rule") {
+            const std::string* v = value("--grasp-rule");
+            if (!v) return kExitUsage;
+            try {
+                rule = graspRuleFromName(*v);
+            } catch (const std::invalid_argument& e) {
+                std::fprintf(stderr, "grasp-replay: %s\n", e.what());
+                return kExitUsage;
+            }
         } else if (a == "--json") {
             json = true;
         } else if (a == "--trace") {
@@ -106,11 +120,11 @@ int graspReplayCommand(const std::vector<std::string>& args) {
     }
     std::vector<InteractionMethod> methods;
     if (method == "all") {
-        methods = {InteractionMethod::Ours, InteractionMethod::Gesture,
-                   InteractionMethod::Physics};
+        methods = {InteractionMethod::Ours, InteractionMethod::Gesture, InteractionMethod::Physics};
     } else if (method == "controller") {
-        std::fprintf(stderr, "grasp-replay: the recordings hold hands, not controllers: the "
-                             "controller has no trigger to press (ours, physics, gesture, all)\n");
+        std::fprintf(stderr,
+                     "grasp-replay: the recordings hold hands, not controllers: the "
+                     "controller has no trigger to press (ours, physics, gesture, all)\n");
         return kExitUsage;
     } else {
         try {
@@ -129,6 +143,7 @@ int graspReplayCommand(const std::vector<std::string>& args) {
         return kExitInputError;
     }
     graspreplay::ReplayOptions options;
+    options.settings.graspRule = rule;
     if (trace) {
         options.trace = stderr;
         jobs = 1;

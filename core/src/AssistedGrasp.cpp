@@ -125,7 +125,6 @@ bool gripTooWeak(const StepContext& ctx, const PartModel& model, const PartState
     return part.contacts.grip[side] * settings.graspPatchRadius < settings.weakGripShare * moment;
 }
 
-
 // --- GraspRule::TrackedContacts: the tracked hand's bones against the part ---
 
 // Each bone of a hand against a part, from where the tracker puts it (not where the skin
@@ -169,8 +168,8 @@ HandReach trackedReach(const StepContext& ctx, const PartModel& model, Side side
         if (b == kPalmBone) {
             // the palm's skin: its centre and three points toward its sides and the fingers
             const double half = hm.boneShapes[kPalmBone].radius;
-            for (const Vec3& at : {Vec3(0, -half, 0), Vec3(0.018, -half, 0),
-                                   Vec3(-0.018, -half, 0), Vec3(0, -half, 0.025)})
+            for (const Vec3& at : {Vec3(0, -half, 0), Vec3(0.018, -half, 0), Vec3(-0.018, -half, 0),
+                                   Vec3(0, -half, 0.025)})
                 consider(b, pose.position + pose.rotation * at, 0.0);
             continue;
         }
@@ -270,15 +269,15 @@ double gripNeeded(const HandSettings& settings, double mass, const Vec3& gravity
 // pinched at its rim twists out)
 bool trackedTooWeak(const StepContext& ctx, const PartModel& model, const PartState& part,
                     const std::array<HandReach, 2>& reach, const std::array<double, 2>& gap,
-                    const std::array<bool, 2>& hands, const Vec3& acceleration,
-                    double* needed, double* capacity) {
+                    const std::array<bool, 2>& hands, const Vec3& acceleration, double* needed,
+                    double* capacity) {
     const HandSettings& settings = ctx.settings;
     double can = 0.0;
     for (std::size_t s = 0; s < 2; ++s) {
         if (hands[s]) can += gripCapacity(settings, reach[s], gap[s]);
     }
-    const double need = gripNeeded(settings, ctx.physics.mass(model.id), ctx.physics.gravity(),
-                                   acceleration);
+    const double need =
+        gripNeeded(settings, ctx.physics.mass(model.id), ctx.physics.gravity(), acceleration);
     *needed = need;
     *capacity = can;
     if (can < need) return true;
@@ -297,7 +296,8 @@ bool trackedTooWeak(const StepContext& ctx, const PartModel& model, const PartSt
     if (g.squaredNorm() <= 0.0) return false;
     Vec3 lever = ctx.physics.centreOfMass(model.id) - point;
     lever -= lever.dot(g) / g.squaredNorm() * g;
-    return can * settings.graspPatchRadius < settings.weakGripShare * part.status.weight * lever.norm();
+    return can * settings.graspPatchRadius <
+           settings.weakGripShare * part.status.weight * lever.norm();
 }
 
 }  // namespace
@@ -756,8 +756,8 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
                 endHold(ctx, model, part, time, holders, ReleaseReason::NotEnclosed);
                 break;
             }
-            const bool weak = trackedTooWeak(ctx, model, part, reach, gap, st.heldBy,
-                                             acceleration, &needed, &capacity);
+            const bool weak = trackedTooWeak(ctx, model, part, reach, gap, st.heldBy, acceleration,
+                                             &needed, &capacity);
             st.gripForce = std::min(needed, capacity);
             if (!holderHooks && !bound && weak) {
                 if (!t.weakSince) t.weakSince = time;

@@ -272,7 +272,11 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
                   : 0.0;
         const double share = n > 0 ? mass / n : 0.0;
         const double scale =
-            state.status.state == GraspState::Grasped ? settings.heldContactScale : 1.0;
+            state.status.state != GraspState::Grasped ? 1.0
+            // the tracked rule holds a part where the hand took it: the tracked fingers sit in
+            // it or off it by millimetres, and their skin's push drifted held parts 5 cm
+            : settings.graspRule == GraspRule::TrackedContacts ? 0.0
+                                                               : settings.heldContactScale;
         const double damping = 2.0 * settings.contactDamping * std::sqrt(k * share);
         const double frictionSlope = 0.5 * share / dt;  // viscous up to the Coulomb bound
         forces_.clear();

@@ -74,7 +74,10 @@ void followHolders(StepContext& ctx, const PartModel& model, PartState& part, do
     Vec3 velocity = targetVelocity + dv;
     // (a part bound above gamma moves rigidly with the hand: the paper's answer to fast motion
     // and to a hand that jumps back after a tracking dropout)
-    if (ctx.settings.method == InteractionMethod::Ours && !rigid) {
+    // (the tracked rule grasps only what its grip can carry, and squeezes as hard as the
+    // part needs: TrackedContacts)
+    if (ctx.settings.method == InteractionMethod::Ours && !rigid &&
+        ctx.settings.graspRule == GraspRule::SkinAperture) {
         // the hand moves the part only through the friction of its grip: the impulse that
         // takes the part from where it falls to where the hand wants it is at most that
         // friction times dt (a heavy part lags a fast hand, one held too weakly sags)
@@ -174,6 +177,11 @@ void adaptOffsets(StepContext& ctx, const PartModel& model, PartState& part, dou
         const int i = sideIndex(s);
         if (!part.status.heldBy[i]) continue;
         rollBetweenPads(ctx, model, part, s);
+        // the tracked rule's grip holds the part where the hand took it: the tracked fingers
+        // sit millimetres off or inside it, so where the skin left it says nothing of what the
+        // fingers did (adapting to it drifted held parts 5 cm behind a lifting hand); only the
+        // pads' roll turns it
+        if (ctx.settings.graspRule == GraspRule::TrackedContacts) continue;
         const Pose relative = compose(inverse(ctx.effectors.anchor(s)), current);
         // the offset follows what the fingers did to the part (rolled, turned it): it is not
         // simply parented to the hand

@@ -20,14 +20,22 @@ std::string_view graspStateName(GraspState s) {
 
 std::string_view releaseReasonName(ReleaseReason r) {
     switch (r) {
-        case ReleaseReason::None: return "none";
-        case ReleaseReason::Opened: return "opened";
-        case ReleaseReason::SkinLeft: return "skin-left";
-        case ReleaseReason::NotEnclosed: return "not-enclosed";
-        case ReleaseReason::TooWeak: return "too-weak";
-        case ReleaseReason::HandGone: return "hand-gone";
-        case ReleaseReason::PalmsParted: return "palms-parted";
-        case ReleaseReason::Fixed: return "fixed";
+        case ReleaseReason::None:
+            return "none";
+        case ReleaseReason::Opened:
+            return "opened";
+        case ReleaseReason::SkinLeft:
+            return "skin-left";
+        case ReleaseReason::NotEnclosed:
+            return "not-enclosed";
+        case ReleaseReason::TooWeak:
+            return "too-weak";
+        case ReleaseReason::HandGone:
+            return "hand-gone";
+        case ReleaseReason::PalmsParted:
+            return "palms-parted";
+        case ReleaseReason::Fixed:
+            return "fixed";
     }
     return "none";
 }

@@ -80,15 +80,11 @@ class Reader {
     const Lines& lines_;
 };
 
-// the 1-based line on which top-level key `key` begins (the format puts one a line)
+// the 1-based line on which top-level key `key` first appears (the format puts one a line, in
+// an order where none is named inside an earlier one); 0 when it is not there
 long keyLine(const std::string& text, const Lines& lines, const std::string& key) {
-    const std::string needle = "\"" + key + "\":";
-    for (std::size_t k = 0; k < lines.starts.size(); ++k) {
-        std::size_t at = lines.starts[k];
-        if (text.compare(at, 1, "{") == 0) ++at;
-        if (text.compare(at, needle.size(), needle) == 0) return static_cast<long>(k) + 1;
-    }
-    return 0;
+    const std::size_t at = text.find("\"" + key + "\":");
+    return at == std::string::npos ? 0 : lines.lineOf(at);
 }
 
 }  // namespace
@@ -126,7 +122,8 @@ HandObjectRecording readHandObjectRecording(const std::string& path) {
     rec.path = path;
     const std::string format = r.text(r.at(doc, "format", "format", 1), "format", line("format"));
     if (format != kHandObjectFormatName)
-        r.fail(line("format"), "format", "\"" + format + "\", not \"" + kHandObjectFormatName + "\"");
+        r.fail(line("format"), "format",
+               "\"" + format + "\", not \"" + kHandObjectFormatName + "\"");
     const json& version = r.at(doc, "version", "version", 1);
     if (!version.is_number_integer() || version.get<long>() != kHandObjectFormatVersion)
         r.fail(line("version"), "version",
@@ -193,16 +190,16 @@ HandObjectRecording readHandObjectRecording(const std::string& path) {
             if (!names.is_array() || names.size() != kJoint21Count)
                 r.fail(l, "hand.joints", "must name 21 joints");
             static const std::array<const char*, kJoint21Count> expected = {
-                "wrist",      "thumb_cmc",  "thumb_mcp",  "thumb_ip",   "thumb_tip",
-                "index_mcp",  "index_pip",  "index_dip",  "index_tip",  "middle_mcp",
-                "middle_pip", "middle_dip", "middle_tip", "ring_mcp",   "ring_pip",
-                "ring_dip",   "ring_tip",   "little_mcp", "little_pip", "little_dip",
-                "little_tip"};
+                "wrist",      "thumb_cmc",  "thumb_mcp", "thumb_ip",   "thumb_tip",  "index_mcp",
+                "index_pip",  "index_dip",  "index_tip", "middle_mcp", "middle_pip", "middle_dip",
+                "middle_tip", "ring_mcp",   "ring_pip",  "ring_dip",   "ring_tip",   "little_mcp",
+                "little_pip", "little_dip", "little_tip"};
             for (std::size_t k = 0; k < expected.size(); ++k) {
                 const std::string field = "hand.joints[" + std::to_string(k) + "]";
                 if (r.text(names[k], field, l) != expected[k])
-                    r.fail(l, field, "\"" + names[k].get<std::string>() + "\", expected \"" +
-                                         expected[k] + "\" (the MediaPipe order)");
+                    r.fail(l, field,
+                           "\"" + names[k].get<std::string>() + "\", expected \"" + expected[k] +
+                               "\" (the MediaPipe order)");
             }
         }
     }
@@ -236,9 +233,9 @@ HandObjectRecording readHandObjectRecording(const std::string& path) {
         HandObjectFrame out;
         out.time = r.number(r.at(f, "t", field + ".t", l), field + ".t", l);
         if (!rec.frames.empty() && !(out.time > rec.frames.back().time))
-            r.fail(l, field + ".t", "does not increase (" + std::to_string(out.time) +
-                                        " s after " + std::to_string(rec.frames.back().time) +
-                                        " s)");
+            r.fail(l, field + ".t",
+                   "does not increase (" + std::to_string(out.time) + " s after " +
+                       std::to_string(rec.frames.back().time) + " s)");
         if (!rec.frames.empty() && out.time - rec.frames.back().time > 10.0)
             r.fail(l, field + ".t", "jumps more than 10 s after the frame before");
         const json& joints = r.at(f, "joints", field + ".joints", l);

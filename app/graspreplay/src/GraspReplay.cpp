@@ -111,7 +111,8 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
         const JointHandResult mapped = rec.hand(k);
         if (mapped.hand) {
             TrackedHand hand = *mapped.hand;
-            if (shift.squaredNorm() > 0.0) hand = transformed(hand, Transform(Eigen::Translation3d(shift)));
+            if (shift.squaredNorm() > 0.0)
+                hand = transformed(hand, Transform(Eigen::Translation3d(shift)));
             f.hand(rec.side) = hand;
         }
         const auto t0 = std::chrono::steady_clock::now();
@@ -130,8 +131,8 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
         if (personLift > kHeldUp) follow.push_back((simulated - recorded).norm());
         simLift = std::max(simLift, simulated.y() - simStart.y());
         if (wasHeld && !held && personLift > kHeldUp)
-            out.losses.push_back({frame.time, std::string(releaseReasonName(st.releaseReason)),
-                                  personLift});
+            out.losses.push_back(
+                {frame.time, std::string(releaseReasonName(st.releaseReason)), personLift});
         if (held) {
             double particle = 0.0, bone = 0.0;
             for (const Contact& c : sim.contacts()) {
@@ -147,14 +148,15 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
             grip.push_back(st.gripForce);
         }
         if (options.trace) {
+            const Vec3 palm = sim.hands().hand(rec.side).pose.bones[kPalmBone].position;
             std::fprintf(options.trace,
                          "%s t=%.2f %s held=%d%d contacts=%d grip=%.1fN sim=(%.3f %.3f %.3f) "
-                         "rec=(%.3f %.3f %.3f) err=%.1fmm release=%s\n",
+                         "rec=(%.3f %.3f %.3f) err=%.1fmm palm=(%.3f %.3f %.3f) release=%s\n",
                          std::string(methodName(method)).c_str(), frame.time,
                          std::string(graspStateName(st.state)).c_str(), st.heldBy[0] ? 1 : 0,
                          st.heldBy[1] ? 1 : 0, st.contacts, st.gripForce, simulated.x(),
                          simulated.y(), simulated.z(), recorded.x(), recorded.y(), recorded.z(),
-                         1000.0 * (simulated - recorded).norm(),
+                         1000.0 * (simulated - recorded).norm(), palm.x(), palm.y(), palm.z(),
                          std::string(releaseReasonName(st.releaseReason)).c_str());
         }
         wasHeld = held;
@@ -330,12 +332,9 @@ std::string resultsJson(const std::vector<ReplayResult>& results) {
         nlohmann::json losses = nlohmann::json::array();
         for (const Loss& l : r.losses)
             losses.push_back({{"time_s", l.time}, {"reason", l.reason}, {"height_m", l.height}});
-        nlohmann::json j = {{"file", r.file},
-                            {"object", r.object},
-                            {"subject", r.subject},
-                            {"half", halfOf(r)},
-                            {"side", r.side},
-                            {"method", std::string(methodName(r.method))}};
+        nlohmann::json j = {{"file", r.file},       {"object", r.object},
+                            {"subject", r.subject}, {"half", halfOf(r)},
+                            {"side", r.side},       {"method", std::string(methodName(r.method))}};
         if (!r.error.empty()) {
             j["error"] = r.error;
         } else {
@@ -401,12 +400,11 @@ std::string resultsCsv(const std::vector<ReplayResult>& results) {
           << fixed(r.recordedLift, 4) << ',' << (r.personLifted ? 1 : 0) << ','
           << (r.lifted ? 1 : 0) << ',' << (r.heldAtEnd ? 1 : 0) << ',' << fixed(r.endError, 4)
           << ',' << fixed(r.followMedian, 4) << ',' << fixed(r.followMax, 4) << ','
-          << fixed(r.firstGrasp, 2) << ',' << r.losses.size() << ',' << reasons << ','
-          << r.flings << ',' << fixed(r.particlePenetrationP90, 4) << ','
-          << fixed(r.bonePenetrationP90, 4) << ',' << fixed(r.gripMedian, 2) << ','
-          << fixed(r.gripMax, 2) << ',' << fixed(r.weight, 3) << ',' << fixed(r.frameMsP50, 3)
-          << ',' << fixed(r.frameMsP99, 3) << ',' << fixed(r.frameMsMax, 3) << ",\"" << error
-          << "\"\n";
+          << fixed(r.firstGrasp, 2) << ',' << r.losses.size() << ',' << reasons << ',' << r.flings
+          << ',' << fixed(r.particlePenetrationP90, 4) << ',' << fixed(r.bonePenetrationP90, 4)
+          << ',' << fixed(r.gripMedian, 2) << ',' << fixed(r.gripMax, 2) << ','
+          << fixed(r.weight, 3) << ',' << fixed(r.frameMsP50, 3) << ',' << fixed(r.frameMsP99, 3)
+          << ',' << fixed(r.frameMsMax, 3) << ",\"" << error << "\"\n";
     }
     return s.str();
 }
@@ -444,8 +442,8 @@ std::string resultsTable(const std::vector<ReplayResult>& results) {
         const Tally t = tally(results, m);
         s << methodName(m) << ": lifted " << t.lifted << "/" << t.personLifted
           << ", follow error median " << fixed(1000.0 * t.followMedian, 1)
-          << " mm, first grasp median " << fixed(t.firstGraspMedian, 2) << " s, flings "
-          << t.flings << ", penetration p90 (median of runs) skin "
+          << " mm, first grasp median " << fixed(t.firstGraspMedian, 2) << " s, flings " << t.flings
+          << ", penetration p90 (median of runs) skin "
           << fixed(1000.0 * t.particlePenetrationP90, 1) << " mm, bones "
           << fixed(1000.0 * t.bonePenetrationP90, 1) << " mm, grip median "
           << fixed(t.gripMedian, 1) << " N, frame p99 (median of runs) "

@@ -96,7 +96,10 @@ struct HandSettings {
     double maxBoneForce = 6.0;      ///< N per bone and part: bounded, never an infinite push
 
     // --- assisted grasp (eq. 3, eq. 4) ---
-    GraspRule graspRule = GraspRule::TrackedContacts;  ///< see GraspRule
+    /// see GraspRule. The product's default is still the skin-aperture rule: the tracked rule
+    /// is what `grasp-replay` plays real grasps with, not yet validated on the grasp matrix,
+    /// the built-in tasks and their pinned trials (docs/real-grasps.md)
+    GraspRule graspRule = GraspRule::SkinAperture;
     /// m: a tracked digit this close to a part's surface (or inside it) touches it for the grasp:
     /// DexYCB's fitted fingertips sit a median 6-7 mm off a held object's surface (p90 14 mm)
     double trackingGap = 0.01;

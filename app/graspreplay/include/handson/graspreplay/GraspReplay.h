@@ -58,15 +58,15 @@ struct ReplayResult {
     InteractionMethod method = InteractionMethod::Ours;
     double massKg = 0.0;
     int frames = 0;
-    int framesUsed = 0;           ///< frames the simulation took (the others were rejected)
-    double recordedLift = 0.0;    ///< m, the most the person lifted it (centre above its start)
-    bool personLifted = false;    ///< the person lifted it 5 cm or more
-    bool lifted = false;          ///< the simulated object rose half the recorded lift
-    bool heldAtEnd = false;       ///< at the last frame within 3 cm of where the person had it
-    double endError = 0.0;        ///< m, that distance
-    double followMedian = 0.0;    ///< m, sim to recorded centre over the person's hold
-    double followMax = 0.0;       ///< m
-    double firstGrasp = -1.0;     ///< s, the first frame held by the method; -1: never
+    int framesUsed = 0;         ///< frames the simulation took (the others were rejected)
+    double recordedLift = 0.0;  ///< m, the most the person lifted it (centre above its start)
+    bool personLifted = false;  ///< the person lifted it 5 cm or more
+    bool lifted = false;        ///< the simulated object rose half the recorded lift
+    bool heldAtEnd = false;     ///< at the last frame within 3 cm of where the person had it
+    double endError = 0.0;      ///< m, that distance
+    double followMedian = 0.0;  ///< m, sim to recorded centre over the person's hold
+    double followMax = 0.0;     ///< m
+    double firstGrasp = -1.0;   ///< s, the first frame held by the method; -1: never
     std::vector<Loss> losses;
     long flings = 0;
     long drops = 0;
@@ -111,10 +111,10 @@ std::string halfOf(const ReplayResult& r);
 struct Tally {
     long runs = 0, personLifted = 0, lifted = 0, heldAtEnd = 0, flings = 0, losses = 0;
     std::map<std::string, long> lossReasons;
-    double followMedian = 0.0;      ///< m, the median over runs of each run's median
+    double followMedian = 0.0;       ///< m, the median over runs of each run's median
     double firstGraspMedian = -1.0;  ///< s, over runs that grasped
     double particlePenetrationP90 = 0.0, bonePenetrationP90 = 0.0;  ///< m, median of runs' p90
-    double gripMedian = 0.0;                                          ///< N
+    double gripMedian = 0.0;                                        ///< N
     double frameMsP99Median = 0.0;  ///< ms: the median over runs of each run's p99 frame
     double heldRate() const {
         return personLifted > 0 ? double(heldAtEnd) / double(personLifted) : 0.0;

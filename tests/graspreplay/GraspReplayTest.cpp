@@ -1,0 +1,194 @@
+// Real recorded human grasps (../shared/real-grasps, DexYCB): the reader refuses bad files with
+// their line and field, the 21 joints map onto a proper palm frame, and the whole folder played
+// with the tracked-contacts rule holds at least what it held when this test was written (a
+// floor against regressions, not the target: docs/real-grasps.md has the tables).
+
+#include <handson/core/HandPoser.h>
+#include <handson/devices/HandObjectRecording.h>
+#include <handson/graspreplay/GraspReplay.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace handson {
+namespace {
+
+std::filesystem::path realGrasps() {
+    if (const char* env = std::getenv("HANDSON_REAL_GRASPS")) return env;
+    return HANDSON_REAL_GRASPS_DIR;
+}
+
+// the folder, or the test fails saying where it looked
+bool haveRealGrasps() {
+    if (std::filesystem::is_directory(realGrasps())) return true;
+    ADD_FAILURE() << "the real grasps folder " << realGrasps()
+                  << " does not exist: the tests need ../shared/real-grasps beside the checkout, "
+                     "or HANDSON_REAL_GRASPS pointing at it";
+    return false;
+}
+
+std::string firstRecording() {
+    return (realGrasps() / "003_cracker_box" / "right-subject-01-20200709_142211.json").string();
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+    const auto dir = std::filesystem::temp_directory_path() / "handson-grasp-replay-test";
+    std::filesystem::create_directories(dir);
+    const auto path = dir / name;
+    std::ofstream(path) << text;
+    return path.string();
+}
+
+// the error message of reading `text` (empty when it reads)
+std::string readError(const std::string& text) {
+    try {
+        readHandObjectRecording(writeTemp("bad.json", text));
+    } catch (const RecordingError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(HandObjectRecording, ReadsARealSequence) {
+    if (!haveRealGrasps()) return;
+    const HandObjectRecording rec = readHandObjectRecording(firstRecording());
+    EXPECT_EQ(rec.objectName, "003_cracker_box");
+    EXPECT_EQ(rec.side, Side::Right);
+    EXPECT_EQ(rec.subject, "20200709-subject-01");
+    EXPECT_DOUBLE_EQ(rec.rateHz, 25.0);
+    EXPECT_NEAR(rec.massKg, 0.411, 1e-9);
+    ASSERT_GT(rec.frames.size(), 20u);
+    EXPECT_DOUBLE_EQ(rec.frames[1].time, 0.04);
+    EXPECT_TRUE(std::filesystem::exists(rec.meshPath)) << rec.meshPath;
+    EXPECT_NEAR(rec.frames[0].object.rotation.norm(), 1.0, 1e-12);
+}
+
+TEST(HandObjectRecording, RefusesBadFilesNamingTheLineAndField) {
+    if (!haveRealGrasps()) return;
+    const std::string good = readText(firstRecording());
+    ASSERT_FALSE(good.empty());
+    EXPECT_EQ(readError(good), "");
+    const auto edited = [&](const std::string& from, const std::string& to) {
+        std::string s = good;
+        const std::size_t at = s.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) s.replace(at, from.size(), to);
+        return readError(s);
+    };
+    // each message names the file, the line and the field
+    const std::string version = edited("\"version\":1", "\"version\":2");
+    EXPECT_NE(version.find("bad.json:1: version:"), std::string::npos) << version;
+    const std::string format = edited("hand-object-recording", "hand-recording");
+    EXPECT_NE(format.find(":1: format:"), std::string::npos) << format;
+    const std::string mass = edited("\"mass_kg\":0.411", "\"mass_kg\":-1");
+    EXPECT_NE(mass.find(":6: object.mass_kg: must be above 0"), std::string::npos) << mass;
+    const std::string side = edited("\"side\":\"right\",\"joints\"", "\"side\":\"up\",\"joints\"");
+    EXPECT_NE(side.find(":5: hand.side:"), std::string::npos) << side;
+    // frame 1 is on line 9: a NaN written as a string, a time that goes back, a missing joint
+    const std::string nan =
+        edited("{\"t\":0.04,\"joints\":[[0.3286", "{\"t\":0.04,\"joints\":[[\"NaN\"");
+    EXPECT_NE(nan.find(":9: frames[1].joints[0][0]: not a number"), std::string::npos) << nan;
+    const std::string back = edited("{\"t\":0.04,", "{\"t\":0.0,");
+    EXPECT_NE(back.find(":9: frames[1].t: does not increase"), std::string::npos) << back;
+    const std::string joints =
+        edited("{\"t\":0.04,\"joints\":[[0.3286,0.0943,0.375],", "{\"t\":0.04,\"joints\":[");
+    EXPECT_NE(joints.find(":9: frames[1].joints: must hold 21 points (has 20)"), std::string::npos)
+        << joints;
+    // truncated mid-frame: not JSON, with the line where it stops
+    const std::string truncated = readError(good.substr(0, good.size() / 2));
+    EXPECT_NE(truncated.find("(json): not valid JSON"), std::string::npos) << truncated;
+    EXPECT_NE(readError("").find("empty"), std::string::npos);
+    EXPECT_NE(readError("[1,2,3]").find("not a JSON object"), std::string::npos);
+}
+
+TEST(JointHand, BuildsAPalmFrameFromTheKnucklesForEitherHand) {
+    if (!haveRealGrasps()) return;
+    const HandObjectRecording rec = readHandObjectRecording(firstRecording());
+    const Joints21& j = rec.frames[0].joints;
+    for (Side side : kSides) {
+        const JointHandResult r = mapJointHand(side, j);
+        ASSERT_TRUE(r.hand);
+        const Mat3 m = r.hand->palm.rotation.toRotationMatrix();
+        EXPECT_NEAR((m.transpose() * m - Mat3::Identity()).norm(), 0.0, 1e-9);
+        EXPECT_NEAR(m.determinant(), 1.0, 1e-9);
+        // +z toward the middle finger's knuckle; x toward the thumb on a right hand
+        EXPECT_GT(m.col(2).dot((j[9] - j[0]).normalized()), 0.99);
+        const double towardThumb = m.col(0).dot(j[5] - j[17]);
+        EXPECT_TRUE(side == Side::Right ? towardThumb > 0.0 : towardThumb < 0.0);
+        EXPECT_EQ(r.hand->joint(1, kTip), j[8]);
+        EXPECT_EQ(r.hand->joint(0, kCarp), j[1]);
+    }
+    Joints21 broken = j;
+    broken[7].x() = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(mapJointHand(Side::Right, broken).reason, RejectReason::NonFiniteValue);
+    Joints21 flat = j;
+    flat[5] = flat[17] = flat[9];
+    EXPECT_EQ(mapJointHand(Side::Right, flat).reason, RejectReason::ZeroDirection);
+}
+
+TEST(GraspReplay, ASequencePlaysTheSameTwice) {
+    if (!haveRealGrasps()) return;
+    const HandObjectRecording rec = readHandObjectRecording(firstRecording());
+    const graspreplay::ObjectPart part = graspreplay::loadObjectPart(rec.meshPath);
+    graspreplay::ReplayOptions options;
+    options.settings.graspRule = GraspRule::TrackedContacts;
+    const auto a = graspreplay::replay(rec, part, InteractionMethod::Ours, options);
+    const auto b = graspreplay::replay(rec, part, InteractionMethod::Ours, options);
+    EXPECT_TRUE(a.personLifted);
+    EXPECT_EQ(a.heldAtEnd, b.heldAtEnd);
+    EXPECT_EQ(a.endError, b.endError);  // bit for bit
+    EXPECT_EQ(a.followMedian, b.followMedian);
+    EXPECT_EQ(a.firstGrasp, b.firstGrasp);
+}
+
+// The whole folder, every method the recordings can drive. The floors are what the tracked
+// rule held when this was written (103 of 159 lifts; the skin-aperture rule 85): a change that
+// loses grasps fails here. The target (95 %) is not reached yet.
+TEST(GraspReplay, TheRealGraspsFolderHoldsAtLeastWhatItDid) {
+    if (!haveRealGrasps()) return;
+    const std::vector<std::string> files = graspreplay::findRecordings({realGrasps().string()});
+    ASSERT_EQ(files.size(), 160u);
+    graspreplay::ReplayOptions options;
+    options.settings.graspRule = GraspRule::TrackedContacts;
+    const auto results = graspreplay::replayAll(
+        files, {InteractionMethod::Ours, InteractionMethod::Gesture, InteractionMethod::Physics},
+        options, 0);
+    for (const auto& r : results)
+        EXPECT_EQ(r.error, "") << r.file;
+    const graspreplay::Tally ours = graspreplay::tally(results, InteractionMethod::Ours);
+    const graspreplay::Tally gesture = graspreplay::tally(results, InteractionMethod::Gesture);
+    const graspreplay::Tally physics = graspreplay::tally(results, InteractionMethod::Physics);
+    EXPECT_EQ(ours.personLifted, 159);  // one bowl sequence stops before the lift
+    EXPECT_GE(ours.heldAtEnd, 100);
+    EXPECT_EQ(ours.flings, 0);
+    EXPECT_GT(ours.heldAtEnd, gesture.heldAtEnd);
+    EXPECT_GT(ours.heldAtEnd, physics.heldAtEnd);
+    // the halves: subject 01 (decided on) and subject 02 (kept apart) within 10 points
+    const double decide =
+        graspreplay::tally(results, InteractionMethod::Ours, "", "decide").heldRate();
+    const double report =
+        graspreplay::tally(results, InteractionMethod::Ours, "", "report").heldRate();
+    EXPECT_NEAR(decide, report, 0.10);
+    // the table names every object, and the JSON carries every run
+    const std::string table = graspreplay::resultsTable(results);
+    EXPECT_NE(table.find("052_extra_large_clamp"), std::string::npos);
+    EXPECT_NE(table.find("report (subject 02)"), std::string::npos);
+    const std::string csv = graspreplay::resultsCsv(results);
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 160);
+}
+
+}  // namespace
+}  // namespace handson
