@@ -1,6 +1,7 @@
 # handson::scenes — scene and task files, the procedural part library, CAD import, the built-in
 # scenes. Depends on core only (never on devices); no Qt, no VTK.
 add_library(handson_scenes
+  src/ConvexDecomposition.cpp
   src/Json.cpp
   src/MeshImport.cpp
   src/PartLibrary.cpp
@@ -19,6 +20,12 @@ target_link_libraries(handson_scenes PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LI
                       ${PCL_FILTERS_LIBRARIES} ${PCL_FEATURES_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
                       ${PCL_SURFACE_LIBRARIES} ${PCL_KDTREE_LIBRARIES})
 target_compile_definitions(handson_scenes PRIVATE ${PCL_DEFINITIONS})
+# Bullet's HACD (libbullet-extras-dev) decomposes non-convex meshes (ConvexDecomposition.cpp);
+# it uses its own double-precision types, not btScalar
+find_library(HACD_LIBRARY NAMES HACD REQUIRED)
+find_path(HACD_INCLUDE_DIR HACD/hacdHACD.h PATH_SUFFIXES bullet REQUIRED)
+target_include_directories(handson_scenes SYSTEM PRIVATE ${HACD_INCLUDE_DIR})
+target_link_libraries(handson_scenes PRIVATE ${HACD_LIBRARY})
 handson_target_defaults(handson_scenes)
 target_compile_definitions(handson_scenes PRIVATE
   HANDSON_SOURCE_RESOURCES="${PROJECT_SOURCE_DIR}/resources")

@@ -7,8 +7,9 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git
-  # core: linear algebra, rigid bodies, kd-trees; devices and CLI: JSON
-  libeigen3-dev libbullet-dev libflann-dev liblz4-dev nlohmann-json3-dev
+  # core: linear algebra, rigid bodies, kd-trees; devices and CLI: JSON; scenes: Bullet's HACD
+  # convex decomposition of non-convex meshes
+  libeigen3-dev libbullet-dev libbullet-extras-dev libflann-dev liblz4-dev nlohmann-json3-dev
   # devices: Qt Core/Network/WebSockets (Leap service client), USB discovery, OpenXR loader
   qtbase5-dev libqt5websockets5-dev libusb-1.0-0-dev libopenxr-dev
   # scenes: CAD and scan import (PCL; its CMake config needs hdf5's headers through FLANN)

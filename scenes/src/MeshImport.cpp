@@ -1,4 +1,5 @@
 // PCL's headers are slow to compile: they stay in this file.
+#include <handson/scenes/ConvexDecomposition.h>
 #include <handson/scenes/MeshImport.h>
 
 #include <pcl/PolygonMesh.h>
@@ -270,6 +271,10 @@ PartAsset importMesh(const std::string& path, double unit, MeshImportInfo* info)
     } else {
         model.volume = model.collision->volume();  // open meshes and clouds: their hull
     }
+    // a closed mesh much emptier than its hull (a handle, a bowl, a clamp) collides as convex
+    // pieces that follow it
+    if (meta.closed)
+        model.collision = collisionShapeOf(mesh, model.collision, {}, &meta.convexPieces);
     model.mesh = std::move(mesh);
     if (info) *info = meta;
     return model;

@@ -32,11 +32,6 @@ double quantile(std::vector<double> v, double q) {
     return v[lo] + (v[hi] - v[lo]) * (at - static_cast<double>(lo));
 }
 
-std::size_t pieces(const PartShape& shape) {
-    if (const auto* c = std::get_if<CompoundShape>(&shape.geometry)) return c->children.size();
-    return 1;
-}
-
 }  // namespace
 
 ObjectPart loadObjectPart(const std::string& path) {
@@ -44,7 +39,7 @@ ObjectPart loadObjectPart(const std::string& path) {
     PartAsset asset = importMesh(path, 1.0, &info);
     ObjectPart part;
     part.meshOrigin = -info.centre;
-    part.hullPieces = pieces(*asset.collision);
+    part.hullPieces = info.convexPieces;
     part.asset = std::make_shared<const PartAsset>(std::move(asset));
     return part;
 }
@@ -102,7 +97,7 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     const Vec3 start = d.pose.position;
     const Vec3 simStart = sim.physics().pose(id).position;
     std::vector<double> follow, particleDepth, boneDepth, grip, frameMs;
-    bool wasHeld = false;
+    bool wasHeld = false, engaged = false;
     double simLift = 0.0;
     for (std::size_t k = 0; k < rec.frames.size(); ++k) {
         const HandObjectFrame& frame = rec.frames[k];
@@ -115,6 +110,10 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
                 hand = transformed(hand, Transform(Eigen::Translation3d(shift)));
             f.hand(rec.side) = hand;
         }
+        // the object stays where the person's stood until the hand first touches it: the
+        // recordings' tables are a few degrees off level and hold other objects it may lean on
+        // (README of real-grasps): a clamp that stood there toppled here before any touch
+        if (!engaged) sim.physics().setPose(id, partPose(frame.object));
         const auto t0 = std::chrono::steady_clock::now();
         sim.push(f);
         const auto t1 = std::chrono::steady_clock::now();
@@ -127,6 +126,7 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
         out.recordedLift = std::max(out.recordedLift, personLift);
         const PartStatus& st = sim.status(id);
         const bool held = isHeld(st.state);
+        engaged = engaged || st.contacts > 0 || held;
         if (held && out.firstGrasp < 0.0) out.firstGrasp = frame.time;
         if (personLift > kHeldUp) follow.push_back((simulated - recorded).norm());
         simLift = std::max(simLift, simulated.y() - simStart.y());

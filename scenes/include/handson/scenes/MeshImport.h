@@ -2,7 +2,8 @@
 // The user's own parts: STL (binary or ASCII), OBJ and PLY meshes, PCD and PLY point clouds
 // (downsampled, normals estimated, a display mesh reconstructed; PCL does the cloud work).
 // Coordinates are multiplied by `unit` (CAD is often in mm: 0.001). The part is centred on its
-// bounds; its collision shape is the convex hull of its points.
+// bounds; its collision shape is the convex hull of its points, or for a closed mesh much
+// emptier than its hull, convex pieces that follow it (ConvexDecomposition.h).
 
 #include <handson/scenes/PartLibrary.h>
 
@@ -18,6 +19,9 @@ struct MeshImportInfo {
     /// m: the point of the file (after the unit) that became the part's origin (the centre of
     /// its bounds); the file's own origin lies at -centre in the part's frame
     Vec3 centre = Vec3::Zero();
+    /// convex shapes of the collision shape: 1 (its hull), or the pieces of a closed mesh much
+    /// emptier than its hull (ConvexDecomposition.h)
+    std::size_t convexPieces = 1;
 };
 
 /// Throws SceneError naming the file: missing or unreadable, an unknown extension, no
