@@ -182,6 +182,15 @@ HandReach trackedReach(const StepContext& ctx, const PartModel& model, Side side
     return out;
 }
 
+// the bones of `reach` within `gap`, bit b for bone b
+unsigned bonesWithin(const HandReach& reach, double gap) {
+    unsigned bones = 0;
+    for (int b = 0; b < kBoneCount; ++b) {
+        if (reach[static_cast<std::size_t>(b)].gap <= gap) bones |= 1u << b;
+    }
+    return bones;
+}
+
 // m: the gap of a hand's second-closest digit (the palm and the five fingers, each its closest
 // bone): a grasp needs two
 double secondDigitGap(const HandReach& reach) {
@@ -644,6 +653,8 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
             if ((carries || hooked) && holdable(ctx, model) && !movingTooFast(ctx, part)) {
                 if (!t.oppositionSince) t.oppositionSince = time;
                 if (time - *t.oppositionSince >= settings.graspOnSeconds - 1e-12) {
+                    for (std::size_t i = 0; i < 2; ++i)
+                        part.hold.anchorBones[i] = bonesWithin(reach[i], gap[i]);
                     beginGrasp(ctx, model, part, carries ? t.opposingHands : hooking);
                     t.lastHolderContact = {time, time};
                     t.weakSince.reset();
@@ -670,6 +681,8 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
                 for (Side s : kSides) {
                     const int i = sideIndex(s);
                     if (t.opposingHands[i] && !st.heldBy[i]) {
+                        part.hold.anchorBones[static_cast<std::size_t>(i)] = bonesWithin(
+                            reach[static_cast<std::size_t>(i)], gap[static_cast<std::size_t>(i)]);
                         addHolder(ctx, model, part, s);
                         t.lastHolderContact[static_cast<std::size_t>(i)] = time;
                     }

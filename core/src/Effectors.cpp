@@ -1,5 +1,4 @@
 #include <handson/core/Effectors.h>
-#include <handson/core/HandModel.h>
 
 #include <algorithm>
 
@@ -59,25 +58,7 @@ Pose Effectors::anchor(Side side) const {
         const double s = std::clamp((time_ - start_) / (end_ - start_), 0.0, 1.0);
         return interpolate(p->pose, c->pose, s);
     }
-    const HandState& hand = hands_.hand(side);
-    if (settings_.method == InteractionMethod::Ours &&
-        settings_.graspRule == GraspRule::TrackedContacts && hand.model) {
-        // the tracked rule holds a part by the digits on it: its anchor is among the thumb's,
-        // the index's and the middle finger's tips, turned with the palm. Closing fingers pull
-        // what they hold toward the palm; anchored to the palm's centre, a block a person was
-        // still wrapping lagged 5 cm behind the lifting hand
-        Pose anchor = hand.pose.bones[kPalmBone];
-        Vec3 tips = Vec3::Zero();
-        for (int f = 0; f < 3; ++f) {
-            const int b = boneIndex(f, 2);
-            const Pose& bone = hand.pose.bones[b];
-            tips +=
-                bone.position + hand.model->boneShapes[b].length * (bone.rotation * Vec3::UnitZ());
-        }
-        anchor.position = tips / 3.0;
-        return anchor;
-    }
-    return hand.pose.bones[kPalmBone];
+    return hands_.hand(side).pose.bones[kPalmBone];
 }
 
 Vec3 Effectors::releaseVelocity(Side side) const {

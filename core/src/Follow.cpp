@@ -1,5 +1,6 @@
 #include <handson/core/AssistedGrasp.h>
 #include <handson/core/Follow.h>
+#include <handson/core/Hold.h>
 #include <handson/core/StepContext.h>
 
 namespace handson {
@@ -45,7 +46,7 @@ void followHolders(StepContext& ctx, const PartModel& model, PartState& part, do
     for (Side s : kSides) {
         const int i = sideIndex(s);
         if (part.status.heldBy[i])
-            targets[holders++] = compose(ctx.effectors.anchor(s), part.hold.offset[i]);
+            targets[holders++] = compose(holdAnchor(ctx, part, s), part.hold.offset[i]);
     }
     if (holders == 0) return;
     const Pose target = holders == 1 ? targets[0] : interpolate(targets[0], targets[1], 0.5);
@@ -182,7 +183,7 @@ void adaptOffsets(StepContext& ctx, const PartModel& model, PartState& part, dou
         // fingers did (adapting to it drifted held parts 5 cm behind a lifting hand); only the
         // pads' roll turns it
         if (ctx.settings.graspRule == GraspRule::TrackedContacts) continue;
-        const Pose relative = compose(inverse(ctx.effectors.anchor(s)), current);
+        const Pose relative = compose(inverse(holdAnchor(ctx, part, s)), current);
         // the offset follows what the fingers did to the part (rolled, turned it): it is not
         // simply parented to the hand
         Pose& offset = part.hold.offset[i];

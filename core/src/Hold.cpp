@@ -1,3 +1,4 @@
+#include <handson/core/HandModel.h>
 #include <handson/core/Hold.h>
 #include <handson/core/StepContext.h>
 
@@ -23,7 +24,7 @@ void beginGrasp(StepContext& ctx, const PartModel& model, PartState& part,
     const Pose pose = ctx.physics.pose(model.id);
     part.status.heldBy = {};
     for (Side s : kSides) {
-        if (holders[sideIndex(s)]) takeOffset(ctx, part, s, ctx.effectors.anchor(s), pose);
+        if (holders[sideIndex(s)]) takeOffset(ctx, part, s, holdAnchor(ctx, part, s), pose);
     }
     part.status.state = GraspState::Grasped;
     part.hold.previousTarget.reset();
@@ -32,7 +33,7 @@ void beginGrasp(StepContext& ctx, const PartModel& model, PartState& part,
 }
 
 void addHolder(StepContext& ctx, const PartModel& model, PartState& part, Side side) {
-    takeOffset(ctx, part, side, ctx.effectors.anchor(side), ctx.physics.pose(model.id));
+    takeOffset(ctx, part, side, holdAnchor(ctx, part, side), ctx.physics.pose(model.id));
 }
 
 void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side side,
@@ -43,6 +44,26 @@ void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side s
     part.hold.previousTarget.reset();
     ctx.physics.setGravityEnabled(model.id, false);
     ++ctx.metrics.grasps;
+}
+
+Pose holdAnchor(const StepContext& ctx, const PartState& part, Side side) {
+    const unsigned bones = part.hold.anchorBones[static_cast<std::size_t>(sideIndex(side))];
+    const HandState& hand = ctx.hands.hand(side);
+    if (bones == 0 || !hand.model) return ctx.effectors.anchor(side);
+    Pose anchor = hand.pose.bones[kPalmBone];
+    Vec3 sum = Vec3::Zero();
+    int n = 0;
+    for (int b = 0; b < kBoneCount; ++b) {
+        if (!(bones & (1u << b))) continue;
+        const Pose& bone = hand.pose.bones[b];
+        // a finger bone's middle; the palm's centre
+        sum += isCapsuleBone(b) ? Vec3(bone.position + 0.5 * hand.model->boneShapes[b].length *
+                                                           (bone.rotation * Vec3::UnitZ()))
+                                : bone.position;
+        ++n;
+    }
+    anchor.position = sum / n;
+    return anchor;
 }
 
 void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time,
@@ -76,6 +97,7 @@ void endHold(StepContext& ctx, const PartModel& model, PartState& part, double t
         part.hold.squeezed[i] = part.hold.squeezedNow[i] = false;
     }
     part.hold.unbound = false;
+    part.hold.anchorBones = {};
     part.hold.closestGap = {kNoGap, kNoGap};
     part.hold.holderVelocityTime = {-1.0, -1.0};
     part.hold.holderAcceleration = {Vec3::Zero(), Vec3::Zero()};

@@ -1,3 +1,4 @@
+#include <handson/core/Hold.h>
 #include <handson/core/Measures.h>
 #include <handson/core/StepContext.h>
 
@@ -22,7 +23,7 @@ void measureSlip(StepContext& ctx, const PartModel& model, const PartState& part
     for (Side s : kSides) {
         const int i = sideIndex(s);
         if (!part.status.heldBy[i]) continue;
-        const Pose relative = compose(inverse(ctx.effectors.anchor(s)), current);
+        const Pose relative = compose(inverse(holdAnchor(ctx, part, s)), current);
         ctx.metrics.maxSlip =
             std::max(ctx.metrics.maxSlip, (relative.position - part.hold.slipReference[i]).norm());
     }

@@ -18,6 +18,10 @@ void beginGrasp(StepContext& ctx, const PartModel& model, PartState& part,
                 const std::array<bool, 2>& holders);
 /// `side` holds the part too, at the offset it has now (a second hand that opposes).
 void addHolder(StepContext& ctx, const PartModel& model, PartState& part, Side side);
+/// The frame hand `side` holds `part` in: the effector's anchor (the palm bone, a wand), or for
+/// the tracked rule the mean of the bones that took hold (HoldOffsets::anchorBones), turned
+/// with the palm: fingers closing on a part do not move it as the palm's centre did.
+Pose holdAnchor(const StepContext& ctx, const PartState& part, Side side);
 /// `side` alone holds the part in `state` (Bound: rigidly), at its offset from `anchor`.
 void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side side,
                const Pose& anchor, GraspState state);

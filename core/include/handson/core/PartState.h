@@ -129,6 +129,10 @@ struct HoldOffsets {
     std::array<Vec3, 2> holderVelocity{Vec3::Zero(), Vec3::Zero()};
     std::array<Vec3, 2> holderAcceleration{Vec3::Zero(), Vec3::Zero()};
     std::array<double, 2> holderVelocityTime{-1.0, -1.0};
+    /// per holding side (GraspRule::TrackedContacts): the bones (bit b for bone b) that held
+    /// it as the hold began; the hold's anchor is their mean point, turned with the palm
+    /// (holdAnchor, Hold.h). 0: the effector's anchor (the palm, a wand)
+    std::array<unsigned, 2> anchorBones{};
     /// m/s, the velocity a part let go left with (its holders' motion, Hold.h): while it is
     /// Released, the opening hand moves it no faster than this by more than maxTouchSlip
     Vec3 releaseVelocity = Vec3::Zero();
