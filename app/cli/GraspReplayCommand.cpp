@@ -16,7 +16,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: handson-cli grasp-replay FILE|DIR... [--method M|all] [--json] [--csv FILE]\n"
-    "                                [--out-json FILE] [--grasp-rule R] [--jobs N] [--trace]\n"
+    "                                [--out-json FILE] [--grasp-rule R]\n"
+    "                                [--gesture-rule R] [--jobs N] [--trace]\n"
     "\n"
     "Plays hand-object recordings (a person's 21 hand joints and the object's mesh, mass and\n"
     "pose per frame; docs/real-grasps.md) through the virtual hand: the hand follows the\n"
@@ -37,6 +38,8 @@ constexpr const char* kUsage =
     "                  tracked digits within 10 mm of the part) or skin-aperture (the\n"
     "                  workstation's rule today: the skin's contacts, let go when the pinch\n"
     "                  opens 15 mm)\n"
+    "  --gesture-rule R  how gesture binding grabs: grab-classifier (default here: the Leap\n"
+    "                  Interaction Engine's heuristic) or strength (grab or pinch above 0.8)\n"
     "  --jobs N        runs on N threads (default: the machine's cores); results do not\n"
     "                  depend on it\n"
     "  --trace         print every frame of every run to stderr (one file is best)\n"
@@ -63,6 +66,7 @@ int graspReplayCommand(const std::vector<std::string>& args) {
     bool json = false, trace = false;
     long jobs = 0;
     GraspRule rule = GraspRule::TrackedContacts;
+    GestureRule gestureRule = GestureRule::GrabClassifier;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         const auto value = [&](const char* name) -> const std::string* {
@@ -99,6 +103,15 @@ int graspReplayCommand(const std::vector<std::string>& args) {
             if (!v) return kExitUsage;
             try {
                 rule = graspRuleFromName(*v);
+            } catch (const std::invalid_argument& e) {
+                std::fprintf(stderr, "grasp-replay: %s\n", e.what());
+                return kExitUsage;
+            }
+        } else if (a == "--gesture-rule") {
+            const std::string* v = value("--gesture-rule");
+            if (!v) return kExitUsage;
+            try {
+                gestureRule = gestureRuleFromName(*v);
             } catch (const std::invalid_argument& e) {
                 std::fprintf(stderr, "grasp-replay: %s\n", e.what());
                 return kExitUsage;
@@ -144,6 +157,7 @@ int graspReplayCommand(const std::vector<std::string>& args) {
     }
     graspreplay::ReplayOptions options;
     options.settings.graspRule = rule;
+    options.settings.gestureRule = gestureRule;
     if (trace) {
         options.trace = stderr;
         jobs = 1;

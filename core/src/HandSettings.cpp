@@ -39,4 +39,16 @@ GraspRule graspRuleFromName(const std::string& name) {
                                 "' (tracked-contacts or skin-aperture)");
 }
 
+std::string_view gestureRuleName(GestureRule r) {
+    return r == GestureRule::GrabClassifier ? "grab-classifier" : "strength";
+}
+
+GestureRule gestureRuleFromName(const std::string& name) {
+    for (GestureRule r : {GestureRule::GrabClassifier, GestureRule::Strength}) {
+        if (gestureRuleName(r) == name) return r;
+    }
+    throw std::invalid_argument("unknown gesture rule '" + name +
+                                "' (grab-classifier or strength)");
+}
+
 }  // namespace handson

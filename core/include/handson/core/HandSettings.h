@@ -48,6 +48,18 @@ enum class GraspRule {
     SkinAperture,
 };
 std::string_view graspRuleName(GraspRule r);
+
+/// How gesture binding decides that a hand grabs a part (GestureBinding.h).
+enum class GestureRule {
+    /// the Leap Interaction Engine's heuristic grab classifier (fingertip probes, curl band,
+    /// stickiness, cool-down; Ultraleap's GrabClassifierHeuristics, classifier* below)
+    GrabClassifier,
+    /// HandsOn's earlier stand-in: grab or pinch strength above gestureGrab
+    Strength,
+};
+std::string_view gestureRuleName(GestureRule r);
+/// "grab-classifier", "strength"; throws std::invalid_argument otherwise.
+GestureRule gestureRuleFromName(const std::string& name);
 /// "tracked-contacts", "skin-aperture"; throws std::invalid_argument otherwise.
 GraspRule graspRuleFromName(const std::string& name);
 
@@ -166,6 +178,23 @@ struct HandSettings {
     double maxTouchSlip = 0.25;
 
     // --- the comparison methods ---
+    /// gesture: the rule; the product's default is still Strength until the built-in trials
+    /// are rerun with the classifier (docs/real-grasps.md)
+    GestureRule gestureRule = GestureRule::Strength;
+    // the Leap Interaction Engine's grab classifier: its ClassifierParameters' defaults
+    // (Ultraleap, Interaction Engine, GrabClassifierHeuristics.cs)
+    double classifierFingerRadius = 0.01;     ///< m, a fingertip probe's radius
+    double classifierThumbRadius = 0.015;     ///< m, the thumb tip's
+    double classifierMaxCurl = 0.65;          ///< a finger straighter than this grabs nothing
+    double classifierMinCurl = -0.1;          ///< nor one curled past this
+    double classifierFingerStickiness = 0.0;  ///< curl hysteresis once inside
+    double classifierThumbStickiness = 0.05;
+    double classifierCooldown = 0.2;  ///< s after a release with no grab of that part
+    /// curl change per 20 ms below which a probe may go in (closing, not opening), and while
+    /// grabbed
+    double classifierMaxCurlVelocity = 0.0;
+    double classifierGrabbedMaxCurlVelocity = -0.05;
+    double classifierHandReach = 0.1;  ///< m, the part within this of the palm
     double gestureGrab = 0.8;          ///< gesture: grab or pinch strength that binds
     double gestureRelease = 0.5;       ///< gesture: below this the hand has opened
     double gestureReach = 0.04;        ///< m; gesture: part surface within this of the grip point
