@@ -62,3 +62,12 @@ if(HANDSON_BUILD_TESTS)
   add_test(NAME render_bench_smoke
            COMMAND render_bench --benchmark_min_time=0.01 --benchmark_filter=/workbench/real_time$)
 endif()
+
+# real recorded human grasps of mesh parts (../shared/real-grasps), whole sequences: the frame
+# cost of a tracked hand closing on a real object, per grasp rule and for gesture binding
+add_executable(grasp_bench GraspReplayBenchmark.cpp)
+target_link_libraries(grasp_bench PRIVATE handson::graspreplay benchmark::benchmark
+                                          benchmark::benchmark_main)
+target_compile_definitions(grasp_bench PRIVATE
+  HANDSON_REAL_GRASPS_DIR="${PROJECT_SOURCE_DIR}/../shared/real-grasps")
+handson_target_defaults(grasp_bench)

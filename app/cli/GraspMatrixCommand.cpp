@@ -20,7 +20,7 @@ constexpr const char* kGraspMatrixUsage =
     "usage: handson-cli grasp-matrix [--quick] [--methods LIST] [--family NAME] [--size MM]\n"
     "                                [--grasp TYPE] [--mass G] [--speed M/S] [--dropout MS]\n"
     "                                [--jobs N] [--json FILE] [--markdown FILE] [--trials]\n"
-    "                                [--trace]\n"
+    "                                [--grasp-rule R] [--gesture-rule R] [--trace]\n"
     "\n"
     "Runs the grasp matrix: each cell is one scripted trial (a part settles on the bench or its\n"
     "stand, a hand reaches where it lies, grasps it, lifts it 10 cm, carries it 30 cm and puts\n"
@@ -38,6 +38,8 @@ constexpr const char* kGraspMatrixUsage =
     "  --mass G         only the cells of this mass (grams, within 1 %: as --trials prints)\n"
     "  --speed M/S      only the cells of this carry speed (0.2, 1, 2)\n"
     "  --dropout MS     only the cells with this tracking dropout (0, 150)\n"
+    "  --grasp-rule R   ours' rule: skin-aperture (default) or tracked-contacts\n"
+    "  --gesture-rule R gesture's rule: strength (default) or grab-classifier\n"
     "  --jobs N         trials run on N threads (default: the machine's cores); the results\n"
     "                   do not depend on it\n"
     "  --json FILE      every trial and the tallies as JSON ('-' for stdout)\n"
@@ -94,6 +96,7 @@ bool parseAmount(const std::string& text, bool zeroOk, double* out) {
 
 int graspMatrixCommand(const std::vector<std::string>& args) {
     bool quick = false, listTrials = false, trace = false;
+    HandSettings base;
     std::vector<InteractionMethod> methods = {InteractionMethod::Ours, InteractionMethod::Physics,
                                               InteractionMethod::Gesture,
                                               InteractionMethod::Controller};
@@ -137,6 +140,19 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
             trace = true;
         } else if (a == "--trials") {
             listTrials = true;
+        } else if (a == "--grasp-rule" || a == "--gesture-rule") {
+            const std::string* v = value();
+            if (!v) return kExitUsage;
+            try {
+                if (a == "--grasp-rule") {
+                    base.graspRule = graspRuleFromName(*v);
+                } else {
+                    base.gestureRule = gestureRuleFromName(*v);
+                }
+            } catch (const std::invalid_argument& e) {
+                std::fprintf(stderr, "handson-cli grasp-matrix: %s\n", e.what());
+                return kExitUsage;
+            }
         } else if (a == "--methods") {
             const std::string* v = value();
             if (!v) return kExitUsage;
@@ -232,13 +248,13 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
         for (const grasplab::Cell& c : cells) {
             for (InteractionMethod m : methods) {
                 std::printf("# %s, %s\n", c.label().c_str(), std::string(methodName(m)).c_str());
-                grasplab::runCell(c, m, stdout);
+                grasplab::runCell(c, m, stdout, base);
             }
         }
         return kExitOk;
     }
     std::fprintf(stderr, "grasp matrix: %zu cells x %zu methods\n", cells.size(), methods.size());
-    const auto results = grasplab::runMatrix(cells, methods, jobs, progress);
+    const auto results = grasplab::runMatrix(cells, methods, jobs, progress, base);
     if (listTrials) {
         for (const auto& r : results) {
             if (!r.holdable || r.outcome.success) continue;

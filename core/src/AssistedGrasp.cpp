@@ -604,6 +604,8 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
     }
     const bool contact = st.contacts > 0 || near;
     if (contact) t.lastContact = time;
+    for (std::size_t i = 0; i < 2; ++i)
+        t.enclosing[i] = secondDigitGap(reach[i]) <= settings.trackingGap;
 
     // eq. 3 on the tracked bones within reach
     t.opposing = false;

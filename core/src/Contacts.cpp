@@ -271,8 +271,11 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
                              mass * settings.maxContactFrequency * settings.maxContactFrequency / n)
                   : 0.0;
         const double share = n > 0 ? mass / n : 0.0;
+        const bool enclosing = settings.graspRule == GraspRule::TrackedContacts &&
+                               state.timing.enclosing[static_cast<std::size_t>(sideIndex(side))];
         const double scale =
-            state.status.state != GraspState::Grasped ? 1.0
+            state.status.state != GraspState::Grasped
+                ? (enclosing && !isHeld(state.status.state) ? settings.heldContactScale : 1.0)
             // the tracked rule holds a part where the hand took it: the tracked fingers sit in
             // it or off it by millimetres, and their skin's push drifted held parts 5 cm
             : settings.graspRule == GraspRule::TrackedContacts ? 0.0

@@ -325,11 +325,12 @@ bool physicallyHoldable(const Cell& c) {
     return false;
 }
 
-Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace) {
+Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace,
+                const HandSettings& base) {
     const Specimen sp = makeSpecimen(cell.family, cell.size, cell.grasp);
     Outcome out;
     if (sp.grips.empty()) return out;
-    HandSettings settings;
+    HandSettings settings = base;
     settings.method = method;
     Simulation sim(settings);
     const Vec3 lift(0, kLift, 0), carry(0, 0, -kCarry);
@@ -584,7 +585,7 @@ std::vector<Cell> quickMatrix() {
 
 std::vector<MatrixResult> runMatrix(const std::vector<Cell>& cells,
                                     const std::vector<InteractionMethod>& methods, int jobs,
-                                    void (*progress)(long, long)) {
+                                    void (*progress)(long, long), const HandSettings& base) {
     const long total = static_cast<long>(cells.size() * methods.size());
     std::vector<MatrixResult> results(static_cast<std::size_t>(total));
     if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -598,7 +599,7 @@ std::vector<MatrixResult> runMatrix(const std::vector<Cell>& cells,
             MatrixResult& r = results[static_cast<std::size_t>(i)];
             r.cell = cells[c];
             r.method = methods[m];
-            r.outcome = runCell(cells[c], methods[m]);
+            r.outcome = runCell(cells[c], methods[m], nullptr, base);
             r.holdable = physicallyHoldable(cells[c]);
             const long n = ++done;
             if (progress) {

@@ -93,6 +93,10 @@ struct GraspTiming {
     std::array<bool, 2> opposingHands{};
     std::array<double, 2> lastHolderContact{-1e9, -1e9};  ///< s, per side
     std::optional<double> weakSince;                      ///< the grip has been too weak since (s)
+    /// per side (GraspRule::TrackedContacts): two tracked digits of that hand lie within
+    /// trackingGap of the part, closing on it: its skin pushes the part as it would a held one
+    /// (heldContactScale), so tracking error does not nudge it away before the grasp
+    std::array<bool, 2> enclosing{};
 };
 
 /// No digit near: the gap of a digit that nothing of is within reach.

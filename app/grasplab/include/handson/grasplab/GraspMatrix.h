@@ -83,7 +83,10 @@ struct Outcome {
 /// for bit.
 /// `trace` (may be null) gets one line a frame: time, grasp state, holders, contacts, grip
 /// force and weight, the part's and the palm's positions.
-Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace = nullptr);
+/// `base`: the hand's settings the method is run with (its rules: HandSettings::graspRule,
+/// gestureRule); the method is set from `method`.
+Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace = nullptr,
+                const HandSettings& base = {});
 
 /// The full matrix (744 cells: 2,976 grasps with the four methods) and a quick one (46 cells:
 /// every family, size and grasp type once) for the tests.
@@ -102,7 +105,8 @@ struct MatrixResult {
 /// is told how many trials are done after each.
 std::vector<MatrixResult> runMatrix(const std::vector<Cell>& cells,
                                     const std::vector<InteractionMethod>& methods, int jobs = 0,
-                                    void (*progress)(long done, long total) = nullptr);
+                                    void (*progress)(long done, long total) = nullptr,
+                                    const HandSettings& base = {});
 
 /// Per method and family: holdable cells, and of them how many succeeded; drops, flings.
 struct Tally {
