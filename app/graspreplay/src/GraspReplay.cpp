@@ -1,5 +1,7 @@
 #include <handson/graspreplay/GraspReplay.h>
 
+#include <handson/core/HandDimensions.h>
+#include <handson/core/HandModel.h>
 #include <handson/core/Simulation.h>
 #include <handson/scenes/MeshImport.h>
 #include <handson/scenes/PartLibrary.h>
@@ -94,6 +96,16 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     const PartId id = sim.addPart(d);
     out.weight = rec.massKg * physics.gravity.norm();
 
+    // the hand is measured on the recording's first frame, as the simulator would on its own;
+    // built here, before the first timed frame: building a hand model (its skin and
+    // particles) costs 50-90 ms, a calibration, not a frame of the trial
+    if (const JointHandResult first = rec.hand(0); first.hand) {
+        TrackedHand hand = *first.hand;
+        if (shift.squaredNorm() > 0.0)
+            hand = transformed(hand, Transform(Eigen::Translation3d(shift)));
+        sim.setHandModel(
+            HandModel::build(settings, rec.side, HandDimensions::fromTrackedHand(hand)));
+    }
     const Vec3 start = d.pose.position;
     const Vec3 simStart = sim.physics().pose(id).position;
     std::vector<double> follow, particleDepth, boneDepth, grip, frameMs;
@@ -151,13 +163,14 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
             const Vec3 palm = sim.hands().hand(rec.side).pose.bones[kPalmBone].position;
             std::fprintf(options.trace,
                          "%s t=%.2f %s held=%d%d contacts=%d grip=%.1fN sim=(%.3f %.3f %.3f) "
-                         "rec=(%.3f %.3f %.3f) err=%.1fmm palm=(%.3f %.3f %.3f) release=%s\n",
+                         "rec=(%.3f %.3f %.3f) err=%.1fmm palm=(%.3f %.3f %.3f) release=%s frame=%.2fms\n",
                          std::string(methodName(method)).c_str(), frame.time,
                          std::string(graspStateName(st.state)).c_str(), st.heldBy[0] ? 1 : 0,
                          st.heldBy[1] ? 1 : 0, st.contacts, st.gripForce, simulated.x(),
                          simulated.y(), simulated.z(), recorded.x(), recorded.y(), recorded.z(),
                          1000.0 * (simulated - recorded).norm(), palm.x(), palm.y(), palm.z(),
-                         std::string(releaseReasonName(st.releaseReason)).c_str());
+                         std::string(releaseReasonName(st.releaseReason)).c_str(),
+                         frameMs.back());
         }
         wasHeld = held;
     }
