@@ -137,11 +137,13 @@ struct BoneReach {
 };
 using HandReach = std::array<BoneReach, kBoneCount>;
 
-HandReach trackedReach(const StepContext& ctx, const PartModel& model, Side side, double reach) {
+// `at`: where the part is taken to be (where it lies, or for a holder where its hand holds it)
+HandReach trackedReach(const StepContext& ctx, const PartModel& model, Side side, double reach,
+                       const Pose& at) {
     HandReach out{};
     const HandState& hand = ctx.hands.hand(side);
     if (!hand.active || !hand.model) return out;
-    const Transform toWorld = ctx.physics.pose(model.id).toTransform();
+    const Transform toWorld = at.toTransform();
     const Transform toLocal = toWorld.inverse();
     const Mat3 rotation = toWorld.linear();
     const SurfaceSamples& samples = model.surface->samples();
@@ -168,9 +170,9 @@ HandReach trackedReach(const StepContext& ctx, const PartModel& model, Side side
         if (b == kPalmBone) {
             // the palm's skin: its centre and three points toward its sides and the fingers
             const double half = hm.boneShapes[kPalmBone].radius;
-            for (const Vec3& at : {Vec3(0, -half, 0), Vec3(0.018, -half, 0), Vec3(-0.018, -half, 0),
+            for (const Vec3& on : {Vec3(0, -half, 0), Vec3(0.018, -half, 0), Vec3(-0.018, -half, 0),
                                    Vec3(0, -half, 0.025)})
-                consider(b, pose.position + pose.rotation * at, 0.0);
+                consider(b, pose.position + pose.rotation * on, 0.0);
             continue;
         }
         if (!isCapsuleBone(b)) continue;
@@ -596,7 +598,12 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
     bool near = false;
     for (Side s : kSides) {
         const auto i = static_cast<std::size_t>(sideIndex(s));
-        reach[i] = trackedReach(ctx, model, s, reachOut);
+        // a holder is judged against where it holds the part (its grasp offset), not where the
+        // part lags: a hand back from a tracking dropout, a jump ahead of it, has not opened
+        const Pose at = held && st.heldBy[i]
+                            ? compose(holdAnchor(ctx, part, s), part.hold.offset[i])
+                            : ctx.physics.pose(model.id);
+        reach[i] = trackedReach(ctx, model, s, reachOut, at);
         if (held && st.heldBy[i] && part.hold.closestGap[i] < kNoGap)
             gap[i] = std::max(gap[i], part.hold.closestGap[i] + settings.openMargin);
         for (const BoneReach& r : reach[i])
@@ -718,12 +725,50 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
                     letGo = ReleaseReason::Opened;
                     continue;
                 }
-                // the hand opened away from the part: its second-closest digit farther than
-                // openMargin beyond the closest it held it with
+                // the hand opened away from the part: its second-closest digit has left it
+                // (beyond trackingGap), or it is openMargin beyond the closest it held it with
+                // while the pinch opened (openAperture) or the grab eased (openGrab): tracked
+                // fingers that move about a held part (real holds open 15 mm in 28 % of
+                // DexYCB's lifts) are not a hand letting go
                 const double d = secondDigitGap(reach[i]);
                 double& closest = part.hold.closestGap[i];
                 closest = std::min(closest, d);
-                if (d > std::max(settings.trackingGap, closest + settings.openMargin)) {
+                Grip& firmest = part.hold.gripAtGrasp[i];
+                const bool handOpened = ctx.effectors.opened(s, firmest);
+                const Grip now = ctx.effectors.grip(s);
+                firmest.aperture = std::min(firmest.aperture, now.aperture);
+                firmest.grab = std::max(firmest.grab, now.grab);
+                // (opened: do the bones still near where they held it oppose across it? A power
+                // grip whose fingers open leaves the palm and the thumb side by side on it)
+                bool stillOpposed = true;
+                if (handOpened) {
+                    std::array<BoneContactSum, kBoneCount + 1> kept{};
+                    int count = 0;
+                    HandReach still = reach[i];
+                    for (int b = 0; b < kBoneCount; ++b) {
+                        BoneReach& r = still[static_cast<std::size_t>(b)];
+                        double& boneClosest = part.hold.boneClosest[i][static_cast<std::size_t>(b)];
+                        boneClosest = std::min(boneClosest, r.gap);
+                        if (r.gap > boneClosest + settings.openMargin) r.gap = kNoGap;
+                    }
+                    trackedSums(still, sideIndex(s), settings.trackingGap, kept.data(), count);
+                    stillOpposed =
+                        graspTest(kept.data(), count, std::cos(degToRad(settings.keepAngleDeg)),
+                                  settings.graspPatchRadius)
+                            .opposing;
+                } else {
+                    for (int b = 0; b < kBoneCount; ++b) {
+                        double& boneClosest = part.hold.boneClosest[i][static_cast<std::size_t>(b)];
+                        boneClosest =
+                            std::min(boneClosest, reach[i][static_cast<std::size_t>(b)].gap);
+                    }
+                }
+                // in the air, a hand that opened but whose digits within reach still oppose across
+                // the part still carries it (the person's did: it did not fall); set down on
+                // something, it has let go
+                const bool letGoHere = handOpened && !stillOpposed &&
+                                       (ctx.physics.supported(model.id) || !t.opposingHands[i]);
+                if (d > settings.trackingGap || letGoHere) {
                     st.heldBy[i] = false;
                     closest = kNoGap;
                     letGo = ReleaseReason::Opened;

@@ -14,6 +14,7 @@ void takeOffset(StepContext& ctx, PartState& part, Side side, const Pose& anchor
     part.hold.slipReference[i] = part.hold.offset[i].position;
     part.hold.squeezed[i] = part.hold.squeezedNow[i] = part.hold.passThrough[i] = false;
     part.hold.previousPads[i].reset();
+    part.hold.boneClosest[static_cast<std::size_t>(i)].fill(kNoGap);
     part.status.heldBy[i] = true;
 }
 
@@ -99,6 +100,8 @@ void endHold(StepContext& ctx, const PartModel& model, PartState& part, double t
     part.hold.unbound = false;
     part.hold.anchorBones = {};
     part.hold.closestGap = {kNoGap, kNoGap};
+    for (auto& side : part.hold.boneClosest)
+        side.fill(kNoGap);
     part.hold.holderVelocityTime = {-1.0, -1.0};
     part.hold.holderAcceleration = {Vec3::Zero(), Vec3::Zero()};
     part.status.heldBy = {};

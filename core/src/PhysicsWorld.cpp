@@ -342,6 +342,19 @@ bool PhysicsWorld::isStatic(PartId id) const {
 bool PhysicsWorld::isLocked(PartId id) const {
     return impl_->at(id).locked;
 }
+bool PhysicsWorld::supported(PartId id) const {
+    const btRigidBody* body = impl_->at(id).body.get();
+    btDispatcher* dispatcher = impl_->world.getDispatcher();
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+        const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+        if (manifold->getBody0() != body && manifold->getBody1() != body) continue;
+        for (int c = 0; c < manifold->getNumContacts(); ++c) {
+            if (manifold->getContactPoint(c).getDistance() < 0.002) return true;
+        }
+    }
+    return false;
+}
+
 bool PhysicsWorld::isAsleep(PartId id) const {
     return impl_->at(id).body->getActivationState() == ISLAND_SLEEPING;
 }

@@ -161,16 +161,16 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
         }
         if (options.trace) {
             const Vec3 palm = sim.hands().hand(rec.side).pose.bones[kPalmBone].position;
-            std::fprintf(options.trace,
-                         "%s t=%.2f %s held=%d%d contacts=%d grip=%.1fN sim=(%.3f %.3f %.3f) "
-                         "rec=(%.3f %.3f %.3f) err=%.1fmm palm=(%.3f %.3f %.3f) release=%s frame=%.2fms\n",
-                         std::string(methodName(method)).c_str(), frame.time,
-                         std::string(graspStateName(st.state)).c_str(), st.heldBy[0] ? 1 : 0,
-                         st.heldBy[1] ? 1 : 0, st.contacts, st.gripForce, simulated.x(),
-                         simulated.y(), simulated.z(), recorded.x(), recorded.y(), recorded.z(),
-                         1000.0 * (simulated - recorded).norm(), palm.x(), palm.y(), palm.z(),
-                         std::string(releaseReasonName(st.releaseReason)).c_str(),
-                         frameMs.back());
+            std::fprintf(
+                options.trace,
+                "%s t=%.2f %s held=%d%d contacts=%d grip=%.1fN sim=(%.3f %.3f %.3f) "
+                "rec=(%.3f %.3f %.3f) err=%.1fmm palm=(%.3f %.3f %.3f) release=%s frame=%.2fms\n",
+                std::string(methodName(method)).c_str(), frame.time,
+                std::string(graspStateName(st.state)).c_str(), st.heldBy[0] ? 1 : 0,
+                st.heldBy[1] ? 1 : 0, st.contacts, st.gripForce, simulated.x(), simulated.y(),
+                simulated.z(), recorded.x(), recorded.y(), recorded.z(),
+                1000.0 * (simulated - recorded).norm(), palm.x(), palm.y(), palm.z(),
+                std::string(releaseReasonName(st.releaseReason)).c_str(), frameMs.back());
         }
         wasHeld = held;
     }

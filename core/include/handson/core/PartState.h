@@ -128,6 +128,8 @@ struct HoldOffsets {
     /// per holding side (GraspRule::TrackedContacts): m, the closest its second-closest tracked
     /// digit has been to the part in this hold (it opens openMargin beyond it)
     std::array<double, 2> closestGap{kNoGap, kNoGap};
+    /// per holding side, per bone: the closest that bone has been to the part in this hold (m)
+    std::array<std::array<double, kBoneCount>, 2> boneClosest{};
     /// per holding side: the palm's velocity (m/s) a substep ago and the acceleration (m/s^2)
     /// measured from it, over at least 40 ms (what the grip must carry besides the weight)
     std::array<Vec3, 2> holderVelocity{Vec3::Zero(), Vec3::Zero()};

@@ -63,6 +63,9 @@ class PhysicsWorld {
     std::optional<Eigen::AlignedBox3d> benchBounds() const;
     bool isStatic(PartId id) const;
     bool isAsleep(PartId id) const;
+    /// Whether the part touches another body (the bench, a fixture, a part) within 2 mm in the
+    /// last step's contacts: it rests on something
+    bool supported(PartId id) const;
     /// World-space bounds, with the collision margin.
     Eigen::AlignedBox3d bounds(PartId id) const;
 
