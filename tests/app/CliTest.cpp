@@ -45,6 +45,53 @@ CliRun cli(const std::string& args, const test::TempDir& dir, const std::string&
     return r;
 }
 
+// grasp-replay on one real grasp (../shared/real-grasps), as a user runs it
+TEST(CliGraspReplay, ScoresARealGraspAsJsonAndCsvAndRefusesBadInput) {
+    test::TempDir dir;
+    const std::string file = std::string(HANDSON_SOURCE_DIR) +
+                             "/../shared/real-grasps/003_cracker_box/"
+                             "right-subject-01-20200709_142211.json";
+    ASSERT_TRUE(std::filesystem::exists(file))
+        << file << " is missing: the tests need ../shared/real-grasps beside the checkout";
+    const auto csv = dir.path() / "runs.csv";
+    const CliRun r =
+        cli("grasp-replay " + file + " --method all --json --csv " + csv.string(), dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["runs"].size(), 3u);  // ours, gesture, physics: no controller in a hand
+    EXPECT_EQ(j["errors"], 0);
+    for (const auto& run : j["runs"]) {
+        for (const char* key : {"held_at_end", "follow_error_median_m", "first_grasp_s", "losses",
+                                "particle_penetration_p90_m", "grip_median_n", "frame_ms_p99"})
+            EXPECT_TRUE(run.contains(key)) << key;
+        EXPECT_EQ(run["half"], "decide");
+    }
+    EXPECT_TRUE(j["runs"][0]["held_at_end"].get<bool>());  // ours holds the cracker box
+    EXPECT_TRUE(j["summary"].contains("ours"));
+    std::ifstream in(csv);
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header.rfind("file,object,subject,half,side,method,", 0), 0u) << header;
+    // the table, when not --json
+    const CliRun table = cli("grasp-replay " + file, dir);
+    ASSERT_EQ(table.status, 0) << table.err;
+    EXPECT_NE(table.out.find("003_cracker_box"), std::string::npos) << table.out;
+    EXPECT_NE(table.out.find("decide (subject 01)"), std::string::npos) << table.out;
+    // bad input: a missing file, a file that is not a recording, bad options
+    const CliRun missing = cli("grasp-replay " + (dir.path() / "none.json").string(), dir);
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_NE(missing.err.find("none.json: cannot open the file"), std::string::npos)
+        << missing.err;
+    const auto bad = dir.path() / "bad.json";
+    std::ofstream(bad) << "{\"format\":\"something-else\",\"version\":1}\n";
+    const CliRun wrong = cli("grasp-replay " + bad.string(), dir);
+    EXPECT_EQ(wrong.status, 1);
+    EXPECT_NE(wrong.err.find("bad.json:1: format:"), std::string::npos) << wrong.err;
+    EXPECT_EQ(cli("grasp-replay " + file + " --method controller", dir).status, 2);
+    EXPECT_EQ(cli("grasp-replay " + file + " --grasp-rule loose", dir).status, 2);
+    EXPECT_EQ(cli("grasp-replay", dir).status, 2);
+}
+
 TEST(CliReplay, BuiltInMotionPrintsExactlyOneJsonObject) {
     test::TempDir dir;
     const CliRun r = cli("replay --json", dir);

@@ -352,5 +352,18 @@ TEST(GraspMatrix, EverySpecimenRestsWhereItWasSetDown) {
     }
 }
 
+// The tracked-contacts rule (what grasp-replay plays real grasps with) on the scripted matrix:
+// it holds 42 of the 46 holdable quick cells when this was written (the skin-aperture rule all
+// 46); the four it misses are two heavy two-hand parts, a 3.3 kg shaft through a dropout and a
+// hook (docs/real-grasps.md). A change that loses more fails here.
+TEST(GraspMatrix, TheTrackedRuleHoldsMostOfTheQuickMatrix) {
+    HandSettings base;
+    base.graspRule = GraspRule::TrackedContacts;
+    const auto results = runMatrix(quickMatrix(), {M::Ours}, 2, nullptr, base);
+    const Tally t = tally(results, M::Ours);
+    EXPECT_GE(t.heldHoldable, 41) << t.heldHoldable << " of " << t.holdable;
+    EXPECT_EQ(t.flings, 0);
+}
+
 }  // namespace
 }  // namespace handson::grasplab
