@@ -365,5 +365,41 @@ TEST(GraspMatrix, TheTrackedRuleHoldsMostOfTheQuickMatrix) {
     EXPECT_EQ(t.flings, 0);
 }
 
+// Parts written after the code, as a new user would set them (none of these sizes and masses is
+// a matrix cell): an M8 washer and a 30 mm one lying flat, a food can pinched standing, a
+// 1.5 kg brake disc, a mug-sized handle. (A 1 mm sheet cannot be set this way: the matrix's
+// plates are at least 2 mm thick.) Each is carried at 0.5 and 1.2 m/s, with and without a
+// 150 ms tracking dropout. Ours (the workstation's rule) succeeds on every one a person can
+// hold this way, and at least as often as gesture binding.
+TEST(GraspMatrix, NewPartsWrittenAfterTheCode) {
+    const std::vector<std::pair<Family, std::vector<std::tuple<double, double, GraspType>>>> parts =
+        {{Family::Washer, {{0.016, 0.003, GraspType::Pinch}, {0.030, 0.012, GraspType::Pinch}}},
+         {Family::Cylinder, {{0.066, 0.45, GraspType::Pinch}}},
+         {Family::Disc, {{0.24, 1.5, GraspType::TwoHand}}},
+         {Family::Handle, {{0.10, 0.35, GraspType::Hook}}}};
+    for (const auto& [family, specs] : parts) {
+        for (const auto& [size, mass, grasp] : specs) {
+            int ours = 0, gesture = 0, holdable = 0;
+            for (double speed : {0.5, 1.2}) {
+                for (double dropout : {0.0, 0.15}) {
+                    const Cell c{family, size, mass, grasp, speed, dropout};
+                    SCOPED_TRACE(c.label());
+                    ASSERT_TRUE(physicallyHoldable(c)) << c.label();
+                    ++holdable;
+                    const Outcome o = runCell(c, M::Ours);
+                    EXPECT_TRUE(o.success) << "ours failed " << c.label();
+                    EXPECT_EQ(o.flings, 0);
+                    ours += o.success ? 1 : 0;
+                    gesture += runCell(c, M::Gesture).success ? 1 : 0;
+                }
+            }
+            EXPECT_GE(ours, gesture) << familyName(family) << " " << size;
+            std::printf("new part %s %.0f mm %.3f kg %s: ours %d, gesture %d of %d\n",
+                        std::string(familyName(family)).c_str(), size * 1000.0, mass,
+                        std::string(graspTypeName(grasp)).c_str(), ours, gesture, holdable);
+        }
+    }
+}
+
 }  // namespace
 }  // namespace handson::grasplab
