@@ -401,5 +401,34 @@ TEST(GraspMatrix, NewPartsWrittenAfterTheCode) {
     }
 }
 
+// What a release does to the part it leaves (issue 34: at most 2 mm and 2 degrees), measured
+// along the bench from the moment the last hold ended to the end of the trial, on the quick
+// matrix with ours. When this was written: median 1.6 mm and 1.4 degrees, but only 21 of the 47
+// successful cells within both (the worst a 30 mm ring, 8.8 mm; a 4 mm ball rolls 45 degrees):
+// the target is not met, and this test is the floor.
+TEST(GraspMatrix, AReleaseLeavesThePartWhereItWasPut) {
+    std::vector<double> shifts, turns;
+    int within = 0;
+    for (const Cell& c : quickMatrix()) {
+        if (!physicallyHoldable(c)) continue;
+        const Outcome o = runCell(c, M::Ours);
+        if (!o.success) continue;
+        shifts.push_back(o.releaseShift);
+        turns.push_back(o.releaseTurn);
+        within += o.releaseShift <= 0.002 && o.releaseTurn <= 2.0 ? 1 : 0;
+        std::printf("release %s: %.1f mm %.1f deg\n", c.label().c_str(), 1000.0 * o.releaseShift,
+                    o.releaseTurn);
+    }
+    ASSERT_FALSE(shifts.empty());
+    std::sort(shifts.begin(), shifts.end());
+    std::sort(turns.begin(), turns.end());
+    std::printf("release shift median %.1f mm max %.1f mm, turn median %.1f max %.1f deg\n",
+                1000.0 * shifts[shifts.size() / 2], 1000.0 * shifts.back(), turns[turns.size() / 2],
+                turns.back());
+    EXPECT_LT(shifts[shifts.size() / 2], 0.002);
+    EXPECT_LT(turns[turns.size() / 2], 2.0);
+    EXPECT_GE(within, 20) << within << " of " << shifts.size();
+}
+
 }  // namespace
 }  // namespace handson::grasplab

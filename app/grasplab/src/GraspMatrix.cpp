@@ -458,6 +458,8 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace,
     const Vec3 placeTarget = rest.position + carry + Vec3(0, -standHeight, 0);
     out.heldThrough = true;
     bool sawLifted = false;
+    bool wasHeld = false;
+    std::optional<Pose> releasedAt;  // where the last hold ended
     for (; timeOf(frame) <= tEnd + 1e-9; ++frame) {
         HandFrame f;
         ControllerFrame wands;
@@ -479,6 +481,11 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace,
         }
         sim.push(f, wands);
         const Vec3 at = sim.physics().pose(id).position;
+        {
+            const bool heldNow = isHeld(sim.status(id).state);
+            if (wasHeld && !heldNow) releasedAt = sim.physics().pose(id);
+            wasHeld = heldNow;
+        }
         if (trace) {
             const PartStatus& st = sim.status(id);
             const HandState& hand = sim.hands().hand(Side::Right);
@@ -534,6 +541,13 @@ Outcome runCell(const Cell& cell, InteractionMethod method, std::FILE* trace,
     out.particlePenetration = m.maxParticlePenetration;
     const Vec3 final = sim.physics().pose(id).position;
     out.placeError = (final - placeTarget).norm();
+    if (releasedAt) {
+        // along the bench: a part let go a few millimetres above where it lands drops onto it
+        const Vec3 moved = final - releasedAt->position;
+        out.releaseShift = std::hypot(moved.x(), moved.z());
+        out.releaseTurn =
+            radToDeg(sim.physics().pose(id).rotation.angularDistance(releasedAt->rotation));
+    }
     const bool still = sim.physics().linearVelocity(id).norm() < 0.05;
     out.success = out.lifted && out.placeError < kTolerance && still && out.drops == 0;
     return out;
@@ -686,6 +700,8 @@ std::string matrixJson(const std::vector<MatrixResult>& results) {
                           {"rest_drift_m", o.restDrift},
                           {"settle_drop_m", o.settleDrop},
                           {"place_error_m", o.placeError},
+                          {"release_shift_m", o.releaseShift},
+                          {"release_turn_deg", o.releaseTurn},
                           {"digits_carrying", o.digitsCarrying}});
     }
     nlohmann::json summary = nlohmann::json::object();

@@ -74,6 +74,11 @@ struct Outcome {
     double settleDrop = 0.0;
     bool onStand = false;     ///< it rests on a stand (a fixture), not on the bench
     double placeError = 0.0;  ///< m, where it rests at the end from where it was put
+    /// how far it moved along the bench (m) and turned (degrees) from the moment the last hold
+    /// ended to the end of the trial: a release leaves a part where it was put (the drop of a
+    /// part let go a few millimetres above where it lands is not counted)
+    double releaseShift = 0.0;
+    double releaseTurn = 0.0;
     /// the digits of either hand that touched it during the carry: bit f for finger f (0 the
     /// thumb, 1 the index, 2 the middle, ...), bit 5 for the palm
     unsigned digitsCarrying = 0;
