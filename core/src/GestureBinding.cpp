@@ -8,6 +8,23 @@
 
 namespace handson {
 
+namespace {
+
+// contact bookkeeping only: parts are pushed, never grasped, by the skin
+void touchBookkeeping(StepContext& ctx, double time) {
+    for (PartState& p : ctx.parts) {
+        if (p.status.state == GraspState::Bound) continue;
+        if (p.status.contacts > 0) {
+            p.timing.lastContact = time;
+            p.status.state = GraspState::Touched;
+        } else if (time - p.timing.lastContact > ctx.settings.touchReleaseSeconds) {
+            p.status.state = GraspState::Free;
+        }
+    }
+}
+
+}  // namespace
+
 void GestureBinding::update(StepContext& ctx, double time) {
     if (ctx.settings.gestureRule == GestureRule::GrabClassifier) {
         updateClassifier(ctx, time);
@@ -18,16 +35,7 @@ void GestureBinding::update(StepContext& ctx, double time) {
 
 void GestureBinding::updateStrength(StepContext& ctx, double time) {
     const HandSettings& settings = ctx.settings;
-    for (PartState& p : ctx.parts) {
-        // contact bookkeeping only: parts are pushed, never grasped, by the skin
-        if (p.status.state == GraspState::Bound) continue;
-        if (p.status.contacts > 0) {
-            p.timing.lastContact = time;
-            p.status.state = GraspState::Touched;
-        } else if (time - p.timing.lastContact > settings.touchReleaseSeconds) {
-            p.status.state = GraspState::Free;
-        }
-    }
+    touchBookkeeping(ctx, time);
     for (Side s : kSides) {
         const int i = sideIndex(s);
         const HandState& h = ctx.hands.hand(s);
@@ -78,15 +86,7 @@ void GestureBinding::updateClassifier(StepContext& ctx, double time) {
     const HandSettings& settings = ctx.settings;
     const double dt = settings.substep;
     classifiers_.resize(ctx.parts.size());
-    for (PartState& p : ctx.parts) {
-        if (p.status.state == GraspState::Bound) continue;
-        if (p.status.contacts > 0) {
-            p.timing.lastContact = time;
-            p.status.state = GraspState::Touched;
-        } else if (time - p.timing.lastContact > settings.touchReleaseSeconds) {
-            p.status.state = GraspState::Free;
-        }
-    }
+    touchBookkeeping(ctx, time);
     for (Side s : kSides) {
         const auto i = static_cast<std::size_t>(sideIndex(s));
         const HandState& h = ctx.hands.hand(s);
