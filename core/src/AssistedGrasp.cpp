@@ -125,6 +125,31 @@ bool gripTooWeak(const StepContext& ctx, const PartModel& model, const PartState
     return part.contacts.grip[side] * settings.graspPatchRadius < settings.weakGripShare * moment;
 }
 
+// A part that is not held: Free until touched; Released for touchReleaseSeconds, then
+// Touched or Free.
+void touchOrFree(PartStatus& st, GraspTiming& t, bool contact, double time,
+                 const HandSettings& settings) {
+    if (st.state == GraspState::Free) {
+        if (!contact) return;
+        st.state = GraspState::Touched;
+        t.stateSince = time;
+    } else if (time - t.stateSince >= settings.touchReleaseSeconds) {
+        st.state = contact ? GraspState::Touched : GraspState::Free;
+        t.stateSince = time;
+    }
+}
+
+// A held part binds rigidly while its holders move faster than gamma (bindSpeed) and is
+// grasped again below unbindSpeed.
+void bindBySpeed(PartStatus& st, HoldOffsets& hold, double speed, const HandSettings& settings) {
+    if (st.state == GraspState::Grasped && speed > settings.bindSpeed) {
+        st.state = GraspState::Bound;
+    } else if (st.state == GraspState::Bound && speed < settings.unbindSpeed) {
+        st.state = GraspState::Grasped;
+        hold.unbound = true;
+    }
+}
+
 // --- GraspRule::TrackedContacts: the tracked hand's bones against the part ---
 
 // Each bone of a hand against a part, from where the tracker puts it (not where the skin
@@ -428,16 +453,8 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
 
     switch (st.state) {
         case GraspState::Free:
-            if (contact) {
-                st.state = GraspState::Touched;
-                t.stateSince = time;
-            }
-            break;
         case GraspState::Released:
-            if (time - t.stateSince >= settings.touchReleaseSeconds) {
-                st.state = contact ? GraspState::Touched : GraspState::Free;
-                t.stateSince = time;
-            }
+            touchOrFree(st, t, contact, time, settings);
             break;
         case GraspState::Touched:
             // a fixture, or a part locked into its target, is touched but never held
@@ -571,12 +588,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             } else {
                 t.weakSince.reset();
             }
-            if (st.state == GraspState::Grasped && speed > settings.bindSpeed) {
-                st.state = GraspState::Bound;
-            } else if (st.state == GraspState::Bound && speed < settings.unbindSpeed) {
-                st.state = GraspState::Grasped;
-                part.hold.unbound = true;
-            }
+            bindBySpeed(st, part.hold, speed, settings);
             break;
         }
     }
@@ -643,16 +655,8 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
 
     switch (st.state) {
         case GraspState::Free:
-            if (contact) {
-                st.state = GraspState::Touched;
-                t.stateSince = time;
-            }
-            break;
         case GraspState::Released:
-            if (time - t.stateSince >= settings.touchReleaseSeconds) {
-                st.state = contact ? GraspState::Touched : GraspState::Free;
-                t.stateSince = time;
-            }
+            touchOrFree(st, t, contact, time, settings);
             break;
         case GraspState::Touched: {
             // opposing tracked digits that can carry it (at rest: its weight), or a hook
@@ -740,28 +744,23 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
                 firmest.grab = std::max(firmest.grab, now.grab);
                 // (opened: do the bones still near where they held it oppose across it? A power
                 // grip whose fingers open leaves the palm and the thumb side by side on it)
+                std::array<double, kBoneCount>& boneClosest = part.hold.boneClosest[i];
+                for (std::size_t b = 0; b < boneClosest.size(); ++b)
+                    boneClosest[b] = std::min(boneClosest[b], reach[i][b].gap);
                 bool stillOpposed = true;
                 if (handOpened) {
+                    HandReach still = reach[i];
+                    for (std::size_t b = 0; b < still.size(); ++b) {
+                        if (still[b].gap > boneClosest[b] + settings.openMargin)
+                            still[b].gap = kNoGap;
+                    }
                     std::array<BoneContactSum, kBoneCount + 1> kept{};
                     int count = 0;
-                    HandReach still = reach[i];
-                    for (int b = 0; b < kBoneCount; ++b) {
-                        BoneReach& r = still[static_cast<std::size_t>(b)];
-                        double& boneClosest = part.hold.boneClosest[i][static_cast<std::size_t>(b)];
-                        boneClosest = std::min(boneClosest, r.gap);
-                        if (r.gap > boneClosest + settings.openMargin) r.gap = kNoGap;
-                    }
                     trackedSums(still, sideIndex(s), settings.trackingGap, kept.data(), count);
                     stillOpposed =
                         graspTest(kept.data(), count, std::cos(degToRad(settings.keepAngleDeg)),
                                   settings.graspPatchRadius)
                             .opposing;
-                } else {
-                    for (int b = 0; b < kBoneCount; ++b) {
-                        double& boneClosest = part.hold.boneClosest[i][static_cast<std::size_t>(b)];
-                        boneClosest =
-                            std::min(boneClosest, reach[i][static_cast<std::size_t>(b)].gap);
-                    }
                 }
                 // in the air, a hand that opened but whose digits within reach still oppose across
                 // the part still carries it (the person's did: it did not fall); set down on
@@ -828,12 +827,7 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
             } else {
                 t.weakSince.reset();
             }
-            if (st.state == GraspState::Grasped && speed > settings.bindSpeed) {
-                st.state = GraspState::Bound;
-            } else if (st.state == GraspState::Bound && speed < settings.unbindSpeed) {
-                st.state = GraspState::Grasped;
-                part.hold.unbound = true;
-            }
+            bindBySpeed(st, part.hold, speed, settings);
             break;
         }
     }

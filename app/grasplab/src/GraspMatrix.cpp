@@ -1,6 +1,7 @@
 #include <handson/grasplab/GraspMatrix.h>
 
 #include <handson/core/HandScript.h>
+#include <handson/core/ParallelFor.h>
 #include <handson/core/Simulation.h>
 
 #include <nlohmann/json.hpp>
@@ -602,12 +603,9 @@ std::vector<MatrixResult> runMatrix(const std::vector<Cell>& cells,
                                     void (*progress)(long, long), const HandSettings& base) {
     const long total = static_cast<long>(cells.size() * methods.size());
     std::vector<MatrixResult> results(static_cast<std::size_t>(total));
-    if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    std::atomic<long> next{0};
-    std::atomic<long> done{0};
-    std::mutex report;
-    auto work = [&] {
-        for (long i = next++; i < total; i = next++) {
+    parallelFor(
+        total, jobs,
+        [&](long i) {
             const std::size_t c = static_cast<std::size_t>(i) / methods.size();
             const std::size_t m = static_cast<std::size_t>(i) % methods.size();
             MatrixResult& r = results[static_cast<std::size_t>(i)];
@@ -615,19 +613,10 @@ std::vector<MatrixResult> runMatrix(const std::vector<Cell>& cells,
             r.method = methods[m];
             r.outcome = runCell(cells[c], methods[m], nullptr, base);
             r.holdable = physicallyHoldable(cells[c]);
-            const long n = ++done;
-            if (progress) {
-                std::lock_guard<std::mutex> lock(report);
-                progress(n, total);
-            }
-        }
-    };
-    std::vector<std::thread> threads;
-    for (int j = 1; j < jobs; ++j)
-        threads.emplace_back(work);
-    work();
-    for (std::thread& t : threads)
-        t.join();
+        },
+        [&](long done) {
+            if (progress) progress(done, total);
+        });
     return results;
 }
 

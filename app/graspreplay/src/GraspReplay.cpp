@@ -2,6 +2,7 @@
 
 #include <handson/core/HandDimensions.h>
 #include <handson/core/HandModel.h>
+#include <handson/core/ParallelFor.h>
 #include <handson/core/Simulation.h>
 #include <handson/scenes/MeshImport.h>
 #include <handson/scenes/PartLibrary.h>
@@ -9,13 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <sstream>
-#include <thread>
 
 namespace handson::graspreplay {
 
@@ -81,6 +81,12 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     Simulation sim(settings, physics);
     // the bench is centred on the world's origin: the recording's table centre goes there
     const Vec3 shift(-rec.tableCentreX, 0.0, -rec.tableCentreZ);
+    // frame k's hand in the bench's frame, or none when its joints cannot make one
+    const auto trackedAt = [&](std::size_t k) -> std::optional<TrackedHand> {
+        const JointHandResult mapped = rec.hand(k);
+        if (!mapped.hand || shift.squaredNorm() == 0.0) return mapped.hand;
+        return transformed(*mapped.hand, Transform(Eigen::Translation3d(shift)));
+    };
     // the part's frame from the mesh's: the mesh origin lies at meshOrigin in the part frame
     const auto partPose = [&](const Pose& mesh) {
         Pose p;
@@ -99,13 +105,9 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     // the hand is measured on the recording's first frame, as the simulator would on its own;
     // built here, before the first timed frame: building a hand model (its skin and
     // particles) costs 50-90 ms, a calibration, not a frame of the trial
-    if (const JointHandResult first = rec.hand(0); first.hand) {
-        TrackedHand hand = *first.hand;
-        if (shift.squaredNorm() > 0.0)
-            hand = transformed(hand, Transform(Eigen::Translation3d(shift)));
+    if (const std::optional<TrackedHand> first = trackedAt(0))
         sim.setHandModel(
-            HandModel::build(settings, rec.side, HandDimensions::fromTrackedHand(hand)));
-    }
+            HandModel::build(settings, rec.side, HandDimensions::fromTrackedHand(*first)));
     const Vec3 start = d.pose.position;
     const Vec3 simStart = sim.physics().pose(id).position;
     std::vector<double> follow, particleDepth, boneDepth, grip, frameMs;
@@ -115,24 +117,19 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
         const HandObjectFrame& frame = rec.frames[k];
         HandFrame f;
         f.timestamp = frame.time;
-        const JointHandResult mapped = rec.hand(k);
-        if (mapped.hand) {
-            TrackedHand hand = *mapped.hand;
-            if (shift.squaredNorm() > 0.0)
-                hand = transformed(hand, Transform(Eigen::Translation3d(shift)));
-            f.hand(rec.side) = hand;
-        }
+        f.hand(rec.side) = trackedAt(k);
         // the object stays where the person's stood until the hand first touches it: the
         // recordings' tables are a few degrees off level and hold other objects it may lean on
         // (README of real-grasps): a clamp that stood there toppled here before any touch
-        if (!engaged) sim.physics().setPose(id, partPose(frame.object));
+        const Pose recordedPose = partPose(frame.object);
+        if (!engaged) sim.physics().setPose(id, recordedPose);
         const auto t0 = std::chrono::steady_clock::now();
         sim.push(f);
         const auto t1 = std::chrono::steady_clock::now();
         frameMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-        if (mapped.hand) ++out.framesUsed;
+        if (f.hand(rec.side)) ++out.framesUsed;
 
-        const Vec3 recorded = partPose(frame.object).position;
+        const Vec3& recorded = recordedPose.position;
         const Vec3 simulated = sim.physics().pose(id).position;
         const double personLift = recorded.y() - start.y();
         out.recordedLift = std::max(out.recordedLift, personLift);
@@ -221,36 +218,30 @@ std::vector<ReplayResult> replayAll(const std::vector<std::string>& files,
                                     void (*progress)(long, long)) {
     const long total = static_cast<long>(files.size() * methods.size());
     std::vector<ReplayResult> results(static_cast<std::size_t>(total));
-    if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     ObjectCache cache;
-    std::atomic<long> next{0}, done{0};
-    std::mutex report;
-    auto work = [&] {
-        for (long i = next++; i < total; i = next++) {
-            const std::size_t f = static_cast<std::size_t>(i) / methods.size();
-            const std::size_t m = static_cast<std::size_t>(i) % methods.size();
-            ReplayResult& r = results[static_cast<std::size_t>(i)];
+    // one file a task: it is read once for all the methods
+    parallelFor(
+        static_cast<long>(files.size()), jobs,
+        [&](long f) {
+            ReplayResult* out = &results[static_cast<std::size_t>(f) * methods.size()];
             try {
-                const HandObjectRecording rec = readHandObjectRecording(files[f]);
-                r = replay(rec, *cache.get(rec.meshPath), methods[m], options);
+                const HandObjectRecording rec =
+                    readHandObjectRecording(files[static_cast<std::size_t>(f)]);
+                const ObjectPart& object = *cache.get(rec.meshPath);
+                for (std::size_t m = 0; m < methods.size(); ++m)
+                    out[m] = replay(rec, object, methods[m], options);
             } catch (const std::exception& e) {
-                r.file = files[f];
-                r.method = methods[m];
-                r.error = e.what();
+                for (std::size_t m = 0; m < methods.size(); ++m) {
+                    out[m] = ReplayResult{};
+                    out[m].file = files[static_cast<std::size_t>(f)];
+                    out[m].method = methods[m];
+                    out[m].error = e.what();
+                }
             }
-            const long n = ++done;
-            if (progress) {
-                std::lock_guard<std::mutex> lock(report);
-                progress(n, total);
-            }
-        }
-    };
-    std::vector<std::thread> threads;
-    for (int j = 1; j < jobs; ++j)
-        threads.emplace_back(work);
-    work();
-    for (std::thread& t : threads)
-        t.join();
+        },
+        [&](long done) {
+            if (progress) progress(done * static_cast<long>(methods.size()), total);
+        });
     return results;
 }
 
