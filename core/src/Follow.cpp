@@ -167,6 +167,27 @@ void rollBetweenPads(StepContext& ctx, const PartModel& model, PartState& part, 
     previous = pinched ? std::optional<std::pair<Vec3, Vec3>>(pads) : std::nullopt;
 }
 
+// A held part that rests on something (the bench, another part), pressed down into it, cannot
+// go there: the fingers slide down the part instead (a hand that closes on a bottle standing on
+// the table and goes on down by 2 cm has not pushed the bottle 2 cm into the table, and lifts
+// it from where its fingers are now). The offset takes the part's place along gravity,
+// whatever it is beyond kPress below where it stands. (The scripted matrix's put-downs, which
+// pressed parts into the bench to let go, lost three cells by it: docs/real-grasps.md.)
+void slipOnSupport(StepContext& ctx, const PartModel& model, PartState& part, Side s,
+                   const Pose& current) {
+    constexpr double kPress = 0.001;  // m: pressed this far into what it rests on, it stays
+    const Vec3 g = ctx.physics.gravity();
+    if (g.squaredNorm() <= 0.0 || !ctx.physics.supported(model.id)) return;
+    const Vec3 down = g.normalized();
+    const Pose anchor = holdAnchor(ctx, part, s);
+    Pose& offset = part.hold.offset[static_cast<std::size_t>(sideIndex(s))];
+    Pose target = compose(anchor, offset);
+    const double below = (target.position - current.position).dot(down) - kPress;
+    if (below <= 0.0) return;
+    target.position -= below * down;
+    offset = compose(inverse(anchor), target);
+}
+
 }  // namespace
 
 void adaptOffsets(StepContext& ctx, const PartModel& model, PartState& part, double dt) {
@@ -182,7 +203,10 @@ void adaptOffsets(StepContext& ctx, const PartModel& model, PartState& part, dou
         // sit millimetres off or inside it, so where the skin left it says nothing of what the
         // fingers did (adapting to it drifted held parts 5 cm behind a lifting hand); only the
         // pads' roll turns it
-        if (ctx.settings.graspRule == GraspRule::TrackedContacts) continue;
+        if (ctx.settings.graspRule == GraspRule::TrackedContacts) {
+            slipOnSupport(ctx, model, part, s, current);
+            continue;
+        }
         const Pose relative = compose(inverse(holdAnchor(ctx, part, s)), current);
         // the offset follows what the fingers did to the part (rolled, turned it): it is not
         // simply parented to the hand

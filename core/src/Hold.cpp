@@ -2,9 +2,93 @@
 #include <handson/core/Hold.h>
 #include <handson/core/StepContext.h>
 
+#include <Eigen/Eigenvalues>
+
 namespace handson {
 
 namespace {
+
+/// Where a bone that did not take hold weighs in the tracked rule's anchor, against 1 for one
+/// that did: enough to settle the turn the holding bones leave open (two pads turn freely about
+/// the line between them), too little to carry the part with fingers that merely move near it.
+/// Fitted on the recorded holds of the real-grasp set's decide half (0.03-0.3 gave the same).
+constexpr double kBystanderWeight = 0.1;
+
+using AnchorPoints = std::array<Vec3, 2 * kBoneCount>;
+
+// each bone's base and end (the palm: its centre twice), world
+AnchorPoints anchorPoints(const HandState& hand) {
+    AnchorPoints out;
+    for (int b = 0; b < kBoneCount; ++b) {
+        const Pose& bone = hand.pose.bones[b];
+        const auto k = static_cast<std::size_t>(2 * b);
+        out[k] = bone.position;
+        out[k + 1] = isCapsuleBone(b) ? Vec3(bone.position + hand.model->boneShapes[b].length *
+                                                                 (bone.rotation * Vec3::UnitZ()))
+                                      : bone.position;
+    }
+    return out;
+}
+
+// the mean of the bones `bones` (a finger bone's middle, the palm's centre), turned with the palm
+Pose meanAnchor(const HandState& hand, unsigned bones) {
+    Pose anchor = hand.pose.bones[kPalmBone];
+    Vec3 sum = Vec3::Zero();
+    int n = 0;
+    for (int b = 0; b < kBoneCount; ++b) {
+        if (!(bones & (1u << b))) continue;
+        const Pose& bone = hand.pose.bones[b];
+        sum += isCapsuleBone(b) ? Vec3(bone.position + 0.5 * hand.model->boneShapes[b].length *
+                                                           (bone.rotation * Vec3::UnitZ()))
+                                : bone.position;
+        ++n;
+    }
+    anchor.position = sum / n;
+    return anchor;
+}
+
+// The rigid motion that takes `from` (anchor frame) to `to` (world) best in the weighted least
+// squares sense (Horn 1987, closed form with unit quaternions)
+Pose rigidFit(const AnchorPoints& from, const AnchorPoints& to, unsigned bones) {
+    Vec3 cf = Vec3::Zero(), ct = Vec3::Zero();
+    double total = 0.0;
+    const auto weight = [&](std::size_t k) {
+        return (bones & (1u << (k / 2))) ? 1.0 : kBystanderWeight;
+    };
+    for (std::size_t k = 0; k < from.size(); ++k) {
+        cf += weight(k) * from[k];
+        ct += weight(k) * to[k];
+        total += weight(k);
+    }
+    cf /= total;
+    ct /= total;
+    Mat3 s = Mat3::Zero();
+    for (std::size_t k = 0; k < from.size(); ++k)
+        s += weight(k) * (from[k] - cf) * (to[k] - ct).transpose();
+    Eigen::Matrix4d n;
+    n << s(0, 0) + s(1, 1) + s(2, 2), s(1, 2) - s(2, 1), s(2, 0) - s(0, 2), s(0, 1) - s(1, 0),
+        s(1, 2) - s(2, 1), s(0, 0) - s(1, 1) - s(2, 2), s(0, 1) + s(1, 0), s(2, 0) + s(0, 2),
+        s(2, 0) - s(0, 2), s(0, 1) + s(1, 0), -s(0, 0) + s(1, 1) - s(2, 2), s(1, 2) + s(2, 1),
+        s(0, 1) - s(1, 0), s(2, 0) + s(0, 2), s(1, 2) + s(2, 1), -s(0, 0) - s(1, 1) + s(2, 2);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eigen(n);
+    const Eigen::Vector4d q = eigen.eigenvectors().col(3);  // the largest eigenvalue's
+    Pose fit;
+    fit.rotation = Quat(q(0), q(1), q(2), q(3)).normalized();
+    fit.position = ct - fit.rotation * cf;
+    return fit;
+}
+
+// the tracked rule's anchor as the hold begins: the holding bones' mean, and where every bone
+// then lies in it
+void takeAnchor(StepContext& ctx, PartState& part, Side side) {
+    const auto i = static_cast<std::size_t>(sideIndex(side));
+    const HandState& hand = ctx.hands.hand(side);
+    if (part.hold.anchorBones[i] == 0 || !hand.model) return;
+    const Transform toAnchor = meanAnchor(hand, part.hold.anchorBones[i]).toTransform().inverse();
+    const AnchorPoints now = anchorPoints(hand);
+    for (std::size_t k = 0; k < now.size(); ++k)
+        part.hold.anchorPoints[i][k] = toAnchor * now[k];
+}
 
 void takeOffset(StepContext& ctx, PartState& part, Side side, const Pose& anchor,
                 const Pose& pose) {
@@ -25,7 +109,9 @@ void beginGrasp(StepContext& ctx, const PartModel& model, PartState& part,
     const Pose pose = ctx.physics.pose(model.id);
     part.status.heldBy = {};
     for (Side s : kSides) {
-        if (holders[sideIndex(s)]) takeOffset(ctx, part, s, holdAnchor(ctx, part, s), pose);
+        if (!holders[sideIndex(s)]) continue;
+        takeAnchor(ctx, part, s);
+        takeOffset(ctx, part, s, holdAnchor(ctx, part, s), pose);
     }
     part.status.state = GraspState::Grasped;
     part.hold.previousTarget.reset();
@@ -34,6 +120,7 @@ void beginGrasp(StepContext& ctx, const PartModel& model, PartState& part,
 }
 
 void addHolder(StepContext& ctx, const PartModel& model, PartState& part, Side side) {
+    takeAnchor(ctx, part, side);
     takeOffset(ctx, part, side, holdAnchor(ctx, part, side), ctx.physics.pose(model.id));
 }
 
@@ -48,23 +135,11 @@ void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side s
 }
 
 Pose holdAnchor(const StepContext& ctx, const PartState& part, Side side) {
-    const unsigned bones = part.hold.anchorBones[static_cast<std::size_t>(sideIndex(side))];
+    const auto i = static_cast<std::size_t>(sideIndex(side));
+    const unsigned bones = part.hold.anchorBones[i];
     const HandState& hand = ctx.hands.hand(side);
     if (bones == 0 || !hand.model) return ctx.effectors.anchor(side);
-    Pose anchor = hand.pose.bones[kPalmBone];
-    Vec3 sum = Vec3::Zero();
-    int n = 0;
-    for (int b = 0; b < kBoneCount; ++b) {
-        if (!(bones & (1u << b))) continue;
-        const Pose& bone = hand.pose.bones[b];
-        // a finger bone's middle; the palm's centre
-        sum += isCapsuleBone(b) ? Vec3(bone.position + 0.5 * hand.model->boneShapes[b].length *
-                                                           (bone.rotation * Vec3::UnitZ()))
-                                : bone.position;
-        ++n;
-    }
-    anchor.position = sum / n;
-    return anchor;
+    return rigidFit(part.hold.anchorPoints[i], anchorPoints(hand), bones);
 }
 
 void endHold(StepContext& ctx, const PartModel& model, PartState& part, double time,

@@ -154,9 +154,33 @@ TEST(GraspReplay, ASequencePlaysTheSameTwice) {
     EXPECT_EQ(a.firstGrasp, b.firstGrasp);
 }
 
+// A start the object does not keep on a flat bench alone (it leaned on what the recording does
+// not hold) is propped where it stood until the method holds it, and only there: the prop does
+// not lift it with the person's hand.
+TEST(GraspReplay, AStartThatLeansOnWhatTheRecordingLacksIsPropped) {
+    if (!haveRealGrasps()) return;
+    const HandObjectRecording leaning = readHandObjectRecording(
+        (realGrasps() / "052_extra_large_clamp" / "left-subject-01-20200709_153011.json").string());
+    const graspreplay::ObjectPart clamp = graspreplay::loadObjectPart(leaning.meshPath);
+    graspreplay::ReplayOptions options;
+    options.settings.graspRule = GraspRule::TrackedContacts;
+    const auto physics = graspreplay::replay(leaning, clamp, InteractionMethod::Physics, options);
+    EXPECT_TRUE(physics.proppedStart);
+    EXPECT_GT(physics.startDrift, 0.03);  // it topples on its own
+    EXPECT_TRUE(physics.personLifted);
+    EXPECT_FALSE(physics.lifted);
+    EXPECT_GT(physics.endError, 0.1);  // still where it stood, not where the person took it
+    const HandObjectRecording standing = readHandObjectRecording(firstRecording());
+    const auto box = graspreplay::replay(standing, graspreplay::loadObjectPart(standing.meshPath),
+                                         InteractionMethod::Ours, options);
+    EXPECT_FALSE(box.proppedStart);
+    EXPECT_LT(box.startDrift, 0.01);
+    EXPECT_TRUE(box.heldAtEnd);
+}
+
 // The whole folder, every method the recordings can drive. The floors are a little under what
-// the rules held when this was written (tracked-contacts 112 of 159 lifts, the gesture grab
-// classifier 33; the skin-aperture rule 85): a change that loses grasps fails here. The
+// the rules held when this was written (tracked-contacts 122 of 159 lifts, the gesture grab
+// classifier 34; the skin-aperture rule 96): a change that loses grasps fails here. The
 // issue's target (95 %) is not reached yet (docs/real-grasps.md).
 // The rule of the last rounds, on the same folder: what the tracked rule is compared with.
 TEST(GraspReplay, TheSkinApertureRuleHoldsWhatItHeld) {
@@ -186,7 +210,7 @@ TEST(GraspReplay, TheRealGraspsFolderHoldsAtLeastWhatItDid) {
     const graspreplay::Tally gesture = graspreplay::tally(results, InteractionMethod::Gesture);
     const graspreplay::Tally physics = graspreplay::tally(results, InteractionMethod::Physics);
     EXPECT_EQ(ours.personLifted, 159);  // one bowl sequence stops before the lift
-    EXPECT_GE(ours.heldAtEnd, 108);
+    EXPECT_GE(ours.heldAtEnd, 118);
     EXPECT_GE(gesture.heldAtEnd, 28);
     // one light bowl is flipped by a fingertip on its rim before any grasp (not fixed yet)
     EXPECT_LE(ours.flings, 1);

@@ -24,6 +24,10 @@ namespace {
 constexpr double kHeldUp = 0.02;        // m: the person holds it in the air above this lift
 constexpr double kPersonLifted = 0.05;  // m: a lift
 constexpr double kEndTolerance = 0.03;  // m: held at the end within this of the person's
+// A start the object keeps on a flat bench alone moves less than this in kSettleSeconds
+constexpr double kStandsStill = 0.01;  // m
+constexpr double kStandsStillDeg = 10.0;
+constexpr double kSettleSeconds = 0.4;
 
 double quantile(std::vector<double> v, double q) {
     if (v.empty()) return 0.0;
@@ -108,10 +112,30 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     if (const std::optional<TrackedHand> first = trackedAt(0))
         sim.setHandModel(
             HandModel::build(settings, rec.side, HandDimensions::fromTrackedHand(*first)));
+    // Does the recorded start stand on a flat bench alone? In DexYCB's scenes an object may
+    // lean on its neighbours (a clamp on its jaws, a bowl tipped against a box: 28 of the 160
+    // starts fall or roll by 5 mm to 7 cm within 0.4 s here with no hand near), which the
+    // recording does not hold. Such a start is propped: the object stays where the person's
+    // stood, still, until the method holds it; any other is free from the hand's first touch.
+    {
+        Simulation alone(settings, physics);
+        const PartId a = alone.addPart(d);
+        const double dt = 1.0 / std::max(rec.rateHz, 1.0);
+        for (double t = dt; t <= kSettleSeconds + 1e-9; t += dt) {
+            HandFrame empty;
+            empty.timestamp = rec.frames.front().time + t;
+            alone.push(empty);
+        }
+        const Pose settled = alone.physics().pose(a);
+        out.startDrift = (settled.position - d.pose.position).norm();
+        out.startTurnDeg = radToDeg(settled.rotation.angularDistance(d.pose.rotation));
+        out.proppedStart = out.startDrift > kStandsStill || out.startTurnDeg > kStandsStillDeg;
+    }
     const Vec3 start = d.pose.position;
     const Vec3 simStart = sim.physics().pose(id).position;
     std::vector<double> follow, particleDepth, boneDepth, grip, frameMs;
     bool wasHeld = false, engaged = false;
+    long proppedFlings = 0;
     double simLift = 0.0;
     for (std::size_t k = 0; k < rec.frames.size(); ++k) {
         const HandObjectFrame& frame = rec.frames[k];
@@ -122,7 +146,12 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
         // recordings' tables are a few degrees off level and hold other objects it may lean on
         // (README of real-grasps): a clamp that stood there toppled here before any touch
         const Pose recordedPose = partPose(frame.object);
-        if (!engaged) sim.physics().setPose(id, recordedPose);
+        if (!engaged && !out.proppedStart) sim.physics().setPose(id, recordedPose);
+        if (!engaged && out.proppedStart) {
+            // (where it stood: what props it does not lift it with the person's hand)
+            sim.physics().setPose(id, d.pose);
+            sim.physics().setVelocity(id, Vec3::Zero(), Vec3::Zero());
+        }
         const auto t0 = std::chrono::steady_clock::now();
         sim.push(f);
         const auto t1 = std::chrono::steady_clock::now();
@@ -135,7 +164,10 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
         out.recordedLift = std::max(out.recordedLift, personLift);
         const PartStatus& st = sim.status(id);
         const bool held = isHeld(st.state);
-        engaged = engaged || st.contacts > 0 || held;
+        // (a propped part pushed within a frame and put back at the next seems to fly off:
+        // what it seemed to before the method held it is the prop's, not the method's)
+        if (!engaged && out.proppedStart) proppedFlings = sim.metrics().flings;
+        engaged = engaged || held || (!out.proppedStart && st.contacts > 0);
         if (held && out.firstGrasp < 0.0) out.firstGrasp = frame.time;
         if (personLift > kHeldUp) follow.push_back((simulated - recorded).norm());
         simLift = std::max(simLift, simulated.y() - simStart.y());
@@ -179,7 +211,7 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     out.heldAtEnd = out.endError <= kEndTolerance;
     out.followMedian = quantile(follow, 0.5);
     out.followMax = follow.empty() ? 0.0 : *std::max_element(follow.begin(), follow.end());
-    out.flings = sim.metrics().flings;
+    out.flings = sim.metrics().flings - proppedFlings;
     out.drops = sim.metrics().drops;
     out.particlePenetrationP50 = quantile(particleDepth, 0.5);
     out.particlePenetrationP90 = quantile(particleDepth, 0.9);
@@ -265,6 +297,8 @@ Tally tally(const std::vector<ReplayResult>& results, InteractionMethod method,
         ++t.personLifted;
         t.lifted += r.lifted ? 1 : 0;
         t.heldAtEnd += r.heldAtEnd ? 1 : 0;
+        t.propped += r.proppedStart ? 1 : 0;
+        t.proppedHeld += r.proppedStart && r.heldAtEnd ? 1 : 0;
         t.flings += r.flings;
         t.losses += static_cast<long>(r.losses.size());
         for (const Loss& l : r.losses)
@@ -310,6 +344,8 @@ nlohmann::json tallyJson(const Tally& t) {
                         {"lifted", t.lifted},
                         {"held_at_end", t.heldAtEnd},
                         {"held_rate", t.heldRate()},
+                        {"propped_starts", t.propped},
+                        {"propped_held_at_end", t.proppedHeld},
                         {"flings", t.flings},
                         {"losses", t.losses},
                         {"loss_reasons", t.lossReasons},
@@ -346,6 +382,9 @@ std::string resultsJson(const std::vector<ReplayResult>& results) {
                       {"frames", r.frames},
                       {"frames_used", r.framesUsed},
                       {"recorded_lift_m", r.recordedLift},
+                      {"propped_start", r.proppedStart},
+                      {"start_drift_m", r.startDrift},
+                      {"start_turn_deg", r.startTurnDeg},
                       {"person_lifted", r.personLifted},
                       {"lifted", r.lifted},
                       {"held_at_end", r.heldAtEnd},
@@ -392,7 +431,7 @@ std::string resultsCsv(const std::vector<ReplayResult>& results) {
          "lifted,held_at_end,end_error_m,follow_error_median_m,follow_error_max_m,"
          "first_grasp_s,losses,loss_reasons,flings,particle_penetration_p90_m,"
          "bone_penetration_p90_m,grip_median_n,grip_max_n,weight_n,frame_ms_p50,frame_ms_p99,"
-         "frame_ms_max,error\n";
+         "frame_ms_max,propped_start,error\n";
     for (const ReplayResult& r : results) {
         std::string reasons;
         for (const Loss& l : r.losses)
@@ -408,7 +447,8 @@ std::string resultsCsv(const std::vector<ReplayResult>& results) {
           << ',' << fixed(r.particlePenetrationP90, 4) << ',' << fixed(r.bonePenetrationP90, 4)
           << ',' << fixed(r.gripMedian, 2) << ',' << fixed(r.gripMax, 2) << ','
           << fixed(r.weight, 3) << ',' << fixed(r.frameMsP50, 3) << ',' << fixed(r.frameMsP99, 3)
-          << ',' << fixed(r.frameMsMax, 3) << ",\"" << error << "\"\n";
+          << ',' << fixed(r.frameMsMax, 3) << ',' << (r.proppedStart ? 1 : 0) << ",\"" << error
+          << "\"\n";
     }
     return s.str();
 }
@@ -452,6 +492,10 @@ std::string resultsTable(const std::vector<ReplayResult>& results) {
           << fixed(1000.0 * t.bonePenetrationP90, 1) << " mm, grip median "
           << fixed(t.gripMedian, 1) << " N, frame p99 (median of runs) "
           << fixed(t.frameMsP99Median, 2) << " ms\n";
+        if (t.propped > 0)
+            s << "  propped starts (leaning on what the recording does not hold): " << t.propped
+              << " lifts, held " << t.proppedHeld << "; free starts: " << t.personLifted - t.propped
+              << " lifts, held " << t.heldAtEnd - t.proppedHeld << "\n";
         if (t.losses > 0) {
             s << "  losses while the person held it: " << t.losses << " (";
             bool first = true;

@@ -139,6 +139,10 @@ struct HoldOffsets {
     /// it as the hold began; the hold's anchor is their mean point, turned with the palm
     /// (holdAnchor, Hold.h). 0: the effector's anchor (the palm, a wand)
     std::array<unsigned, 2> anchorBones{};
+    /// per holding side (anchorBones set): each bone's base and end (palm: its centre twice)
+    /// as the hold began, in the anchor's frame then; the anchor now is the rigid motion that
+    /// best takes them to where they are now (holdAnchor, Hold.h)
+    std::array<std::array<Vec3, 2 * kBoneCount>, 2> anchorPoints{};
     /// m/s, the velocity a part let go left with (its holders' motion, Hold.h): while it is
     /// Released, the opening hand moves it no faster than this by more than maxTouchSlip
     Vec3 releaseVelocity = Vec3::Zero();

@@ -64,6 +64,11 @@ struct ReplayResult {
     bool lifted = false;        ///< the simulated object rose half the recorded lift
     bool heldAtEnd = false;     ///< at the last frame within 3 cm of where the person had it
     double endError = 0.0;      ///< m, that distance
+    /// The recorded start does not stand on a flat bench alone (with no hand it moved
+    /// startDrift m and turned startTurnDeg degrees in 0.4 s: it leaned on what the recording
+    /// does not hold). Propped, the object stays at its recorded pose until the method holds it.
+    bool proppedStart = false;
+    double startDrift = 0.0, startTurnDeg = 0.0;
     double followMedian = 0.0;  ///< m, sim to recorded centre over the person's hold
     double followMax = 0.0;     ///< m
     double firstGrasp = -1.0;   ///< s, the first frame held by the method; -1: never
@@ -111,6 +116,9 @@ std::string halfOf(const ReplayResult& r);
 struct Tally {
     long runs = 0, personLifted = 0, lifted = 0, heldAtEnd = 0, flings = 0, losses = 0;
     std::map<std::string, long> lossReasons;
+    /// of the lifts: those whose start was propped (ReplayResult::proppedStart), and of them
+    /// those held at the end
+    long propped = 0, proppedHeld = 0;
     double followMedian = 0.0;       ///< m, the median over runs of each run's median
     double firstGraspMedian = -1.0;  ///< s, over runs that grasped
     double particlePenetrationP90 = 0.0, bonePenetrationP90 = 0.0;  ///< m, median of runs' p90
