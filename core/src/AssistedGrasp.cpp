@@ -139,6 +139,14 @@ void touchOrFree(PartStatus& st, GraspTiming& t, bool contact, double time,
     }
 }
 
+// A touched part no hand has touched for touchReleaseSeconds is Free again.
+void untouchedToFree(PartStatus& st, GraspTiming& t, bool contact, double time,
+                     const HandSettings& settings) {
+    if (contact || time - t.lastContact <= settings.touchReleaseSeconds) return;
+    st.state = GraspState::Free;
+    t.stateSince = time;
+}
+
 // A held part binds rigidly while its holders move faster than gamma (bindSpeed) and is
 // grasped again below unbindSpeed.
 void bindBySpeed(PartStatus& st, HoldOffsets& hold, double speed, const HandSettings& settings) {
@@ -476,10 +484,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             } else {
                 t.oppositionSince.reset();
             }
-            if (!contact && time - t.lastContact > settings.touchReleaseSeconds) {
-                st.state = GraspState::Free;
-                t.stateSince = time;
-            }
+            untouchedToFree(st, t, contact, time, settings);
             break;
         case GraspState::Grasped:
         case GraspState::Bound: {
@@ -677,10 +682,7 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
             } else {
                 t.oppositionSince.reset();
             }
-            if (!contact && time - t.lastContact > settings.touchReleaseSeconds) {
-                st.state = GraspState::Free;
-                t.stateSince = time;
-            }
+            untouchedToFree(st, t, contact, time, settings);
             break;
         }
         case GraspState::Grasped:

@@ -38,7 +38,57 @@ double quantile(std::vector<double> v, double q) {
     return v[lo] + (v[hi] - v[lo]) * (at - static_cast<double>(lo));
 }
 
+// the recording's table as the bench, centred on the world's origin
+PhysicsSettings benchOf(const HandObjectRecording& rec) {
+    PhysicsSettings physics;
+    physics.benchHalfExtents = Vec3(0.5 * rec.tableSizeX, 0.02, 0.5 * rec.tableSizeZ);
+    return physics;
+}
+
+// the recording's table centre goes to the bench's
+Vec3 shiftOf(const HandObjectRecording& rec) {
+    return Vec3(-rec.tableCentreX, 0.0, -rec.tableCentreZ);
+}
+
+// the part's frame from the mesh's (the mesh origin lies at meshOrigin in the part frame), on
+// the bench
+Pose partPoseOf(const HandObjectRecording& rec, const ObjectPart& object, const Pose& mesh) {
+    Pose p;
+    p.rotation = mesh.rotation;
+    p.position = mesh.position - mesh.rotation * object.meshOrigin + shiftOf(rec);
+    return p;
+}
+
+// the object as a part, where the recording starts it
+BodyDescription bodyOf(const HandObjectRecording& rec, const ObjectPart& object) {
+    BodyDescription d;
+    d.name = rec.objectName;
+    d.shape = object.asset->collision;
+    d.mass = rec.massKg;
+    d.pose = partPoseOf(rec, object, rec.frames.front().object);
+    return d;
+}
+
 }  // namespace
+
+StartCheck checkStart(const HandObjectRecording& rec, const ObjectPart& object,
+                      const HandSettings& settings) {
+    Simulation alone(settings, benchOf(rec));
+    const BodyDescription d = bodyOf(rec, object);
+    const PartId a = alone.addPart(d);
+    const double dt = 1.0 / std::max(rec.rateHz, 1.0);
+    for (double t = dt; t <= kSettleSeconds + 1e-9; t += dt) {
+        HandFrame empty;
+        empty.timestamp = rec.frames.front().time + t;
+        alone.push(empty);
+    }
+    const Pose settled = alone.physics().pose(a);
+    StartCheck c;
+    c.drift = (settled.position - d.pose.position).norm();
+    c.turnDeg = radToDeg(settled.rotation.angularDistance(d.pose.rotation));
+    c.propped = c.drift > kStandsStill || c.turnDeg > kStandsStillDeg;
+    return c;
+}
 
 ObjectPart loadObjectPart(const std::string& path) {
     MeshImportInfo info;
@@ -68,7 +118,8 @@ std::shared_ptr<const ObjectPart> ObjectCache::get(const std::string& path) {
 }
 
 ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
-                    InteractionMethod method, const ReplayOptions& options) {
+                    InteractionMethod method, const ReplayOptions& options,
+                    const StartCheck* startCheck) {
     ReplayResult out;
     out.file = rec.path;
     out.object = rec.objectName;
@@ -80,29 +131,17 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
 
     HandSettings settings = options.settings;
     settings.method = method;
-    PhysicsSettings physics;
-    physics.benchHalfExtents = Vec3(0.5 * rec.tableSizeX, 0.02, 0.5 * rec.tableSizeZ);
+    const PhysicsSettings physics = benchOf(rec);
     Simulation sim(settings, physics);
-    // the bench is centred on the world's origin: the recording's table centre goes there
-    const Vec3 shift(-rec.tableCentreX, 0.0, -rec.tableCentreZ);
+    const Vec3 shift = shiftOf(rec);
     // frame k's hand in the bench's frame, or none when its joints cannot make one
     const auto trackedAt = [&](std::size_t k) -> std::optional<TrackedHand> {
         const JointHandResult mapped = rec.hand(k);
         if (!mapped.hand || shift.squaredNorm() == 0.0) return mapped.hand;
         return transformed(*mapped.hand, Transform(Eigen::Translation3d(shift)));
     };
-    // the part's frame from the mesh's: the mesh origin lies at meshOrigin in the part frame
-    const auto partPose = [&](const Pose& mesh) {
-        Pose p;
-        p.rotation = mesh.rotation;
-        p.position = mesh.position - mesh.rotation * object.meshOrigin + shift;
-        return p;
-    };
-    BodyDescription d;
-    d.name = rec.objectName;
-    d.shape = object.asset->collision;
-    d.mass = rec.massKg;
-    d.pose = partPose(rec.frames.front().object);
+    const auto partPose = [&](const Pose& mesh) { return partPoseOf(rec, object, mesh); };
+    const BodyDescription d = bodyOf(rec, object);
     const PartId id = sim.addPart(d);
     out.weight = rec.massKg * physics.gravity.norm();
 
@@ -112,25 +151,10 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     if (const std::optional<TrackedHand> first = trackedAt(0))
         sim.setHandModel(
             HandModel::build(settings, rec.side, HandDimensions::fromTrackedHand(*first)));
-    // Does the recorded start stand on a flat bench alone? In DexYCB's scenes an object may
-    // lean on its neighbours (a clamp on its jaws, a bowl tipped against a box: 28 of the 160
-    // starts fall or roll by 5 mm to 7 cm within 0.4 s here with no hand near), which the
-    // recording does not hold. Such a start is propped: the object stays where the person's
-    // stood, still, until the method holds it; any other is free from the hand's first touch.
-    {
-        Simulation alone(settings, physics);
-        const PartId a = alone.addPart(d);
-        const double dt = 1.0 / std::max(rec.rateHz, 1.0);
-        for (double t = dt; t <= kSettleSeconds + 1e-9; t += dt) {
-            HandFrame empty;
-            empty.timestamp = rec.frames.front().time + t;
-            alone.push(empty);
-        }
-        const Pose settled = alone.physics().pose(a);
-        out.startDrift = (settled.position - d.pose.position).norm();
-        out.startTurnDeg = radToDeg(settled.rotation.angularDistance(d.pose.rotation));
-        out.proppedStart = out.startDrift > kStandsStill || out.startTurnDeg > kStandsStillDeg;
-    }
+    const StartCheck check = startCheck ? *startCheck : checkStart(rec, object, settings);
+    out.proppedStart = check.propped;
+    out.startDrift = check.drift;
+    out.startTurnDeg = check.turnDeg;
     const Vec3 start = d.pose.position;
     const Vec3 simStart = sim.physics().pose(id).position;
     std::vector<double> follow, particleDepth, boneDepth, grip, frameMs;
@@ -260,8 +284,9 @@ std::vector<ReplayResult> replayAll(const std::vector<std::string>& files,
                 const HandObjectRecording rec =
                     readHandObjectRecording(files[static_cast<std::size_t>(f)]);
                 const ObjectPart& object = *cache.get(rec.meshPath);
+                const StartCheck start = checkStart(rec, object, options.settings);
                 for (std::size_t m = 0; m < methods.size(); ++m)
-                    out[m] = replay(rec, object, methods[m], options);
+                    out[m] = replay(rec, object, methods[m], options, &start);
             } catch (const std::exception& e) {
                 for (std::size_t m = 0; m < methods.size(); ++m) {
                     out[m] = ReplayResult{};

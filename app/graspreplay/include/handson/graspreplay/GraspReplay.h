@@ -91,10 +91,27 @@ struct ReplayOptions {
     std::FILE* trace = nullptr;
 };
 
+/// Does the recording's start stand on a flat bench alone? In DexYCB's scenes an object may
+/// lean on its neighbours (a clamp on its jaws, a bowl tipped against a box), which the
+/// recording does not hold: the object is dropped alone on the bench for 0.4 s, no hand near.
+/// Moved more than 10 mm or turned more than 10 degrees, the start is propped (17 of the 160):
+/// replay() keeps the object still where it stood until the method holds it; any other start
+/// is free from the hand's first touch. The same for every method.
+struct StartCheck {
+    double drift = 0.0;    ///< m
+    double turnDeg = 0.0;  ///< degrees
+    bool propped = false;
+};
+StartCheck checkStart(const HandObjectRecording& recording, const ObjectPart& object,
+                      const HandSettings& settings);
+
 /// Plays one recording with one method. Deterministic: the same recording, method and settings
 /// give the same result, bit for bit (frame costs aside).
+/// `startCheck`: the recording's checkStart() when already made (it is the same for every method),
+/// or null to make it here.
 ReplayResult replay(const HandObjectRecording& recording, const ObjectPart& object,
-                    InteractionMethod method, const ReplayOptions& options = {});
+                    InteractionMethod method, const ReplayOptions& options = {},
+                    const StartCheck* startCheck = nullptr);
 
 /// Every recording file under `paths` (files, or folders searched recursively for .json files
 /// that are hand-object recordings), sorted.
