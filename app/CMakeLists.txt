@@ -25,8 +25,8 @@ handson_target_defaults(handson_grasplab)
 add_library(handson_graspreplay graspreplay/src/GraspReplay.cpp)
 add_library(handson::graspreplay ALIAS handson_graspreplay)
 target_include_directories(handson_graspreplay PUBLIC graspreplay/include)
-target_link_libraries(handson_graspreplay PUBLIC handson::core handson::devices
-                      PRIVATE handson::scenes nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(handson_graspreplay PUBLIC handson::core handson::devices handson::scenes
+                      PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 handson_target_defaults(handson_graspreplay)
 # handson_snapshot: a VTK render window's pixels into a PNG (the scene view's and the charts')
 add_library(handson_snapshot snapshot/src/WindowPng.cpp)
@@ -136,7 +136,7 @@ add_library(handson::gui ALIAS handson_gui)
 target_include_directories(handson_gui PUBLIC gui)
 target_link_libraries(handson_gui
   PUBLIC handson::records handson::report handson::view handson::devices handson::xapi
-         Qt5::Widgets
+         handson::graspreplay Qt5::Widgets
   PRIVATE handson::display Qt5::Concurrent VTK::GUISupportQt VTK::RenderingOpenGL2
           VTK::CommonCore)
 vtk_module_autoinit(TARGETS handson_gui MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt)

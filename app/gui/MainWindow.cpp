@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include <handson/devices/HandObjectRecording.h>
+#include <handson/graspreplay/GraspReplay.h>
 #include <handson/records/Database.h>
 #include <handson/records/Export.h>
 #include <handson/scenes/Resources.h>
@@ -32,6 +34,9 @@
 #include <QVBoxLayout>
 
 #include <vtkVersion.h>
+
+#include <algorithm>
+#include <utility>
 
 #include "AppSettings.h"
 #include "Dialogs.h"
@@ -141,6 +146,8 @@ void MainWindow::buildMenus() {
     fileMenu_ = menuBar()->addMenu("");
     openAction_ = fileMenu_->addAction("", this, &MainWindow::openSceneFile, QKeySequence::Open);
     importAction_ = fileMenu_->addAction("", this, &MainWindow::importPart, QKeySequence("Ctrl+I"));
+    graspAction_ =
+        fileMenu_->addAction("", this, &MainWindow::chooseRecordedGrasp, QKeySequence("Ctrl+G"));
     databaseAction_ = fileMenu_->addAction("", this, &MainWindow::chooseDatabase);
     lrsAction_ = fileMenu_->addAction("", this, &MainWindow::chooseLrs);
     exportAction_ =
@@ -233,6 +240,7 @@ void MainWindow::retranslate() {
     fileMenu_->setTitle(tr("&File"));
     openAction_->setText(tr("&Open scene file…"));
     importAction_->setText(tr("&Import a part (STL, OBJ, PLY, PCD)…"));
+    graspAction_->setText(tr("Open a recorded &grasp (hand and object)…"));
     databaseAction_->setText(tr("&Records database…"));
     lrsAction_->setText(tr("&Learning record store (xAPI)…"));
     exportAction_->setText(tr("&Export records…"));
@@ -320,15 +328,28 @@ void MainWindow::restoreSettings(const LaunchOptions& options) {
     dbUrl_ = options.database.isEmpty() ? s.database : options.database;
     openRecords(dbUrl_);
 
+    // a recorded grasp brings its own scene (the input given, or the last session's scene)
     const QString scene = options.scene.isEmpty() ? s.scene : options.scene;
-    loadScene(scene, options.task.isEmpty() ? s.task : options.task);
+    if (!input.isEmpty() && isHandObjectRecording(input.toStdString())) {
+        openRecordedGrasp(input);
+    } else if (options.scene.isEmpty() && isHandObjectRecording(scene.toStdString())) {
+        openRecordedGrasp(scene);
+    } else {
+        loadScene(scene, options.task.isEmpty() ? s.task : options.task);
+    }
 }
 
 void MainWindow::saveSettings() {
     AppSettings s;
     s.geometry = saveGeometry();
     s.windowState = saveState();
-    s.scene = sceneName();
+    // a built-in scene by name; a scene file or a recorded grasp by its file (found again)
+    const SceneDescription& shown = controller_->scene();
+    const std::vector<std::string> builtIn = builtInScenes();
+    s.scene =
+        std::find(builtIn.begin(), builtIn.end(), shown.name) != builtIn.end() || shown.file.empty()
+            ? qs(shown.name)
+            : qs(shown.file);
     s.task = qs(controller_->task());
     s.method = trialPanel_->method();
     s.speed = trialPanel_->speed();
@@ -645,6 +666,20 @@ bool MainWindow::importPartFile(const QString& file, double unit) {
                      file);
 }
 
+void MainWindow::chooseRecordedGrasp() {
+    const QString file =
+        QFileDialog::getOpenFileName(this, tr("Open a recorded grasp"), QString(),
+                                     tr("Hand-object recordings (*.json);;All files (*)"));
+    if (!file.isEmpty()) openRecordedGrasp(file);
+}
+
+bool MainWindow::openRecordedGrasp(const QString& file) {
+    const std::string path = QFileInfo(file).absoluteFilePath().toStdString();
+    if (!startLoad([path] { return graspreplay::sceneOf(path); }, {}, file)) return false;
+    pendingRecording_ = qs(path);
+    return true;
+}
+
 bool MainWindow::sceneLoading() const {
     return loader_->busy();
 }
@@ -657,6 +692,7 @@ void MainWindow::sceneLoaded(const std::shared_ptr<LoadedScene>& loaded) {
     loading_->hide();
     viewport_->setLoading(false);
     statusBar()->clearMessage();
+    const QString recording = std::exchange(pendingRecording_, QString());
     if (!loaded->error.isEmpty()) {
         showMessage(tr("The scene cannot be loaded: %1").arg(loaded->error), "error");
         return;
@@ -671,7 +707,13 @@ void MainWindow::sceneLoaded(const std::shared_ptr<LoadedScene>& loaded) {
     loaded->warm.reset();
     trialPanel_->showScene(qs(loaded->scene.name), qs(loaded->scene.title), qs(loaded->scene.file));
     fillTasks();
-    if (!inputApplied_) {
+    if (!recording.isEmpty()) {
+        // a recorded grasp: its hand is the input
+        trialPanel_->selectInput("recording");
+        trialPanel_->setRecording(recording);
+        onInputChosen();
+        inputApplied_ = true;
+    } else if (!inputApplied_) {
         onInputChosen();  // the first scene: the input chosen at start
         inputApplied_ = true;
     } else {

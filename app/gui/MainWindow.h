@@ -67,6 +67,12 @@ class MainWindow : public QMainWindow {
     /// in the background; it stands on the bench in front of the trainee. False and a message
     /// when it cannot be started.
     bool importPartFile(const QString& file, double unit);
+    /// Opens a recorded grasp (a hand-object recording, devices HandObjectRecording.h): its scene
+    /// (graspreplay sceneOf: the object on a bench the size of the recording's table) is built in
+    /// the background, then the recording's hand is the input, ready to play with the chosen
+    /// method. False and a message when it cannot be started; a file that cannot be read is a
+    /// message naming it, and the scene stays.
+    bool openRecordedGrasp(const QString& file);
     QString sceneName() const;
     /// The message bar's text (errors, results), and its kind ("error", "success", "info").
     QString messageText() const;
@@ -121,6 +127,7 @@ class MainWindow : public QMainWindow {
     void replaySelected();
     void openSceneFile();
     void importPart();
+    void chooseRecordedGrasp();
     void chooseDatabase();
     void chooseLrs();
     void openXapi();
@@ -160,6 +167,8 @@ class MainWindow : public QMainWindow {
     QMenu* helpMenu_ = nullptr;
     QAction* openAction_ = nullptr;
     QAction* importAction_ = nullptr;
+    QAction* graspAction_ = nullptr;
+    QString pendingRecording_;  ///< a recorded grasp whose scene loads: its input once it has
     QAction* databaseAction_ = nullptr;
     QAction* lrsAction_ = nullptr;
     QAction* exportAction_ = nullptr;

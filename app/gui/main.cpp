@@ -17,6 +17,7 @@
 #include <string>
 
 #include "MainWindow.h"
+#include "TrialController.h"
 
 namespace {
 
@@ -89,7 +90,11 @@ int main(int argc, char** argv) {
     const QCommandLineOption lang("lang", "en or zh_CN (default: the last choice)", "LANGUAGE");
     const QCommandLineOption screenshot(
         "screenshot", "save the window to FILE (PNG) once the scene is shown, and quit", "FILE");
-    parser.addOptions({scene, task, input, db, lang, screenshot});
+    const QCommandLineOption at("at",
+                                "with --screenshot: the input (a script or recording) played to "
+                                "SECONDS first",
+                                "SECONDS");
+    parser.addOptions({scene, task, input, db, lang, screenshot, at});
     parser.process(app);
 
     handson::gui::LaunchOptions options;
@@ -103,10 +108,26 @@ int main(int argc, char** argv) {
     window.show();
     if (parser.isSet(screenshot)) {
         const QString file = parser.value(screenshot);
+        bool atOk = true;
+        const double seconds = parser.isSet(at) ? parser.value(at).toDouble(&atOk) : -1.0;
+        if (!atOk || (parser.isSet(at) && !(seconds >= 0.0))) {
+            std::fprintf(stderr, "HandsOn: --at %s: not a time in seconds\n",
+                         parser.value(at).toStdString().c_str());
+            return 2;
+        }
         auto* poll = new QTimer(&window);
-        QObject::connect(poll, &QTimer::timeout, &window, [&window, file, poll] {
+        QObject::connect(poll, &QTimer::timeout, &window, [&window, file, poll, seconds] {
             static int ticks = 0;
-            if (window.sceneLoading() || ++ticks < 10) return;  // a few frames drawn
+            static bool sought = false;
+            if (window.sceneLoading()) return;
+            if (seconds >= 0.0 && !sought) {
+                window.controller().setPaused(true);
+                window.controller().seek(seconds);
+                sought = true;
+                ticks = 0;
+                return;
+            }
+            if (window.controller().seeking() || ++ticks < 10) return;  // a few frames drawn
             poll->stop();
             const bool ok = window.grab().save(file);
             std::fprintf(ok ? stdout : stderr,

@@ -89,6 +89,25 @@ long keyLine(const std::string& text, const Lines& lines, const std::string& key
 
 }  // namespace
 
+Vec3 benchShift(const HandObjectRecording& rec) {
+    return Vec3(-rec.tableCentreX, 0.0, -rec.tableCentreZ);
+}
+
+std::vector<HandFrame> benchFrames(const HandObjectRecording& rec) {
+    const Transform shift(Eigen::Translation3d(benchShift(rec)));
+    std::vector<HandFrame> frames;
+    frames.reserve(rec.frames.size());
+    for (std::size_t k = 0; k < rec.frames.size(); ++k) {
+        HandFrame f;
+        f.timestamp = rec.frames[k].time;
+        std::optional<TrackedHand> hand = rec.hand(k).hand;
+        if (hand && !benchShift(rec).isZero(0.0)) hand = transformed(*hand, shift);
+        f.hand(rec.side) = std::move(hand);
+        frames.push_back(std::move(f));
+    }
+    return frames;
+}
+
 bool isHandObjectRecording(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return false;

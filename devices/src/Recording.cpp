@@ -1,4 +1,5 @@
 #include <handson/core/TimestampGuard.h>
+#include <handson/devices/HandObjectRecording.h>
 #include <handson/devices/LeapPlayback.h>
 #include <handson/devices/Recording.h>
 
@@ -302,6 +303,13 @@ std::unique_ptr<FrameSource> openRecording(const std::string& path,
         throw RecordingError(path + ": is a directory, not a recording");
     }
     if (endsWith(path, ".lz")) return std::make_unique<LeapPlaybackRecording>(path, leapMount);
+    // a recorded grasp (hand and object): its hand, on the bench as its scene has it
+    if (isHandObjectRecording(path)) {
+        const HandObjectRecording rec = readHandObjectRecording(path);
+        return std::make_unique<GeneratedFrames>(
+            benchFrames(rec), "recorded grasp of " + rec.objectName + " (" + rec.dataset + " " +
+                                  rec.subject + ", " + std::string(sideName(rec.side)) + " hand)");
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw RecordingError(path + ": cannot open: " + std::strerror(errno));
     std::string first;

@@ -5,7 +5,9 @@
 
 #include <handson/core/HandPoser.h>
 #include <handson/devices/HandObjectRecording.h>
+#include <handson/devices/Recording.h>
 #include <handson/graspreplay/GraspReplay.h>
+#include <handson/scenes/Scene.h>
 
 #include <gtest/gtest.h>
 
@@ -152,6 +154,44 @@ TEST(GraspReplay, ASequencePlaysTheSameTwice) {
     EXPECT_EQ(a.endError, b.endError);  // bit for bit
     EXPECT_EQ(a.followMedian, b.followMedian);
     EXPECT_EQ(a.firstGrasp, b.firstGrasp);
+}
+
+// What the workstation opens: the recording as a scene (its object where the person's stood, on a
+// bench the size of its table) and its hand as a recording input, both in the bench's frame that
+// grasp-replay plays in.
+TEST(GraspReplay, ARecordingIsASceneAndAnInputForTheWorkstation) {
+    if (!haveRealGrasps()) return;
+    const HandObjectRecording rec = readHandObjectRecording(firstRecording());
+    const SceneDescription scene = graspreplay::sceneOf(firstRecording());
+    ASSERT_EQ(scene.parts.size(), 1u);
+    const SceneObject& object = scene.parts[0];
+    EXPECT_EQ(object.name, rec.objectName);
+    EXPECT_EQ(object.geometry.type, "mesh");
+    EXPECT_EQ(*object.mass, rec.massKg);
+    EXPECT_DOUBLE_EQ(scene.benchSize.x(), rec.tableSizeX);
+    EXPECT_DOUBLE_EQ(scene.benchSize.z(), rec.tableSizeZ);
+    // on the bench (the table's centre moved to the origin), standing where it stood
+    EXPECT_LT(std::abs(object.pose.position.x()), 0.5 * rec.tableSizeX);
+    EXPECT_GT(object.pose.position.y(), 0.0);
+    ASSERT_EQ(scene.tasks.size(), 1u);
+    ASSERT_EQ(scene.tasks[0].steps.size(), 1u);
+    EXPECT_EQ(scene.tasks[0].steps[0].part, "object");
+    EXPECT_GT(scene.tasks[0].timeLimit, rec.frames.back().time);
+
+    auto source = openRecording(firstRecording());
+    const std::vector<HandFrame> frames = readAllFrames(*source);
+    ASSERT_EQ(frames.size(), rec.frames.size());
+    EXPECT_NE(source->description().find(rec.objectName), std::string::npos);
+    const Vec3 shift = benchShift(rec);
+    for (std::size_t k = 0; k < frames.size(); k += 10) {
+        EXPECT_EQ(frames[k].timestamp, rec.frames[k].time);
+        ASSERT_TRUE(frames[k].hand(rec.side).has_value());
+        const JointHandResult mapped = rec.hand(k);
+        ASSERT_TRUE(mapped.hand.has_value());
+        EXPECT_LT(
+            (frames[k].hand(rec.side)->palm.position - mapped.hand->palm.position - shift).norm(),
+            1e-12);
+    }
 }
 
 // A start the object does not keep on a flat bench alone (it leaned on what the recording does

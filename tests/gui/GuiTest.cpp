@@ -77,6 +77,7 @@ class GuiTest : public QObject {
     void theProgramStartsShowsItsWindowAndFallsBackWithoutADisplay();
     void theOpenXrInputShowsARealRuntimesHandsRateAndConfidence();
     void theDesktopHandPicksAndPlacesTheFirstPartThroughTheWindow();
+    void aRecordedGraspOpensWithItsObjectAndPlaysThroughTheHand();
 
   private:
     void waitLoaded();
@@ -604,3 +605,61 @@ int main(int argc, char** argv) {
 }
 
 #include "GuiTest.moc"
+
+// A real recorded grasp (../shared/real-grasps, DexYCB) opened as a trainer would: its scene is
+// the recording's object on a bench the size of its table, its hand the input; played with ours
+// the hand picks the mustard bottle up and the task (lift it) is done, as grasp-replay scores it.
+// A broken recording is a message naming the file, and the scene stays.
+void GuiTest::aRecordedGraspOpensWithItsObjectAndPlaysThroughTheHand() {
+    const QString dir = qEnvironmentVariableIsSet("HANDSON_REAL_GRASPS")
+                            ? qEnvironmentVariable("HANDSON_REAL_GRASPS")
+                            : QString(HANDSON_REAL_GRASPS_DIR);
+    const QString file = dir + "/006_mustard_bottle/left-subject-01-20200709_143340.json";
+    QVERIFY2(QFile::exists(file),
+             qPrintable(file + " does not exist: the tests need ../shared/real-grasps beside the "
+                               "checkout, or HANDSON_REAL_GRASPS pointing at it"));
+    choose(child<QComboBox>(window_.get(), "methodBox"), "ours");
+    QVERIFY(window_->openRecordedGrasp(file));
+    waitLoaded();
+    QVERIFY2(window_->messageKind() != "error", qPrintable(window_->messageText()));
+    QCOMPARE(window_->sceneName(), QString("recorded-grasp"));
+    handson::gui::TrialController& c = window_->controller();
+    QCOMPARE(c.scene().parts.size(), std::size_t(1));
+    QCOMPARE(QString::fromStdString(c.scene().parts[0].name), QString("006_mustard_bottle"));
+    QCOMPARE(c.input(), handson::gui::InputKind::Recording);
+    QVERIFY(c.inputDuration() > 2.0);
+    QVERIFY(window_->sceneView().visibleActors() >= 3);  // the bench, the bottle, the hand
+
+    const auto bottle = [&] {
+        const handson::ScenePart& p = c.run()->instance().part("object");
+        return c.run()->instance().simulation().physics().pose(p.simId).position;
+    };
+    const double startY = bottle().y();
+    c.setPaused(true);
+    c.seek(c.inputDuration());
+    QTRY_VERIFY_WITH_TIMEOUT(!c.seeking(), 60000);
+    QVERIFY2(bottle().y() > startY + 0.05,
+             qPrintable(QString("the bottle rose %1 m").arg(bottle().y() - startY)));
+    const handson::ScenePart& p = c.run()->instance().part("object");
+    QVERIFY(handson::isHeld(c.run()->instance().simulation().status(p.simId).state));
+    QCOMPARE(c.run()->runner().stepsDone(), 1);
+    const QImage shot = window_->grab().toImage();
+    QVERIFY(shot.save(dir_.filePath("recorded-grasp.png")));
+
+    // a recording cut short: a message naming it, the scene as it was
+    const QString cut = dir_.filePath("cut.json");
+    {
+        QFile in(file);
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        const QByteArray all = in.readAll();
+        QFile out(cut);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(all.left(all.size() / 2));
+    }
+    QVERIFY(window_->openRecordedGrasp(cut));
+    waitLoaded();
+    QCOMPARE(window_->messageKind(), QString("error"));
+    QVERIFY2(window_->messageText().contains("cut.json"), qPrintable(window_->messageText()));
+    QCOMPARE(window_->sceneName(), QString("recorded-grasp"));
+    c.setPaused(false);
+}

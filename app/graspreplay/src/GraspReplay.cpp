@@ -6,6 +6,7 @@
 #include <handson/core/Simulation.h>
 #include <handson/scenes/MeshImport.h>
 #include <handson/scenes/PartLibrary.h>
+#include <handson/scenes/Scene.h>
 
 #include <nlohmann/json.hpp>
 
@@ -45,17 +46,12 @@ PhysicsSettings benchOf(const HandObjectRecording& rec) {
     return physics;
 }
 
-// the recording's table centre goes to the bench's
-Vec3 shiftOf(const HandObjectRecording& rec) {
-    return Vec3(-rec.tableCentreX, 0.0, -rec.tableCentreZ);
-}
-
 // the part's frame from the mesh's (the mesh origin lies at meshOrigin in the part frame), on
 // the bench
 Pose partPoseOf(const HandObjectRecording& rec, const ObjectPart& object, const Pose& mesh) {
     Pose p;
     p.rotation = mesh.rotation;
-    p.position = mesh.position - mesh.rotation * object.meshOrigin + shiftOf(rec);
+    p.position = mesh.position - mesh.rotation * object.meshOrigin + benchShift(rec);
     return p;
 }
 
@@ -88,6 +84,64 @@ StartCheck checkStart(const HandObjectRecording& rec, const ObjectPart& object,
     c.turnDeg = radToDeg(settled.rotation.angularDistance(d.pose.rotation));
     c.propped = c.drift > kStandsStill || c.turnDeg > kStandsStillDeg;
     return c;
+}
+
+SceneDescription sceneOf(const HandObjectRecording& rec, const ObjectPart& object) {
+    SceneDescription s;
+    s.file = rec.path;
+    s.name = "recorded-grasp";
+    s.title = "Recorded grasp: " + rec.objectName;
+    s.description = "A person's grasp and lift recorded in " + rec.dataset + " (" + rec.subject +
+                    ", " + rec.sequence + ", " + std::string(sideName(rec.side)) +
+                    " hand), played through the virtual hand.";
+    s.benchSize = Vec3(rec.tableSizeX, 0.04, rec.tableSizeZ);
+
+    SceneObject part;
+    part.id = "object";
+    part.name = rec.objectName;
+    part.geometry.type = "mesh";
+    part.geometry.meshFile = rec.meshPath;
+    part.geometry.meshUnit = 1.0;
+    part.mass = rec.massKg;
+    part.pose = partPoseOf(rec, object, rec.frames.front().object);
+    part.colour = {0.85, 0.55, 0.25};
+    part.field = "object";
+    s.parts.push_back(part);
+
+    // the trainee's view: from where the person's hand came, looking at the object
+    const Vec3 at = part.pose.position;
+    Vec3 from = Vec3(0.0, 0.0, 1.0);
+    if (const std::optional<TrackedHand> first = benchFrames(rec).front().hand(rec.side)) {
+        const Vec3 d = first->palm.position - at;
+        if (Vec3(d.x(), 0.0, d.z()).norm() > 0.05) from = Vec3(d.x(), 0.0, d.z()).normalized();
+    }
+    s.camera.eye = at + 0.7 * from + Vec3(0.0, 0.3, 0.0);
+    s.camera.target = at + Vec3(0.0, 0.05, 0.0);
+
+    Target held;
+    held.id = "held";
+    held.pose = partPoseOf(rec, object, rec.frames.back().object);
+    held.positionTolerance = kEndTolerance;
+    s.targets.push_back(held);
+
+    Task task;
+    task.id = "lift";
+    task.title = "Lift the " + rec.objectName + " as the person did";
+    task.timeLimit = rec.frames.back().time + 5.0;
+    TaskStep step;
+    step.id = "lift";
+    step.instruction = "Pick up the " + rec.objectName + " and lift it";
+    step.part = part.id;
+    step.action = StepAction::Remove;
+    step.removeDistance = kPersonLifted;
+    task.steps.push_back(step);
+    s.tasks.push_back(task);
+    return s;
+}
+
+SceneDescription sceneOf(const std::string& path) {
+    const HandObjectRecording rec = readHandObjectRecording(path);
+    return sceneOf(rec, loadObjectPart(rec.meshPath));
 }
 
 ObjectPart loadObjectPart(const std::string& path) {
@@ -133,13 +187,9 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     settings.method = method;
     const PhysicsSettings physics = benchOf(rec);
     Simulation sim(settings, physics);
-    const Vec3 shift = shiftOf(rec);
-    // frame k's hand in the bench's frame, or none when its joints cannot make one
-    const auto trackedAt = [&](std::size_t k) -> std::optional<TrackedHand> {
-        const JointHandResult mapped = rec.hand(k);
-        if (!mapped.hand || shift.squaredNorm() == 0.0) return mapped.hand;
-        return transformed(*mapped.hand, Transform(Eigen::Translation3d(shift)));
-    };
+    // the person's hand frame by frame, in the bench's frame
+    const std::vector<HandFrame> hands = benchFrames(rec);
+    const auto trackedAt = [&](std::size_t k) { return hands[k].hand(rec.side); };
     const auto partPose = [&](const Pose& mesh) { return partPoseOf(rec, object, mesh); };
     const BodyDescription d = bodyOf(rec, object);
     const PartId id = sim.addPart(d);

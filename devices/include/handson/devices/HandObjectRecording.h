@@ -47,6 +47,15 @@ struct HandObjectRecording {
 /// far from unit length, times that do not increase, a joint count other than 21).
 HandObjectRecording readHandObjectRecording(const std::string& path);
 
+/// m: what puts the recording's table centre on the bench's (the world's origin; the table top
+/// stays at y = 0). A recording is played, scored and shown in this frame.
+Vec3 benchShift(const HandObjectRecording& recording);
+
+/// The person's hand as a tracker would give it, frame by frame, in the bench's frame
+/// (benchShift), timestamps the recording's times: a frame whose joints cannot make a hand has no
+/// hand (lost for that frame, as a tracker loses one).
+std::vector<HandFrame> benchFrames(const HandObjectRecording& recording);
+
 /// Whether `path` looks like a hand-object recording (its start names the format), without
 /// reading it whole.
 bool isHandObjectRecording(const std::string& path);

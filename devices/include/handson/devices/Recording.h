@@ -66,8 +66,10 @@ class HandsOnRecording : public FrameSource {
 };
 
 /// Opens a recording in any format HandsOn reads, by its content (and the .lz suffix): a
-/// HandsOn recording, a Leap v6 .jsonl, or a leapjs-playback .json.lz. Leap data is mapped to
-/// the world through `leapMount`. Throws RecordingError naming the file and why.
+/// HandsOn recording, a Leap v6 .jsonl, a leapjs-playback .json.lz, or a hand-object recording
+/// (HandObjectRecording.h: its hand in the bench's frame, benchFrames(); the object is the
+/// scene's). Leap data is mapped to the world through `leapMount`. Throws RecordingError naming the
+/// file and why.
 std::unique_ptr<FrameSource> openRecording(
     const std::string& path, const MountTransform& leapMount = MountTransform::leapOnDesk());
 

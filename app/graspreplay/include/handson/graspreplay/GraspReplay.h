@@ -17,7 +17,8 @@
 
 namespace handson {
 struct PartAsset;
-}
+struct SceneDescription;
+}  // namespace handson
 
 namespace handson::graspreplay {
 
@@ -31,6 +32,18 @@ struct ObjectPart {
 
 /// Imports the mesh at `path` (metres, as the recordings' are). Throws SceneError naming it.
 ObjectPart loadObjectPart(const std::string& path);
+
+/// The recording as a scene a trainee can play it in (the workstation's File menu, `handson
+/// --input FILE`): the bench the size of the recording's table, the object (its mesh and real
+/// mass) where the person's stood, a target where the person held it at the end (within 3 cm,
+/// as grasp-replay scores it), and one task: lift it 5 cm. Its hand is openRecording()'s
+/// (devices Recording.h), in the same bench frame. The object is free on the bench from the
+/// first frame, as any part is (grasp-replay keeps it where the person's stood until the hand
+/// touches it, or props it).
+SceneDescription sceneOf(const HandObjectRecording& recording, const ObjectPart& object);
+/// The same from the file: reads the recording and its mesh. Throws RecordingError or SceneError
+/// naming the file.
+SceneDescription sceneOf(const std::string& recordingPath);
 
 /// Meshes loaded once per path, shared by every replay of the object (thread-safe).
 class ObjectCache {
