@@ -12,6 +12,7 @@ add_library(handson_core
   src/FrameGate.cpp
   src/GestureBinding.cpp
   src/GraspTest.cpp
+  src/ContactWrench.cpp
   src/HandDimensions.cpp
   src/HandFrame.cpp
   src/HandModel.cpp

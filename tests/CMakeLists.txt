@@ -28,6 +28,7 @@ endfunction()
 
 handson_add_test(core_tests
   SOURCES
+    core/ContactWrenchTest.cpp
     core/EffectorsTest.cpp
     core/FrameGateTest.cpp
     core/GraspTestTest.cpp

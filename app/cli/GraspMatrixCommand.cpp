@@ -20,7 +20,8 @@ constexpr const char* kGraspMatrixUsage =
     "usage: handson-cli grasp-matrix [--quick] [--methods LIST] [--family NAME] [--size MM]\n"
     "                                [--grasp TYPE] [--mass G] [--speed M/S] [--dropout MS]\n"
     "                                [--jobs N] [--json FILE] [--markdown FILE] [--trials]\n"
-    "                                [--grasp-rule R] [--gesture-rule R] [--trace]\n"
+    "                                [--grasp-rule R] [--gesture-rule R]\n"
+    "                                [--no-force-balance] [--trace]\n"
     "\n"
     "Runs the grasp matrix: each cell is one scripted trial (a part settles on the bench or its\n"
     "stand, a hand reaches where it lies, grasps it, lifts it 10 cm, carries it 30 cm and puts\n"
@@ -40,6 +41,7 @@ constexpr const char* kGraspMatrixUsage =
     "  --dropout MS     only the cells with this tracking dropout (0, 150)\n"
     "  --grasp-rule R   ours' rule: skin-aperture (default) or tracked-contacts\n"
     "  --gesture-rule R gesture's rule: strength (default) or grab-classifier\n"
+    "  --no-force-balance  the tracked rule with eq. 3's pairs only (the ablation)\n"
     "  --jobs N         trials run on N threads (default: the machine's cores); the results\n"
     "                   do not depend on it\n"
     "  --json FILE      every trial and the tallies as JSON ('-' for stdout)\n"
@@ -140,6 +142,8 @@ int graspMatrixCommand(const std::vector<std::string>& args) {
             trace = true;
         } else if (a == "--trials") {
             listTrials = true;
+        } else if (a == "--no-force-balance") {
+            base.forceBalance = false;
         } else if (a == "--grasp-rule" || a == "--gesture-rule") {
             const std::string* v = value();
             if (!v) return kExitUsage;

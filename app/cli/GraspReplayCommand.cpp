@@ -17,7 +17,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: handson-cli grasp-replay FILE|DIR... [--method M|all] [--json] [--csv FILE]\n"
     "                                [--out-json FILE] [--grasp-rule R]\n"
-    "                                [--gesture-rule R] [--jobs N] [--trace]\n"
+    "                                [--gesture-rule R] [--no-force-balance] [--jobs N]\n"
+    "                                [--trace]\n"
     "\n"
     "Plays hand-object recordings (a person's 21 hand joints and the object's mesh, mass and\n"
     "pose per frame; docs/real-grasps.md) through the virtual hand: the hand follows the\n"
@@ -38,6 +39,8 @@ constexpr const char* kUsage =
     "                  tracked digits within 10 mm of the part) or skin-aperture (the\n"
     "                  workstation's rule today: the skin's contacts, let go when the pinch\n"
     "                  opens 15 mm)\n"
+    "  --no-force-balance  the tracked rule with eq. 3's pairs only (the ablation): no\n"
+    "                  grasp from all the bones balancing the weight together\n"
     "  --gesture-rule R  how gesture binding grabs: grab-classifier (default here: the Leap\n"
     "                  Interaction Engine's heuristic) or strength (grab or pinch above 0.8)\n"
     "  --jobs N        runs on N threads (default: the machine's cores); results do not\n"
@@ -67,6 +70,7 @@ int graspReplayCommand(const std::vector<std::string>& args) {
     long jobs = 0;
     GraspRule rule = GraspRule::TrackedContacts;
     GestureRule gestureRule = GestureRule::GrabClassifier;
+    bool forceBalance = true;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         const auto value = [&](const char* name) -> const std::string* {
@@ -116,6 +120,8 @@ int graspReplayCommand(const std::vector<std::string>& args) {
                 std::fprintf(stderr, "grasp-replay: %s\n", e.what());
                 return kExitUsage;
             }
+        } else if (a == "--no-force-balance") {
+            forceBalance = false;
         } else if (a == "--json") {
             json = true;
         } else if (a == "--trace") {
@@ -158,6 +164,7 @@ int graspReplayCommand(const std::vector<std::string>& args) {
     graspreplay::ReplayOptions options;
     options.settings.graspRule = rule;
     options.settings.gestureRule = gestureRule;
+    options.settings.forceBalance = forceBalance;
     if (trace) {
         options.trace = stderr;
         jobs = 1;

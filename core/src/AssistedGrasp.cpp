@@ -1,4 +1,5 @@
 #include <handson/core/AssistedGrasp.h>
+#include <handson/core/ContactWrench.h>
 #include <handson/core/HandModel.h>
 #include <handson/core/Hold.h>
 #include <handson/core/PartModel.h>
@@ -297,6 +298,43 @@ bool trackedEnclosed(const HandReach& reach, double gap, const Vec3& centre) {
         }
     }
     return false;
+}
+
+// The tracked bones within `gap` of hand `side` as pads on the part, appended from `count`
+void trackedPads(const HandReach& reach, int side, double gap, PadContact* pads, int& count) {
+    for (const BoneReach& r : reach) {
+        if (r.gap <= gap) pads[count++] = {r.point, r.normal, side};
+    }
+}
+
+// Whether the tracked bones within reach carry the part by the force balance (ContactWrench.h)
+// under `load` (N, what they must give it), with a grip the hands can give: the least pressing
+// force that balances it, shared by two sides and with the people's safety margin, against the
+// capacity of the hands that press. `needed` and `capacity` are set (N), `hands` to the hands
+// that press.
+bool balanceCarries(const StepContext& ctx, const PartModel& model,
+                    const std::array<HandReach, 2>& reach, const std::array<double, 2>& gap,
+                    const Vec3& load, double* needed, double* capacity,
+                    std::array<bool, 2>* hands) {
+    std::array<PadContact, 2 * kBoneCount> pads{};
+    int count = 0;
+    for (int s = 0; s < 2; ++s)
+        trackedPads(reach[static_cast<std::size_t>(s)], s, gap[static_cast<std::size_t>(s)],
+                    pads.data(), count);
+    // (a fixture has no weight; two pads are eq. 3's pair, judged there)
+    if (count < 3 || load.squaredNorm() <= 0.0) return false;
+    const HandSettings& settings = ctx.settings;
+    const CarryResult c = carryForces(pads.data(), count, ctx.physics.centreOfMass(model.id), load,
+                                      settings.skinFriction, settings.graspPatchRadius);
+    if (!c.carries) return false;
+    double can = 0.0;
+    for (std::size_t s = 0; s < 2; ++s) {
+        if (c.hands[s]) can += gripCapacity(settings, reach[s], gap[s]);
+    }
+    *needed = settings.gripSafety * 0.5 * c.normalSum;
+    *capacity = can;
+    *hands = c.hands;
+    return *needed <= can;
 }
 
 // N: the grip that carries the part by friction between opposing digits (two faces), with the
@@ -665,15 +703,26 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
             break;
         case GraspState::Touched: {
             // opposing tracked digits that can carry it (at rest: its weight), or a hook
-            const bool carries =
+            bool carries =
                 t.opposing && !trackedTooWeak(ctx, model, part, reach, gap, t.opposingHands,
                                               Vec3::Zero(), &needed, &capacity);
+            std::array<bool, 2> carriers = t.opposingHands;
+            // no pair opposes, but all of them together balance its weight
+            if (!carries && near && settings.forceBalance) {
+                const Vec3 weight = -ctx.physics.mass(model.id) * ctx.physics.gravity();
+                // (a pad presses where its tracked bone touches the part or is inside it: the
+                // tracking gap's bones a few millimetres off a part make eq. 3's pairs, but taken
+                // as pressing they grasped before the hand closed, and the part was carried where
+                // the early hold found it: follow error 14.5 -> 15.1 mm over the set)
+                carries = balanceCarries(ctx, model, reach, {0.0, 0.0}, weight, &needed, &capacity,
+                                         &carriers);
+            }
             if ((carries || hooked) && holdable(ctx, model) && !movingTooFast(ctx, part)) {
                 if (!t.oppositionSince) t.oppositionSince = time;
                 if (time - *t.oppositionSince >= settings.graspOnSeconds - 1e-12) {
                     for (std::size_t i = 0; i < 2; ++i)
                         part.hold.anchorBones[i] = bonesWithin(reach[i], gap[i]);
-                    beginGrasp(ctx, model, part, carries ? t.opposingHands : hooking);
+                    beginGrasp(ctx, model, part, carries ? carriers : hooking);
                     t.lastHolderContact = {time, time};
                     t.weakSince.reset();
                     t.lastOpposition = time;
@@ -811,7 +860,17 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
                 enclosedNow = enclosedNow || trackedEnclosed(reach[i], gap[i], centre);
             }
             // (two hands, each on one side of it, enclose it together: t.opposing)
-            if (bound || holderHooks || pinching || enclosedNow || t.opposing)
+            // (or the bones within reach, all together, still carry its weight: a hook, fingers
+            // inside a bowl; in the air only: set down, they do not hold it)
+            const auto balanced = [&] {
+                std::array<bool, 2> hands{};
+                double need = 0.0, can = 0.0;
+                return settings.forceBalance && !ctx.physics.supported(model.id) &&
+                       balanceCarries(ctx, model, reach, gap,
+                                      -ctx.physics.mass(model.id) * ctx.physics.gravity(), &need,
+                                      &can, &hands);
+            };
+            if (bound || holderHooks || pinching || enclosedNow || t.opposing || balanced())
                 t.lastOpposition = time;
             if (time - t.lastOpposition > settings.releaseAfterSeconds) {
                 endHold(ctx, model, part, time, holders, ReleaseReason::NotEnclosed);

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -234,6 +235,27 @@ TEST(GraspReplay, TheSkinApertureRuleHoldsWhatItHeld) {
     EXPECT_LE(t.heldAtEnd, 100);  // well below the tracked rule: the comparison holds
 }
 
+// The force balance (ContactWrench.h) is what grasps the bowls and hooks that no pair of bones
+// opposes across: without it (the ablation) the tracked rule holds fewer, and no bowl that it
+// holds is held by pairs alone.
+TEST(GraspReplay, TheForceBalanceHoldsWhatPairsAloneDoNot) {
+    if (!haveRealGrasps()) return;
+    std::vector<std::string> bowls;
+    for (const auto& f : graspreplay::findRecordings({(realGrasps() / "024_bowl").string()}))
+        bowls.push_back(f);
+    ASSERT_GE(bowls.size(), 9u);
+    graspreplay::ReplayOptions options;
+    options.settings.graspRule = GraspRule::TrackedContacts;
+    const auto with = graspreplay::replayAll(bowls, {InteractionMethod::Ours}, options, 0);
+    options.settings.forceBalance = false;
+    const auto without = graspreplay::replayAll(bowls, {InteractionMethod::Ours}, options, 0);
+    const long a = graspreplay::tally(with, InteractionMethod::Ours).heldAtEnd;
+    const long b = graspreplay::tally(without, InteractionMethod::Ours).heldAtEnd;
+    std::printf("bowls held: with the force balance %ld, pairs alone %ld of %zu\n", a, b,
+                bowls.size());
+    EXPECT_GE(a, b + 3);
+}
+
 TEST(GraspReplay, TheRealGraspsFolderHoldsAtLeastWhatItDid) {
     if (!haveRealGrasps()) return;
     const std::vector<std::string> files = graspreplay::findRecordings({realGrasps().string()});
@@ -250,7 +272,7 @@ TEST(GraspReplay, TheRealGraspsFolderHoldsAtLeastWhatItDid) {
     const graspreplay::Tally gesture = graspreplay::tally(results, InteractionMethod::Gesture);
     const graspreplay::Tally physics = graspreplay::tally(results, InteractionMethod::Physics);
     EXPECT_EQ(ours.personLifted, 159);  // one bowl sequence stops before the lift
-    EXPECT_GE(ours.heldAtEnd, 118);
+    EXPECT_GE(ours.heldAtEnd, 127);
     EXPECT_GE(gesture.heldAtEnd, 28);
     // one light bowl is flipped by a fingertip on its rim before any grasp (not fixed yet)
     EXPECT_LE(ours.flings, 1);

@@ -112,6 +112,13 @@ struct HandSettings {
     /// is what `grasp-replay` plays real grasps with, not yet validated on the grasp matrix,
     /// the built-in tasks and their pinned trials (docs/real-grasps.md)
     GraspRule graspRule = GraspRule::SkinAperture;
+    /// The tracked rule: besides eq. 3's pairs, the tracked bones within reach carry a part
+    /// together when pad forces on them can balance its weight in force and moment
+    /// (ContactWrench.h): fingers hooked through a handle, inside a bowl, a wrap with the digits
+    /// staggered along a handle. It begins a grasp, keeps a part enclosed, and keeps a hand that
+    /// opened holding while its bones still balance the part in the air. false: pairs only
+    /// (the ablation `--no-force-balance`)
+    bool forceBalance = true;
     /// m: a tracked digit this close to a part's surface (or inside it) touches it for the grasp:
     /// DexYCB's fitted fingertips sit a median 6-7 mm off a held object's surface (p90 14 mm)
     double trackingGap = 0.01;
