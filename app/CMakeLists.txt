@@ -100,6 +100,7 @@ add_executable(handson-cli
   cli/ValidateCommand.cpp
   cli/GraspMatrixCommand.cpp
   cli/GraspReplayCommand.cpp
+  cli/ImportCommand.cpp
   cli/XapiCommand.cpp
 )
 target_link_libraries(handson-cli PRIVATE handson::devices handson::scenes handson::records

@@ -12,8 +12,11 @@ packages=(
   libeigen3-dev libbullet-dev libbullet-extras-dev libflann-dev liblz4-dev nlohmann-json3-dev
   # devices: Qt Core/Network/WebSockets (Leap service client), USB discovery, OpenXR loader
   qtbase5-dev libqt5websockets5-dev libusb-1.0-0-dev libopenxr-dev
-  # scenes: CAD and scan import (PCL; its CMake config needs hdf5's headers through FLANN)
+  # scenes: CAD and scan import (PCL; its CMake config needs hdf5's headers through FLANN);
+  # STEP and IGES assemblies through OpenCASCADE 7.6 (XCAF: names, colours, placements)
   libpcl-dev libhdf5-dev
+  libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
+  libocct-data-exchange-dev libocct-ocaf-dev libocct-visualization-dev
   # records: Qt SQL with its SQLite and PostgreSQL drivers; the tests start a real PostgreSQL
   # server; the report's charts are VTK's, drawn offscreen under Xvfb
   libqt5sql5-sqlite libqt5sql5-psql postgresql-15 libvtk9-dev libvtk9-qt-dev xvfb xauth

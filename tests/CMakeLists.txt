@@ -154,11 +154,14 @@ gtest_discover_tests(tracker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 handson_add_test(scenes_tests
   SOURCES
+    scenes/CadImportTest.cpp
     scenes/MeshImportTest.cpp
     scenes/PartLibraryTest.cpp
     scenes/SceneFileTest.cpp
     scenes/TaskScriptTest.cpp
   LIBS handson::scenes handson::devices)  # the tests read recordings; scenes never link devices
+target_compile_definitions(scenes_tests PRIVATE
+  HANDSON_CAD_DIR="${PROJECT_SOURCE_DIR}/../shared/cad")
 
 handson_add_test(builtin_scenes_tests
   SOURCES scenes/BuiltInScenesTest.cpp scenes/CrowdTest.cpp scenes/TraineeTest.cpp

@@ -32,5 +32,6 @@ int renderCommand(const std::vector<std::string>& args);
 int graspMatrixCommand(const std::vector<std::string>& args);
 int graspReplayCommand(const std::vector<std::string>& args);
 int xapiCommand(const std::vector<std::string>& args);
+int importCommand(const std::vector<std::string>& args);
 
 }  // namespace handson::cli

@@ -29,6 +29,7 @@ constexpr const char* kUsage =
     "  merge     copy the records of experiment shards (or any databases) into one\n"
     "  export    export the records (CSV or JSON, pseudonymised if asked): trainers only\n"
     "  trainer   add a trainer account to the records\n"
+    "  import    a STEP or IGES assembly (OpenCASCADE) into a scene file and meshes to edit\n"
     "  render    draw a scene (its task's targets, the hand, overlays) offscreen into a PNG\n"
     "  grasp-matrix  what the hand holds: shape families x sizes x masses x grasp types x\n"
     "            carry speeds x dropouts, for every method (docs/grasp-matrix.md)\n"
@@ -74,6 +75,7 @@ int main(int argc, char** argv) {
         if (command == "grasp-matrix") return handson::cli::graspMatrixCommand(args);
         if (command == "grasp-replay") return handson::cli::graspReplayCommand(args);
         if (command == "xapi") return handson::cli::xapiCommand(args);
+        if (command == "import") return handson::cli::importCommand(args);
         std::fprintf(stderr, "handson-cli: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return handson::cli::kExitUsage;
     } catch (const std::exception& e) {

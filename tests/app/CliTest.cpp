@@ -92,6 +92,43 @@ TEST(CliGraspReplay, ScoresARealGraspAsJsonAndCsvAndRefusesBadInput) {
     EXPECT_EQ(cli("grasp-replay", dir).status, 2);
 }
 
+// import a real STEP assembly (../shared/cad) into a scene, as a user runs it; the scene it
+// writes validates and runs its task headless; bad input is a message and nothing written
+TEST(CliImport, AStepAssemblyBecomesASceneWithItsTaskAndBadFilesWriteNothing) {
+    test::TempDir dir;
+    const std::string file = std::string(HANDSON_SOURCE_DIR) + "/../shared/cad/dm1-oc-214.stp";
+    ASSERT_TRUE(std::filesystem::exists(file))
+        << file << " is missing: the tests need ../shared/cad beside the checkout";
+    const auto out = dir.path() / "dm1";
+    const CliRun r = cli("import " + file + " --out " + out.string() + " --density 7850", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("AUTOMOTIVE_DESIGN"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("the task assemble in"), std::string::npos) << r.out;
+    const auto scene = out / "dm1-oc-214.json";
+    ASSERT_TRUE(std::filesystem::exists(scene));
+    const CliRun valid = cli("validate " + scene.string(), dir);
+    EXPECT_EQ(valid.status, 0) << valid.out << valid.err;
+    // again into the same folder: refused, what is there stays
+    const CliRun again = cli("import " + file + " --out " + out.string(), dir);
+    EXPECT_EQ(again.status, 1);
+    EXPECT_NE(again.err.find("not an empty folder"), std::string::npos) << again.err;
+    EXPECT_TRUE(std::filesystem::exists(scene));
+    // a truncated file: its name and why, exit 1, no folder
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream all;
+    all << in.rdbuf();
+    const auto cut = dir.path() / "cut.stp";
+    std::ofstream(cut, std::ios::binary) << all.str().substr(0, all.str().size() / 2);
+    const auto none = dir.path() / "none";
+    const CliRun bad = cli("import " + cut.string() + " --out " + none.string(), dir);
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_NE(bad.err.find("cut.stp"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("truncated"), std::string::npos) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(none));
+    EXPECT_EQ(cli("import " + file, dir).status, 2);
+    EXPECT_EQ(cli("import " + file + " --out x --unit furlong", dir).status, 2);
+}
+
 TEST(CliReplay, BuiltInMotionPrintsExactlyOneJsonObject) {
     test::TempDir dir;
     const CliRun r = cli("replay --json", dir);
