@@ -215,6 +215,7 @@ target_link_libraries(gui_tests PRIVATE handson::gui handson::display Qt5::Test 
 vtk_module_autoinit(TARGETS gui_tests MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt)
 target_compile_definitions(gui_tests PRIVATE HANDSON_GUI="$<TARGET_FILE:handson>"
                            HANDSON_REAL_GRASPS_DIR="${PROJECT_SOURCE_DIR}/../shared/real-grasps"
+                           HANDSON_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
                            MONADO_MANIFEST="${HANDSON_MONADO_MANIFEST}")
 add_dependencies(gui_tests handson monado_runtime)
 handson_target_defaults(gui_tests)

@@ -4,6 +4,7 @@
 #include <handson/graspreplay/GraspReplay.h>
 #include <handson/records/Database.h>
 #include <handson/records/Export.h>
+#include <handson/scenes/CadImport.h>
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/SceneInstance.h>
 #include <handson/view/SceneView.h>
@@ -239,7 +240,7 @@ void MainWindow::retranslate() {
     resultsPanel_->retranslate(session_->trainerName());
     fileMenu_->setTitle(tr("&File"));
     openAction_->setText(tr("&Open scene file…"));
-    importAction_->setText(tr("&Import a part (STL, OBJ, PLY, PCD)…"));
+    importAction_->setText(tr("&Import a part (STEP, IGES, STL, OBJ, PLY, PCD)…"));
     graspAction_->setText(tr("Open a recorded &grasp (hand and object)…"));
     databaseAction_->setText(tr("&Records database…"));
     lrsAction_->setText(tr("&Learning record store (xAPI)…"));
@@ -650,8 +651,14 @@ void MainWindow::importPart() {
     if (controller_->scene().name.empty()) return;
     const QString file = QFileDialog::getOpenFileName(
         this, tr("Import a part"), QString(),
-        tr("CAD meshes and scans (*.stl *.obj *.ply *.pcd);;All files (*)"));
+        tr("CAD parts, meshes and scans (*.step *.stp *.iges *.igs *.stl *.obj *.ply *.pcd);;"
+           "All files (*)"));
     if (file.isEmpty()) return;
+    // a STEP or IGES file says its own unit
+    if (isCadFile(file.toStdString())) {
+        importPartFile(file, 1.0);
+        return;
+    }
     bool ok = false;
     const QStringList units = {tr("millimetres"), tr("metres"), tr("inches")};
     const QString unit = QInputDialog::getItem(this, tr("Import a part"), tr("The file's unit:"),

@@ -1,4 +1,5 @@
 // PCL's headers are slow to compile: they stay in this file.
+#include <handson/scenes/CadImport.h>
 #include <handson/scenes/ConvexDecomposition.h>
 #include <handson/scenes/MeshImport.h>
 
@@ -221,9 +222,19 @@ PartAsset importMesh(const std::string& path, double unit, MeshImportInfo* info)
         meta.inputPoints = c->size();
         mesh = fromCloud(c, path);
         cloud = true;
+    } else if (isCadFile(path)) {
+        // a STEP or IGES file: its solids placed as assembled, one part; in the file's declared
+        // unit (already metres here) unless `unit` says otherwise
+        CadImportOptions options;
+        if (unit != 1.0) options.unit = unit;
+        const CadAssembly assembly = importCad(path, options);
+        meta.format = assembly.format;
+        for (const CadPart& p : assembly.parts)
+            mesh.append(*p.mesh, p.pose.toTransform());
+        unit = 1.0;
     } else {
-        fail(path,
-             "unknown mesh format '" + ext + "' (STL, OBJ and PLY meshes, PCD and PLY clouds)");
+        fail(path, "unknown mesh format '" + ext +
+                       "' (STL, OBJ and PLY meshes, PCD and PLY clouds, STEP and IGES)");
     }
     if (!cloud) {
         meta.inputPoints = mesh.vertices.size();

@@ -361,6 +361,16 @@ void GuiTest::aUsersOwnPartIsImportedIntoTheScene() {
     QCOMPARE(QString::fromStdString(window_->controller().scene().parts.back().name),
              QString("bracket"));
     QTRY_VERIFY(window_->sceneView().visibleActors() == actors + 1);
+    // a STEP part (../shared/cad): its own unit, no question asked
+    const QString step = QString(HANDSON_SHARED_DIR) + "/cad/M6-1x12-countersunk-screw.step";
+    QVERIFY2(QFile::exists(step), qPrintable(step + " is missing: the tests need ../shared/cad"));
+    QVERIFY(window_->importPartFile(step, 1.0));
+    waitLoaded();
+    QVERIFY2(window_->messageKind() != "error", qPrintable(window_->messageText()));
+    QCOMPARE(window_->controller().scene().parts.size(), parts + 2);
+    QCOMPARE(QString::fromStdString(window_->controller().scene().parts.back().name),
+             QString("M6-1x12-countersunk-screw"));
+    QTRY_VERIFY(window_->sceneView().visibleActors() == actors + 2);
     // a file that is not a mesh: a message naming it, and the scene stays as it was
     const QString junk = dir_.filePath("junk.stl");
     {
@@ -371,7 +381,7 @@ void GuiTest::aUsersOwnPartIsImportedIntoTheScene() {
     waitLoaded();
     QCOMPARE(window_->messageKind(), QString("error"));
     QVERIFY2(window_->messageText().contains("junk.stl"), qPrintable(window_->messageText()));
-    QCOMPARE(window_->controller().scene().parts.size(), parts + 1);
+    QCOMPARE(window_->controller().scene().parts.size(), parts + 2);
 }
 
 void GuiTest::theLanguageSwitchesToChineseAndBack() {

@@ -6,6 +6,7 @@
 #include <handson/scenes/CadImport.h>
 #include <handson/scenes/CadScene.h>
 #include <handson/scenes/Json.h>
+#include <handson/scenes/MeshImport.h>
 #include <handson/scenes/Scene.h>
 #include <handson/scenes/SceneInstance.h>
 
@@ -168,6 +169,20 @@ TEST(CadImport, TheTolerancesAndTheUnitOverrideApply) {
                 1e-3 * i.parts[0].mesh->bounds().sizes().norm());  // (meshed anew at that size)
     EXPECT_NEAR(i.parts[0].volume, std::pow(25.4, 3) * d.parts[0].volume, 1e-6 * i.parts[0].volume);
     EXPECT_DOUBLE_EQ(i.unit, 0.0254);
+}
+
+// A STEP file as one part of the user's (a scene's "mesh" shape, the workstation's import): all
+// its solids as assembled, in the file's unit, closed, its volume the solids' together
+TEST(CadImport, AStepFileIsAPartWhereAMeshIs) {
+    if (!have("dm1-oc-214.stp")) return;
+    MeshImportInfo info;
+    const PartAsset part = importMesh(cad("dm1-oc-214.stp"), 1.0, &info);
+    EXPECT_EQ(info.format, "step");
+    EXPECT_TRUE(info.closed);
+    const CadAssembly a = importCad(cad("dm1-oc-214.stp"));
+    EXPECT_NEAR(part.volume, totalVolume(a), 0.03 * totalVolume(a));
+    EXPECT_GT(part.mesh.bounds().sizes().maxCoeff(), 0.05);  // a bracket, in metres
+    EXPECT_LT(part.mesh.bounds().sizes().maxCoeff(), 0.3);
 }
 
 // What every input gets: the file named, what is wrong, nothing half read

@@ -159,8 +159,11 @@ TEST(MeshImport, BadFilesAreClearMessages) {
     EXPECT_EQ(errorOf(empty), empty.string() + ": the mesh has no triangles");
     const auto junk = dir.file("junk.stl", {"this is not an stl"});
     EXPECT_NE(errorOf(junk).find("not an STL file"), std::string::npos);
+    // a STEP file is read through the CAD import (CadImport.h): this one ends after its head
     const auto step = dir.file("part.step", {"ISO-10303-21;"});
-    EXPECT_NE(errorOf(step).find("unknown mesh format '.step'"), std::string::npos);
+    EXPECT_NE(errorOf(step).find("part.step: truncated"), std::string::npos) << errorOf(step);
+    const auto other = dir.file("part.3dm", {"solid"});
+    EXPECT_NE(errorOf(other).find("unknown mesh format '.3dm'"), std::string::npos);
     // three triangles on one edge
     const auto fin = dir.file("fin.obj", {"v 0 0 0", "v 10 0 0", "v 0 10 0", "v 0 -10 0",
                                           "v 0 0 10", "f 1 2 3", "f 2 1 4", "f 1 2 5"});

@@ -208,454 +208,454 @@
 <context>
     <name>handson::gui::MainWindow</name>
     <message>
-        <location filename="../MainWindow.cpp" line="232"/>
+        <location filename="../MainWindow.cpp" line="233"/>
         <source>HandsOn — assembly training</source>
         <translation>HandsOn — 装配培训</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="233"/>
+        <location filename="../MainWindow.cpp" line="234"/>
         <source>Trial</source>
         <translation>试验</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="234"/>
+        <location filename="../MainWindow.cpp" line="235"/>
         <source>Task</source>
         <translation>任务</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="235"/>
+        <location filename="../MainWindow.cpp" line="236"/>
         <source>Live</source>
         <translation>实时</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="236"/>
+        <location filename="../MainWindow.cpp" line="237"/>
         <source>Results</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="240"/>
+        <location filename="../MainWindow.cpp" line="241"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="241"/>
+        <location filename="../MainWindow.cpp" line="242"/>
         <source>&amp;Open scene file…</source>
         <translation>打开场景文件(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="242"/>
-        <source>&amp;Import a part (STL, OBJ, PLY, PCD)…</source>
-        <translation>导入零件(&amp;I)（STL、OBJ、PLY、PCD）…</translation>
-    </message>
-    <message>
-        <location filename="../MainWindow.cpp" line="243"/>
+        <location filename="../MainWindow.cpp" line="244"/>
         <source>Open a recorded &amp;grasp (hand and object)…</source>
         <translation>打开录制的抓取(&amp;G)（手和物体）…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="244"/>
+        <location filename="../MainWindow.cpp" line="245"/>
         <source>&amp;Records database…</source>
         <translation>记录数据库(&amp;R)…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="245"/>
+        <location filename="../MainWindow.cpp" line="246"/>
         <source>&amp;Learning record store (xAPI)…</source>
         <translation>学习记录存储 (xAPI)(&amp;L)…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="246"/>
+        <location filename="../MainWindow.cpp" line="247"/>
         <source>&amp;Export records…</source>
         <translation>导出记录(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="247"/>
+        <location filename="../MainWindow.cpp" line="248"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="248"/>
+        <location filename="../MainWindow.cpp" line="249"/>
         <source>&amp;Scene</source>
         <translation>场景(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="249"/>
+        <location filename="../MainWindow.cpp" line="250"/>
         <source>&amp;Trial</source>
         <translation>试验(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="250"/>
+        <location filename="../MainWindow.cpp" line="251"/>
         <source>&amp;Start</source>
         <translation>开始(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="251"/>
+        <location filename="../MainWindow.cpp" line="252"/>
         <source>S&amp;top</source>
         <translation>停止(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="252"/>
+        <location filename="../MainWindow.cpp" line="253"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="253"/>
+        <location filename="../MainWindow.cpp" line="254"/>
         <source>Trainee&apos;s view</source>
         <translation>学员视角</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="254"/>
+        <location filename="../MainWindow.cpp" line="255"/>
         <source>Overview</source>
         <translation>总览</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="255"/>
+        <location filename="../MainWindow.cpp" line="256"/>
         <source>Close-up on the current step</source>
         <translation>当前步骤特写</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="256"/>
+        <location filename="../MainWindow.cpp" line="257"/>
         <source>Overlays</source>
         <translation>叠加显示</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="257"/>
+        <location filename="../MainWindow.cpp" line="258"/>
         <source>Skin particles</source>
         <translation>皮肤粒子</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="257"/>
+        <location filename="../MainWindow.cpp" line="258"/>
         <source>Bone capsules</source>
         <translation>骨骼胶囊</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="258"/>
+        <location filename="../MainWindow.cpp" line="259"/>
         <source>Contacts and normals</source>
         <translation>接触点与法线</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="258"/>
+        <location filename="../MainWindow.cpp" line="259"/>
         <source>Grasp state of each part</source>
         <translation>各零件的抓取状态</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="259"/>
+        <location filename="../MainWindow.cpp" line="260"/>
         <source>Opposing contact pair</source>
         <translation>对向接触对</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="262"/>
+        <location filename="../MainWindow.cpp" line="263"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="263"/>
+        <location filename="../MainWindow.cpp" line="264"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="264"/>
+        <location filename="../MainWindow.cpp" line="265"/>
         <source>Desktop hand and overlays</source>
         <translation>桌面手与叠加显示</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="265"/>
+        <location filename="../MainWindow.cpp" line="266"/>
         <source>&amp;About HandsOn</source>
         <translation>关于 HandsOn(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="367"/>
+        <location filename="../MainWindow.cpp" line="368"/>
         <source>A trial is running</source>
         <translation>试验进行中</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="368"/>
+        <location filename="../MainWindow.cpp" line="369"/>
         <source>Quit and drop the trial that is running? It will not be saved.</source>
         <translation>退出并放弃正在进行的试验？它不会被保存。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="390"/>
+        <location filename="../MainWindow.cpp" line="391"/>
         <source>The records server %1 cannot be reached: trials are kept on this workstation and sent when it is back.</source>
         <translation>无法连接记录服务器 %1：试验保存在本工作站，服务器恢复后发送。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="398"/>
+        <location filename="../MainWindow.cpp" line="399"/>
         <source>The records cannot be opened, so trials will not be saved: %1</source>
         <translation>无法打开记录，试验将不会被保存：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="438"/>
+        <location filename="../MainWindow.cpp" line="439"/>
         <source>Learning records (xAPI): no LRS (File ▸ Learning record store)</source>
         <translation>学习记录 (xAPI)：未设置 LRS（文件 ▸ 学习记录存储）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="439"/>
+        <location filename="../MainWindow.cpp" line="440"/>
         <source>Learning records (xAPI): off: %1</source>
         <translation>学习记录 (xAPI)：已关闭：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="446"/>
+        <location filename="../MainWindow.cpp" line="447"/>
         <source>Learning records (xAPI): all sent to %1 (%2 trials)</source>
         <translation>学习记录 (xAPI)：已全部发送到 %1（%2 次试验）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="447"/>
+        <location filename="../MainWindow.cpp" line="448"/>
         <source>Learning records (xAPI): %1 statements waiting for %2</source>
         <translation>学习记录 (xAPI)：%1 条语句等待发送到 %2</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="448"/>
+        <location filename="../MainWindow.cpp" line="449"/>
         <source>(%1 refused by the LRS)</source>
         <translation>（LRS 拒绝了 %1 条）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="470"/>
+        <location filename="../MainWindow.cpp" line="471"/>
         <source>Learning record store (xAPI)</source>
         <translation>学习记录存储 (xAPI)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="478"/>
+        <location filename="../MainWindow.cpp" line="479"/>
         <source>an account on this workstation</source>
         <translation>本工作站上的账户</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="479"/>
+        <location filename="../MainWindow.cpp" line="480"/>
         <source>the trainee&apos;s e-mail address (their name)</source>
         <translation>学员的电子邮件地址（即其姓名）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="481"/>
+        <location filename="../MainWindow.cpp" line="482"/>
         <source>send pseudonyms, not names</source>
         <translation>发送化名而非姓名</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="483"/>
+        <location filename="../MainWindow.cpp" line="484"/>
         <source>xAPI endpoint (empty: none)</source>
         <translation>xAPI 端点（留空：不发送）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="484"/>
+        <location filename="../MainWindow.cpp" line="485"/>
         <source>Key</source>
         <translation>密钥</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="485"/>
+        <location filename="../MainWindow.cpp" line="486"/>
         <source>Secret</source>
         <translation>密码</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="486"/>
+        <location filename="../MainWindow.cpp" line="487"/>
         <source>The trainee as</source>
         <translation>学员身份</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="638"/>
+        <location filename="../MainWindow.cpp" line="639"/>
         <source>A scene is still loading.</source>
         <translation>场景仍在加载。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="644"/>
+        <location filename="../MainWindow.cpp" line="645"/>
         <source>Loading %1…</source>
         <translation>正在加载 %1…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="652"/>
-        <location filename="../MainWindow.cpp" line="657"/>
+        <location filename="../MainWindow.cpp" line="653"/>
+        <location filename="../MainWindow.cpp" line="664"/>
         <source>Import a part</source>
         <translation>导入零件</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="653"/>
-        <source>CAD meshes and scans (*.stl *.obj *.ply *.pcd);;All files (*)</source>
-        <translation>CAD 网格和扫描 (*.stl *.obj *.ply *.pcd);;所有文件 (*)</translation>
-    </message>
-    <message>
-        <location filename="../MainWindow.cpp" line="656"/>
+        <location filename="../MainWindow.cpp" line="663"/>
         <source>millimetres</source>
         <translation>毫米</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="656"/>
+        <location filename="../MainWindow.cpp" line="663"/>
         <source>metres</source>
         <translation>米</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="656"/>
+        <location filename="../MainWindow.cpp" line="663"/>
         <source>inches</source>
         <translation>英寸</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="657"/>
+        <location filename="../MainWindow.cpp" line="664"/>
         <source>The file&apos;s unit:</source>
         <translation>文件单位：</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="671"/>
+        <location filename="../MainWindow.cpp" line="678"/>
         <source>Open a recorded grasp</source>
         <translation>打开录制的抓取</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="672"/>
+        <location filename="../MainWindow.cpp" line="679"/>
         <source>Hand-object recordings (*.json);;All files (*)</source>
         <translation>手-物体录制 (*.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="697"/>
+        <location filename="../MainWindow.cpp" line="704"/>
         <source>The scene cannot be loaded: %1</source>
         <translation>无法加载场景：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="704"/>
+        <location filename="../MainWindow.cpp" line="711"/>
         <source>The scene cannot be shown: %1</source>
         <translation>无法显示场景：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="726"/>
+        <location filename="../MainWindow.cpp" line="733"/>
         <source>%1 loaded</source>
         <translation>%1 已加载</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="512"/>
+        <location filename="../MainWindow.cpp" line="513"/>
         <source>Records database</source>
         <translation>记录数据库</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="513"/>
+        <location filename="../MainWindow.cpp" line="514"/>
         <source>sqlite:PATH, or postgresql://USER:PASSWORD@HOST:PORT/DATABASE (empty: this workstation&apos;s file)</source>
         <translation>sqlite:路径，或 postgresql://用户:密码@主机:端口/数据库（留空：本工作站的文件）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="734"/>
+        <location filename="../MainWindow.cpp" line="741"/>
         <source>Open a scene file</source>
         <translation>打开场景文件</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="735"/>
+        <location filename="../MainWindow.cpp" line="742"/>
         <source>HandsOn scenes (*.json)</source>
         <translation>HandsOn 场景 (*.json)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="774"/>
+        <location filename="../MainWindow.cpp" line="781"/>
         <source>Play a recording</source>
         <translation>播放录制文件</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="775"/>
+        <location filename="../MainWindow.cpp" line="782"/>
         <source>Hand recordings (*.jsonl *.json.lz *.lz);;All files (*)</source>
         <translation>手部录制 (*.jsonl *.json.lz *.lz);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="785"/>
+        <location filename="../MainWindow.cpp" line="792"/>
         <source>This input cannot be used: %1</source>
         <translation>无法使用此输入：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="534"/>
+        <location filename="../MainWindow.cpp" line="535"/>
         <source>next: trial %1 of this task with this method</source>
         <translation>下一次：此任务此方法的第 %1 次试验</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="799"/>
+        <location filename="../MainWindow.cpp" line="806"/>
         <source>Type or choose the trainee&apos;s name first.</source>
         <translation>请先输入或选择学员姓名。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="824"/>
+        <location filename="../MainWindow.cpp" line="831"/>
         <source>The trial was stopped; it is not saved.</source>
         <translation>试验已停止，未保存。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="833"/>
+        <location filename="../MainWindow.cpp" line="840"/>
         <source>(Not saved: the records are not available.)</source>
         <translation>（未保存：记录不可用。）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="841"/>
+        <location filename="../MainWindow.cpp" line="848"/>
         <source>Saved on this workstation; it is sent when the records server is back.</source>
         <translation>已保存在本工作站；记录服务器恢复后发送。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="856"/>
+        <location filename="../MainWindow.cpp" line="863"/>
         <source>The trial could not be saved: %1</source>
         <translation>无法保存试验：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="871"/>
+        <location filename="../MainWindow.cpp" line="878"/>
         <source>The answers cannot be saved while the trial waits to be sent.</source>
         <translation>试验等待发送期间无法保存答卷。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="876"/>
+        <location filename="../MainWindow.cpp" line="883"/>
         <source>Thank you: the answers are saved.</source>
         <translation>谢谢：答卷已保存。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="878"/>
+        <location filename="../MainWindow.cpp" line="885"/>
         <source>The answers could not be saved: %1</source>
         <translation>无法保存答卷：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="561"/>
+        <location filename="../MainWindow.cpp" line="562"/>
         <source>Trainer account %1 created: the first of these records.</source>
         <translation>已创建培训师账户 %1：这些记录的第一个账户。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="574"/>
-        <location filename="../MainWindow.cpp" line="587"/>
+        <location filename="../MainWindow.cpp" line="243"/>
+        <source>&amp;Import a part (STEP, IGES, STL, OBJ, PLY, PCD)…</source>
+        <translation>导入零件(&amp;I)（STEP、IGES、STL、OBJ、PLY、PCD）…</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="575"/>
+        <location filename="../MainWindow.cpp" line="588"/>
         <source>Only a signed-in trainer may export.</source>
         <translation>只有已登录的培训师可以导出。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="577"/>
+        <location filename="../MainWindow.cpp" line="578"/>
         <source>Export the records into</source>
         <translation>将记录导出到</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="580"/>
+        <location filename="../MainWindow.cpp" line="581"/>
         <source>Pseudonymise?</source>
         <translation>匿名化？</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="581"/>
+        <location filename="../MainWindow.cpp" line="582"/>
         <source>Replace trainee names by pseudonyms (for sharing outside the company)?</source>
         <translation>用化名替换学员姓名（用于在公司外部共享）？</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="594"/>
+        <location filename="../MainWindow.cpp" line="595"/>
         <source>Exported %1 trials into %2.</source>
         <translation>已将 %1 次试验导出到 %2。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="597"/>
+        <location filename="../MainWindow.cpp" line="598"/>
         <source>The export failed: %1</source>
         <translation>导出失败：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="886"/>
+        <location filename="../MainWindow.cpp" line="654"/>
+        <source>CAD parts, meshes and scans (*.step *.stp *.iges *.igs *.stl *.obj *.ply *.pcd);;All files (*)</source>
+        <translation>CAD 零件、网格和扫描 (*.step *.stp *.iges *.igs *.stl *.obj *.ply *.pcd);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="893"/>
         <source>Choose a trial in the list to replay it.</source>
         <translation>请在列表中选择要回放的试验。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="902"/>
+        <location filename="../MainWindow.cpp" line="909"/>
         <source>Replaying trial %1 of %2 (%3).</source>
         <translation>正在回放第 %1 次试验：%2（%3）。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="907"/>
+        <location filename="../MainWindow.cpp" line="914"/>
         <source>This trial cannot be replayed: %1</source>
         <translation>无法回放此试验：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="935"/>
+        <location filename="../MainWindow.cpp" line="942"/>
         <source>HandsOn help</source>
         <translation>HandsOn 帮助</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="946"/>
+        <location filename="../MainWindow.cpp" line="953"/>
         <source>About HandsOn</source>
         <translation>关于 HandsOn</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="947"/>
+        <location filename="../MainWindow.cpp" line="954"/>
         <source>&lt;h3&gt;HandsOn %1&lt;/h3&gt;&lt;p&gt;Assembly training with a physics-based virtual hand: a rigid capsule skeleton, a skinned mesh and physical particles on the skin, with an assisted grasp.&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3 · Eigen %4.%5.%6&lt;/p&gt;</source>
         <translation>&lt;h3&gt;HandsOn %1&lt;/h3&gt;&lt;p&gt;基于物理的虚拟手装配培训：刚性胶囊骨架、蒙皮网格和皮肤上的物理粒子，并带有辅助抓取。&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3 · Eigen %4.%5.%6&lt;/p&gt;</translation>
     </message>

@@ -1,7 +1,9 @@
 #pragma once
 // The user's own parts: STL (binary or ASCII), OBJ and PLY meshes, PCD and PLY point clouds
 // (downsampled, normals estimated, a display mesh reconstructed; PCL does the cloud work).
-// Coordinates are multiplied by `unit` (CAD is often in mm: 0.001). The part is centred on its
+// Coordinates are multiplied by `unit` (CAD is often in mm: 0.001). A STEP or IGES file
+// (CadImport.h) is one part of all its solids placed as assembled, in the unit the file
+// declares, or in `unit` when that is not 1 (an override). The part is centred on its
 // bounds; its collision shape is the convex hull of its points, or for a closed mesh much
 // emptier than its hull, convex pieces that follow it (ConvexDecomposition.h).
 
@@ -12,7 +14,7 @@
 namespace handson {
 
 struct MeshImportInfo {
-    std::string format;  ///< "stl", "obj", "ply mesh", "ply cloud", "pcd cloud"
+    std::string format;  ///< "stl", "obj", "ply mesh", "ply cloud", "pcd cloud", "step", "iges"
     std::size_t inputPoints = 0;
     std::size_t inputTriangles = 0;
     bool closed = false;  ///< a closed, consistently wound mesh (its volume is exact)
