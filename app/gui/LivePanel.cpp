@@ -81,12 +81,13 @@ void LivePanel::refresh(const TrialController& controller, double renderRate) {
     const TrialRun* run = controller.run();
     if (!run) return;
     const Simulation& sim = run->instance().simulation();
-    QString held;
+    QString held, fallen;
     for (const ScenePart& p : run->instance().parts()) {
         const GraspState s = sim.status(p.simId).state;
         if (isHeld(s))
             held += (held.isEmpty() ? "" : ", ") + qs(p.name) + " (" +
                     qs(std::string(graspStateName(s))) + ")";
+        if (sim.physics().onFloor(p.simId)) fallen += (fallen.isEmpty() ? "" : ", ") + qs(p.name);
     }
     live_->setText(tr("view %1 fps · simulation %2 frames/s · %3 ms a frame · %4 contacts · "
                       "held: %5")
@@ -94,7 +95,10 @@ void LivePanel::refresh(const TrialController& controller, double renderRate) {
                        .arg(controller.simulationRate(), 0, 'f', 0)
                        .arg(controller.lastStepMs(), 0, 'f', 2)
                        .arg(sim.contacts().size())
-                       .arg(held.isEmpty() ? tr("nothing") : held));
+                       .arg(held.isEmpty() ? tr("nothing") : held) +
+                   (fallen.isEmpty()
+                        ? QString()
+                        : tr(" · on the floor: %1 (Trial ▸ Put the parts back)").arg(fallen)));
     QString device;
     if (const auto status = controller.trackerStatus()) {
         device = tr("%1: %2, %3 Hz, confidence %4")

@@ -164,6 +164,7 @@ void MainWindow::buildMenus() {
     trialMenu_ = menuBar()->addMenu("");
     startAction_ = trialMenu_->addAction("", this, &MainWindow::startTrial, QKeySequence("F5"));
     stopAction_ = trialMenu_->addAction("", this, &MainWindow::stopTrial, QKeySequence("Shift+F5"));
+    resetAction_ = trialMenu_->addAction("", this, &MainWindow::resetParts, QKeySequence("Ctrl+R"));
 
     viewMenu_ = menuBar()->addMenu("");
     for (int i = 0; i < 3; ++i) {
@@ -250,6 +251,7 @@ void MainWindow::retranslate() {
     trialMenu_->setTitle(tr("&Trial"));
     startAction_->setText(tr("&Start"));
     stopAction_->setText(tr("S&top"));
+    resetAction_->setText(tr("&Put the parts back"));
     viewMenu_->setTitle(tr("&View"));
     cameraActions_[0]->setText(tr("Trainee's view"));
     cameraActions_[1]->setText(tr("Overview"));
@@ -671,6 +673,20 @@ bool MainWindow::importPartFile(const QString& file, double unit) {
     const std::string path = QFileInfo(file).absoluteFilePath().toStdString();
     return startLoad(withImportedPart(controller_->scene(), path, unit), qs(controller_->task()),
                      file);
+}
+
+void MainWindow::resetParts() {
+    if (controller_->trialRunning()) {
+        if (isVisible() &&
+            QMessageBox::question(this, tr("A trial is running"),
+                                  tr("End the trial that is running (it will not be saved) and "
+                                     "put the parts back?")) != QMessageBox::Yes)
+            return;
+        controller_->abortTrial();
+    }
+    controller_->resetScene();
+    viewport_->markDirty();
+    statusBar()->showMessage(tr("The parts are back where the scene has them."), 4000);
 }
 
 void MainWindow::chooseRecordedGrasp() {

@@ -73,6 +73,9 @@ class MainWindow : public QMainWindow {
     /// method. False and a message when it cannot be started; a file that cannot be read is a
     /// message naming it, and the scene stays.
     bool openRecordedGrasp(const QString& file);
+    /// Trial > Put the parts back: every part where the scene has it (one on the floor too);
+    /// a running trial is ended first (asked when the window is shown).
+    void resetParts();
     QString sceneName() const;
     /// The message bar's text (errors, results), and its kind ("error", "success", "info").
     QString messageText() const;
@@ -175,6 +178,7 @@ class MainWindow : public QMainWindow {
     QAction* quitAction_ = nullptr;
     QAction* startAction_ = nullptr;
     QAction* stopAction_ = nullptr;
+    QAction* resetAction_ = nullptr;
     QAction* cameraActions_[3] = {};
     QAction* overlayActions_[5] = {};
     QAction* helpAction_ = nullptr;

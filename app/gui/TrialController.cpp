@@ -66,6 +66,11 @@ void TrialController::setTask(const std::string& taskId) {
     resetRun();
 }
 
+void TrialController::resetScene() {
+    counting_ = false;
+    resetRun();
+}
+
 void TrialController::setMethod(InteractionMethod method) {
     MethodVariant alone;
     alone.method = method;

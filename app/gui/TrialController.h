@@ -62,6 +62,9 @@ class TrialController : public QObject {
     void startTrial();
     /// Ends the current trial without a result (it is not saved).
     void abortTrial();
+    /// Puts every part back where the scene has it (a part that fell to the floor among them):
+    /// a fresh live run, between trials.
+    void resetScene();
 
     bool trialRunning() const { return counting_; }
     bool paused() const { return paused_; }

@@ -132,6 +132,7 @@ struct PhysicsWorld::Impl {
         std::unique_ptr<btRigidBody> body;
         btTransform partInBody;  // the part frame seen from the body (centre of mass) frame
         bool locked = false;     // lock() put it into a target for good
+        bool onFloor = false;    // it fell to the room's floor and lies there
     };
 
     PhysicsSettings settings;
@@ -415,6 +416,7 @@ void PhysicsWorld::setPose(PartId id, const Pose& pose) {
     p.body->setAngularVelocity(btVector3(0, 0, 0));
     p.body->clearForces();
     p.body->activate(true);
+    p.onFloor = false;
 }
 
 void PhysicsWorld::lock(PartId id, const Pose& pose) {
@@ -464,6 +466,32 @@ void PhysicsWorld::step(double dt) {
     // maxSubSteps 0: exactly one step of dt, no interpolation, no wall clock
     if (impl_->anyAwake()) impl_->world.stepSimulation(dt, 0, dt);
     impl_->time += dt;
+    if (!impl_->settings.floor) return;
+    // the room's floor: a part that reached it lies on it, stopped and asleep
+    for (Impl::Part& p : impl_->parts) {
+        btRigidBody& body = *p.body;
+        if (body.getInvMass() == 0.0) continue;
+        btVector3 lo, hi;
+        body.getAabb(lo, hi);
+        if (lo.y() > kRoomFloorHeight) {
+            if (p.onFloor && lo.y() > kRoomFloorHeight + 0.05) p.onFloor = false;  // picked up
+            continue;
+        }
+        btTransform t = body.getWorldTransform();
+        t.setOrigin(t.getOrigin() + btVector3(0.0, kRoomFloorHeight - lo.y(), 0.0));
+        body.setWorldTransform(t);
+        body.setInterpolationWorldTransform(t);
+        if (body.getMotionState()) body.getMotionState()->setWorldTransform(t);
+        impl_->world.updateSingleAabb(&body);
+        body.setLinearVelocity(btVector3(0, 0, 0));
+        body.setAngularVelocity(btVector3(0, 0, 0));
+        body.setActivationState(ISLAND_SLEEPING);
+        p.onFloor = true;
+    }
+}
+
+bool PhysicsWorld::onFloor(PartId id) const {
+    return impl_->at(id).onFloor;
 }
 
 double PhysicsWorld::time() const {

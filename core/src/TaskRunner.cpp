@@ -1,5 +1,7 @@
 #include <handson/core/TaskRunner.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <array>
 #include <stdexcept>
@@ -8,8 +10,9 @@
 namespace handson {
 
 std::string_view taskEventName(TaskEvent::Kind k) {
-    constexpr std::array<std::string_view, 8> names = {
-        "step_done", "grasp", "release", "snap", "drop", "wrong_order", "succeeded", "failed"};
+    constexpr std::array<std::string_view, 9> names = {"step_done", "grasp",  "release",
+                                                       "snap",      "drop",   "wrong_order",
+                                                       "succeeded", "failed", "floor"};
     return names[static_cast<std::size_t>(k)];
 }
 
@@ -124,6 +127,17 @@ void TaskRunner::update(Simulation& sim) {
         if (heldNow && !heldBefore) record({TaskEvent::Kind::Grasp, t, "", name, ""});
         if (!heldNow && heldBefore) record({TaskEvent::Kind::Release, t, "", name, ""});
         lastState_[id] = now;
+    }
+    // a part that fell off onto the floor: where it lies, once a fall
+    for (const auto& [name, id] : parts_) {
+        const bool down = sim.physics().onFloor(id);
+        if (down && !onFloor_[id]) {
+            const Vec3 p = sim.physics().pose(id).position;
+            char where[96];
+            std::snprintf(where, sizeof where, "on the floor at x %.2f m, z %.2f m", p.x(), p.z());
+            record({TaskEvent::Kind::Floor, t, "", name, where});
+        }
+        onFloor_[id] = down;
     }
     const long drops = sim.metrics().drops - startDrops_;
     for (; drops_ < drops; ++drops_)

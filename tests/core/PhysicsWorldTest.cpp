@@ -44,6 +44,43 @@ TEST(PhysicsWorld, PartsFallAndRestOnTheBenchWithoutFloating) {
     EXPECT_NEAR(w.pose(bolt).position.y(), 0.004, 0.001);  // and nothing sinks in
 }
 
+// A part that falls off the bench comes to rest on the room's floor, where it landed, asleep,
+// and says so; one set back on the bench is not on the floor; without the floor it falls on
+TEST(PhysicsWorld, APartOffTheBenchComesToRestOnTheFloor) {
+    PhysicsWorld w;
+    const Vec3 off(1.2, 0.1, 0.0);  // beyond the bench's 0.8 m half length
+    const PartId cube =
+        w.addPart(part("cube", PartShape{BoxShape{Vec3::Constant(0.025)}}, 0.2, off));
+    const PartId ball =
+        w.addPart(part("ball", PartShape{SphereShape{0.02}}, 0.1, Vec3(0.0, 0.1, 0.0)));
+    w.setVelocity(cube, Vec3(0.3, 0.0, 0.1), Vec3(0.0, 2.0, 0.0));
+    run(w, 2.0);
+    EXPECT_TRUE(w.onFloor(cube));
+    EXPECT_FALSE(w.onFloor(ball));
+    EXPECT_NEAR(w.bounds(cube).min().y(), kRoomFloorHeight, 1e-9);
+    EXPECT_GT(w.pose(cube).position.x(), 1.2);  // where it landed, not back at the bench
+    EXPECT_TRUE(w.isAsleep(cube));
+    const double y = w.pose(cube).position.y();
+    run(w, 1.0);
+    EXPECT_EQ(w.pose(cube).position.y(), y);  // it stays
+    Pose back;
+    back.position = Vec3(0.0, 0.2, 0.2);
+    w.setPose(cube, back);
+    EXPECT_FALSE(w.onFloor(cube));
+    run(w, 1.0);
+    EXPECT_FALSE(w.onFloor(cube));
+    EXPECT_NEAR(w.pose(cube).position.y(), 0.025, 0.001);  // on the bench again
+
+    PhysicsSettings none;
+    none.floor = false;
+    PhysicsWorld bottomless(none);
+    const PartId falls =
+        bottomless.addPart(part("cube", PartShape{BoxShape{Vec3::Constant(0.025)}}, 0.2, off));
+    run(bottomless, 1.0);
+    EXPECT_LT(bottomless.pose(falls).position.y(), kRoomFloorHeight - 1.0);
+    EXPECT_FALSE(bottomless.onFloor(falls));
+}
+
 TEST(PhysicsWorld, AStackOfBoxesHolds) {
     PhysicsWorld w;
     std::vector<PartId> boxes;

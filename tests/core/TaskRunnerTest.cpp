@@ -153,6 +153,24 @@ TEST(TaskRunner, RemovalStepsAndTheTimeLimit) {
     EXPECT_EQ(r.allEvents().back().kind, TaskEvent::Kind::Failed);
 }
 
+// A part knocked off the bench lands on the room's floor: the task says so once, and where
+TEST(TaskRunner, APartOnTheFloorIsAnEventThatSaysWhere) {
+    Bench b;
+    TaskRunner r(b.task, b.targets, b.parts, b.sim);
+    b.put("nut", Vec3(0.95, 0.1, 0.2));  // beyond the bench's edge
+    b.run(r, 1.5);
+    int floor = 0;
+    for (const TaskEvent& e : r.allEvents()) {
+        if (e.kind != TaskEvent::Kind::Floor) continue;
+        ++floor;
+        EXPECT_EQ(e.part, "nut");
+        EXPECT_NE(e.detail.find("on the floor at x 0.9"), std::string::npos) << e.detail;
+        EXPECT_EQ(taskEventName(e.kind), "floor");
+    }
+    EXPECT_EQ(floor, 1);
+    EXPECT_EQ(r.outcome(), TaskOutcome::Running);
+}
+
 TEST(TaskRunner, RefusesStepsThatNameWhatIsNotThere) {
     Bench b;
     b.task.steps[1].part = "wheel";

@@ -78,6 +78,7 @@ class GuiTest : public QObject {
     void theOpenXrInputShowsARealRuntimesHandsRateAndConfidence();
     void theDesktopHandPicksAndPlacesTheFirstPartThroughTheWindow();
     void aRecordedGraspOpensWithItsObjectAndPlaysThroughTheHand();
+    void aPartKnockedOffTheBenchLiesOnTheFloorAndIsPutBack();
 
   private:
     void waitLoaded();
@@ -672,4 +673,35 @@ void GuiTest::aRecordedGraspOpensWithItsObjectAndPlaysThroughTheHand() {
     QVERIFY2(window_->messageText().contains("cut.json"), qPrintable(window_->messageText()));
     QCOMPARE(window_->sceneName(), QString("recorded-grasp"));
     c.setPaused(false);
+}
+
+// A part that falls off the bench comes to rest on the room's floor, the live panel says so, and
+// Trial > Put the parts back puts it where the scene has it
+void GuiTest::aPartKnockedOffTheBenchLiesOnTheFloorAndIsPutBack() {
+    choose(child<QComboBox>(window_.get(), "sceneBox"), "workbench");
+    waitLoaded();
+    choose(child<QComboBox>(window_.get(), "inputBox"), "desktop");
+    handson::gui::TrialController& c = window_->controller();
+    const auto ball = [&]() -> const handson::ScenePart& {
+        return c.run()->instance().part("sphere");
+    };
+    const auto physics = [&]() -> handson::PhysicsWorld& {
+        return const_cast<handson::TrialRun*>(c.run())->instance().simulation().physics();
+    };
+    const handson::Vec3 start = physics().pose(ball().simId).position;
+    handson::Pose over;
+    over.position = handson::Vec3(1.0, 0.1, 0.3);  // beyond the bench's edge
+    physics().setPose(ball().simId, over);
+    QTRY_VERIFY_WITH_TIMEOUT(physics().onFloor(ball().simId), 10000);
+    QVERIFY(physics().pose(ball().simId).position.y() < -0.7);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        child<QLabel>(window_.get(), "live")->text().contains("on the floor: Wooden ball"), 5000);
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    const QImage shot = window_->grab().toImage();
+    QVERIFY(shot.save(dir_.filePath("floor.png")));
+    window_->resetParts();
+    QVERIFY(!physics().onFloor(ball().simId));
+    QVERIFY((physics().pose(ball().simId).position - start).norm() < 0.01);
+    QTRY_VERIFY_WITH_TIMEOUT(!child<QLabel>(window_.get(), "live")->text().contains("on the floor"),
+                             5000);
 }

@@ -185,22 +185,27 @@
         <translation>正在回放中定位…</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="91"/>
+        <location filename="../LivePanel.cpp" line="92"/>
         <source>view %1 fps · simulation %2 frames/s · %3 ms a frame · %4 contacts · held: %5</source>
         <translation>视图 %1 fps · 仿真 %2 帧/秒 · 每帧 %3 毫秒 · %4 个接触 · 握持：%5</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="97"/>
+        <location filename="../LivePanel.cpp" line="98"/>
         <source>nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="100"/>
+        <location filename="../LivePanel.cpp" line="101"/>
+        <source> · on the floor: %1 (Trial ▸ Put the parts back)</source>
+        <translation> · 掉在地上：%1（试验 ▸ 把零件放回原处）</translation>
+    </message>
+    <message>
+        <location filename="../LivePanel.cpp" line="104"/>
         <source>%1: %2, %3 Hz, confidence %4</source>
         <translation>%1：%2，%3 Hz，置信度 %4</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="108"/>
+        <location filename="../LivePanel.cpp" line="112"/>
         <source>%1: %2 s of %3 s</source>
         <translation>%1：%2 秒 / %3 秒</translation>
     </message>
@@ -208,454 +213,470 @@
 <context>
     <name>handson::gui::MainWindow</name>
     <message>
-        <location filename="../MainWindow.cpp" line="233"/>
+        <location filename="../MainWindow.cpp" line="234"/>
         <source>HandsOn — assembly training</source>
         <translation>HandsOn — 装配培训</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="234"/>
+        <location filename="../MainWindow.cpp" line="235"/>
         <source>Trial</source>
         <translation>试验</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="235"/>
+        <location filename="../MainWindow.cpp" line="236"/>
         <source>Task</source>
         <translation>任务</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="236"/>
+        <location filename="../MainWindow.cpp" line="237"/>
         <source>Live</source>
         <translation>实时</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="237"/>
+        <location filename="../MainWindow.cpp" line="238"/>
         <source>Results</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="241"/>
+        <location filename="../MainWindow.cpp" line="242"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="242"/>
+        <location filename="../MainWindow.cpp" line="243"/>
         <source>&amp;Open scene file…</source>
         <translation>打开场景文件(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="244"/>
+        <location filename="../MainWindow.cpp" line="245"/>
         <source>Open a recorded &amp;grasp (hand and object)…</source>
         <translation>打开录制的抓取(&amp;G)（手和物体）…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="245"/>
+        <location filename="../MainWindow.cpp" line="246"/>
         <source>&amp;Records database…</source>
         <translation>记录数据库(&amp;R)…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="246"/>
+        <location filename="../MainWindow.cpp" line="247"/>
         <source>&amp;Learning record store (xAPI)…</source>
         <translation>学习记录存储 (xAPI)(&amp;L)…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="247"/>
+        <location filename="../MainWindow.cpp" line="248"/>
         <source>&amp;Export records…</source>
         <translation>导出记录(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="248"/>
+        <location filename="../MainWindow.cpp" line="249"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="249"/>
+        <location filename="../MainWindow.cpp" line="250"/>
         <source>&amp;Scene</source>
         <translation>场景(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="250"/>
+        <location filename="../MainWindow.cpp" line="251"/>
         <source>&amp;Trial</source>
         <translation>试验(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="251"/>
+        <location filename="../MainWindow.cpp" line="252"/>
         <source>&amp;Start</source>
         <translation>开始(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="252"/>
+        <location filename="../MainWindow.cpp" line="253"/>
         <source>S&amp;top</source>
         <translation>停止(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="253"/>
+        <location filename="../MainWindow.cpp" line="254"/>
+        <source>&amp;Put the parts back</source>
+        <translation>把零件放回原处(&amp;P)</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="255"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="254"/>
+        <location filename="../MainWindow.cpp" line="256"/>
         <source>Trainee&apos;s view</source>
         <translation>学员视角</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="255"/>
+        <location filename="../MainWindow.cpp" line="257"/>
         <source>Overview</source>
         <translation>总览</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="256"/>
+        <location filename="../MainWindow.cpp" line="258"/>
         <source>Close-up on the current step</source>
         <translation>当前步骤特写</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="257"/>
+        <location filename="../MainWindow.cpp" line="259"/>
         <source>Overlays</source>
         <translation>叠加显示</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="258"/>
+        <location filename="../MainWindow.cpp" line="260"/>
         <source>Skin particles</source>
         <translation>皮肤粒子</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="258"/>
+        <location filename="../MainWindow.cpp" line="260"/>
         <source>Bone capsules</source>
         <translation>骨骼胶囊</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="259"/>
+        <location filename="../MainWindow.cpp" line="261"/>
         <source>Contacts and normals</source>
         <translation>接触点与法线</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="259"/>
+        <location filename="../MainWindow.cpp" line="261"/>
         <source>Grasp state of each part</source>
         <translation>各零件的抓取状态</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="260"/>
+        <location filename="../MainWindow.cpp" line="262"/>
         <source>Opposing contact pair</source>
         <translation>对向接触对</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="263"/>
+        <location filename="../MainWindow.cpp" line="265"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="264"/>
+        <location filename="../MainWindow.cpp" line="266"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="265"/>
+        <location filename="../MainWindow.cpp" line="267"/>
         <source>Desktop hand and overlays</source>
         <translation>桌面手与叠加显示</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="266"/>
+        <location filename="../MainWindow.cpp" line="268"/>
         <source>&amp;About HandsOn</source>
         <translation>关于 HandsOn(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="368"/>
+        <location filename="../MainWindow.cpp" line="370"/>
+        <location filename="../MainWindow.cpp" line="681"/>
         <source>A trial is running</source>
         <translation>试验进行中</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="369"/>
+        <location filename="../MainWindow.cpp" line="371"/>
         <source>Quit and drop the trial that is running? It will not be saved.</source>
         <translation>退出并放弃正在进行的试验？它不会被保存。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="391"/>
+        <location filename="../MainWindow.cpp" line="393"/>
         <source>The records server %1 cannot be reached: trials are kept on this workstation and sent when it is back.</source>
         <translation>无法连接记录服务器 %1：试验保存在本工作站，服务器恢复后发送。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="399"/>
+        <location filename="../MainWindow.cpp" line="401"/>
         <source>The records cannot be opened, so trials will not be saved: %1</source>
         <translation>无法打开记录，试验将不会被保存：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="439"/>
+        <location filename="../MainWindow.cpp" line="441"/>
         <source>Learning records (xAPI): no LRS (File ▸ Learning record store)</source>
         <translation>学习记录 (xAPI)：未设置 LRS（文件 ▸ 学习记录存储）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="440"/>
+        <location filename="../MainWindow.cpp" line="442"/>
         <source>Learning records (xAPI): off: %1</source>
         <translation>学习记录 (xAPI)：已关闭：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="447"/>
+        <location filename="../MainWindow.cpp" line="449"/>
         <source>Learning records (xAPI): all sent to %1 (%2 trials)</source>
         <translation>学习记录 (xAPI)：已全部发送到 %1（%2 次试验）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="448"/>
+        <location filename="../MainWindow.cpp" line="450"/>
         <source>Learning records (xAPI): %1 statements waiting for %2</source>
         <translation>学习记录 (xAPI)：%1 条语句等待发送到 %2</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="449"/>
+        <location filename="../MainWindow.cpp" line="451"/>
         <source>(%1 refused by the LRS)</source>
         <translation>（LRS 拒绝了 %1 条）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="471"/>
+        <location filename="../MainWindow.cpp" line="473"/>
         <source>Learning record store (xAPI)</source>
         <translation>学习记录存储 (xAPI)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="479"/>
+        <location filename="../MainWindow.cpp" line="481"/>
         <source>an account on this workstation</source>
         <translation>本工作站上的账户</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="480"/>
+        <location filename="../MainWindow.cpp" line="482"/>
         <source>the trainee&apos;s e-mail address (their name)</source>
         <translation>学员的电子邮件地址（即其姓名）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="482"/>
+        <location filename="../MainWindow.cpp" line="484"/>
         <source>send pseudonyms, not names</source>
         <translation>发送化名而非姓名</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="484"/>
+        <location filename="../MainWindow.cpp" line="486"/>
         <source>xAPI endpoint (empty: none)</source>
         <translation>xAPI 端点（留空：不发送）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="485"/>
+        <location filename="../MainWindow.cpp" line="487"/>
         <source>Key</source>
         <translation>密钥</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="486"/>
+        <location filename="../MainWindow.cpp" line="488"/>
         <source>Secret</source>
         <translation>密码</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="487"/>
+        <location filename="../MainWindow.cpp" line="489"/>
         <source>The trainee as</source>
         <translation>学员身份</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="639"/>
+        <location filename="../MainWindow.cpp" line="641"/>
         <source>A scene is still loading.</source>
         <translation>场景仍在加载。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="645"/>
+        <location filename="../MainWindow.cpp" line="647"/>
         <source>Loading %1…</source>
         <translation>正在加载 %1…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="653"/>
-        <location filename="../MainWindow.cpp" line="664"/>
+        <location filename="../MainWindow.cpp" line="655"/>
+        <location filename="../MainWindow.cpp" line="666"/>
         <source>Import a part</source>
         <translation>导入零件</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="663"/>
+        <location filename="../MainWindow.cpp" line="665"/>
         <source>millimetres</source>
         <translation>毫米</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="663"/>
+        <location filename="../MainWindow.cpp" line="665"/>
         <source>metres</source>
         <translation>米</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="663"/>
+        <location filename="../MainWindow.cpp" line="665"/>
         <source>inches</source>
         <translation>英寸</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="664"/>
+        <location filename="../MainWindow.cpp" line="666"/>
         <source>The file&apos;s unit:</source>
         <translation>文件单位：</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="678"/>
+        <location filename="../MainWindow.cpp" line="682"/>
+        <source>End the trial that is running (it will not be saved) and put the parts back?</source>
+        <translation>结束正在进行的试验（不会保存）并把零件放回原处？</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="689"/>
+        <source>The parts are back where the scene has them.</source>
+        <translation>零件已放回场景中的原位。</translation>
+    </message>
+    <message>
+        <location filename="../MainWindow.cpp" line="694"/>
         <source>Open a recorded grasp</source>
         <translation>打开录制的抓取</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="679"/>
+        <location filename="../MainWindow.cpp" line="695"/>
         <source>Hand-object recordings (*.json);;All files (*)</source>
         <translation>手-物体录制 (*.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="704"/>
+        <location filename="../MainWindow.cpp" line="720"/>
         <source>The scene cannot be loaded: %1</source>
         <translation>无法加载场景：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="711"/>
+        <location filename="../MainWindow.cpp" line="727"/>
         <source>The scene cannot be shown: %1</source>
         <translation>无法显示场景：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="733"/>
+        <location filename="../MainWindow.cpp" line="749"/>
         <source>%1 loaded</source>
         <translation>%1 已加载</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="513"/>
+        <location filename="../MainWindow.cpp" line="515"/>
         <source>Records database</source>
         <translation>记录数据库</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="514"/>
+        <location filename="../MainWindow.cpp" line="516"/>
         <source>sqlite:PATH, or postgresql://USER:PASSWORD@HOST:PORT/DATABASE (empty: this workstation&apos;s file)</source>
         <translation>sqlite:路径，或 postgresql://用户:密码@主机:端口/数据库（留空：本工作站的文件）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="741"/>
+        <location filename="../MainWindow.cpp" line="757"/>
         <source>Open a scene file</source>
         <translation>打开场景文件</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="742"/>
+        <location filename="../MainWindow.cpp" line="758"/>
         <source>HandsOn scenes (*.json)</source>
         <translation>HandsOn 场景 (*.json)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="781"/>
+        <location filename="../MainWindow.cpp" line="797"/>
         <source>Play a recording</source>
         <translation>播放录制文件</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="782"/>
+        <location filename="../MainWindow.cpp" line="798"/>
         <source>Hand recordings (*.jsonl *.json.lz *.lz);;All files (*)</source>
         <translation>手部录制 (*.jsonl *.json.lz *.lz);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="792"/>
+        <location filename="../MainWindow.cpp" line="808"/>
         <source>This input cannot be used: %1</source>
         <translation>无法使用此输入：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="535"/>
+        <location filename="../MainWindow.cpp" line="537"/>
         <source>next: trial %1 of this task with this method</source>
         <translation>下一次：此任务此方法的第 %1 次试验</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="806"/>
+        <location filename="../MainWindow.cpp" line="822"/>
         <source>Type or choose the trainee&apos;s name first.</source>
         <translation>请先输入或选择学员姓名。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="831"/>
+        <location filename="../MainWindow.cpp" line="847"/>
         <source>The trial was stopped; it is not saved.</source>
         <translation>试验已停止，未保存。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="840"/>
+        <location filename="../MainWindow.cpp" line="856"/>
         <source>(Not saved: the records are not available.)</source>
         <translation>（未保存：记录不可用。）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="848"/>
+        <location filename="../MainWindow.cpp" line="864"/>
         <source>Saved on this workstation; it is sent when the records server is back.</source>
         <translation>已保存在本工作站；记录服务器恢复后发送。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="863"/>
+        <location filename="../MainWindow.cpp" line="879"/>
         <source>The trial could not be saved: %1</source>
         <translation>无法保存试验：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="878"/>
+        <location filename="../MainWindow.cpp" line="894"/>
         <source>The answers cannot be saved while the trial waits to be sent.</source>
         <translation>试验等待发送期间无法保存答卷。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="883"/>
+        <location filename="../MainWindow.cpp" line="899"/>
         <source>Thank you: the answers are saved.</source>
         <translation>谢谢：答卷已保存。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="885"/>
+        <location filename="../MainWindow.cpp" line="901"/>
         <source>The answers could not be saved: %1</source>
         <translation>无法保存答卷：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="562"/>
+        <location filename="../MainWindow.cpp" line="564"/>
         <source>Trainer account %1 created: the first of these records.</source>
         <translation>已创建培训师账户 %1：这些记录的第一个账户。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="243"/>
+        <location filename="../MainWindow.cpp" line="244"/>
         <source>&amp;Import a part (STEP, IGES, STL, OBJ, PLY, PCD)…</source>
         <translation>导入零件(&amp;I)（STEP、IGES、STL、OBJ、PLY、PCD）…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="575"/>
-        <location filename="../MainWindow.cpp" line="588"/>
+        <location filename="../MainWindow.cpp" line="577"/>
+        <location filename="../MainWindow.cpp" line="590"/>
         <source>Only a signed-in trainer may export.</source>
         <translation>只有已登录的培训师可以导出。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="578"/>
+        <location filename="../MainWindow.cpp" line="580"/>
         <source>Export the records into</source>
         <translation>将记录导出到</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="581"/>
+        <location filename="../MainWindow.cpp" line="583"/>
         <source>Pseudonymise?</source>
         <translation>匿名化？</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="582"/>
+        <location filename="../MainWindow.cpp" line="584"/>
         <source>Replace trainee names by pseudonyms (for sharing outside the company)?</source>
         <translation>用化名替换学员姓名（用于在公司外部共享）？</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="595"/>
+        <location filename="../MainWindow.cpp" line="597"/>
         <source>Exported %1 trials into %2.</source>
         <translation>已将 %1 次试验导出到 %2。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="598"/>
+        <location filename="../MainWindow.cpp" line="600"/>
         <source>The export failed: %1</source>
         <translation>导出失败：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="654"/>
+        <location filename="../MainWindow.cpp" line="656"/>
         <source>CAD parts, meshes and scans (*.step *.stp *.iges *.igs *.stl *.obj *.ply *.pcd);;All files (*)</source>
         <translation>CAD 零件、网格和扫描 (*.step *.stp *.iges *.igs *.stl *.obj *.ply *.pcd);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="893"/>
+        <location filename="../MainWindow.cpp" line="909"/>
         <source>Choose a trial in the list to replay it.</source>
         <translation>请在列表中选择要回放的试验。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="909"/>
+        <location filename="../MainWindow.cpp" line="925"/>
         <source>Replaying trial %1 of %2 (%3).</source>
         <translation>正在回放第 %1 次试验：%2（%3）。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="914"/>
+        <location filename="../MainWindow.cpp" line="930"/>
         <source>This trial cannot be replayed: %1</source>
         <translation>无法回放此试验：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="942"/>
+        <location filename="../MainWindow.cpp" line="958"/>
         <source>HandsOn help</source>
         <translation>HandsOn 帮助</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="953"/>
+        <location filename="../MainWindow.cpp" line="969"/>
         <source>About HandsOn</source>
         <translation>关于 HandsOn</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="954"/>
+        <location filename="../MainWindow.cpp" line="970"/>
         <source>&lt;h3&gt;HandsOn %1&lt;/h3&gt;&lt;p&gt;Assembly training with a physics-based virtual hand: a rigid capsule skeleton, a skinned mesh and physical particles on the skin, with an assisted grasp.&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3 · Eigen %4.%5.%6&lt;/p&gt;</source>
         <translation>&lt;h3&gt;HandsOn %1&lt;/h3&gt;&lt;p&gt;基于物理的虚拟手装配培训：刚性胶囊骨架、蒙皮网格和皮肤上的物理粒子，并带有辅助抓取。&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3 · Eigen %4.%5.%6&lt;/p&gt;</translation>
     </message>
@@ -896,17 +917,17 @@
 <context>
     <name>handson::gui::TrialController</name>
     <message>
-        <location filename="../TrialController.cpp" line="101"/>
+        <location filename="../TrialController.cpp" line="106"/>
         <source>The hand script cannot be used here (%1): the desktop hand is the input.</source>
         <translation>此处无法使用手部脚本（%1）：改用桌面手作为输入。</translation>
     </message>
     <message>
-        <location filename="../TrialController.cpp" line="300"/>
+        <location filename="../TrialController.cpp" line="305"/>
         <source>Replay ended at %1 s.</source>
         <translation>回放在 %1 秒结束。</translation>
     </message>
     <message>
-        <location filename="../TrialController.cpp" line="331"/>
+        <location filename="../TrialController.cpp" line="336"/>
         <source>%1: %2 %3</source>
         <translation>%1：%2 %3</translation>
     </message>

@@ -44,6 +44,9 @@ constexpr std::array<double, 3> kGhostDone{0.2, 0.85, 0.35};
 constexpr std::array<double, 3> kSkin{0.93, 0.75, 0.64};
 // the bench top is flat and lit from one direction: drawn in the colour it has under the light
 constexpr std::array<double, 3> kBench{0.694, 0.533, 0.376};
+// the room's floor under the bench (PhysicsSettings::floor), unlit, a cool grey
+constexpr std::array<double, 3> kFloor{0.36, 0.37, 0.39};
+constexpr double kFloorHalf = 6.0;  // m each way
 // the hand's shadow on the bench: the bench's colour darkened (opaque: no sorting)
 constexpr std::array<double, 3> kShadow{0.30, 0.235, 0.175};
 constexpr double kShadowLift = 0.0008;  // m above the bench top (no z-fighting)
@@ -295,6 +298,7 @@ struct SceneView::Impl {
     std::vector<Ghost> ghosts;
     std::array<HandActor, 2> hands{};
     Ptr<vtkActor> bench;
+    Ptr<vtkActor> floor;
     Lines particles{4.0, 1.0}, bones{1.0, 7.0}, contacts{6.0, 2.5}, pair{12.0, 3.5};
     Lines drop{7.0, 1.5};  // the palm's drop line to the bench, and its foot
     Overlays overlays;
@@ -346,6 +350,7 @@ struct SceneView::Impl {
         ghosts.clear();
         hands = {};
         bench = nullptr;
+        floor = nullptr;
         fit = {};
         for (Lines* l : {&particles, &bones, &contacts, &pair, &drop}) {
             l->clear();
@@ -376,19 +381,28 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
     Impl& v = *impl_;
     v.clear();
     const SceneDescription& scene = instance.description();
-    if (scene.bench) {
+    // an unlit box from `lo` to `hi` in one colour (the bench, the floor)
+    const auto slab = [&](const Vec3& lo, const Vec3& hi, const std::array<double, 3>& colour) {
         vtkNew<vtkCubeSource> cube;
-        cube->SetBounds(-scene.benchSize.x() / 2, scene.benchSize.x() / 2, -scene.benchSize.y(),
-                        0.0, -scene.benchSize.z() / 2, scene.benchSize.z() / 2);
+        cube->SetBounds(lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
         auto mapper = Ptr<vtkPolyDataMapper>::New();
         mapper->SetInputConnection(cube->GetOutputPort());
-        v.bench = Ptr<vtkActor>::New();
-        v.bench->SetMapper(mapper);
-        v.bench->GetProperty()->SetColor(kBench[0], kBench[1], kBench[2]);
-        v.bench->GetProperty()->LightingOff();
-        v.renderer->AddActor(v.bench);
+        auto actor = Ptr<vtkActor>::New();
+        actor->SetMapper(mapper);
+        actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+        actor->GetProperty()->LightingOff();
+        v.renderer->AddActor(actor);
+        return actor;
+    };
+    if (scene.bench) {
+        const Vec3 half = 0.5 * scene.benchSize;
+        v.bench = slab(Vec3(-half.x(), -scene.benchSize.y(), -half.z()),
+                       Vec3(half.x(), 0.0, half.z()), kBench);
     }
     v.benchShown = scene.bench;
+    // the room's floor, where a part that falls off comes to rest
+    v.floor = slab(Vec3(-kFloorHalf, kRoomFloorHeight - 0.01, -kFloorHalf),
+                   Vec3(kFloorHalf, kRoomFloorHeight, kFloorHalf), kFloor);
     v.task = task ? std::optional<Task>(*task) : std::nullopt;
     std::map<const PartAsset*, Ptr<vtkPolyData>> polys;  // shared geometries, one poly each
     const auto polyFor = [&](const PartAsset& model) {

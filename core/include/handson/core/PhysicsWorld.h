@@ -24,8 +24,16 @@ struct BodyDescription {
     double margin = 0.001;
 };
 
+/// m: the room's floor under the bench (a workbench 75 cm high), the plane y = this.
+constexpr double kRoomFloorHeight = -0.75;
+
 struct PhysicsSettings {
     Vec3 gravity = Vec3(0.0, -9.81, 0.0);
+    /// The room's floor (kRoomFloorHeight): a part that falls off the bench comes to rest on it
+    /// where it lands, asleep, instead of falling for ever (a part knocked off in a race-car
+    /// trial was 16 km down at its end). Not a collision body: a part that reaches the plane is
+    /// set on it (its lowest point on the plane) and stopped; nothing above it changes.
+    bool floor = true;
     bool bench = true;  ///< a static box whose top is the plane y = 0
     Vec3 benchHalfExtents = Vec3(0.8, 0.02, 0.45);
     double benchFriction = 0.7;
@@ -68,6 +76,8 @@ class PhysicsWorld {
     bool supported(PartId id) const;
     /// World-space bounds, with the collision margin.
     Eigen::AlignedBox3d bounds(PartId id) const;
+    /// Whether the part fell to the room's floor (PhysicsSettings::floor) and lies there.
+    bool onFloor(PartId id) const;
 
     /// A force (N) at a world point, for the next step only; its moment about the centre of
     /// mass scaled by `torqueScale` (1: the force as it is).

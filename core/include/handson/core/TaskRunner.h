@@ -15,7 +15,17 @@
 namespace handson {
 
 struct TaskEvent {
-    enum class Kind { StepDone, Grasp, Release, Snap, Drop, WrongOrder, Succeeded, Failed };
+    enum class Kind {
+        StepDone,
+        Grasp,
+        Release,
+        Snap,
+        Drop,
+        WrongOrder,
+        Succeeded,
+        Failed,
+        Floor,  ///< a part fell off onto the room's floor; `detail` says where
+    };
     Kind kind;
     double time = 0.0;  ///< s, from the start of the trial
     std::string step;   ///< the step concerned, when one is
@@ -87,6 +97,7 @@ class TaskRunner {
     std::vector<bool> wrongOrderLatched_;  ///< counted once per arrival
     std::map<PartId, Vec3> start_;         ///< where each part began
     std::map<PartId, GraspState> lastState_;
+    std::map<PartId, bool> onFloor_;  ///< the parts on the floor at the last update
     double startTime_ = 0.0;
     double elapsed_ = 0.0;
     double completed_ = 0.0;
