@@ -10,7 +10,9 @@ add_library(handson_scenes
   src/Resources.cpp
   src/Scene.cpp
   src/SceneInstance.cpp
-  src/TaskScript.cpp
+  src/TaskScriptCompile.cpp
+  src/TaskScriptFormat.cpp
+  src/TaskScriptStream.cpp
   src/TrialInput.cpp
 )
 add_library(handson::scenes ALIAS handson_scenes)

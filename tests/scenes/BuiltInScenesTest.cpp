@@ -216,14 +216,17 @@ TEST(SceneRest, APartDeclaredInTheAirBeginsOnTheBenchAsleep) {
     EXPECT_TRUE(physics.isAsleep(instance.part("lying").simId));
 }
 
-// With no bench under them, parts cannot come to rest: the settling gives up after
-// kRestSeconds and the trial begins with them awake (falling), its clock still at 0.
-TEST(SceneRest, PartsThatCannotComeToRestBeginAwake) {
+// With no bench under them, parts fall to the room's floor (PhysicsSettings::floor) and the
+// trial begins with them lying there, asleep, its clock still at 0 (before the floor they fell
+// for ever and began awake, falling).
+TEST(SceneRest, PartsWithNoBenchUnderThemBeginOnTheFloor) {
     SceneInstance instance(restScene(false));
     const PhysicsWorld& physics = instance.simulation().physics();
     EXPECT_EQ(physics.time(), 0.0);
-    EXPECT_EQ(physics.awakeParts(), 2);
-    EXPECT_LT(physics.pose(instance.part("dropped").simId).position.y(), -1.0);
+    EXPECT_EQ(physics.awakeParts(), 0);
+    const PartId dropped = instance.part("dropped").simId;
+    EXPECT_TRUE(physics.onFloor(dropped));
+    EXPECT_NEAR(physics.bounds(dropped).min().y(), kRoomFloorHeight, 1e-9);
 }
 
 }  // namespace

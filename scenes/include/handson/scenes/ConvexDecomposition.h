@@ -7,6 +7,7 @@
 #include <handson/core/PartShape.h>
 #include <handson/scenes/PartLibrary.h>
 
+#include <cstddef>
 #include <memory>
 
 namespace handson {
@@ -18,8 +19,14 @@ struct DecompositionSettings {
     /// HACD's largest concavity of a piece, in its normalised units (the mesh scaled to 1000
     /// across): 20 is 2 % of the part's size, 4 mm on a 20 cm clamp
     double concavity = 20.0;
+    /// m: and never finer than this: concavities under a millimetre are not worth a piece (a
+    /// modelled thread's grooves). Reached only by parts under 5 cm across (2 % of 5 cm).
+    double minConcavity = 0.001;
     int maxVerticesPerPiece = 64;  ///< vertices of each piece's hull
-    int maxPieces = 96;            ///< more than this: the concavity is doubled until it fits
+    /// HACD decomposes a copy of at most this many triangles (vertices merged on a grid): its
+    /// cost grows with their square. No YCB object of the real-grasp set has more.
+    std::size_t maxTriangles = 3000;
+    int maxPieces = 96;  ///< more than this: the concavity is doubled until it fits
 };
 
 /// The collision shape of a closed mesh (part frame): `hull` itself when the mesh fills it
