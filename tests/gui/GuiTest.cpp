@@ -675,8 +675,8 @@ void GuiTest::aRecordedGraspOpensWithItsObjectAndPlaysThroughTheHand() {
     c.setPaused(false);
 }
 
-// A part that falls off the bench comes to rest on the room's floor, the live panel says so, and
-// Trial > Put the parts back puts it where the scene has it
+// A part that falls off the bench comes to rest on the room's floor, which the view then draws,
+// the live panel says so, and Trial > Put the parts back puts it where the scene has it
 void GuiTest::aPartKnockedOffTheBenchLiesOnTheFloorAndIsPutBack() {
     choose(child<QComboBox>(window_.get(), "sceneBox"), "workbench");
     waitLoaded();
@@ -689,11 +689,13 @@ void GuiTest::aPartKnockedOffTheBenchLiesOnTheFloorAndIsPutBack() {
         return const_cast<handson::TrialRun*>(c.run())->instance().simulation().physics();
     };
     const handson::Vec3 start = physics().pose(ball().simId).position;
+    QVERIFY(!window_->sceneView().floorShown());  // nothing on it: not drawn
     handson::Pose over;
     over.position = handson::Vec3(1.0, 0.1, 0.3);  // beyond the bench's edge
     physics().setPose(ball().simId, over);
     QTRY_VERIFY_WITH_TIMEOUT(physics().onFloor(ball().simId), 10000);
     QVERIFY(physics().pose(ball().simId).position.y() < -0.7);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->sceneView().floorShown(), 5000);
     QTRY_VERIFY_WITH_TIMEOUT(
         child<QLabel>(window_.get(), "live")->text().contains("on the floor: Wooden ball"), 5000);
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
@@ -704,4 +706,5 @@ void GuiTest::aPartKnockedOffTheBenchLiesOnTheFloorAndIsPutBack() {
     QVERIFY((physics().pose(ball().simId).position - start).norm() < 0.01);
     QTRY_VERIFY_WITH_TIMEOUT(!child<QLabel>(window_.get(), "live")->text().contains("on the floor"),
                              5000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->sceneView().floorShown(), 5000);
 }

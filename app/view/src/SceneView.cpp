@@ -400,9 +400,12 @@ void SceneView::setScene(const SceneInstance& instance, const Task* task) {
                        Vec3(half.x(), 0.0, half.z()), kBench);
     }
     v.benchShown = scene.bench;
-    // the room's floor, where a part that falls off comes to rest
+    // the room's floor, where a part that falls off comes to rest: drawn while one lies there
+    // (a floor filling the view round the bench cost a quarter of the frame rate with software
+    // rendering: render_bench)
     v.floor = slab(Vec3(-kFloorHalf, kRoomFloorHeight - 0.01, -kFloorHalf),
                    Vec3(kFloorHalf, kRoomFloorHeight, kFloorHalf), kFloor);
+    v.floor->VisibilityOff();
     v.task = task ? std::optional<Task>(*task) : std::nullopt;
     std::map<const PartAsset*, Ptr<vtkPolyData>> polys;  // shared geometries, one poly each
     const auto polyFor = [&](const PartAsset& model) {
@@ -465,8 +468,10 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
     Impl& v = *impl_;
     const Simulation& sim = instance.simulation();
     const Overlays& o = v.overlays;
+    bool onFloor = false;
     for (PartActor& a : v.parts) {
         setPose(a.actor, sim.physics().pose(a.sim));
+        onFloor = onFloor || sim.physics().onFloor(a.sim);
         std::array<double, 3> c = a.colour;
         const GraspState state = a.fixture ? GraspState::Free : sim.status(a.sim).state;
         if (o.graspState && !a.fixture) c = graspStateColour(static_cast<int>(state));
@@ -476,6 +481,7 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
             v.depthCues && state != GraspState::Free && state != GraspState::Released;
         a.actor->GetProperty()->SetAmbient(touched ? kAmbientTouched : kAmbient);
     }
+    if (v.floor) v.floor->SetVisibility(onFloor ? 1 : 0);
     for (Ghost& g : v.ghosts) {
         const bool done =
             runner && g.step < runner->progress().size() && runner->progress()[g.step].done;
@@ -684,6 +690,10 @@ void SceneView::renderOffscreen(int width, int height) {
 void SceneView::renderToPng(const std::string& file, int width, int height) {
     renderOffscreen(width, height);
     writeWindowPng(impl_->offscreen, file, "render");
+}
+
+bool SceneView::floorShown() const {
+    return impl_->floor && impl_->floor->GetVisibility() != 0;
 }
 
 int SceneView::visibleActors() const {

@@ -84,6 +84,8 @@ class SceneView {
 
     /// Actors shown (parts, ghosts, hands, overlays): for the tests.
     int visibleActors() const;
+    /// Whether the room's floor is drawn (it is while a part lies on it).
+    bool floorShown() const;
 
   private:
     struct Impl;
