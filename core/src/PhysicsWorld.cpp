@@ -470,7 +470,8 @@ void PhysicsWorld::step(double dt) {
     // the room's floor: a part that reached it lies on it, stopped and asleep
     for (Impl::Part& p : impl_->parts) {
         btRigidBody& body = *p.body;
-        if (body.getInvMass() == 0.0) continue;
+        // (a sleeping part has not moved: it is where the last step left it)
+        if (body.getInvMass() == 0.0 || !body.isActive()) continue;
         btVector3 lo, hi;
         body.getAabb(lo, hi);
         if (lo.y() > kRoomFloorHeight) {

@@ -95,13 +95,14 @@ Vec3 benchShift(const HandObjectRecording& rec) {
 
 std::vector<HandFrame> benchFrames(const HandObjectRecording& rec) {
     const Transform shift(Eigen::Translation3d(benchShift(rec)));
+    const bool shifted = !benchShift(rec).isZero(0.0);
     std::vector<HandFrame> frames;
     frames.reserve(rec.frames.size());
     for (std::size_t k = 0; k < rec.frames.size(); ++k) {
         HandFrame f;
         f.timestamp = rec.frames[k].time;
         std::optional<TrackedHand> hand = rec.hand(k).hand;
-        if (hand && !benchShift(rec).isZero(0.0)) hand = transformed(*hand, shift);
+        if (hand && shifted) hand = transformed(*hand, shift);
         f.hand(rec.side) = std::move(hand);
         frames.push_back(std::move(f));
     }

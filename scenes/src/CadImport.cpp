@@ -199,13 +199,8 @@ RenderMesh meshOf(const TopoDS_Shape& shape, double scale, std::size_t* failedFa
 class Walker {
   public:
     Walker(const std::string& path, const CadImportOptions& options, CadAssembly& out,
-           Handle(XCAFDoc_ShapeTool) shapes, Handle(XCAFDoc_ColorTool) colours, double scale)
-        : path_(path),
-          options_(options),
-          out_(out),
-          shapes_(std::move(shapes)),
-          colours_(std::move(colours)),
-          scale_(scale) {}
+           Handle(XCAFDoc_ColorTool) colours, double scale)
+        : path_(path), options_(options), out_(out), colours_(std::move(colours)), scale_(scale) {}
 
     void visit(const TDF_Label& label, const TopLoc_Location& parent, const std::string& above,
                const std::optional<std::array<double, 3>>& inherited) {
@@ -351,7 +346,6 @@ class Walker {
     const std::string& path_;
     const CadImportOptions& options_;
     CadAssembly& out_;
-    Handle(XCAFDoc_ShapeTool) shapes_;
     Handle(XCAFDoc_ColorTool) colours_;
     double scale_;
     std::map<std::string, std::vector<Solid>> products_;
@@ -429,7 +423,7 @@ CadAssembly importCad(const std::string& path, const CadImportOptions& options) 
         Handle(XCAFDoc_ColorTool) colours = XCAFDoc_DocumentTool::ColorTool(doc->Main());
         TDF_LabelSequence roots;
         shapes->GetFreeShapes(roots);
-        Walker walk(path, options, out, shapes, colours, scale);
+        Walker walk(path, options, out, colours, scale);
         for (Standard_Integer i = 1; i <= roots.Length(); ++i)
             walk.visit(roots.Value(i), TopLoc_Location(), "", std::nullopt);
         XCAFApp_Application::GetApplication()->Close(doc);
