@@ -8,6 +8,8 @@ add_library(handson_core
   src/DropoutHold.cpp
   src/ControllerBinding.cpp
   src/Effectors.cpp
+  src/Fastening.cpp
+  src/FasteningPass.cpp
   src/Follow.cpp
   src/FrameGate.cpp
   src/GestureBinding.cpp

@@ -30,6 +30,7 @@ handson_add_test(core_tests
   SOURCES
     core/ContactWrenchTest.cpp
     core/EffectorsTest.cpp
+    core/FasteningTest.cpp
     core/FrameGateTest.cpp
     core/GraspTestTest.cpp
     core/HandPoserTest.cpp

@@ -432,6 +432,20 @@ void PhysicsWorld::lock(PartId id, const Pose& pose) {
     impl_->world.addRigidBody(&b);
 }
 
+void PhysicsWorld::setPassThrough(PartId a, PartId b, bool through) {
+    btRigidBody& x = *impl_->at(a).body;
+    btRigidBody& y = *impl_->at(b).body;
+    x.setIgnoreCollisionCheck(&y, through);
+    y.setIgnoreCollisionCheck(&x, through);
+    // the pair's cached contacts go with the change
+    btOverlappingPairCache* pairs = impl_->world.getBroadphase()->getOverlappingPairCache();
+    if (x.getBroadphaseHandle() && y.getBroadphaseHandle())
+        pairs->removeOverlappingPair(x.getBroadphaseHandle(), y.getBroadphaseHandle(),
+                                     impl_->world.getDispatcher());
+    x.activate(true);
+    y.activate(true);
+}
+
 void PhysicsWorld::setGravityEnabled(PartId id, bool enabled) {
     btRigidBody& b = *impl_->at(id).body;
     if (enabled) {

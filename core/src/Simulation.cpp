@@ -35,6 +35,17 @@ PartId Simulation::addPart(const BodyDescription& description, double spacing) {
     return models_.back().id;
 }
 
+int Simulation::addThreadedJoint(PartId fastener, const FastenerSpec& spec, const Pose& feature,
+                                 PartId carrier) {
+    const StepContext ctx{settings_, hands_, effectors_, physics_, models_, parts_, metrics_};
+    return fastening_.addJoint(ctx, fastener, spec, feature, carrier);
+}
+
+int Simulation::addTool(PartId part, const ToolSpec& spec) {
+    const StepContext ctx{settings_, hands_, effectors_, physics_, models_, parts_, metrics_};
+    return fastening_.addTool(ctx, part, spec);
+}
+
 const PartStatus& Simulation::status(PartId id) const {
     return parts_.at(static_cast<std::size_t>(id)).status;
 }
@@ -71,6 +82,7 @@ void Simulation::substep(double time) {
     }
     physics_.step(dt);
     if (interaction_->touchesWithSkin()) ContactPass::boundTouchedSpeeds(ctx);
+    fastening_.update(ctx, time);
     for (std::size_t i = 0; i < parts_.size(); ++i) {
         if (isHeld(parts_[i].status.state)) adaptOffsets(ctx, models_[i], parts_[i], dt);
         measurePart(ctx, models_[i], parts_[i], time);

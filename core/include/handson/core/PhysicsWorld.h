@@ -95,6 +95,9 @@ class PhysicsWorld {
     /// Whether lock() was called for the part (it is then static too). The one record of a
     /// snapped part: the task runner reads it here.
     bool isLocked(PartId id) const;
+    /// Whether `a` and `b` (parts) pass through each other (true) or collide (false, as every
+    /// pair does at first): a fastener in its threaded hole, a tool's socket on the head.
+    void setPassThrough(PartId a, PartId b, bool through);
     /// Whether the world's gravity acts on the part (off while a hand holds it).
     void setGravityEnabled(PartId id, bool enabled);
 

@@ -6,13 +6,15 @@
 // skeleton interpolated, the particles' skin vertices skinned, eq. 1, and the particles stepped,
 // eq. 2 and 5) -> the contact pass (Contacts.h) -> the interaction method (Interaction.h: the
 // assisted grasp's state machine and eq. 3, or gesture or controller binding) -> the follow of
-// held parts (Follow.h, eq. 4) -> the rigid-body step (PhysicsWorld) -> the grasp offsets adapt
-// -> the measures (Measures.h). Each pass reads the constant PartModels and writes the
+// held parts (Follow.h, eq. 4) -> the rigid-body step (PhysicsWorld) -> the threaded
+// joints turn and hold their fasteners on their helices (FasteningPass.h) -> the grasp offsets
+// adapt -> the measures (Measures.h). Each pass reads the constant PartModels and writes the
 // PartStates.
 
 #include <handson/core/Contacts.h>
 #include <handson/core/ControllerFrame.h>
 #include <handson/core/Effectors.h>
+#include <handson/core/FasteningPass.h>
 #include <handson/core/HandSimulator.h>
 #include <handson/core/Interaction.h>
 #include <handson/core/Measures.h>
@@ -36,6 +38,17 @@ class Simulation {
     /// Adds a part and samples its surface (HandSettings::sampleSpacing unless `spacing` > 0).
     /// Parts given the same shape object share one set of samples and one kd-tree.
     PartId addPart(const BodyDescription& part, double spacing = 0.0);
+    /// Threads `fastener` (a movable part; its axis its +y, toward the head) into the feature
+    /// whose seated pose is `feature` (+y out of the hole), cut in `carrier` (-1: none):
+    /// Fastening.h. Returns the joint.
+    /// Throws as FasteningPass::addJoint does.
+    int addThreadedJoint(PartId fastener, const FastenerSpec& spec, const Pose& feature,
+                         PartId carrier = -1);
+    /// Makes `part` a tool whose drive may engage the joints' fasteners. Returns the tool.
+    int addTool(PartId part, const ToolSpec& spec);
+    const FasteningPass& fastening() const { return fastening_; }
+    FasteningSettings& fasteningSettings() { return fastening_.settings(); }
+
     /// Uses `model` for its side instead of building one from the first tracked frame.
     void setHandModel(std::shared_ptr<const HandModel> model) { hands_.setModel(std::move(model)); }
 
@@ -72,6 +85,7 @@ class Simulation {
     Effectors effectors_;
     std::unique_ptr<Interaction> interaction_;
     ContactPass contactPass_;
+    FasteningPass fastening_;
     std::vector<PartModel> models_;
     std::vector<PartState> parts_;
     std::vector<Contact> contacts_;

@@ -1,0 +1,330 @@
+#include <handson/core/FasteningPass.h>
+#include <handson/core/Hold.h>
+#include <handson/core/StepContext.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace handson {
+
+namespace {
+
+// rotation sense of tightening about a fastener's +y (its axis toward the head): a right-hand
+// thread tightens clockwise seen from the head
+double tighteningSense(ThreadHand hand) {
+    return hand == ThreadHand::Right ? -1.0 : 1.0;
+}
+
+std::string millimetres(double m) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g mm", m * 1000.0);
+    return text;
+}
+
+}  // namespace
+
+int FasteningPass::addJoint(const StepContext& ctx, PartId fastener, const FastenerSpec& spec,
+                            const Pose& feature, PartId carrier) {
+    if (fastener < 0 || static_cast<std::size_t>(fastener) >= ctx.parts.size())
+        throw std::out_of_range("threaded joint: no part " + std::to_string(fastener));
+    const std::string name = ctx.physics.description(fastener).name;
+    if (ctx.physics.isStatic(fastener))
+        throw std::invalid_argument("threaded joint: the fastener " + name +
+                                    " is a fixture; a fastener must be movable");
+    if (!(spec.thread.pitch > 0.0) || !(spec.thread.diameter > spec.thread.pitch))
+        throw std::invalid_argument("threaded joint " + name +
+                                    ": the pitch must be positive and smaller than the diameter");
+    if (!(spec.threadLength > 0.0))
+        throw std::invalid_argument("threaded joint " + name + ": the thread length must be > 0");
+    if (!(spec.runningTorque >= 0.0) || !(spec.seatStiffness > 0.0) ||
+        !(spec.breakawayRatio >= 0.0))
+        throw std::invalid_argument(
+            "threaded joint " + name +
+            ": running torque and breakaway ratio must be >= 0, seat stiffness > 0");
+    if (!(spec.startAngle > 0.0) || !(spec.captureAngle >= spec.startAngle))
+        throw std::invalid_argument("threaded joint " + name +
+                                    ": start angle must be > 0 and capture angle >= it");
+    for (const Joint& j : joints_) {
+        if (j.part == fastener)
+            throw std::invalid_argument("threaded joint: " + name + " already has a feature");
+    }
+    if (carrier >= static_cast<PartId>(ctx.parts.size()) || carrier == fastener)
+        throw std::out_of_range("threaded joint " + name + ": no carrier part " +
+                                std::to_string(carrier));
+    Joint j;
+    j.carrier = carrier < 0 ? -1 : carrier;
+    j.part = fastener;
+    j.spec = spec;
+    j.feature = feature;
+    joints_.push_back(j);
+    return static_cast<int>(joints_.size()) - 1;
+}
+
+int FasteningPass::addTool(const StepContext& ctx, PartId part, const ToolSpec& spec) {
+    if (part < 0 || static_cast<std::size_t>(part) >= ctx.parts.size())
+        throw std::out_of_range("tool: no part " + std::to_string(part));
+    const std::string name = ctx.physics.description(part).name;
+    if (ctx.physics.isStatic(part))
+        throw std::invalid_argument("tool " + name + " is a fixture; a tool must be movable");
+    if (!(spec.size > 0.0) || !(spec.lever > 0.0))
+        throw std::invalid_argument("tool " + name + ": size and lever must be > 0");
+    if (spec.kind == ToolKind::TorqueWrench && !(spec.setting > 0.0))
+        throw std::invalid_argument("tool " + name + ": a torque wrench's setting must be > 0");
+    if (!(spec.driveAxis.norm() > 0.0))
+        throw std::invalid_argument("tool " + name + ": its drive axis is zero");
+    Tool t;
+    t.part = part;
+    t.spec = spec;
+    t.spec.driveAxis.normalize();
+    tools_.push_back(t);
+    return static_cast<int>(tools_.size()) - 1;
+}
+
+int FasteningPass::jointOf(PartId id) const {
+    for (std::size_t j = 0; j < joints_.size(); ++j) {
+        if (joints_[j].part == id) return static_cast<int>(j);
+    }
+    return -1;
+}
+
+int FasteningPass::toolOf(PartId id) const {
+    for (std::size_t t = 0; t < tools_.size(); ++t) {
+        if (tools_[t].part == id) return static_cast<int>(t);
+    }
+    return -1;
+}
+
+std::optional<std::pair<Quat, int>> FasteningPass::holderTarget(const StepContext& ctx,
+                                                                PartId part) {
+    const PartState& ps = ctx.parts[static_cast<std::size_t>(part)];
+    if (!isHeld(ps.status.state)) return std::nullopt;
+    for (Side s : kSides) {
+        const int i = sideIndex(s);
+        if (!ps.status.heldBy[static_cast<std::size_t>(i)]) continue;
+        const Pose target =
+            compose(holdAnchor(ctx, ps, s), ps.hold.offset[static_cast<std::size_t>(i)]);
+        return std::make_pair(target.rotation, i);
+    }
+    return std::nullopt;
+}
+
+void FasteningPass::takeHoldHere(StepContext& ctx, PartId part, const Pose& pose) {
+    PartState& ps = ctx.parts[static_cast<std::size_t>(part)];
+    if (!isHeld(ps.status.state)) return;
+    for (Side s : kSides) {
+        const auto i = static_cast<std::size_t>(sideIndex(s));
+        if (!ps.status.heldBy[i]) continue;
+        ps.hold.offset[i] = compose(inverse(holdAnchor(ctx, ps, s)), pose);
+    }
+    ps.hold.previousTarget.reset();
+}
+
+double FasteningPass::commandedTurn(const StepContext& ctx, PartId part, const Vec3& axis,
+                                    ThreadHand hand, std::optional<Quat>& last, int& holder) {
+    const auto target = holderTarget(ctx, part);
+    if (!target) {
+        last.reset();
+        holder = -1;
+        return 0.0;
+    }
+    if (!last || holder != target->second) {
+        // a new grip: it turns from here on
+        last = target->first;
+        holder = target->second;
+        return 0.0;
+    }
+    const double twist = twistAngle(*last, target->first, axis);
+    last = target->first;
+    return tighteningSense(hand) * twist;
+}
+
+void FasteningPass::updateTools(StepContext& ctx, double time) {
+    for (std::size_t ti = 0; ti < tools_.size(); ++ti) {
+        Tool& t = tools_[ti];
+        const bool held = isHeld(ctx.parts[static_cast<std::size_t>(t.part)].status.state);
+        if (t.joint >= 0) {
+            bool off = !held;
+            if (held) {
+                // pulled off the head: its holder's grip wants it elsewhere than on the head
+                // (the grip is taken anew on the head each substep: what it wants beyond is
+                // this substep's pull)
+                const PartState& ps = ctx.parts[static_cast<std::size_t>(t.part)];
+                for (Side s : kSides) {
+                    const auto i = static_cast<std::size_t>(sideIndex(s));
+                    if (!ps.status.heldBy[i]) continue;
+                    const Vec3 wanted = compose(holdAnchor(ctx, ps, s), ps.hold.offset[i]).position;
+                    const double forget = std::exp(-ctx.settings.substep / 1.0);
+                    t.pull = forget * t.pull + (wanted - t.placed.position);
+                    break;
+                }
+                off = t.pull.norm() > settings_.toolLeaveDistance;
+            }
+            if (off) {
+                t.cameOff = t.joint;
+                ctx.physics.setPassThrough(t.part, joints_[static_cast<std::size_t>(t.joint)].part,
+                                           false);
+                joints_[static_cast<std::size_t>(t.joint)].tool = -1;
+                record({FasteningEvent::Kind::ToolOff, time, t.joint, static_cast<int>(ti),
+                        joints_[static_cast<std::size_t>(t.joint)].state.torque, ""});
+                t.joint = -1;
+                t.lastTarget.reset();
+                t.holder = -1;
+            }
+            continue;
+        }
+        if (!held) continue;
+        const Pose toolPose = ctx.physics.pose(t.part);
+        const Vec3 drive = toolPose.toTransform() * t.spec.drivePoint;
+        const Vec3 driveAxis = toolPose.rotation * t.spec.driveAxis;
+        for (std::size_t ji = 0; ji < joints_.size(); ++ji) {
+            Joint& j = joints_[ji];
+            const Pose fp = ctx.physics.pose(j.part);
+            const Vec3 head = fp.toTransform() * j.spec.drivePoint;
+            const Vec3 axis = fp.rotation * Vec3::UnitY();
+            const double distance = (drive - head).norm();
+            if (distance > 3.0 * settings_.toolEngageDistance) {
+                if (t.wrongOn == static_cast<int>(ji)) t.wrongOn = -1;
+                if (t.cameOff == static_cast<int>(ji)) t.cameOff = -1;
+            }
+            if (j.tool >= 0 || t.cameOff == static_cast<int>(ji) ||
+                distance > settings_.toolEngageDistance)
+                continue;
+            const double angle = std::acos(std::clamp(driveAxis.dot(-axis), -1.0, 1.0));
+            if (angle > settings_.toolEngageAngle) continue;
+            if (!toolFits(t.spec, j.spec)) {
+                if (t.wrongOn != static_cast<int>(ji)) {
+                    t.wrongOn = static_cast<int>(ji);
+                    record({FasteningEvent::Kind::WrongTool, time, static_cast<int>(ji),
+                            static_cast<int>(ti), j.state.torque,
+                            "a " + millimetres(t.spec.size) + " " +
+                                std::string(driveName(t.spec.drive)) + " " +
+                                std::string(toolKindName(t.spec.kind)) + " does not fit the " +
+                                millimetres(j.spec.driveSize) + " " +
+                                std::string(driveName(j.spec.drive)) + " of " +
+                                ctx.physics.description(j.part).name});
+                }
+                continue;
+            }
+            // on: the drive seated on the head, its axis along the fastener's
+            Pose snapped = toolPose;
+            snapped.rotation =
+                (Quat::FromTwoVectors(driveAxis, -axis) * toolPose.rotation).normalized();
+            snapped.position = head - snapped.rotation * t.spec.drivePoint;
+            t.onFastener = compose(inverse(fp), snapped);
+            t.extra = 0.0;
+            t.joint = static_cast<int>(ji);
+            t.lastTarget.reset();
+            t.holder = -1;
+            t.clicked = false;
+            t.pull = Vec3::Zero();
+            j.tool = static_cast<int>(ti);
+            t.placed = snapped;
+            ctx.physics.setPose(t.part, snapped);
+            ctx.physics.setPassThrough(t.part, j.part, true);  // the socket round the head
+            takeHoldHere(ctx, t.part, snapped);
+            record({FasteningEvent::Kind::ToolOn, time, static_cast<int>(ji), static_cast<int>(ti),
+                    j.state.torque, ""});
+            break;
+        }
+    }
+}
+
+void FasteningPass::update(StepContext& ctx, double time) {
+    if (joints_.empty()) return;
+    updateTools(ctx, time);
+    for (std::size_t ji = 0; ji < joints_.size(); ++ji) {
+        Joint& j = joints_[ji];
+        const Pose pose = ctx.physics.pose(j.part);
+        const Vec3 axis = pose.rotation * Vec3::UnitY();
+        const ThreadHand hand = j.spec.thread.hand;
+        Tool* tool = j.tool >= 0 ? &tools_[static_cast<std::size_t>(j.tool)] : nullptr;
+        double toolTurn = 0.0;  // tightening-positive turn the tool's holder asked for
+        double turn = 0.0;      // ... asked of the fastener
+        double available = 0.0;
+        if (tool) {
+            toolTurn = commandedTurn(ctx, tool->part, axis, hand, tool->lastTarget, tool->holder);
+            turn = toolTurn;
+            // a ratchet (and a click-type torque wrench, a ratchet too) drives one way and
+            // freewheels back
+            const bool ratchets =
+                tool->spec.kind == ToolKind::Ratchet || tool->spec.kind == ToolKind::TorqueWrench;
+            if (ratchets && turn != 0.0 && (turn > 0.0) != tool->spec.ratchetTightens) turn = 0.0;
+            available =
+                toolTorqueLimit(tool->spec, settings_.handForce, settings_.screwdriverTorque);
+        } else {
+            turn = commandedTurn(ctx, j.part, axis, hand, j.lastTarget, j.holder);
+            available = settings_.fingerTightTorque;
+        }
+        if (j.state.phase == ThreadPhase::Free) {
+            if (!(turn > 0.0)) continue;
+            const ThreadApproach a = threadApproach(pose, j.feature);
+            bool crooked = false;
+            if (!canStart(j.spec, a, &crooked)) continue;
+            const Vec3 featureAxis = j.feature.rotation * Vec3::UnitY();
+            j.start = pose;
+            if (!crooked) {
+                j.start.rotation =
+                    (Quat::FromTwoVectors(axis, featureAxis) * pose.rotation).normalized();
+                j.start.position = j.feature.position + featureAxis * j.spec.threadLength;
+            }
+            j.state = ThreadState{};
+            j.state.phase = crooked ? ThreadPhase::CrossThreaded : ThreadPhase::Running;
+            ctx.physics.setGravityEnabled(j.part, false);
+            if (j.carrier >= 0) ctx.physics.setPassThrough(j.part, j.carrier, true);
+            char detail[64];
+            std::snprintf(detail, sizeof detail, "%.1f degrees off its axis", radToDeg(a.tilt));
+            record({crooked ? FasteningEvent::Kind::CrossThreaded : FasteningEvent::Kind::Started,
+                    time, static_cast<int>(ji), tool ? j.tool : -1, 0.0, detail});
+        }
+        const TurnResult r = turnThread(j.spec, j.state, turn, available);
+        if (r.seated) {
+            record({FasteningEvent::Kind::Seated, time, static_cast<int>(ji), tool ? j.tool : -1,
+                    j.state.torque, ""});
+        }
+        const Pose now = threadedPose(j.spec, j.start, j.state.angle);
+        ctx.physics.setPose(j.part, now);  // on its helix, whatever pushed it
+        takeHoldHere(ctx, j.part, now);
+        if (j.lastTarget) j.lastTarget = now.rotation;
+        if (tool) {
+            const double sense = tighteningSense(hand);
+            // what the tool turned beyond the fastener: a ratchet's freewheel, a torque wrench
+            // breaking past its setting; a spanner or a screwdriver turns only with the head
+            const bool slips =
+                tool->spec.kind == ToolKind::Ratchet || tool->spec.kind == ToolKind::TorqueWrench;
+            if (slips) tool->extra += sense * (toolTurn - r.turned);
+            if (tool->spec.kind == ToolKind::TorqueWrench) {
+                if (toolTurn < 0.0) tool->clicked = false;
+                if (toolTurn > 0.0 && r.stalled &&
+                    j.state.torque >= tool->spec.setting * (1.0 - 1e-9) && !tool->clicked) {
+                    tool->clicked = true;
+                    record({FasteningEvent::Kind::Click, time, static_cast<int>(ji), j.tool,
+                            j.state.torque, ""});
+                }
+            }
+            const Pose turned{Vec3::Zero(), Quat(Eigen::AngleAxisd(tool->extra, Vec3::UnitY()))};
+            const Pose toolPose = compose(now, compose(turned, tool->onFastener));
+            tool->placed = toolPose;
+            ctx.physics.setPose(tool->part, toolPose);
+            takeHoldHere(ctx, tool->part, toolPose);
+            if (tool->lastTarget) tool->lastTarget = toolPose.rotation;
+        }
+        if (r.cameFree) {
+            record({FasteningEvent::Kind::CameFree, time, static_cast<int>(ji), tool ? j.tool : -1,
+                    0.0, ""});
+            if (!isHeld(ctx.parts[static_cast<std::size_t>(j.part)].status.state))
+                ctx.physics.setGravityEnabled(j.part, true);
+            if (j.carrier >= 0) ctx.physics.setPassThrough(j.part, j.carrier, false);
+            if (tool) {
+                ctx.physics.setPassThrough(tool->part, j.part, false);
+                record(
+                    {FasteningEvent::Kind::ToolOff, time, static_cast<int>(ji), j.tool, 0.0, ""});
+                tool->joint = -1;
+                tool->lastTarget.reset();
+                j.tool = -1;
+            }
+        }
+    }
+}
+
+}  // namespace handson
