@@ -185,6 +185,7 @@ TurnResult turnThread(const FastenerSpec& spec, ThreadState& state, double comma
                                  : tighteningTorque(spec, state, to);
         if (r.stalled && tighteningTorque(spec, state, state.angle) > available)
             state.torque = available;  // it did not move: it resists with what is applied
+        state.windup = 0.0;
         if (r.turned > 0.0) state.brokenAway = false;  // tightened anew: it must break away again
         state.angle = to;
         state.peakTorque = std::max(state.peakTorque, state.torque);
@@ -195,6 +196,13 @@ TurnResult turnThread(const FastenerSpec& spec, ThreadState& state, double comma
         return r;
     }
     // loosening
+    if (!state.brokenAway && state.peakTorque > spec.runningTorque) {
+        state.windup -= commanded;
+        if (state.windup < kBreakawayWindup) {
+            r.stalled = true;
+            return r;
+        }
+    }
     const double needed = looseningTorque(spec, state);
     if (available < needed) {
         r.stalled = true;
@@ -202,6 +210,7 @@ TurnResult turnThread(const FastenerSpec& spec, ThreadState& state, double comma
         return r;
     }
     state.brokenAway = true;
+    state.peakTorque = 0.0;  // loose again: a new tightening achieves its own torque
     const double to = state.angle + commanded;
     state.torque = spec.runningTorque;
     if (to <= 0.0) {

@@ -278,6 +278,10 @@ void FasteningPass::update(StepContext& ctx, double time) {
                     time, static_cast<int>(ji), tool ? j.tool : -1, 0.0, detail});
         }
         const TurnResult r = turnThread(j.spec, j.state, turn, available);
+        const std::optional<ToolKind> by =
+            tool ? std::optional<ToolKind>(tool->spec.kind) : std::nullopt;
+        if (r.turned > 0.0) j.tightenedWith = by;
+        if (r.turned < 0.0) j.loosenedWith = by;
         if (r.seated) {
             record({FasteningEvent::Kind::Seated, time, static_cast<int>(ji), tool ? j.tool : -1,
                     j.state.torque, ""});

@@ -10,11 +10,46 @@
 namespace handson {
 
 std::string_view taskEventName(TaskEvent::Kind k) {
-    constexpr std::array<std::string_view, 9> names = {"step_done", "grasp",  "release",
-                                                       "snap",      "drop",   "wrong_order",
-                                                       "succeeded", "failed", "floor"};
+    constexpr std::array<std::string_view, 16> names = {
+        "step_done", "grasp",       "release",    "snap",           "drop",           "wrong_order",
+        "succeeded", "failed",      "floor",      "thread_started", "cross_threaded", "seated",
+        "click",     "over_torque", "wrong_tool", "came_free"};
     return names[static_cast<std::size_t>(k)];
 }
+
+std::string_view stepActionName(StepAction a) {
+    switch (a) {
+        case StepAction::Place:
+            return "place";
+        case StepAction::Remove:
+            return "remove";
+        case StepAction::Thread:
+            return "thread";
+        case StepAction::Tighten:
+            return "tighten";
+        case StepAction::Loosen:
+            return "loosen";
+    }
+    return "place";
+}
+
+namespace {
+
+bool fastening(StepAction a) {
+    return a == StepAction::Thread || a == StepAction::Tighten || a == StepAction::Loosen;
+}
+
+std::string newtonMetres(double t) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f N·m", t);
+    return text;
+}
+
+std::string toolName(const std::optional<ToolKind>& k) {
+    return k ? std::string(toolKindName(*k)) : std::string("the hand");
+}
+
+}  // namespace
 
 TaskRunner::TaskRunner(Task task, const std::vector<Target>& targets,
                        std::map<std::string, PartId> parts, const Simulation& sim,
@@ -31,7 +66,19 @@ TaskRunner::TaskRunner(Task task, const std::vector<Target>& targets,
             throw std::invalid_argument("task " + task_.id + ": step " + s.id + " names target '" +
                                         s.target + "', which the scene does not have");
         }
+        if (fastening(s.action) && sim.fastening().jointOf(parts_.at(s.part)) < 0) {
+            throw std::invalid_argument("task " + task_.id + ": step " + s.id + " (" +
+                                        std::string(stepActionName(s.action)) + ") names part '" +
+                                        s.part + "', which has no thread");
+        }
+        if (s.action == StepAction::Tighten && !(s.torque > 0.0)) {
+            throw std::invalid_argument("task " + task_.id + ": step " + s.id +
+                                        " (tighten) needs a torque > 0");
+        }
     }
+    wasThreaded_.assign(task_.steps.size(), false);
+    wrongToolLatched_.assign(task_.steps.size(), false);
+    fasteningSeen_ = sim.fastening().events().size();
     progress_.resize(task_.steps.size());
     goalSince_.assign(task_.steps.size(), -1.0);
     goalPose_.assign(task_.steps.size(), Pose{});
@@ -139,6 +186,44 @@ void TaskRunner::update(Simulation& sim) {
         }
         onFloor_[id] = down;
     }
+    // what the threads did, as task events on their parts
+    const std::vector<FasteningEvent>& fe = sim.fastening().events();
+    for (; fasteningSeen_ < fe.size(); ++fasteningSeen_) {
+        const FasteningEvent& e = fe[fasteningSeen_];
+        const PartId id = sim.fastening().fastener(e.joint);
+        std::string name;
+        for (const auto& [n, p] : parts_) {
+            if (p == id) name = n;
+        }
+        if (name.empty()) continue;  // not one of this task's parts
+        const std::string by =
+            e.tool >= 0
+                ? " with the " + std::string(toolKindName(sim.fastening().toolSpec(e.tool).kind))
+                : "";
+        switch (e.kind) {
+            case FasteningEvent::Kind::Started:
+                record({TaskEvent::Kind::ThreadStarted, t, "", name, e.detail + by});
+                break;
+            case FasteningEvent::Kind::CrossThreaded:
+                record({TaskEvent::Kind::CrossThreaded, t, "", name, e.detail + by});
+                break;
+            case FasteningEvent::Kind::Seated:
+                record({TaskEvent::Kind::Seated, t, "", name, newtonMetres(e.torque) + by});
+                break;
+            case FasteningEvent::Kind::Click:
+                record({TaskEvent::Kind::Click, t, "", name, "at " + newtonMetres(e.torque) + by});
+                break;
+            case FasteningEvent::Kind::WrongTool:
+                record({TaskEvent::Kind::WrongTool, t, "", name, e.detail});
+                break;
+            case FasteningEvent::Kind::CameFree:
+                record({TaskEvent::Kind::CameFree, t, "", name, by.empty() ? "" : by.substr(1)});
+                break;
+            case FasteningEvent::Kind::ToolOn:
+            case FasteningEvent::Kind::ToolOff:
+                break;
+        }
+    }
     const long drops = sim.metrics().drops - startDrops_;
     for (; drops_ < drops; ++drops_)
         record({TaskEvent::Kind::Drop, t, "", "", "a held part fell"});
@@ -152,6 +237,69 @@ void TaskRunner::update(Simulation& sim) {
         const bool released = !isHeld(state);
         bool goal = false;
         bool there = false;  // at the goal, held or not, moving or not
+        if (fastening(step.action)) {
+            const int joint = sim.fastening().jointOf(id);
+            const ThreadState& th = sim.fastening().thread(joint);
+            progress_[i].torque = th.peakTorque;
+            progress_[i].turns = th.turns();
+            if (th.phase != ThreadPhase::Free) wasThreaded_[i] = true;
+            if (step.action == StepAction::Thread) {
+                goal = th.phase == ThreadPhase::Seated;
+            } else if (step.action == StepAction::Tighten) {
+                const double lo = step.torque * (1.0 - step.torqueTolerance);
+                const double hi = step.torque * (1.0 + step.torqueTolerance);
+                if (th.peakTorque > hi && !progress_[i].overTorque && available(i)) {
+                    progress_[i].overTorque = true;
+                    record(
+                        {TaskEvent::Kind::OverTorque, t, step.id, step.part,
+                         newtonMetres(th.peakTorque) + ", asked " + newtonMetres(step.torque) +
+                             " within " +
+                             std::to_string(static_cast<int>(step.torqueTolerance * 100.0 + 0.5)) +
+                             " %"});
+                }
+                const bool rightTool =
+                    !step.tool || sim.fastening().tightenedWith(joint) == step.tool;
+                // done once the hand or the tool has left it (it is not being turned on)
+                const bool leftAlone = !isHeld(state) && sim.fastening().jointTool(joint) < 0;
+                goal = th.phase == ThreadPhase::Seated && th.peakTorque >= lo &&
+                       th.peakTorque <= hi && rightTool && leftAlone;
+                if (th.phase == ThreadPhase::Seated && th.peakTorque >= lo && !rightTool &&
+                    !wrongToolLatched_[i]) {
+                    wrongToolLatched_[i] = true;
+                    record({TaskEvent::Kind::WrongTool, t, step.id, step.part,
+                            "tightened with " + toolName(sim.fastening().tightenedWith(joint)) +
+                                "; the step asks the " + toolName(step.tool)});
+                }
+            } else {  // Loosen: out of its thread and away
+                const bool rightTool =
+                    !step.tool || sim.fastening().loosenedWith(joint) == step.tool;
+                goal = wasThreaded_[i] && th.phase == ThreadPhase::Free && rightTool &&
+                       (pose.position - start_[id]).norm() > step.removeDistance;
+            }
+            there = goal;
+            if (!goal) {
+                goalSince_[i] = -1.0;
+                continue;
+            }
+            if (!available(i)) {
+                if (!wrongOrderLatched_[i]) {
+                    wrongOrderLatched_[i] = true;
+                    ++progress_[i].wrongOrder;
+                    ++wrongOrder_;
+                    record({TaskEvent::Kind::WrongOrder, t, step.id, step.part,
+                            "done before the steps it comes after"});
+                }
+                continue;
+            }
+            progress_[i].done = true;
+            progress_[i].doneAt = t;
+            record({TaskEvent::Kind::StepDone, t, step.id, step.part, step.instruction});
+            for (std::size_t j = 0; j < task_.steps.size(); ++j) {
+                if (!progress_[j].done && available(j) && progress_[j].availableAt < 0.0)
+                    progress_[j].availableAt = t;
+            }
+            continue;
+        }
         if (step.action == StepAction::Remove) {
             goal = (pose.position - start_[id]).norm() > step.removeDistance;
             there = goal;

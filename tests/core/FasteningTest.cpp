@@ -4,6 +4,7 @@
 
 #include <handson/core/Fastening.h>
 #include <handson/core/Simulation.h>
+#include <handson/core/TaskRunner.h>
 
 #include <gtest/gtest.h>
 
@@ -386,7 +387,7 @@ struct ToolRig : Rig {
         for (int i = 0; i < 10; ++i)
             frame(0.0);
         frame(1.0);
-        const Vec3 head(0.0, 0.05 + spec.threadLength + spec.drivePoint.y(), 0.0);
+        const Vec3 head = sim.physics().pose(bolt).toTransform() * spec.drivePoint;
         const auto moveBy = [&](const Vec3& by, int frames) {
             for (int i = 0; i < frames; ++i) {
                 wandPose.position += by / frames;
@@ -476,6 +477,125 @@ TEST(Fastening, ARatchetDrivesOneWayAndFreewheelsBack) {
     }
     EXPECT_EQ(rig.count(FasteningEvent::Kind::ToolOff), 1);
     EXPECT_EQ(rig.sim.fastening().toolJoint(rig.tool), -1);
+}
+
+// A task of two fastening steps, run down by the wrist and then torqued with the wrench: the
+// task runner judges them, and a spanner that goes past the tolerance, or a step done with
+// another tool than the one it asks, is recorded and not done.
+struct TaskRig : ToolRig {
+    std::unique_ptr<TaskRunner> runner;
+    TaskRig(const FastenerSpec& spec, const ToolSpec& toolSpec, double torque,
+            std::optional<ToolKind> demand, double tolerance = 0.05)
+        : ToolRig(spec, toolSpec) {
+        Task task;
+        task.id = "fit";
+        task.title = "Fit the bolt";
+        TaskStep thread;
+        thread.id = "thread";
+        thread.part = "bolt";
+        thread.action = StepAction::Thread;
+        TaskStep tighten;
+        tighten.id = "tighten";
+        tighten.part = "bolt";
+        tighten.action = StepAction::Tighten;
+        tighten.torque = torque;
+        tighten.torqueTolerance = tolerance;
+        tighten.tool = demand;
+        tighten.after = {"thread"};
+        task.steps = {thread, tighten};
+        runner = std::make_unique<TaskRunner>(task, std::vector<Target>{},
+                                              std::map<std::string, PartId>{{"bolt", bolt}}, sim);
+    }
+    void go(double trigger) {
+        frame(trigger);
+        runner->update(sim);
+    }
+    // run the bolt down with the wrist (quarter turns and regrips), let go
+    void runDown(const FastenerSpec& spec) {
+        const Vec3 toolAt = wandPose.position;
+        wandPose.position = sim.physics().pose(bolt).position + Vec3(0.0, 0.03, 0.0);
+        for (int i = 0; i < 5; ++i)
+            go(0.0);
+        const int quarters = static_cast<int>(std::ceil(spec.seatAngle() / (kPi / 2.0))) + 2;
+        for (int k = 0; k < quarters; ++k) {
+            for (int i = 0; i < 20; ++i) {
+                twist(90.0 / 20.0, 1, 1.0);
+                runner->update(sim);
+            }
+            go(0.0);
+            twist(-90.0, 20, 0.0);
+        }
+        for (int i = 0; i < 5; ++i)
+            go(0.0);
+        wandPose.position = toolAt;
+    }
+    void torqueUp(double deg) {
+        putOn(m8Bolt());
+        for (int i = 0; i < 90; ++i) {
+            twist(deg / 90.0, 1);
+            runner->update(sim);
+        }
+        for (int i = 0; i < 30; ++i) {  // lift it off and let go
+            wandPose.position.y() += 0.001;
+            go(1.0);
+        }
+        for (int i = 0; i < 30; ++i)
+            go(0.0);
+    }
+    int events(TaskEvent::Kind k) const {
+        int n = 0;
+        for (const TaskEvent& e : runner->allEvents())
+            n += e.kind == k;
+        return n;
+    }
+};
+
+TEST(FasteningTask, RunDownByHandThenTorquedWithTheWrenchTheStepsAreDone) {
+    FastenerSpec spec = m8Bolt();
+    spec.threadLength = 0.0025;
+    ToolSpec wrench;
+    wrench.kind = ToolKind::TorqueWrench;
+    wrench.size = 0.013;
+    wrench.lever = 0.3;
+    wrench.setting = 20.0;
+    TaskRig rig(spec, wrench, 20.0, ToolKind::TorqueWrench);
+    rig.runDown(spec);
+    EXPECT_TRUE(rig.runner->progress()[0].done) << "run down to its seat";
+    EXPECT_FALSE(rig.runner->progress()[1].done);
+    EXPECT_EQ(rig.events(TaskEvent::Kind::ThreadStarted), 1);
+    EXPECT_EQ(rig.events(TaskEvent::Kind::Seated), 1);
+    rig.torqueUp(90.0);
+    EXPECT_EQ(rig.events(TaskEvent::Kind::Click), 1);
+    ASSERT_TRUE(rig.runner->progress()[1].done);
+    EXPECT_NEAR(rig.runner->progress()[1].torque, 20.0, 0.4);
+    EXPECT_EQ(rig.runner->outcome(), TaskOutcome::Succeeded);
+    EXPECT_EQ(rig.events(TaskEvent::Kind::OverTorque), 0);
+}
+
+TEST(FasteningTask, PastTheToleranceWithASpannerIsOverTorqueAndAnotherToolIsNotTheStep) {
+    FastenerSpec spec = m8Bolt();
+    spec.threadLength = 0.0025;
+    ToolSpec spanner;
+    spanner.kind = ToolKind::Spanner;
+    spanner.size = 0.013;
+    spanner.lever = 0.2;
+    {
+        TaskRig rig(spec, spanner, 10.0, std::nullopt);
+        rig.runDown(spec);
+        rig.torqueUp(90.0);  // 25 N·m per rad: to about 40 N·m
+        EXPECT_EQ(rig.events(TaskEvent::Kind::OverTorque), 1);
+        EXPECT_FALSE(rig.runner->progress()[1].done);
+        EXPECT_GT(rig.runner->progress()[1].torque, 10.5);
+    }
+    {
+        TaskRig rig(spec, spanner, 10.0, ToolKind::TorqueWrench, 0.15);
+        rig.runDown(spec);
+        rig.torqueUp(20.0);  // about 10 N·m, but with a spanner
+        EXPECT_NEAR(rig.runner->progress()[1].torque, 10.0, 1.5);
+        EXPECT_FALSE(rig.runner->progress()[1].done);
+        EXPECT_EQ(rig.events(TaskEvent::Kind::WrongTool), 1);
+        EXPECT_EQ(rig.events(TaskEvent::Kind::OverTorque), 0);
+    }
 }
 
 TEST(Fastening, BadJointsAndToolsAreRefused) {

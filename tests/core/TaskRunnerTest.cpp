@@ -36,9 +36,28 @@ struct Bench {
         targets = {a, b};
         task.id = "assemble";
         task.timeLimit = 10.0;
-        task.steps = {
-            {"hub", "Put the hub on", "hub", StepAction::Place, "hub-place", 0.1, {}, {}},
-            {"nut", "Put the nut on", "nut", StepAction::Place, "nut-place", 0.1, {"hub"}, {}}};
+        task.steps = {{"hub",
+                       "Put the hub on",
+                       "hub",
+                       StepAction::Place,
+                       "hub-place",
+                       0.1,
+                       {},
+                       {},
+                       0.0,
+                       0.1,
+                       std::nullopt},
+                      {"nut",
+                       "Put the nut on",
+                       "nut",
+                       StepAction::Place,
+                       "nut-place",
+                       0.1,
+                       {"hub"},
+                       {},
+                       0.0,
+                       0.1,
+                       std::nullopt}};
     }
     void run(TaskRunner& r, double seconds) {
         const double end = sim.time() + seconds;
@@ -134,9 +153,28 @@ TEST(TaskRunner, OutOfToleranceOrOutOfOrderDoesNotCount) {
 
 TEST(TaskRunner, RemovalStepsAndTheTimeLimit) {
     Bench b;
-    b.task.steps = {
-        {"off", "Take the hub off", "hub", StepAction::Remove, "", 0.1, {}, {}},
-        {"on", "Put the nut on", "nut", StepAction::Place, "nut-place", 0.1, {"off"}, {}}};
+    b.task.steps = {{"off",
+                     "Take the hub off",
+                     "hub",
+                     StepAction::Remove,
+                     "",
+                     0.1,
+                     {},
+                     {},
+                     0.0,
+                     0.1,
+                     std::nullopt},
+                    {"on",
+                     "Put the nut on",
+                     "nut",
+                     StepAction::Place,
+                     "nut-place",
+                     0.1,
+                     {"off"},
+                     {},
+                     0.0,
+                     0.1,
+                     std::nullopt}};
     b.task.timeLimit = 2.0;
     TaskRunner r(b.task, b.targets, b.parts, b.sim);
     b.put("hub", Vec3(-0.2, 0.02, 0.05));  // 5 cm: not removed yet

@@ -94,17 +94,25 @@ std::string_view threadPhaseName(ThreadPhase p);
 
 struct ThreadState {
     ThreadPhase phase = ThreadPhase::Free;
-    double angle = 0.0;       ///< rad turned in from the start (tightening positive)
-    double torque = 0.0;      ///< N·m the joint resists with now
-    double peakTorque = 0.0;  ///< N·m, the achieved torque: the highest reached tightening
+    double angle = 0.0;   ///< rad turned in from the start (tightening positive)
+    double torque = 0.0;  ///< N·m the joint resists with now
+    /// N·m, the achieved torque: the highest reached tightening (since it last broke loose)
+    double peakTorque = 0.0;
     bool brokenAway = false;  ///< loosening: the breakaway torque has been overcome
-    double turns() const;     ///< angle / 2 pi
+    /// rad a driver has turned back against a fastener not yet broken loose: the hand and the
+    /// tool wind up through kBreakawayWindup before the reverse torque reaches the joint (a
+    /// tremor, a lift off the head, is no loosening)
+    double windup = 0.0;
+    double turns() const;  ///< angle / 2 pi
 };
 
 /// The joint's resisting torque (N·m) at `angle` when turned the tightening way.
 double tighteningTorque(const FastenerSpec& spec, const ThreadState& state, double angle);
 /// The torque (N·m) a driver needs to turn the joint back from where it is now.
 double looseningTorque(const FastenerSpec& spec, const ThreadState& state);
+
+/// rad turned back against a seated joint before the reverse torque breaks it loose
+constexpr double kBreakawayWindup = 0.05;  // 3 degrees
 
 struct TurnResult {
     double turned = 0.0;    ///< rad it turned (tightening positive)

@@ -42,6 +42,15 @@ class FasteningPass {
     const ToolSpec& toolSpec(int tool) const {
         return tools_.at(static_cast<std::size_t>(tool)).spec;
     }
+    /// What last turned the joint tightening, and loosening (empty: a hand, or nothing yet).
+    std::optional<ToolKind> tightenedWith(int joint) const {
+        return joints_.at(static_cast<std::size_t>(joint)).tightenedWith;
+    }
+    std::optional<ToolKind> loosenedWith(int joint) const {
+        return joints_.at(static_cast<std::size_t>(joint)).loosenedWith;
+    }
+    /// The tool engaged on a joint's fastener (-1: none).
+    int jointTool(int joint) const { return joints_.at(static_cast<std::size_t>(joint)).tool; }
     /// The joint a tool is engaged on (-1: none).
     int toolJoint(int tool) const { return tools_.at(static_cast<std::size_t>(tool)).joint; }
     /// Every event so far, in order.
@@ -62,6 +71,7 @@ class FasteningPass {
         std::optional<Quat> lastTarget;  ///< its holder's target rotation a substep ago
         int holder = -1;                 ///< the side index whose target that was
         int tool = -1;
+        std::optional<ToolKind> tightenedWith, loosenedWith;  // empty: by hand
     };
     struct Tool {
         PartId part = -1;

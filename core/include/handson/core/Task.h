@@ -3,6 +3,7 @@
 // this part to that target, or take it off), some of which must come before others, within a
 // time limit. Scene files (scenes/) fill these; the task runner evaluates them every frame.
 
+#include <handson/core/Fastening.h>
 #include <handson/core/Math.h>
 
 #include <map>
@@ -24,7 +25,12 @@ struct Target {
 enum class StepAction {
     Place,   ///< the part at its target, released, at rest
     Remove,  ///< the part taken off: moved farther than removeDistance from where it started
+    /// fastening (Fastening.h; the part a threaded joint's fastener):
+    Thread,   ///< threaded in and run down to its seat (finger-tight)
+    Tighten,  ///< seated and tightened to `torque` within `torqueTolerance`
+    Loosen,   ///< turned out of its thread and taken off (moved beyond removeDistance)
 };
+std::string_view stepActionName(StepAction a);
 
 struct TaskStep {
     std::string id;
@@ -32,11 +38,16 @@ struct TaskStep {
     std::string part;         ///< the part's id
     StepAction action = StepAction::Place;
     std::string target;              ///< the target's id, for Place
-    double removeDistance = 0.10;    ///< m, for Remove
+    double removeDistance = 0.10;    ///< m, for Remove and Loosen
     std::vector<std::string> after;  ///< ids of the steps that must be done first
     /// the instruction in other languages, by language tag ("zh-CN"): learning records carry
     /// them (app/xapi)
     std::map<std::string, std::string> instructions;
+    double torque = 0.0;           ///< N·m, for Tighten (> 0)
+    double torqueTolerance = 0.1;  ///< for Tighten: the share of `torque` either side
+    /// the tool the step must be done with (Tighten: what turned it last as it tightened;
+    /// Loosen: what broke it loose); empty: any, the hand included
+    std::optional<ToolKind> tool;
 };
 
 struct Task {

@@ -25,6 +25,14 @@ struct TaskEvent {
         Succeeded,
         Failed,
         Floor,  ///< a part fell off onto the room's floor; `detail` says where
+        // fastening (Fastening.h): `detail` says how much, which tool
+        ThreadStarted,
+        CrossThreaded,
+        Seated,
+        Click,       ///< a torque wrench on the part clicked
+        OverTorque,  ///< a Tighten step's part tightened beyond its tolerance
+        WrongTool,   ///< a tool that does not fit put on it, or a step done with another tool
+        CameFree,    ///< turned out of its thread
     };
     Kind kind;
     double time = 0.0;  ///< s, from the start of the trial
@@ -45,6 +53,10 @@ struct StepProgress {
     /// it (rad; about the insertion axis not counted, as the tolerance counts it)
     double offBy = 0.0;
     double offByAngle = 0.0;
+    /// a fastening step: N·m, the achieved torque (Tighten: as it was done or now), and turns
+    double torque = 0.0;
+    double turns = 0.0;
+    bool overTorque = false;  ///< a Tighten step's part went past its tolerance (once recorded)
 };
 
 struct TaskSettings {
@@ -97,7 +109,10 @@ class TaskRunner {
     std::vector<bool> wrongOrderLatched_;  ///< counted once per arrival
     std::map<PartId, Vec3> start_;         ///< where each part began
     std::map<PartId, GraspState> lastState_;
-    std::map<PartId, bool> onFloor_;  ///< the parts on the floor at the last update
+    std::map<PartId, bool> onFloor_;      ///< the parts on the floor at the last update
+    std::size_t fasteningSeen_ = 0;       ///< the fastening events already turned into task events
+    std::vector<bool> wasThreaded_;       ///< per step: its fastener has been in its thread
+    std::vector<bool> wrongToolLatched_;  ///< per step: a wrong tool reported (once)
     double startTime_ = 0.0;
     double elapsed_ = 0.0;
     double completed_ = 0.0;
