@@ -4,6 +4,7 @@
 #include "JsonReader.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -126,10 +127,140 @@ PartGeometry geometry(const Reader& r, const JsonValue& v, const std::string& fi
     return g;
 }
 
+// the across-flats size of an ISO 4017 hex head (ISO 272) for a metric diameter in mm
+std::optional<double> isoHexAcrossFlats(double diameterMm) {
+    constexpr std::array<std::pair<double, double>, 10> sizes = {{{3, 5.5},
+                                                                  {4, 7},
+                                                                  {5, 8},
+                                                                  {6, 10},
+                                                                  {8, 13},
+                                                                  {10, 16},
+                                                                  {12, 18},
+                                                                  {14, 21},
+                                                                  {16, 24},
+                                                                  {20, 30}}};
+    for (const auto& [d, s] : sizes) {
+        if (std::abs(d - diameterMm) < 1e-9) return s * 1e-3;
+    }
+    return std::nullopt;
+}
+
+FastenerSpec fastener(const Reader& r, const JsonValue& v, const std::string& field,
+                      std::string* into, std::string* in) {
+    r.object(v, field);
+    r.onlyKeys(v, field,
+               {"size", "length_mm", "into", "in", "drive", "drive_size_mm", "drive_point_mm",
+                "running_torque_nm", "seat_stiffness_nm_per_deg", "breakaway_ratio"});
+    FastenerSpec f;
+    const JsonValue& size = r.require(v, "size", field);
+    try {
+        f.thread = parseMetricThread(r.string(size, field + ".size"));
+    } catch (const std::invalid_argument& e) {
+        r.fail(size, field + ".size", e.what());
+    }
+    const JsonValue& length = r.require(v, "length_mm", field);
+    f.threadLength = r.atMost(length, field + ".length_mm",
+                              r.positive(length, field + ".length_mm", "mm"), 1000.0, "mm") *
+                     1e-3;
+    *into = r.id(r.require(v, "into", field), field + ".into");
+    if (const JsonValue* c = v.find("in")) *in = r.id(*c, field + ".in");
+    if (const JsonValue* d = v.find("drive")) {
+        try {
+            f.drive = driveFromName(r.string(*d, field + ".drive"));
+        } catch (const std::invalid_argument& e) {
+            r.fail(*d, field + ".drive", e.what());
+        }
+    }
+    if (const JsonValue* d = v.find("drive_size_mm")) {
+        f.driveSize = r.atMost(*d, field + ".drive_size_mm",
+                               r.positive(*d, field + ".drive_size_mm", "mm"), 200.0, "mm") *
+                      1e-3;
+    } else {
+        const std::optional<double> hex = isoHexAcrossFlats(f.thread.diameter * 1e3);
+        if (f.drive != Drive::Hex || !hex)
+            r.fail(v, field + ".drive_size_mm",
+                   "missing: give the drive's size (ISO hex heads are known for M3 to M20)");
+        f.driveSize = *hex;
+    }
+    f.drivePoint = Vec3(0.0, 0.003, 0.0);
+    if (const JsonValue* d = v.find("drive_point_mm"))
+        f.drivePoint = r.vec3(*d, field + ".drive_point_mm", "mm", 1000.0) * 1e-3;
+    if (const JsonValue* d = v.find("running_torque_nm"))
+        f.runningTorque = r.between(*d, field + ".running_torque_nm", 0.0, 1000.0, "N·m");
+    if (const JsonValue* d = v.find("seat_stiffness_nm_per_deg")) {
+        f.seatStiffness =
+            r.atMost(*d, field + ".seat_stiffness_nm_per_deg",
+                     r.positive(*d, field + ".seat_stiffness_nm_per_deg", "N·m per degree"), 1e4,
+                     "N·m per degree") /
+            degToRad(1.0);
+    }
+    if (const JsonValue* d = v.find("breakaway_ratio"))
+        f.breakawayRatio = r.between(*d, field + ".breakaway_ratio", 0.0, 10.0, "");
+    return f;
+}
+
+ToolSpec tool(const Reader& r, const JsonValue& v, const std::string& field) {
+    r.object(v, field);
+    r.onlyKeys(v, field,
+               {"kind", "drive", "size_mm", "lever_mm", "drive_point_mm", "drive_axis",
+                "setting_nm", "ratchet"});
+    ToolSpec t;
+    const JsonValue& kind = r.require(v, "kind", field);
+    try {
+        t.kind = toolKindFromName(r.string(kind, field + ".kind"));
+    } catch (const std::invalid_argument& e) {
+        r.fail(kind, field + ".kind", e.what());
+    }
+    if (const JsonValue* d = v.find("drive")) {
+        try {
+            t.drive = driveFromName(r.string(*d, field + ".drive"));
+        } catch (const std::invalid_argument& e) {
+            r.fail(*d, field + ".drive", e.what());
+        }
+    }
+    const JsonValue& size = r.require(v, "size_mm", field);
+    t.size = r.atMost(size, field + ".size_mm", r.positive(size, field + ".size_mm", "mm"), 200.0,
+                      "mm") *
+             1e-3;
+    const JsonValue& lever = r.require(v, "lever_mm", field);
+    t.lever = r.atMost(lever, field + ".lever_mm", r.positive(lever, field + ".lever_mm", "mm"),
+                       5000.0, "mm") *
+              1e-3;
+    if (const JsonValue* d = v.find("drive_point_mm"))
+        t.drivePoint = r.vec3(*d, field + ".drive_point_mm", "mm", 5000.0) * 1e-3;
+    if (const JsonValue* d = v.find("drive_axis")) {
+        t.driveAxis = r.vec3(*d, field + ".drive_axis", "a direction");
+        if (!(t.driveAxis.norm() > 1e-9))
+            r.fail(*d, field + ".drive_axis", "expected a direction, got zero");
+        t.driveAxis.normalize();
+    }
+    if (t.kind == ToolKind::TorqueWrench) {
+        const JsonValue& setting = r.require(v, "setting_nm", field);
+        t.setting = r.atMost(setting, field + ".setting_nm",
+                             r.positive(setting, field + ".setting_nm", "N·m"), 5000.0, "N·m");
+    } else if (const JsonValue* d = v.find("setting_nm")) {
+        r.fail(*d, field + ".setting_nm", "only a torque-wrench has a setting");
+    }
+    if (const JsonValue* d = v.find("ratchet")) {
+        const std::string way = r.string(*d, field + ".ratchet");
+        if (way != "tighten" && way != "loosen")
+            r.fail(*d, field + ".ratchet",
+                   "expected \"tighten\" or \"loosen\", got \"" + way + "\"");
+        t.ratchetTightens = way == "tighten";
+    }
+    return t;
+}
+
 SceneObject sceneObject(const Reader& r, const JsonValue& v, const std::string& field, bool fixture,
                         const std::filesystem::path& sceneDir) {
     r.object(v, field);
-    r.onlyKeys(v, field, {"id", "name", "shape", "mass", "density", "friction", "pose", "colour"});
+    if (fixture)
+        r.onlyKeys(v, field,
+                   {"id", "name", "shape", "mass", "density", "friction", "pose", "colour"});
+    else
+        r.onlyKeys(v, field,
+                   {"id", "name", "shape", "mass", "density", "friction", "pose", "colour",
+                    "thread", "tool"});
     SceneObject o;
     o.fixture = fixture;
     o.line = v.line;
@@ -159,6 +290,13 @@ SceneObject sceneObject(const Reader& r, const JsonValue& v, const std::string& 
     }
     if (const JsonValue* p = v.find("pose")) o.pose = r.pose(*p, field + ".pose");
     if (const JsonValue* c = v.find("colour")) o.colour = r.colour(*c, field + ".colour");
+    const JsonValue* threadValue = v.find("thread");
+    const JsonValue* toolValue = v.find("tool");
+    if (threadValue && toolValue)
+        r.fail(*toolValue, field + ".tool", "a part is a fastener or a tool, not both");
+    if (threadValue)
+        o.thread = fastener(r, *threadValue, field + ".thread", &o.threadInto, &o.threadIn);
+    if (toolValue) o.tool = tool(r, *toolValue, field + ".tool");
     return o;
 }
 
@@ -243,7 +381,7 @@ Task task(const Reader& r, const JsonValue& v, const std::string& field,
         r.object(s, sf);
         r.onlyKeys(s, sf,
                    {"id", "instruction", "instructions", "part", "target", "action",
-                    "remove_distance_mm", "after"});
+                    "remove_distance_mm", "after", "torque_nm", "tolerance_percent", "tool"});
         TaskStep step;
         const JsonValue& idValue = r.require(s, "id", sf);
         step.id = r.id(idValue, sf + ".id");
@@ -278,9 +416,45 @@ Task task(const Reader& r, const JsonValue& v, const std::string& field,
             }
         } else if (actionValue) {
             const std::string a = r.string(*actionValue, sf + ".action");
-            if (a != "remove")
-                r.fail(*actionValue, sf + ".action", "expected \"remove\", got \"" + a + "\"");
-            step.action = StepAction::Remove;
+            bool known = false;
+            for (StepAction k : {StepAction::Remove, StepAction::Thread, StepAction::Tighten,
+                                 StepAction::Loosen}) {
+                if (a == stepActionName(k)) {
+                    step.action = k;
+                    known = true;
+                }
+            }
+            if (!known)
+                r.fail(*actionValue, sf + ".action",
+                       "expected \"remove\", \"thread\", \"tighten\" or \"loosen\", got \"" + a +
+                           "\"");
+            const SceneObject* part = scene.part(step.part);
+            if (step.action != StepAction::Remove && part && !part->thread)
+                r.fail(
+                    *actionValue, sf + ".action",
+                    "\"" + a + "\" needs a threaded part; \"" + step.part + "\" has no \"thread\"");
+            if (step.action == StepAction::Tighten) {
+                const JsonValue& torque = r.require(s, "torque_nm", sf);
+                step.torque = r.atMost(torque, sf + ".torque_nm",
+                                       r.positive(torque, sf + ".torque_nm", "N·m"), 5000.0, "N·m");
+                if (const JsonValue* tol = s.find("tolerance_percent"))
+                    step.torqueTolerance =
+                        r.between(*tol, sf + ".tolerance_percent", 0.0, 100.0, "%") / 100.0;
+            }
+            for (const char* only : {"torque_nm", "tolerance_percent"}) {
+                const JsonValue* x = s.find(only);
+                if (x && step.action != StepAction::Tighten)
+                    r.fail(*x, sf + "." + only, "only a \"tighten\" step has a torque");
+            }
+            if (const JsonValue* tl = s.find("tool")) {
+                if (step.action != StepAction::Tighten && step.action != StepAction::Loosen)
+                    r.fail(*tl, sf + ".tool", "only \"tighten\" and \"loosen\" steps name a tool");
+                try {
+                    step.tool = toolKindFromName(r.string(*tl, sf + ".tool"));
+                } catch (const std::invalid_argument& e) {
+                    r.fail(*tl, sf + ".tool", e.what());
+                }
+            }
             if (const JsonValue* d = s.find("remove_distance_mm")) {
                 step.removeDistance =
                     r.atMost(*d, sf + ".remove_distance_mm",
@@ -457,6 +631,22 @@ SceneDescription parseScene(const std::string& text, const std::string& file) {
                        "duplicate target id \"" + t.id + "\"");
             }
             scene.targets.push_back(std::move(t));
+        }
+    }
+    // a fastener's feature is a target; the hole is cut in a part or fixture
+    if (const JsonValue* list = root.find("parts")) {
+        for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+            const SceneObject& o = scene.parts[i];
+            if (!o.thread) continue;
+            const JsonValue& tv = *list->array[i].find("thread");
+            const std::string f = o.field + ".thread";
+            if (!scene.target(o.threadInto))
+                r.fail(*tv.find("into"), f + ".into", "no target with id \"" + o.threadInto + "\"");
+            if (!o.threadIn.empty() && !objectIds.count(o.threadIn))
+                r.fail(*tv.find("in"), f + ".in",
+                       "no part or fixture with id \"" + o.threadIn + "\"");
+            if (o.threadIn == o.id)
+                r.fail(*tv.find("in"), f + ".in", "a fastener is not cut in itself");
         }
     }
     if (const JsonValue* list = root.find("tasks")) {

@@ -85,6 +85,21 @@ SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& 
         addLocated(o);
     for (const SceneObject& o : scene.fixtures)
         addLocated(o);
+    // the threaded fasteners and the tools (docs/fastening.md)
+    for (const SceneObject& o : scene.parts) {
+        try {
+            if (o.thread) {
+                const Target* into = scene.target(o.threadInto);
+                const PartId carrier = o.threadIn.empty() ? -1 : part(o.threadIn).simId;
+                simulation_->addThreadedJoint(part(o.id).simId, *o.thread,
+                                              into ? into->pose : Pose{}, carrier);
+            }
+            if (o.tool) simulation_->addTool(part(o.id).simId, *o.tool);
+        } catch (const std::exception& e) {
+            throw SceneError(scene.file, o.line, o.column, o.field.empty() ? o.id : o.field,
+                             std::string("cannot be built: ") + e.what());
+        }
+    }
     // A trial begins with the scene at rest: its parts settle (Bullet alone, before any hand)
     // and sleep, instead of every part staying awake through the trial's first two seconds
     // (measured: 100 bench parts awake cost 2.2 ms a frame, asleep 0.05).

@@ -1,7 +1,9 @@
 // Scene and task files: a complete file loads; every kind of mistake is refused whole, with
 // its own message naming the file, line, column and field.
 
+#include <handson/core/TaskRunner.h>
 #include <handson/scenes/Scene.h>
+#include <handson/scenes/SceneInstance.h>
 
 #include <gtest/gtest.h>
 
@@ -140,7 +142,7 @@ TEST(SceneFile, EveryKindOfMistakeHasItsOwnMessageAndLocation) {
          "scene.json:18:81: targets[0].tolerance_mm: expected a positive number (mm), got 0"},
         {"unknown field", replaced(s, "\"friction\": 0.6", "\"fricton\": 0.6"),
          "scene.json:9:30: parts[0].fricton: unknown field; expected one of: id, name, shape, "
-         "mass, density, friction, pose, colour"},
+         "mass, density, friction, pose, colour, thread, tool"},
         {"impossible dimensions",
          replaced(s, "{\"type\": \"hex_bolt\"}", "{\"type\": \"hex_bolt\", \"diameter\": 0.02}"),
          "scene.json:10:62: parts[1].shape.diameter: must be less than head_width"},
@@ -231,6 +233,114 @@ TEST(SceneFile, TooManyPartsForThePhysicsAreRefusedWhereTheyAreListed) {
     EXPECT_EQ(errorOf(text),
               "scene.json:2:10: parts: a scene holds at most 10000 parts and "
               "fixtures together; this one has 16400");
+}
+
+// A fastening scene: a bolt with its thread into a tapped hole of a fixture, a torque wrench,
+// the three fastening steps; and what a mistake in them says.
+const char* kFastening = R"({
+  "format": "handson-scene",
+  "version": 1,
+  "name": "fastening",
+  "parts": [
+    {"id": "bolt", "shape": {"type": "hex_bolt", "length": 0.02}, "density": 7850,
+     "pose": {"position": [0, 0.06, 0]},
+     "thread": {"size": "M8", "length_mm": 12, "into": "hole", "in": "block",
+                "running_torque_nm": 0.2, "seat_stiffness_nm_per_deg": 0.5}},
+    {"id": "wrench", "shape": {"type": "box", "width": 0.3, "height": 0.02, "depth": 0.03},
+     "mass": 0.5, "pose": {"position": [0.3, 0.01, 0]},
+     "tool": {"kind": "torque-wrench", "size_mm": 13, "lever_mm": 280, "setting_nm": 25,
+              "drive_point_mm": [-140, -10, 0]}}
+  ],
+  "fixtures": [
+    {"id": "block", "shape": {"type": "box", "width": 0.1, "height": 0.04, "depth": 0.1},
+     "pose": {"position": [0, 0.02, 0]}}
+  ],
+  "targets": [
+    {"id": "hole", "pose": {"position": [0, 0.04, 0]}, "tolerance_mm": 2}
+  ],
+  "tasks": [
+    {"id": "fit", "title": "Fit the bolt", "time_limit_s": 120,
+     "steps": [
+       {"id": "in", "instruction": "Thread the bolt in by hand", "part": "bolt", "action": "thread"},
+       {"id": "torque", "instruction": "Torque it to 25 N·m", "part": "bolt", "action": "tighten",
+        "torque_nm": 25, "tolerance_percent": 4, "tool": "torque-wrench", "after": ["in"]},
+       {"id": "out", "instruction": "Take it out again", "part": "bolt", "action": "loosen",
+        "after": ["torque"]}
+     ]}
+  ]
+}
+)";
+
+TEST(SceneFile, FastenersToolsAndFasteningStepsAreRead) {
+    const SceneDescription s = parseScene(kFastening, "fastening.json");
+    const SceneObject& bolt = s.parts[0];
+    ASSERT_TRUE(bolt.thread.has_value());
+    EXPECT_DOUBLE_EQ(bolt.thread->thread.pitch, 0.00125);
+    EXPECT_DOUBLE_EQ(bolt.thread->threadLength, 0.012);
+    EXPECT_DOUBLE_EQ(bolt.thread->driveSize, 0.013) << "an M8 hex head, from ISO 272";
+    EXPECT_NEAR(bolt.thread->seatStiffness, 0.5 * 180.0 / 3.14159265358979323846, 1e-9);
+    EXPECT_EQ(bolt.threadInto, "hole");
+    EXPECT_EQ(bolt.threadIn, "block");
+    ASSERT_TRUE(s.parts[1].tool.has_value());
+    EXPECT_EQ(s.parts[1].tool->kind, ToolKind::TorqueWrench);
+    EXPECT_DOUBLE_EQ(s.parts[1].tool->setting, 25.0);
+    EXPECT_DOUBLE_EQ(s.parts[1].tool->lever, 0.28);
+    const Task& t = s.tasks[0];
+    EXPECT_EQ(t.steps[0].action, StepAction::Thread);
+    EXPECT_EQ(t.steps[1].action, StepAction::Tighten);
+    EXPECT_DOUBLE_EQ(t.steps[1].torque, 25.0);
+    EXPECT_DOUBLE_EQ(t.steps[1].torqueTolerance, 0.04);
+    EXPECT_EQ(t.steps[1].tool, ToolKind::TorqueWrench);
+    EXPECT_EQ(t.steps[2].action, StepAction::Loosen);
+}
+
+TEST(SceneFile, FasteningMistakesAreLocated) {
+    const std::string text = kFastening;
+    const auto says = [&](const std::string& from, const std::string& to, const std::string& field,
+                          const std::string& what) {
+        const std::string e = errorOf(replaced(text, from, to), "fastening.json");
+        EXPECT_NE(e.find(field), std::string::npos) << e;
+        EXPECT_NE(e.find(what), std::string::npos) << e;
+        EXPECT_NE(e.find("fastening.json:"), std::string::npos) << e;
+    };
+    says("\"size\": \"M8\"", "\"size\": \"M7\"", "parts[0].thread.size", "coarse pitch");
+    says("\"size\": \"M8\"", "\"size\": \"8\"", "parts[0].thread.size", "starts with M");
+    says("\"into\": \"hole\"", "\"into\": \"nowhere\"", "parts[0].thread.into", "no target");
+    says("\"in\": \"block\"", "\"in\": \"table\"", "parts[0].thread.in", "no part or fixture");
+    says("\"length_mm\": 12", "\"length_mm\": -2", "parts[0].thread.length_mm", "positive");
+    says("\"kind\": \"torque-wrench\"", "\"kind\": \"hammer\"", "parts[1].tool.kind",
+         "unknown tool");
+    says("\"setting_nm\": 25,", "", "parts[1].tool.setting_nm", "missing");
+    says("\"tool\": \"torque-wrench\", \"after\"", "\"tool\": \"mallet\", \"after\"",
+         "tasks[0].steps[1].tool", "unknown tool");
+    says("\"torque_nm\": 25, ", "", "tasks[0].steps[1].torque_nm", "missing");
+    says("\"action\": \"thread\"", "\"action\": \"screw\"", "tasks[0].steps[0].action",
+         "\"tighten\"");
+    // a fastening step on a part without a thread
+    says("\"part\": \"bolt\", \"action\": \"thread\"",
+         "\"part\": \"wrench\", \"action\": \"thread\"", "tasks[0].steps[0].action",
+         "has no \"thread\"");
+    // a fixture has no thread
+    says("\"pose\": {\"position\": [0, 0.02, 0]}}",
+         "\"pose\": {\"position\": [0, 0.02, 0]}, \"thread\": {}}", "fixtures[0]", "unknown field");
+}
+
+TEST(SceneFile, AFasteningSceneBuildsItsJointAndToolAndItsTaskRuns) {
+    const SceneDescription d = parseScene(kFastening, "fastening.json");
+    SceneInstance scene(d);
+    Simulation& sim = scene.simulation();
+    ASSERT_EQ(sim.fastening().joints(), 1);
+    ASSERT_EQ(sim.fastening().tools(), 1);
+    EXPECT_EQ(sim.fastening().fastener(0), scene.part("bolt").simId);
+    EXPECT_EQ(sim.fastening().toolPart(0), scene.part("wrench").simId);
+    EXPECT_EQ(sim.fastening().thread(0).phase, ThreadPhase::Free);
+    // the task's fastening steps are accepted by the runner (their part has a thread)
+    TaskRunner runner(d.tasks[0], d.targets, scene.movableParts(), sim);
+    EXPECT_EQ(runner.currentStep(), 0);
+    // a fastening step on a part the runner has no thread for is refused
+    Task wrong = d.tasks[0];
+    wrong.steps[0].part = "wrench";
+    EXPECT_THROW(TaskRunner(wrong, d.targets, scene.movableParts(), sim), std::invalid_argument);
 }
 
 TEST(SceneFile, FilesThatCannotBeReadSaySo) {

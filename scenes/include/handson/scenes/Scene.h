@@ -58,7 +58,12 @@ struct SceneObject {
     Pose pose;
     std::array<double, 3> colour{0.7, 0.7, 0.72};  ///< linear RGB, 0..1
     bool fixture = false;                          ///< static: the bench's furniture
-    int line = 0;                                  ///< where it is defined
+    /// a threaded fastener (docs/fastening.md): its thread, the target whose pose is its seated
+    /// pose (`threadInto`) and the part or fixture the hole is cut in (`threadIn`, may be empty)
+    std::optional<FastenerSpec> thread;
+    std::string threadInto, threadIn;
+    std::optional<ToolSpec> tool;  ///< a tool whose drive engages fasteners' heads
+    int line = 0;                  ///< where it is defined
     int column = 0;
     std::string field;  ///< e.g. "parts[3]", for messages
 };
