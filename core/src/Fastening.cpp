@@ -213,7 +213,9 @@ TurnResult turnThread(const FastenerSpec& spec, ThreadState& state, double comma
     state.peakTorque = 0.0;  // loose again: a new tightening achieves its own torque
     const double to = state.angle + commanded;
     state.torque = spec.runningTorque;
-    if (to <= 0.0) {
+    // out past the thread's first flank (as far again as a wind-up: a tremor at the mouth
+    // does not take it out and put it back)
+    if (to <= -kBreakawayWindup) {
         r.turned = -state.angle;
         state = ThreadState{};
         r.cameFree = true;

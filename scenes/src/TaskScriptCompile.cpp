@@ -185,6 +185,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
     };
     // what the script believes: where each part is
     std::map<std::string, Pose> parts;
+    std::map<std::string, double> threadedIn;  // m a threaded part has run in, as compiled
     if (script.aimSettled) {
         parts = settledPoses(scene);
     } else {
@@ -685,9 +686,11 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 key(h, 0.2, h.graspPalm, h.closedGrip, h.closed.pinch);
                 h.partInPalm = compose(inverse(h.graspPalm), parts[h.reached]);
                 h.held = h.reached;
-                Pose lifted = h.graspPalm;
-                lifted.position.y() += kHover;
-                key(h, 0.8, lifted, h.closedGrip, h.closed.pinch);
+                if (a.lift > 0.0) {
+                    Pose lifted = h.graspPalm;
+                    lifted.position.y() += a.lift;
+                    key(h, 0.8, lifted, h.closedGrip, h.closed.pinch);
+                }
                 break;
             }
             case ScriptAction::Kind::Carry: {
@@ -742,9 +745,50 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 Pose palm;
                 palm.rotation = (turn * h.now.palm.rotation).normalized();
                 palm.position = part.position + turn * (h.now.palm.position - part.position);
-                key(h, a.seconds.value_or(std::max(0.5, std::abs(a.degrees) / 90.0)), palm,
-                    h.closedGrip, h.closed.pinch);
                 Pose p = compose(palm, h.partInPalm);
+                // a threaded part turned the tightening way runs in pitch x turns (out the
+                // other way), no farther than its seat nor out of its mouth: the hand goes with
+                // its head (docs/fastening.md)
+                double lastKey = a.seconds.value_or(std::max(0.5, std::abs(a.degrees) / 90.0));
+                const SceneObject* threaded = scene.part(h.held);
+                if (threaded && threaded->thread) {
+                    // the palm goes round the head on the arc, in 10 degree keys (a straight
+                    // line between the ends of a third of a turn leaves the head by centimetres
+                    // halfway: the part stays where the thread has it)
+                    const double total = lastKey;
+                    const int pieces =
+                        std::max(1, static_cast<int>(std::ceil(std::abs(a.degrees) / 10.0)));
+                    const FastenerSpec& f0 = *threaded->thread;
+                    const Vec3 axis0 = part.rotation * Vec3::UnitY();
+                    const double sense0 = f0.thread.hand == ThreadHand::Right ? -1.0 : 1.0;
+                    const double in0 = threadedIn[h.held];
+                    const Pose from = h.now.palm;  // (each key moves h.now)
+                    for (int k = 1; k < pieces; ++k) {
+                        const double share = static_cast<double>(k) / pieces;
+                        const Quat partial(
+                            Eigen::AngleAxisd(degToRad(a.degrees) * share, a.turnAxis));
+                        Pose mid;
+                        mid.rotation = (partial * from.rotation).normalized();
+                        mid.position = part.position + partial * (from.position - part.position);
+                        const double turnsMid =
+                            sense0 * a.degrees * share / 360.0 * a.turnAxis.dot(axis0);
+                        const double toMid =
+                            std::clamp(in0 + f0.thread.pitch * turnsMid, 0.0, f0.threadLength);
+                        mid.position -= axis0 * (toMid - in0);
+                        key(h, total / pieces, mid, h.closedGrip, h.closed.pinch);
+                    }
+                    lastKey = total / pieces;
+                    const FastenerSpec& f = *threaded->thread;
+                    const Vec3 axis = part.rotation * Vec3::UnitY();
+                    const double sense = f.thread.hand == ThreadHand::Right ? -1.0 : 1.0;
+                    const double turns = sense * a.degrees / 360.0 * a.turnAxis.dot(axis);
+                    double& in = threadedIn[h.held];
+                    const double to = std::clamp(in + f.thread.pitch * turns, 0.0, f.threadLength);
+                    p.position -= axis * (to - in);
+                    palm.position -= axis * (to - in);
+                    in = to;
+                }
+                key(h, lastKey, palm, h.closedGrip, h.closed.pinch);
                 parts[h.held] = p;
                 h.graspPalm = palm;
                 break;

@@ -168,9 +168,11 @@ ScriptAction action(const Reader& r, const JsonValue& given, const std::string& 
             }
         }
     } else if (kind == "grasp") {
-        r.onlyKeys(v, field, {"do", "seconds"});
+        r.onlyKeys(v, field, {"do", "seconds", "lift_mm"});
         a.kind = ScriptAction::Kind::Grasp;
         seconds();
+        if (const JsonValue* l = v.find("lift_mm"))
+            a.lift = r.between(*l, field + ".lift_mm", 0.0, 500.0, "mm") * 1e-3;
     } else if (kind == "carry") {
         r.onlyKeys(v, field, {"do", "target", "seconds"});
         a.kind = ScriptAction::Kind::Carry;

@@ -52,7 +52,10 @@ struct ScriptAction {
     std::optional<ScriptHand> hand;
     std::string target;  ///< Carry
     std::optional<double> seconds;
-    double degrees = 0.0;            ///< Turn, about turnAxis through the part
+    double degrees = 0.0;  ///< Turn, about turnAxis through the part
+    /// Grasp: m the closed hand lifts the part (0: it holds it where it is, a fastener in its
+    /// hole turned where it stands)
+    double lift = 0.10;
     Pose palm;                       ///< Pose
     double grip = 0.0, pinch = 0.0;  ///< Pose
     int line = 0;
