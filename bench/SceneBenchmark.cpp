@@ -10,6 +10,11 @@
 //    (the reference-script machinery; the trial starts again when it ends).
 //  - BM_BenchBulletOnly: the same settled benches with Bullet alone stepping them (no hand, no
 //    contact pass, no grasp): the baseline, in the same process.
+//  - BM_ThreadedBench: 20 M8 bolts standing in the mouths of their tapped holes in a plate, the
+//    hand running two of them in (a third of a turn a grasp, three grasps each); `threads` 1:
+//    every bolt has its thread (the fastening pass turns and holds them), 0: the same bolts and
+//    motion without threads (the baseline). Target (issue 36): the threads cost the frame little
+//    (compare p99 within one run), and the hand among 100 parts still holds.
 // Targets (issue 15): 300 idle parts at most 2x the empty scene; a hand working among 100 parts
 // p99 <= 2 ms a frame. Compare ratios measured in one run, never absolute times across runs.
 
@@ -321,6 +326,56 @@ BENCHMARK(BM_BenchBulletOnly)
     ->Arg(100)
     ->Arg(300)
     ->Unit(benchmark::kMillisecond);
+
+// --- threaded fasteners (issue 36) ---
+
+SceneDescription threadedBench(bool threads) {
+    std::ostringstream s;
+    s << R"({"format": "handson-scene", "version": 1, "name": "threaded-bench", "parts": [)";
+    std::ostringstream targets;
+    for (int k = 0; k < 20; ++k) {
+        const double x = -0.12 + 0.06 * (k % 5), z = -0.09 + 0.06 * (k / 5);
+        s << (k ? ",\n" : "\n") << R"({"id": "b)" << k
+          << R"(", "shape": {"type": "hex_bolt", "length": 0.008}, "density": 7850, "pose": )"
+          << R"({"position": [)" << x << ", " << 0.02 + 0.008 << ", " << z << "]}";
+        if (threads)
+            s << R"(, "thread": {"size": "M8", "length_mm": 8, "into": "h)" << k
+              << R"(", "in": "plate"})";
+        s << "}";
+        targets << (k ? ", " : "") << R"({"id": "h)" << k << R"(", "pose": {"position": [)" << x
+                << ", 0.02, " << z << R"(]}, "tolerance_mm": 2})";
+    }
+    s << R"(], "fixtures": [{"id": "plate", "shape": {"type": "box", "width": 0.4, "height": 0.02,
+        "depth": 0.3}, "pose": {"position": [0, 0.01, 0]}}], "targets": [)"
+      << targets.str()
+      << R"(], "tasks": [{"id": "turn", "title": "Turn", "time_limit_s": 600, "steps": [{"id":
+        "s", "instruction": "Take b19 away", "part": "b19", "action": "remove",
+        "remove_distance_mm": 500}]}]})";
+    return parseScene(s.str(), "threaded-bench.json");
+}
+
+std::string threadedScript() {
+    std::string actions = R"({"do": "wait", "seconds": 0.3})";
+    for (const char* bolt : {"b7", "b12"}) {
+        for (int i = 0; i < 3; ++i) {
+            actions += std::string(R"(, {"do": "reach", "part": ")") + bolt +
+                       R"(", "depth_mm": 2.6}, {"do": "grasp", "lift_mm": 0},
+                          {"do": "turn", "degrees": -120}, {"do": "release"})";
+        }
+    }
+    return R"({"format": "handson-script", "version": 1, "scene": "threaded-bench",
+               "task": "turn", "hand": "right", "rate_hz": 90, "start": [0.0, 0.2, 0.15],
+               "actions": [)" +
+           actions + "]}";
+}
+
+void BM_ThreadedBench(benchmark::State& state) {
+    const SceneDescription scene = threadedBench(state.range(0) != 0);
+    const TrialInput input = materialized(scriptTrialInput(
+        threadedScript(), "threaded-script.json", scene, InteractionMethod::Ours, std::nullopt));
+    playTrials(state, scene, "turn", input);
+}
+BENCHMARK(BM_ThreadedBench)->ArgNames({"threads"})->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace handson
