@@ -91,6 +91,7 @@ TaskRunner::TaskRunner(Task task, const std::vector<Target>& targets,
     startDrops_ = sim.metrics().drops;
     for (std::size_t i = 0; i < task_.steps.size(); ++i) {
         progress_[i].availableAt = available(i) ? 0.0 : -1.0;
+        progress_[i].fastening = fastening(task_.steps[i].action);
         // a part that starts where a later step wants it (a bolt still in its hole) has made no
         // wrong-order attempt: only arriving there does
         const TaskStep& s = task_.steps[i];

@@ -126,6 +126,37 @@ TEST_P(Export, TrickyTextIsStoredAndExportedUnchangedAndTheCsvParsesBack) {
     }
 }
 
+TEST_P(Export, AFasteningStepsTorqueTurnsAndOverTorqueAreExported) {
+    auto db = open();
+    db->addTrainer("Ms Li", "trainer password");
+    const auto trainer = db->asTrainer("Ms Li", "trainer password");
+    auto trial = sampleTrial(db->ensureTrainee("Ada").id, 0);
+    trial.steps[1].torqueNm = 24.6;
+    trial.steps[1].turns = 6.25;
+    trial.steps[2].torqueNm = 31.5;
+    trial.steps[2].turns = 6.5;
+    trial.steps[2].overTorque = true;
+    db->saveTrial(trial);
+    const auto csvDir = dir().path() / "csv";
+    records::exportRecords(*db, trainer, csvDir.string(), records::ExportFormat::Csv, false);
+    const auto rows = csvRows(csvDir / "steps.csv");
+    ASSERT_EQ(rows.size(), 4u);
+    for (const auto& row : rows) {
+        const std::string& step = row.at("step");
+        if (step == "step-1") {
+            EXPECT_EQ(row.at("torque_nm"), "24.6");
+            EXPECT_EQ(row.at("turns"), "6.25");
+            EXPECT_EQ(row.at("over_torque"), "0");
+        } else if (step == "step-2") {
+            EXPECT_EQ(row.at("torque_nm"), "31.5");
+            EXPECT_EQ(row.at("over_torque"), "1");
+        } else {
+            EXPECT_EQ(row.at("torque_nm"), "") << step << ": not a fastening step";
+            EXPECT_EQ(row.at("over_torque"), "");
+        }
+    }
+}
+
 TEST_P(Export, APseudonymisedExportCarriesNoNamesAndStablePseudonyms) {
     auto db = open();
     db->addTrainer("Ms Li", "trainer password");

@@ -92,9 +92,10 @@ TEST_P(Records, AnEmptyDatabaseIsCreatedAtTheCurrentSchema) {
     auto again = open();
     EXPECT_EQ(again->schemaVersion(), records::kSchemaVersion);
     const auto versions = rawQuery(url(), "SELECT version FROM schema_version ORDER BY version");
-    ASSERT_EQ(versions.size(), 2u);  // one row per migration step, each applied once
+    ASSERT_EQ(versions.size(), 3u);  // one row per migration step, each applied once
     EXPECT_EQ(versions[0][0], "1");
     EXPECT_EQ(versions[1][0], "2");
+    EXPECT_EQ(versions[2][0], "3");
     if (!postgres()) {
         EXPECT_EQ(rawQuery(url(), "PRAGMA journal_mode").at(0).at(0), "wal");
     }
@@ -320,12 +321,50 @@ TEST_P(Records, Version1IsMigratedToVersion2KeepingEveryTrial) {
     }
     EXPECT_EQ(rawQuery(url(), "SELECT MAX(version) FROM schema_version").at(0).at(0), "1");
     auto v2 = open();
-    EXPECT_EQ(v2->schemaVersion(), 2);
+    EXPECT_EQ(v2->schemaVersion(), records::kSchemaVersion);
     v2->addTrainer("Ms Li", "trainer password");
     const auto trainer = v2->asTrainer("Ms Li", "trainer password");
     ASSERT_EQ(v2->trials(trainer).size(), 1u);
     EXPECT_EQ(v2->trials(trainer)[0].id, id);
     EXPECT_EQ(v2->pseudonymSalt(trainer).size(), 64u);
+}
+
+TEST_P(Records, Version2IsMigratedToVersion3AndFasteningStepsKeepTheirTorque) {
+    {
+        auto o = options();
+        o.migrateTo = 2;
+        auto v2 = records::Records::open(url(), o);
+        EXPECT_EQ(v2->schemaVersion(), 2);
+        v2->saveTrial(sampleTrial(v2->ensureTrainee("Ada").id, 0));
+    }
+    auto db = open();
+    EXPECT_EQ(db->schemaVersion(), 3);
+    const auto ada = db->ensureTrainee("Ada");
+    auto t = sampleTrial(ada.id, 1);
+    t.steps[1].torqueNm = 24.6;
+    t.steps[1].turns = 6.25;
+    t.steps[2].torqueNm = 31.5;
+    t.steps[2].turns = 6.5;
+    t.steps[2].overTorque = true;
+    const std::string id = db->saveTrial(t).trialId;
+    db->addTrainer("Ms Li", "trainer password");
+    const auto trials = db->trials(db->asTrainer("Ms Li", "trainer password"));
+    ASSERT_EQ(trials.size(), 2u);
+    for (const auto& back : trials) {
+        if (back.id != id) {
+            for (const auto& st : back.steps)  // the trial from version 2: no fastening
+                EXPECT_FALSE(st.torqueNm.has_value());
+            continue;
+        }
+        ASSERT_EQ(back.steps.size(), 4u);
+        EXPECT_FALSE(back.steps[0].torqueNm.has_value());
+        EXPECT_FALSE(back.steps[0].turns.has_value());
+        EXPECT_DOUBLE_EQ(*back.steps[1].torqueNm, 24.6);
+        EXPECT_DOUBLE_EQ(*back.steps[1].turns, 6.25);
+        EXPECT_FALSE(back.steps[1].overTorque);
+        EXPECT_DOUBLE_EQ(*back.steps[2].torqueNm, 31.5);
+        EXPECT_TRUE(back.steps[2].overTorque);
+    }
 }
 
 TEST_P(Records, ANewerSchemaIsRefusedAndLeftUntouched) {

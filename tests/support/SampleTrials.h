@@ -39,7 +39,7 @@ inline records::TrialRecord sampleTrial(const std::string& traineeId, int i,
     for (int s = 0; s < 4; ++s) {
         t.steps.push_back(records::StepRecord{s, "step-" + std::to_string(s), s < t.stepsCompleted,
                                               s * 1.5, s < t.stepsCompleted ? 5.0 * (s + 1) : 0.0,
-                                              s == 1 ? 1 : 0});
+                                              s == 1 ? 1 : 0, std::nullopt, std::nullopt, false});
     }
     t.events.push_back(records::EventRecord{0, 1.25, "grasp", "", "bolt-1", ""});
     t.events.push_back(records::EventRecord{1, 5.0, "step_done", "step-0", "bolt-1", "on target"});

@@ -132,6 +132,26 @@ TEST(XapiStatements, ATrialIsAttemptedItsStepsCompletedOrInteractedThenPassedOrF
     EXPECT_EQ(end.at("actor").at("name"), "Ada Lovelace");
 }
 
+TEST(XapiStatements, AFasteningStepCarriesItsTorqueTurnsAndOverTorque) {
+    records::TrialRecord t = workbenchTrial(true);
+    t.steps[0].torqueNm = 24.6;
+    t.steps[0].turns = 6.25;
+    t.steps[1].torqueNm = 31.5;
+    t.steps[1].turns = 6.5;
+    t.steps[1].overTorque = true;
+    const auto s = statementsOf(t);
+    const std::string x = "https://w3id.org/handson/xapi/extensions/";
+    const json& first = s[1].at("result").at("extensions");
+    EXPECT_DOUBLE_EQ(first.at(x + "achieved-torque-nm").get<double>(), 24.6);
+    EXPECT_DOUBLE_EQ(first.at(x + "turns").get<double>(), 6.25);
+    EXPECT_FALSE(first.contains(x + "over-torque"));
+    const json& second = s[2].at("result").at("extensions");
+    EXPECT_EQ(second.at(x + "over-torque"), true);
+    // a step that is not fastening carries none of them
+    EXPECT_FALSE(s[3].at("result").contains("extensions") &&
+                 s[3].at("result").at("extensions").contains(x + "achieved-torque-nm"));
+}
+
 TEST(XapiStatements, IdsAreUuidsMadeFromTheTrialSoThatSendingTwiceStoresOnce) {
     const std::regex v5("[0-9a-f]{8}-[0-9a-f]{4}-5[0-9a-f]{3}-[89ab][0-9a-f]{3}-[0-9a-f]{12}");
     const auto a = statementsOf(workbenchTrial(true));

@@ -407,8 +407,8 @@ std::vector<Table> exportTables(const std::vector<TrialRecord>& trials,
 
     Table st;
     st.name = "steps";
-    st.columns = {"trial_id",       "step_index", "step",       "done",
-                  "available_at_s", "done_at_s",  "wrong_order"};
+    st.columns = {"trial_id",  "step_index",  "step",      "done",  "available_at_s",
+                  "done_at_s", "wrong_order", "torque_nm", "turns", "over_torque"};
     Table ev;
     ev.name = "events";
     ev.columns = {"trial_id", "seq", "time_s", "kind", "step", "part", "detail"};
@@ -454,7 +454,9 @@ std::vector<Table> exportTables(const std::vector<TrialRecord>& trials,
         for (const StepRecord& s : t.steps) {
             st.rows.push_back({text(t.id), integer(s.index), text(s.step), integer(s.done ? 1 : 0),
                                s.availableAt >= 0.0 ? number(s.availableAt) : Cell(),
-                               s.done ? number(s.doneAt) : Cell(), integer(s.wrongOrder)});
+                               s.done ? number(s.doneAt) : Cell(), integer(s.wrongOrder),
+                               optional(s.torqueNm), optional(s.turns),
+                               s.torqueNm ? integer(s.overTorque ? 1 : 0) : Cell()});
         }
         for (const EventRecord& e : t.events) {
             ev.rows.push_back({text(t.id), integer(e.seq), number(e.time), text(e.kind),

@@ -65,8 +65,11 @@ std::string outboxDefaultPath(const DatabaseUrl& url) {
 nlohmann::json toJson(const TrialRecord& t, const std::string& traineeName,
                       const Session& session) {
     nlohmann::json steps = nlohmann::json::array(), events = nlohmann::json::array();
-    for (const StepRecord& st : t.steps)
-        steps.push_back({st.index, st.step, st.done, st.availableAt, st.doneAt, st.wrongOrder});
+    for (const StepRecord& st : t.steps) {
+        steps.push_back({st.index, st.step, st.done, st.availableAt, st.doneAt, st.wrongOrder,
+                         st.torqueNm ? nlohmann::json(*st.torqueNm) : nlohmann::json(),
+                         st.turns ? nlohmann::json(*st.turns) : nlohmann::json(), st.overTorque});
+    }
     for (const EventRecord& e : t.events)
         events.push_back({e.seq, e.time, e.kind, e.step, e.part, e.detail});
     nlohmann::json j{
@@ -150,8 +153,15 @@ Queued fromJson(const nlohmann::json& j) {
     t.input.description = in.at(1);
     t.input.data = QByteArray::fromBase64(QByteArray::fromStdString(in.at(2).get<std::string>()))
                        .toStdString();
-    for (const auto& st : j.at("steps"))
-        t.steps.push_back(StepRecord{st.at(0), st.at(1), st.at(2), st.at(3), st.at(4), st.at(5)});
+    for (const auto& st : j.at("steps")) {
+        StepRecord r{st.at(0), st.at(1),     st.at(2),     st.at(3), st.at(4),
+                     st.at(5), std::nullopt, std::nullopt, false};
+        // (an outbox written before the fastening fields has six)
+        if (st.size() > 6 && !st.at(6).is_null()) r.torqueNm = st.at(6).get<double>();
+        if (st.size() > 7 && !st.at(7).is_null()) r.turns = st.at(7).get<double>();
+        if (st.size() > 8) r.overTorque = st.at(8).get<bool>();
+        t.steps.push_back(std::move(r));
+    }
     for (const auto& e : j.at("events"))
         t.events.push_back(EventRecord{e.at(0), e.at(1), e.at(2), e.at(3), e.at(4), e.at(5)});
     if (j.contains("questionnaire")) {
@@ -367,9 +377,11 @@ struct Records::Impl {
         for (const StepRecord& st : t.steps) {
             main.exec(
                 "INSERT INTO trial_steps (trial_id, step_index, step, done, available_at_s, "
-                "done_at_s, wrong_order) VALUES (?, ?, ?, ?, ?, ?, ?)",
+                "done_at_s, wrong_order, torque_nm, turns, over_torque) VALUES (?, ?, ?, ?, ?, "
+                "?, ?, ?, ?, ?)",
                 {q(t.id), st.index, q(st.step), st.done ? 1 : 0, st.availableAt, st.doneAt,
-                 st.wrongOrder});
+                 st.wrongOrder, st.torqueNm ? QVariant(*st.torqueNm) : QVariant(),
+                 st.turns ? QVariant(*st.turns) : QVariant(), st.overTorque ? 1 : 0});
         }
         for (const EventRecord& e : t.events) {
             main.exec(
@@ -824,16 +836,19 @@ std::vector<TrialRecord> Records::trials(const Viewer& viewer, const TrialFilter
     const QString subset = "SELECT id FROM trials" + where;
     {
         QSqlQuery r = impl_->main.exec(
-            "SELECT trial_id, step_index, step, done, available_at_s, done_at_s, wrong_order "
-            "FROM trial_steps WHERE trial_id IN (" +
+            "SELECT trial_id, step_index, step, done, available_at_s, done_at_s, wrong_order, "
+            "torque_nm, turns, over_torque FROM trial_steps WHERE trial_id IN (" +
                 subset + ") ORDER BY trial_id, step_index",
             binds);
         while (r.next()) {
             auto it = index.find(s(r.value(0)));
             if (it == index.end()) continue;
-            out[it->second].steps.push_back(
-                StepRecord{r.value(1).toInt(), s(r.value(2)), r.value(3).toInt() != 0,
-                           r.value(4).toDouble(), r.value(5).toDouble(), r.value(6).toInt()});
+            StepRecord st{r.value(1).toInt(),    s(r.value(2)),         r.value(3).toInt() != 0,
+                          r.value(4).toDouble(), r.value(5).toDouble(), r.value(6).toInt(),
+                          std::nullopt,          std::nullopt,          r.value(9).toInt() != 0};
+            if (!r.value(7).isNull()) st.torqueNm = r.value(7).toDouble();
+            if (!r.value(8).isNull()) st.turns = r.value(8).toDouble();
+            out[it->second].steps.push_back(std::move(st));
         }
     }
     {

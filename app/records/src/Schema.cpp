@@ -57,6 +57,15 @@ QStringList version2() {
     };
 }
 
+/// Version 3: a fastening step's achieved torque, turns and over-torque (issue 36).
+QStringList version3() {
+    return {
+        "ALTER TABLE trial_steps ADD COLUMN torque_nm DOUBLE PRECISION",
+        "ALTER TABLE trial_steps ADD COLUMN turns DOUBLE PRECISION",
+        "ALTER TABLE trial_steps ADD COLUMN over_torque INTEGER NOT NULL DEFAULT 0",
+    };
+}
+
 std::string randomHex(int bytes) {
     QByteArray raw(bytes, '\0');
     for (char& c : raw)
@@ -122,7 +131,9 @@ int migrate(Connection& db, int target) {
                 return version;
             }
             const int next = version + 1;
-            const QStringList steps = next == 1 ? version1(db.sqlite()) : version2();
+            const QStringList steps = next == 1   ? version1(db.sqlite())
+                                      : next == 2 ? version2()
+                                                  : version3();
             for (const QString& sql : steps)
                 db.exec(sql);
             if (next == 2) {

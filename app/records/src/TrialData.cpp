@@ -173,9 +173,21 @@ TrialRecord recordFromReport(const TrialReport& report, const std::string& train
     t.input = std::move(input);
     for (std::size_t i = 0; i < report.steps.size(); ++i) {
         const StepProgress& p = report.steps[i];
-        t.steps.push_back(StepRecord{static_cast<int>(i),
-                                     i < report.stepIds.size() ? report.stepIds[i] : "", p.done,
-                                     p.availableAt, p.doneAt, p.wrongOrder});
+        StepRecord r{static_cast<int>(i),
+                     i < report.stepIds.size() ? report.stepIds[i] : "",
+                     p.done,
+                     p.availableAt,
+                     p.doneAt,
+                     p.wrongOrder,
+                     std::nullopt,
+                     std::nullopt,
+                     false};
+        if (p.fastening) {
+            r.torqueNm = p.torque;
+            r.turns = p.turns;
+            r.overTorque = p.overTorque;
+        }
+        t.steps.push_back(std::move(r));
     }
     int seq = 0;
     for (const TaskEvent& e : report.events) {

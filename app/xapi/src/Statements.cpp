@@ -196,7 +196,11 @@ std::vector<json> trialStatements(const StatementInput& in, const ActorOptions& 
         json result = {{"completion", s.done}};
         if (s.done) result["duration"] = isoDuration(s.doneAt);
         if (s.wrongOrder > 0)
-            result["extensions"] = {{extension("wrong-order-attempts"), s.wrongOrder}};
+            result["extensions"][extension("wrong-order-attempts")] = s.wrongOrder;
+        // a fastening step: what it was tightened to, how far it turned (docs/fastening.md)
+        if (s.torqueNm) result["extensions"][extension("achieved-torque-nm")] = *s.torqueNm;
+        if (s.turns) result["extensions"][extension("turns")] = *s.turns;
+        if (s.torqueNm && s.overTorque) result["extensions"][extension("over-torque")] = true;
         st["result"] = result;
         out.push_back(st);
     }

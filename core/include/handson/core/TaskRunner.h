@@ -53,7 +53,9 @@ struct StepProgress {
     /// it (rad; about the insertion axis not counted, as the tolerance counts it)
     double offBy = 0.0;
     double offByAngle = 0.0;
-    /// a fastening step: N·m, the achieved torque (Tighten: as it was done or now), and turns
+    /// a fastening step (Thread, Tighten, Loosen): N·m, the achieved torque (Tighten: as it was
+    /// done or now), and turns
+    bool fastening = false;
     double torque = 0.0;
     double turns = 0.0;
     bool overTorque = false;  ///< a Tighten step's part went past its tolerance (once recorded)

@@ -18,7 +18,7 @@ namespace handson::records {
 
 /// The schema version this program writes. Older databases are migrated on open; a newer one
 /// is refused (DatabaseError) and left untouched.
-constexpr int kSchemaVersion = 2;
+constexpr int kSchemaVersion = 3;
 
 /// Reading someone else's data, or a trainer's action without a trainer.
 class AccessDenied : public std::runtime_error {
@@ -49,6 +49,11 @@ struct StepRecord {
     double availableAt = -1.0;  ///< s from the start; -1: never available
     double doneAt = 0.0;        ///< s from the start (when done)
     int wrongOrder = 0;
+    /// a fastening step (docs/fastening.md): the achieved torque (N·m) and the turns; empty for
+    /// other steps
+    std::optional<double> torqueNm;
+    std::optional<double> turns;
+    bool overTorque = false;  ///< tightened past its tolerance
 };
 
 struct EventRecord {
