@@ -202,6 +202,7 @@ target_compile_definitions(records_durability_tests PRIVATE
 add_dependencies(records_durability_tests records_writer)
 handson_add_records_test(records_export_tests records/ExportTest.cpp)
 handson_add_records_test(records_experiment_tests records/ExperimentTest.cpp)
+target_link_libraries(records_experiment_tests PRIVATE handson::report)
 add_dependencies(records_experiment_tests handson-cli)
 
 # learning records: xAPI statements, and a real LRS (tests/lrs, installed by the setup script)

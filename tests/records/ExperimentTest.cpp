@@ -6,7 +6,9 @@
 #include <handson/records/Export.h>
 #include <handson/records/Records.h>
 #include <handson/records/TrialData.h>
+#include <handson/report/Report.h>
 #include <handson/scenes/Resources.h>
+#include <handson/scenes/TaskScript.h>
 #include <handson/trial/Trainee.h>
 #include <handson/trial/TrialRun.h>
 
@@ -30,6 +32,7 @@
 
 #include <handson/devices/Recording.h>
 
+#include "../support/FasteningScene.h"
 #include "../support/Files.h"
 #include "../support/Recordings.h"
 #include "../support/RecordsBackends.h"
@@ -77,6 +80,44 @@ void expectNear(const nlohmann::json& stat, const Column& db, const std::string&
     if (db.n > 1) {
         EXPECT_NEAR(stat.at("sd").get<double>(), db.sd, 1e-9 * (1.0 + db.sd)) << what;
     }
+}
+
+// A trial that runs a bolt in: its step record keeps the torque and turns, and the report has a
+// fastening table and the numbers in summary.json
+TEST(FasteningRecords, ARunInTrialsStepKeepsItsTorqueAndTheReportShowsIt) {
+    const SceneDescription scene = parseScene(test::kTappedBlockScene, "tapped-block.json");
+    const CompiledScript c = compileTaskScript(
+        parseTaskScript(test::runInScript(14), "run-in.json"), scene, InteractionMethod::Ours);
+    TrialInput input;
+    input.frames = scriptMotionFrames(c);
+    const TrialReport report = runTrial(scene, "run-in", input, InteractionMethod::Ours);
+    ASSERT_TRUE(report.success);
+    records::TrialRecord t = records::recordFromReport(report, "trainee-1", "session-1", {});
+    ASSERT_EQ(t.steps.size(), 1u);
+    ASSERT_TRUE(t.steps[0].torqueNm.has_value());
+    EXPECT_DOUBLE_EQ(*t.steps[0].torqueNm, report.steps[0].torque);
+    EXPECT_GE(*t.steps[0].turns, 4.0 - 1e-9);
+    EXPECT_FALSE(t.steps[0].overTorque);
+    bool seated = false;
+    for (const auto& e : t.events)
+        seated = seated || e.kind == "seated";
+    EXPECT_TRUE(seated) << "the fastening events are in the record";
+    records::TrialRecord over = t;
+    over.steps[0].torqueNm = 3.0;
+    over.steps[0].overTorque = true;
+    test::TempDir dir;
+    report::ReportInfo info;
+    info.generatedAt = "2026-12-24T12:00:00Z";
+    report::writeReport(dir.path().string(), {t, over}, info);
+    const auto summary = nlohmann::json::parse(slurp(dir.path() / "summary.json"));
+    ASSERT_EQ(summary.at("fastening").size(), 1u);
+    const auto& f = summary.at("fastening")[0];
+    EXPECT_EQ(f.at("step"), "in");
+    EXPECT_EQ(f.at("trials"), 2);
+    EXPECT_EQ(f.at("over_torque"), 1);
+    EXPECT_NEAR(f.at("achieved_torque_nm").at("mean").get<double>(),
+                (*t.steps[0].torqueNm + 3.0) / 2.0, 1e-9);
+    EXPECT_NE(slurp(dir.path() / "index.html").find("<h2>Fastening</h2>"), std::string::npos);
 }
 
 TEST_P(Experiment, TheReportSaysWhatTheDatabaseHolds) {

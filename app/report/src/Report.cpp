@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -89,6 +90,35 @@ std::string rowHead(const SummaryRow& r) {
 
 }  // namespace
 
+// A fastening step per scene, task, method and step: its achieved torque and turns over the
+// trials, and how often it went past its tolerance (docs/fastening.md)
+struct FasteningRow {
+    std::string scene, task, method, step;
+    std::vector<double> torque, turns;
+    int overTorque = 0;
+};
+
+std::vector<FasteningRow> fasteningRows(const std::vector<TrialRecord>& trials) {
+    std::map<std::array<std::string, 4>, FasteningRow> rows;
+    for (const TrialRecord& t : trials) {
+        for (const StepRecord& s : t.steps) {
+            if (!s.torqueNm) continue;
+            FasteningRow& r = rows[{t.scene, t.task, t.method, s.step}];
+            r.scene = t.scene;
+            r.task = t.task;
+            r.method = t.method;
+            r.step = s.step;
+            r.torque.push_back(*s.torqueNm);
+            if (s.turns) r.turns.push_back(*s.turns);
+            r.overTorque += s.overTorque ? 1 : 0;
+        }
+    }
+    std::vector<FasteningRow> out;
+    for (auto& [key, r] : rows)
+        out.push_back(std::move(r));
+    return out;
+}
+
 std::vector<std::string> reportChartNames() {
     std::vector<std::string> out;
     for (const Metric& m : metrics())
@@ -161,6 +191,18 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
             items[kQuestionnaireItems[i]] = statJson(stats[i]);
         table1Json.push_back({{"method", method}, {"answers", stats[0].n}, {"items", items}});
     }
+    const std::vector<FasteningRow> fastening = fasteningRows(trials);
+    nlohmann::json fasteningJson = nlohmann::json::array();
+    for (const FasteningRow& f : fastening) {
+        fasteningJson.push_back({{"scene", f.scene},
+                                 {"task", f.task},
+                                 {"method", f.method},
+                                 {"step", f.step},
+                                 {"trials", f.torque.size()},
+                                 {"achieved_torque_nm", statJson(statOf(f.torque))},
+                                 {"turns", statJson(statOf(f.turns))},
+                                 {"over_torque", f.overTorque}});
+    }
     const nlohmann::json doc{{"generated_at", generatedAt},
                              {"command", redactSecrets(info.command)},
                              {"seed", info.seed},
@@ -170,7 +212,8 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
                              {"trials", trials.size()},
                              {"summary", summary},
                              {"paired_completion_time", paired},
-                             {"questionnaire_per_method", table1Json}};
+                             {"questionnaire_per_method", table1Json},
+                             {"fastening", fasteningJson}};
     writeWhole("report", out.filePath("summary.json"), doc.dump(2) + "\n");
     result.files.push_back(out.filePath("summary.json").toStdString());
     writeWhole("report", out.filePath("summary.csv"), toCsv(summaryTable(rows)));
@@ -339,7 +382,25 @@ ReportResult writeReport(const std::string& dir, const std::vector<TrialRecord>&
             page += "<td>" + meanSd(st, 1) + "</td>";
         page += "</tr>\n";
     }
-    page += "</table>\n<h2>Fig. 5: completion time, frame rate and success rate</h2>\n";
+    page += "</table>\n";
+    if (!fastening.empty()) {
+        page +=
+            "<h2>Fastening</h2>\n<p>Each fastening step (thread in, tighten, loosen: "
+            "docs/fastening.md): the torque it was tightened to (N·m, mean ± sd over the trials), "
+            "the turns, and the trials in which it went past the step's tolerance.</p>\n<table>\n"
+            "<tr><th class=\"l\">scene / task</th><th class=\"l\">method</th><th "
+            "class=\"l\">step</th><th>trials</th><th>torque (N·m)</th><th>turns</th><th>over "
+            "torque</th></tr>\n";
+        for (const FasteningRow& f : fastening) {
+            page += "<tr><td class=\"l\">" + html(f.scene + " / " + f.task) +
+                    "</td><td class=\"l\">" + html(f.method) + "</td><td class=\"l\">" +
+                    html(f.step) + "</td><td>" + std::to_string(f.torque.size()) + "</td><td>" +
+                    meanSd(statOf(f.torque), 2) + "</td><td>" + meanSd(statOf(f.turns), 2) +
+                    "</td><td>" + std::to_string(f.overTorque) + "</td></tr>\n";
+        }
+        page += "</table>\n";
+    }
+    page += "<h2>Fig. 5: completion time, frame rate and success rate</h2>\n";
     if (!rows.empty()) {
         page +=
             "<p>The layout of the paper's Fig. 5, a row per task, in its colours (ours blue, the "
