@@ -39,6 +39,21 @@ std::vector<NotDone> notDone(const TrialReport& r) {
     }
     return out;
 }
+// The fastening steps (docs/fastening.md): what each was tightened to and how far it turned.
+nlohmann::json fasteningJson(const TrialReport& r) {
+    nlohmann::json out = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.steps.size() && i < r.stepIds.size(); ++i) {
+        const StepProgress& p = r.steps[i];
+        if (!p.fastening) continue;
+        out.push_back({{"step", r.stepIds[i]},
+                       {"done", p.done},
+                       {"torque_nm", p.torque},
+                       {"turns", p.turns},
+                       {"over_torque", p.overTorque}});
+    }
+    return out;
+}
+
 nlohmann::json notDoneJson(const TrialReport& r) {
     nlohmann::json out = nlohmann::json::array();
     for (const NotDone& n : notDone(r))
@@ -384,6 +399,8 @@ int runCommand(const std::vector<std::string>& args) {
                 {"frames", r.frames}};
             nlohmann::json o = out;
             if (!savedAs.empty()) o["saved"] = savedAs;
+            // a task with fastening steps: each one's torque and turns
+            if (const nlohmann::json f = fasteningJson(r); !f.empty()) o["fastening"] = f;
             if (closed) {
                 o["trainee"] = {{"regrasps", closed->stats.regrasps},
                                 {"replacements", closed->stats.replacements},
@@ -411,6 +428,13 @@ int runCommand(const std::vector<std::string>& args) {
                 std::printf(
                     "    not done       %s: its part %.0f mm from its target, %.0f deg off\n",
                     n.step.c_str(), n.mm, n.deg);
+            }
+            for (const nlohmann::json& f : fasteningJson(r)) {
+                std::printf("    fastening      %s: %.1f N·m, %.2f turns%s%s\n",
+                            f.at("step").get<std::string>().c_str(),
+                            f.at("torque_nm").get<double>(), f.at("turns").get<double>(),
+                            f.at("done").get<bool>() ? "" : ", not done",
+                            f.at("over_torque").get<bool>() ? ", over torque" : "");
             }
             std::printf("  drops, flings    %ld, %ld\n", r.drops, r.flings);
             std::printf("  wrong order      %d\n", r.wrongOrder);

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "../support/FasteningScene.h"
 #include "../support/Recordings.h"
 #include "../support/TempDir.h"
 
@@ -417,6 +418,28 @@ TEST(CliRun, AStepNotDoneSaysWhereItsPartWasLeft) {
                             ": its part "),
               std::string::npos)
         << text.out;
+}
+
+TEST(CliRun, AFasteningTaskSaysEachFasteningStepsTorqueAndTurns) {
+    test::TempDir dir;
+    const auto scene = dir.path() / "tapped-block.json";
+    const auto script = dir.path() / "run-in.json";
+    std::ofstream(scene) << test::kTappedBlockScene;
+    std::ofstream(script) << test::runInScript(14);
+    const CliRun r = cli(
+        "run --scene " + scene.string() + " --task run-in --input " + script.string() + " --json",
+        dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["success"].get<bool>());
+    ASSERT_EQ(j["fastening"].size(), 1u);
+    EXPECT_EQ(j["fastening"][0]["step"], "in");
+    EXPECT_TRUE(j["fastening"][0]["done"].get<bool>());
+    EXPECT_GE(j["fastening"][0]["turns"].get<double>(), 4.0 - 1e-9);
+    EXPECT_LE(j["fastening"][0]["torque_nm"].get<double>(), 1.2 + 1e-9);
+    const CliRun text =
+        cli("run --scene " + scene.string() + " --task run-in --input " + script.string(), dir);
+    EXPECT_NE(text.out.find("fastening      in: "), std::string::npos) << text.out;
 }
 
 TEST(CliRun, AReferenceTrialPrintsExactlyTheKeysOfTheContract) {
