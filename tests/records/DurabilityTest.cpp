@@ -55,7 +55,14 @@ TEST_P(Durability, AWriterKilledAtRandomMomentsLosesNoCommittedTrial) {
         for (std::string& a : args)
             argv.push_back(a.data());
         argv.push_back(nullptr);
+        const std::size_t before = lines(log).size();
         ASSERT_EQ(::posix_spawn(&pid, bin.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+        // the kill lands while trials are being written: after this writer's first commit (a
+        // loaded machine starts a writer and reaches the database slower than the fixed delays
+        // assumed: 12 commits over 24 kills in one CI run), then at a random moment
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+        while (lines(log).size() <= before && std::chrono::steady_clock::now() < deadline)
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
         std::this_thread::sleep_for(std::chrono::milliseconds(delayMs(random)));
         ASSERT_EQ(::kill(pid, SIGKILL), 0);
         int status = 0;
@@ -88,6 +95,7 @@ TEST_P(Durability, AWriterKilledAtRandomMomentsLosesNoCommittedTrial) {
     EXPECT_EQ(killedWhileRunning, kKills);
     // the kills landed while trials were being written, not before the first
     EXPECT_GT(lines(log).size(), static_cast<std::size_t>(kKills));
+    EXPECT_GT(killedWhileRunning, 0);
     std::printf("[ durability ] %d kills, %zu committed trials, all present\n", kKills,
                 lines(log).size());
 }
