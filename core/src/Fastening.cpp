@@ -183,8 +183,6 @@ TurnResult turnThread(const FastenerSpec& spec, ThreadState& state, double comma
         r.turned = to - state.angle;
         state.torque = r.stalled ? std::min(available, tighteningTorque(spec, state, to))
                                  : tighteningTorque(spec, state, to);
-        if (r.stalled && tighteningTorque(spec, state, state.angle) > available)
-            state.torque = available;  // it did not move: it resists with what is applied
         state.windup = 0.0;
         if (r.turned > 0.0) state.brokenAway = false;  // tightened anew: it must break away again
         state.angle = to;

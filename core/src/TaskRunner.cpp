@@ -278,30 +278,7 @@ void TaskRunner::update(Simulation& sim) {
                        (pose.position - start_[id]).norm() > step.removeDistance;
             }
             there = goal;
-            if (!goal) {
-                goalSince_[i] = -1.0;
-                continue;
-            }
-            if (!available(i)) {
-                if (!wrongOrderLatched_[i]) {
-                    wrongOrderLatched_[i] = true;
-                    ++progress_[i].wrongOrder;
-                    ++wrongOrder_;
-                    record({TaskEvent::Kind::WrongOrder, t, step.id, step.part,
-                            "done before the steps it comes after"});
-                }
-                continue;
-            }
-            progress_[i].done = true;
-            progress_[i].doneAt = t;
-            record({TaskEvent::Kind::StepDone, t, step.id, step.part, step.instruction});
-            for (std::size_t j = 0; j < task_.steps.size(); ++j) {
-                if (!progress_[j].done && available(j) && progress_[j].availableAt < 0.0)
-                    progress_[j].availableAt = t;
-            }
-            continue;
-        }
-        if (step.action == StepAction::Remove) {
+        } else if (step.action == StepAction::Remove) {
             goal = (pose.position - start_[id]).norm() > step.removeDistance;
             there = goal;
         } else {
@@ -345,7 +322,8 @@ void TaskRunner::update(Simulation& sim) {
             goalSince_[i] = t;
             goalPose_[i] = pose;
         }
-        const double hold = step.action == StepAction::Remove ? 0.0 : settings_.restSeconds;
+        // (a fastening step is done the moment its thread says so)
+        const double hold = step.action == StepAction::Place ? settings_.restSeconds : 0.0;
         if (t - goalSince_[i] + 1e-9 < hold) continue;
         progress_[i].done = true;
         progress_[i].doneAt = t;
