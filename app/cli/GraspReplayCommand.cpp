@@ -17,7 +17,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: handson-cli grasp-replay FILE|DIR... [--method M|all] [--json] [--csv FILE]\n"
     "                                [--out-json FILE] [--grasp-rule R]\n"
-    "                                [--gesture-rule R] [--no-force-balance] [--jobs N]\n"
+    "                                [--gesture-rule R] [--no-force-balance]\n"
+    "                                [--no-load-phase] [--jobs N]\n"
     "                                [--trace]\n"
     "\n"
     "Plays hand-object recordings (a person's 21 hand joints and the object's mesh, mass and\n"
@@ -41,6 +42,9 @@ constexpr const char* kUsage =
     "                  opens 15 mm)\n"
     "  --no-force-balance  the tracked rule with eq. 3's pairs only (the ablation): no\n"
     "                  grasp from all the bones balancing the weight together\n"
+    "  --no-load-phase the tracked rule carries a part from the moment it grasps it (the\n"
+    "                  ablation): no load phase in which the fingers settle on a part that\n"
+    "                  still stands until the hand lifts it\n"
     "  --gesture-rule R  how gesture binding grabs: grab-classifier (default here: the Leap\n"
     "                  Interaction Engine's heuristic) or strength (grab or pinch above 0.8)\n"
     "  --jobs N        runs on N threads (default: the machine's cores); results do not\n"
@@ -71,6 +75,7 @@ int graspReplayCommand(const std::vector<std::string>& args) {
     GraspRule rule = GraspRule::TrackedContacts;
     GestureRule gestureRule = GestureRule::GrabClassifier;
     bool forceBalance = true;
+    bool loadPhase = true;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         const auto value = [&](const char* name) -> const std::string* {
@@ -122,6 +127,8 @@ int graspReplayCommand(const std::vector<std::string>& args) {
             }
         } else if (a == "--no-force-balance") {
             forceBalance = false;
+        } else if (a == "--no-load-phase") {
+            loadPhase = false;
         } else if (a == "--json") {
             json = true;
         } else if (a == "--trace") {
@@ -165,6 +172,7 @@ int graspReplayCommand(const std::vector<std::string>& args) {
     options.settings.graspRule = rule;
     options.settings.gestureRule = gestureRule;
     options.settings.forceBalance = forceBalance;
+    if (!loadPhase) options.settings.liftOnsetSpeed = 0.0;
     if (trace) {
         options.trace = stderr;
         jobs = 1;

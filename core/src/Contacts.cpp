@@ -357,6 +357,12 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         // bone capsules: bounded pushes, never an infinite-mass shove, and no stiffer than the
         // step carries for the part's mass (a bone's 2,000 N/m flung a 2 g screw at metres a
         // second): a bone is one contact, allowed twice the particles' frequency (w dt ~ 0.9)
+        // (the tracked rule: a tracked bone a few millimetres inside a part no hand holds is
+        // the tracker's error, not a push: trackedBoneSlack)
+        const double boneSlack =
+            settings.graspRule == GraspRule::TrackedContacts && !isHeld(state.status.state)
+                ? settings.trackedBoneSlack
+                : 0.0;
         const double boneK =
             std::min(settings.boneStiffness,
                      4.0 * mass * settings.maxContactFrequency * settings.maxContactFrequency);
@@ -389,7 +395,8 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
             const Vec3 normal = rotation * samples.normals[deepestSample];
             const Vec3 point = toWorld * samples.points[deepestSample];
             if (pushable) {
-                const double f = std::min(boneK * deepest, settings.maxBoneForce);
+                const double f =
+                    std::min(boneK * std::max(0.0, deepest - boneSlack), settings.maxBoneForce);
                 // a bone turns the part no stiffer than it pushes it (as the particles)
                 const Vec3 lever = (point - centre).cross(normal);
                 const double turns = boneK * lever.dot(inverseInertia * lever);  // (rad/s)^2

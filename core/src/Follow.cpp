@@ -49,7 +49,10 @@ void followHolders(StepContext& ctx, const PartModel& model, PartState& part, do
             targets[holders++] = compose(holdAnchor(ctx, part, s), part.hold.offset[i]);
     }
     if (holders == 0) return;
-    const Pose target = holders == 1 ? targets[0] : interpolate(targets[0], targets[1], 0.5);
+    // (in the load phase it stays where it stood: the fingers settle on it)
+    const Pose target = part.hold.restingAt ? *part.hold.restingAt
+                        : holders == 1      ? targets[0]
+                                            : interpolate(targets[0], targets[1], 0.5);
     // The step that follows takes the part from the previous instant (where it is now) to this
     // one: move with the target, and close `gain` of the error the two had at that instant.
     const Pose previous = part.hold.previousTarget ? *part.hold.previousTarget : target;
@@ -195,6 +198,7 @@ void adaptOffsets(StepContext& ctx, const PartModel& model, PartState& part, dou
     const bool rigid = part.status.state == GraspState::Bound;
     if (rigid || ctx.settings.method != InteractionMethod::Ours) return;
     const Pose current = ctx.physics.pose(model.id);
+    const bool wasLoading = loading(part);
     for (Side s : kSides) {
         const int i = sideIndex(s);
         if (!part.status.heldBy[i]) continue;
@@ -204,6 +208,35 @@ void adaptOffsets(StepContext& ctx, const PartModel& model, PartState& part, dou
         // fingers did (adapting to it drifted held parts 5 cm behind a lifting hand); only the
         // pads' roll turns it
         if (ctx.settings.graspRule == GraspRule::TrackedContacts) {
+            const auto k = static_cast<std::size_t>(i);
+            if (part.hold.loading[k]) {
+                // the load phase: the offset follows where the closing fingers hold the part,
+                // retaken every tracked frame (40 ms), until the hand lifts it: where the last
+                // offset holds the part rose faster than liftOnsetSpeed over that time (the
+                // fingers' fit, not the palm: a hand that drags a jug toward the person lifts it
+                // by the fingers while the palm stays level), or the part has left its support
+                part.hold.loadWindow[k] += dt;
+                if (!ctx.physics.supported(model.id)) {
+                    part.hold.loading[k] = false;
+                    continue;
+                }
+                constexpr double kWindow = 0.04;  // s, one tracked frame at 25 Hz
+                if (part.hold.loadWindow[k] < kWindow - 1e-9) continue;
+                const Pose anchor = holdAnchor(ctx, part, s);
+                const Vec3 g = ctx.physics.gravity();
+                const double rise =
+                    g.squaredNorm() > 0.0
+                        ? -(compose(anchor, part.hold.offset[k]).position - current.position)
+                               .dot(g.normalized())
+                        : 0.0;
+                if (rise > ctx.settings.liftOnsetSpeed * part.hold.loadWindow[k]) {
+                    part.hold.loading[k] = false;  // carried from the offset of this window
+                    continue;
+                }
+                part.hold.offset[k] = compose(inverse(anchor), current);
+                part.hold.loadWindow[k] = 0.0;
+                continue;
+            }
             slipOnSupport(ctx, model, part, s, current);
             continue;
         }
@@ -224,6 +257,8 @@ void adaptOffsets(StepContext& ctx, const PartModel& model, PartState& part, dou
             adapted.rotation = offset.rotation.slerp(allowed / turned, adapted.rotation);
         offset = adapted;
     }
+    // a holder's load phase ended this substep: the carry begins, for every holder
+    if (wasLoading && !loading(part)) endLoading(part);
 }
 
 }  // namespace handson

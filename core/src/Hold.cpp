@@ -102,26 +102,54 @@ void takeOffset(StepContext& ctx, PartState& part, Side side, const Pose& anchor
     part.status.heldBy[i] = true;
 }
 
+// whether a hold the tracked rule begins now starts in the load phase (HandSettings.h)
+bool startsLoading(const StepContext& ctx, const PartModel& model) {
+    const HandSettings& settings = ctx.settings;
+    return settings.method == InteractionMethod::Ours &&
+           settings.graspRule == GraspRule::TrackedContacts && settings.liftOnsetSpeed > 0.0 &&
+           ctx.physics.supported(model.id);
+}
+
 }  // namespace
+
+bool loading(const PartState& part) {
+    const HoldOffsets& h = part.hold;
+    const auto& held = part.status.heldBy;
+    return (held[0] || held[1]) && (!held[0] || h.loading[0]) && (!held[1] || h.loading[1]);
+}
 
 void beginGrasp(StepContext& ctx, const PartModel& model, PartState& part,
                 const std::array<bool, 2>& holders) {
     const Pose pose = ctx.physics.pose(model.id);
+    const bool load = startsLoading(ctx, model);
     part.status.heldBy = {};
     for (Side s : kSides) {
         if (!holders[sideIndex(s)]) continue;
         takeAnchor(ctx, part, s);
         takeOffset(ctx, part, s, holdAnchor(ctx, part, s), pose);
+        part.hold.loading[static_cast<std::size_t>(sideIndex(s))] = load;
+        part.hold.loadWindow[static_cast<std::size_t>(sideIndex(s))] = 0.0;
     }
     part.status.state = GraspState::Grasped;
     part.hold.previousTarget.reset();
+    if (load) part.hold.restingAt = pose;
     ctx.physics.setGravityEnabled(model.id, false);  // gravity compensated while held
     ++ctx.metrics.grasps;
 }
 
 void addHolder(StepContext& ctx, const PartModel& model, PartState& part, Side side) {
+    const bool load = loading(part);
     takeAnchor(ctx, part, side);
     takeOffset(ctx, part, side, holdAnchor(ctx, part, side), ctx.physics.pose(model.id));
+    // a second hand joins a part already carried, or one still loading
+    part.hold.loading[static_cast<std::size_t>(sideIndex(side))] = load;
+    part.hold.loadWindow[static_cast<std::size_t>(sideIndex(side))] = 0.0;
+}
+
+void endLoading(PartState& part) {
+    part.hold.loading = {};
+    part.hold.restingAt.reset();
+    part.hold.previousTarget.reset();
 }
 
 void beginBind(StepContext& ctx, const PartModel& model, PartState& part, Side side,
@@ -173,6 +201,8 @@ void endHold(StepContext& ctx, const PartModel& model, PartState& part, double t
         part.hold.squeezed[i] = part.hold.squeezedNow[i] = false;
     }
     part.hold.unbound = false;
+    part.hold.loading = {};
+    part.hold.restingAt.reset();
     part.hold.anchorBones = {};
     part.hold.closestGap = {kNoGap, kNoGap};
     for (auto& side : part.hold.boneClosest)

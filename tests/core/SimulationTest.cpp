@@ -173,8 +173,8 @@ PartId addCubeOnTheBench(Simulation& sim, double mass) {
     return sim.addPart(box);
 }
 
-PushResult push(double peakSpeed) {
-    Simulation sim;
+PushResult push(double peakSpeed, const HandSettings& settings = {}) {
+    Simulation sim(settings);
     const PartId id = addCubeOnTheBench(sim, 0.3);
     Mat3 r;
     r.col(1) = -Vec3::UnitX();  // back of the hand away from the box
@@ -219,6 +219,24 @@ TEST(Contacts, AFlatHandPushesABoxWithoutGraspingIt) {
     EXPECT_GT(fast.travel, slow.travel);
     std::printf("push: slow %.3f m/s peak box speed, %.1f mm travel; fast %.3f m/s, %.1f mm\n",
                 slow.maxBoxSpeed, slow.travel * 1e3, fast.maxBoxSpeed, fast.travel * 1e3);
+}
+
+// The tracked rule lets a tracked bone sit a few millimetres inside a part no hand holds without
+// pushing it (HandSettings::trackedBoneSlack: real tracking puts fingers there), but the hand
+// still pushes: the skin stops at the surface and presses, and a bone deeper than the slack
+// pushes with the rest of its depth. The same push as above moves the box as far within a third.
+TEST(Contacts, UnderTheTrackedRuleAFlatHandStillPushesABox) {
+    HandSettings tracked;
+    tracked.graspRule = GraspRule::TrackedContacts;
+    const PushResult withSlack = push(0.2, tracked);
+    tracked.trackedBoneSlack = 0.0;
+    const PushResult withoutSlack = push(0.2, tracked);
+    EXPECT_FALSE(withSlack.grasped);
+    EXPECT_GT(withSlack.travel, 0.02) << "the box was pushed along +x";
+    EXPECT_GT(withSlack.travel, 0.67 * withoutSlack.travel);
+    EXPECT_EQ(withSlack.metrics.flings, 0);
+    std::printf("tracked rule push: %.1f mm with the bone slack, %.1f mm without\n",
+                withSlack.travel * 1e3, withoutSlack.travel * 1e3);
 }
 
 // A hand that sweeps over a heavy part at 2 m/s, its palm's skin grazing the part's top by

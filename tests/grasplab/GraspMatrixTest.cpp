@@ -356,14 +356,18 @@ TEST(GraspMatrix, EverySpecimenRestsWhereItWasSetDown) {
 // it holds 37 of the 46 holdable quick cells when this was written (the skin-aperture rule all
 // 46). It held 42 before its hold anchor became the rigid fit of the hand's bones and its
 // fingers began to slide down a part pressed into the bench (which took the real-grasp set from
-// 112 to 122 of 159 lifts), 36 then, 37 with the force balance (a 200 mm handle's hook): the
-// nine it misses are listed in docs/real-grasps.md. A change that loses more fails here.
+// 112 to 122 of 159 lifts), 36 then, 37 with the force balance (a 200 mm handle's hook), 36
+// with the load phase and the bone slack (which took the real-grasp set from 129 to 134: the
+// load phase wins back the 981 g box pinched and in a tripod and the 888 g ball pinched that
+// the slide lost, and loses a 3.3 kg shaft in a power grip and a 10 kg disc with two hands; the
+// bone slack loses two shafts carried with two hands, set down tilted and not let go): the ten
+// it misses are listed in docs/real-grasps.md. A change that loses more fails here.
 TEST(GraspMatrix, TheTrackedRuleHoldsMostOfTheQuickMatrix) {
     HandSettings base;
     base.graspRule = GraspRule::TrackedContacts;
     const auto results = runMatrix(quickMatrix(), {M::Ours}, 2, nullptr, base);
     const Tally t = tally(results, M::Ours);
-    EXPECT_GE(t.heldHoldable, 37) << t.heldHoldable << " of " << t.holdable;
+    EXPECT_GE(t.heldHoldable, 36) << t.heldHoldable << " of " << t.holdable;
     EXPECT_EQ(t.flings, 0);
 }
 

@@ -220,8 +220,8 @@ TEST(GraspReplay, AStartThatLeansOnWhatTheRecordingLacksIsPropped) {
 }
 
 // The whole folder, every method the recordings can drive. The floors are a little under what
-// the rules held when this was written (tracked-contacts 122 of 159 lifts, the gesture grab
-// classifier 34; the skin-aperture rule 96): a change that loses grasps fails here. The
+// the rules held when this was written (tracked-contacts 134 of 159 lifts, the gesture grab
+// classifier 35; the skin-aperture rule 96): a change that loses grasps fails here. The
 // issue's target (95 %) is not reached yet (docs/real-grasps.md).
 // The rule of the last rounds, on the same folder: what the tracked rule is compared with.
 TEST(GraspReplay, TheSkinApertureRuleHoldsWhatItHeld) {
@@ -256,6 +256,30 @@ TEST(GraspReplay, TheForceBalanceHoldsWhatPairsAloneDoNot) {
     EXPECT_GE(a, b + 3);
 }
 
+// The load phase (HandSettings::liftOnsetSpeed): a part grasped where it stands stays there
+// while the fingers settle, and the carry starts from where they ended up. Without it (the
+// ablation) the hold taken as the pads first touched carries the part further from where the
+// person had it, in both halves, and holds no more.
+TEST(GraspReplay, TheLoadPhaseCarriesThePartWhereThePersonHadIt) {
+    if (!haveRealGrasps()) return;
+    const std::vector<std::string> files = graspreplay::findRecordings({realGrasps().string()});
+    graspreplay::ReplayOptions options;
+    options.settings.graspRule = GraspRule::TrackedContacts;
+    const auto with = graspreplay::replayAll(files, {InteractionMethod::Ours}, options, 0);
+    options.settings.liftOnsetSpeed = 0.0;
+    const auto without = graspreplay::replayAll(files, {InteractionMethod::Ours}, options, 0);
+    for (const char* half : {"decide", "report"}) {
+        const graspreplay::Tally a = graspreplay::tally(with, InteractionMethod::Ours, "", half);
+        const graspreplay::Tally b = graspreplay::tally(without, InteractionMethod::Ours, "", half);
+        std::printf(
+            "%s half: follow error %.1f mm with the load phase, %.1f without; held %ld, "
+            "%ld\n",
+            half, 1000.0 * a.followMedian, 1000.0 * b.followMedian, a.heldAtEnd, b.heldAtEnd);
+        EXPECT_LT(a.followMedian, b.followMedian - 0.001) << half;
+        EXPECT_GE(a.heldAtEnd, b.heldAtEnd) << half;
+    }
+}
+
 TEST(GraspReplay, TheRealGraspsFolderHoldsAtLeastWhatItDid) {
     if (!haveRealGrasps()) return;
     const std::vector<std::string> files = graspreplay::findRecordings({realGrasps().string()});
@@ -272,8 +296,8 @@ TEST(GraspReplay, TheRealGraspsFolderHoldsAtLeastWhatItDid) {
     const graspreplay::Tally gesture = graspreplay::tally(results, InteractionMethod::Gesture);
     const graspreplay::Tally physics = graspreplay::tally(results, InteractionMethod::Physics);
     EXPECT_EQ(ours.personLifted, 159);  // one bowl sequence stops before the lift
-    EXPECT_GE(ours.heldAtEnd, 127);
-    EXPECT_GE(gesture.heldAtEnd, 28);
+    EXPECT_GE(ours.heldAtEnd, 132);
+    EXPECT_GE(gesture.heldAtEnd, 30);
     // one light bowl is flipped by a fingertip on its rim before any grasp (not fixed yet)
     EXPECT_LE(ours.flings, 1);
     // the frames' cost is the benchmark's (bench/GraspReplayBenchmark.cpp), not a timed test

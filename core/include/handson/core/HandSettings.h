@@ -119,6 +119,19 @@ struct HandSettings {
     /// opened holding while its bones still balance the part in the air. false: pairs only
     /// (the ablation `--no-force-balance`)
     bool forceBalance = true;
+    /// m/s: the tracked rule's load phase. A part grasped where it stands (on the bench, on
+    /// another part) is not lifted by the grasp: the fingers close and settle on it and it stays
+    /// where it stood, until the hand lifts it: where the hold's offset of one tracked frame
+    /// before would put it rises faster than this. The carry starts from where the fingers
+    /// ended up (a hold taken as the pads first touched carried the part 1-3 cm off where the
+    /// person's hand had it). 0: the hold carries from the moment of the grasp (the ablation
+    /// `--no-load-phase`)
+    double liftOnsetSpeed = 0.01;
+    /// m: the tracked rule: a bone capsule pushes a part no hand holds only with its depth
+    /// beyond this. Real tracking puts fingers 5-10 mm inside the object they approach (DexYCB's
+    /// fitted hands), and a tracked bone shoved a jug 14 mm away in one frame before the fingers
+    /// closed on it. The skin's particles still push (they stop at the surface)
+    double trackedBoneSlack = 0.005;
     /// m: a tracked digit this close to a part's surface (or inside it) touches it for the grasp:
     /// DexYCB's fitted fingertips sit a median 6-7 mm off a held object's surface (p90 14 mm)
     double trackingGap = 0.01;

@@ -18,6 +18,11 @@ void beginGrasp(StepContext& ctx, const PartModel& model, PartState& part,
                 const std::array<bool, 2>& holders);
 /// `side` holds the part too, at the offset it has now (a second hand that opposes).
 void addHolder(StepContext& ctx, const PartModel& model, PartState& part, Side side);
+/// Whether every holder of the part is still in the load phase (HandSettings::liftOnsetSpeed):
+/// the follow keeps the part where it stood (HoldOffsets::restingAt).
+bool loading(const PartState& part);
+/// The load phase is over: the hold carries the part from here.
+void endLoading(PartState& part);
 /// The frame hand `side` holds `part` in: the effector's anchor (the palm bone, a wand), or for
 /// the tracked rule the rigid motion that best carries the hand's bones from where they were as
 /// the hold began to where they are now (Horn's closed form), the bones that took hold

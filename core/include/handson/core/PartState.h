@@ -143,6 +143,16 @@ struct HoldOffsets {
     /// as the hold began, in the anchor's frame then; the anchor now is the rigid motion that
     /// best takes them to where they are now (holdAnchor, Hold.h)
     std::array<std::array<Vec3, 2 * kBoneCount>, 2> anchorPoints{};
+    /// per holding side (GraspRule::TrackedContacts): still in the load phase
+    /// (HandSettings::liftOnsetSpeed): the part stays where it stood, not carried, and the
+    /// offset follows where the closing fingers hold it
+    std::array<bool, 2> loading{};
+    /// per holding side in the load phase: s since its offset was last taken (the rise of the
+    /// part where that offset holds it, over this time, tells the lift's onset)
+    std::array<double, 2> loadWindow{};
+    /// where the part rests while every holder is in the load phase (world): the follow keeps
+    /// it there (the closing fingers neither lift it nor push it away)
+    std::optional<Pose> restingAt;
     /// m/s, the velocity a part let go left with (its holders' motion, Hold.h): while it is
     /// Released, the opening hand moves it no faster than this by more than maxTouchSlip
     Vec3 releaseVelocity = Vec3::Zero();
