@@ -40,10 +40,10 @@ TrialReport trial(const TaskRef& ref, InteractionMethod method, std::optional<un
     return runTrial(scene, ref.task, input, method);
 }
 
-TEST(BuiltInScenes, ThereAreTheFiveScenesAndEveryOneLoadsAndBuilds) {
+TEST(BuiltInScenes, ThereAreTheSixScenesAndEveryOneLoadsAndBuilds) {
     const auto names = builtInScenes();
     for (const char* expected :
-         {"workbench", "a320-engine", "race-car", "fasteners", "service-bench"}) {
+         {"workbench", "a320-engine", "race-car", "fasteners", "service-bench", "fastening"}) {
         EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
     }
     for (const std::string& name : names) {
@@ -101,6 +101,25 @@ INSTANTIATE_TEST_SUITE_P(BuiltInScenes, EveryTask, ::testing::ValuesIn(builtInTa
                                  if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return n;
                          });
+
+// The fastening task as each method's users would do it: the wrist turns the screw in by
+// regrips with ours and gesture binding, the wand turns it with the controller; physics alone
+// has no grip to turn it with. Each run-in is four turns of the M8's 1.25 mm pitch, seated
+// finger-tight (the hand's 1.2 N·m at most).
+TEST(BuiltInScenes, TheFasteningRunInIsDoneByEveryMethodThatGrips) {
+    for (InteractionMethod m :
+         {InteractionMethod::Ours, InteractionMethod::Gesture, InteractionMethod::Controller}) {
+        SCOPED_TRACE(std::string(methodName(m)));
+        const TrialReport r = trial({"fastening", "run-in"}, m);
+        EXPECT_TRUE(r.success) << r.stepsCompleted << " of " << r.stepsTotal;
+        ASSERT_EQ(r.steps.size(), 1u);
+        EXPECT_NEAR(r.steps[0].turns, 4.0, 0.04);
+        EXPECT_GT(r.steps[0].torque, 0.0);
+        EXPECT_LE(r.steps[0].torque, 1.2 + 1e-9);
+    }
+    const TrialReport none = trial({"fastening", "run-in"}, InteractionMethod::Physics);
+    EXPECT_FALSE(none.success);
+}
 
 TEST(BuiltInScenes, GestureAndControllerCompleteTheWorkbenchTaskToo) {
     for (InteractionMethod m : {InteractionMethod::Gesture, InteractionMethod::Controller}) {

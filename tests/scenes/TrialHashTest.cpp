@@ -140,7 +140,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"service-bench", "demands", M::Ours, 0x1f003121839fd852ull},
                       Case{"service-bench", "demands", M::Physics, 0x3e0384d9d878cf8dull},
                       Case{"service-bench", "demands", M::Gesture, 0x8cfbe4b5631652b1ull},
-                      Case{"service-bench", "demands", M::Controller, 0xf1ccdb682384678eull}),
+                      Case{"service-bench", "demands", M::Controller, 0xf1ccdb682384678eull},
+                      Case{"fastening", "run-in", M::Ours, 0x88916c483f4b93b7ull},
+                      Case{"fastening", "run-in", M::Physics, 0xb4fa407211d56e76ull},
+                      Case{"fastening", "run-in", M::Gesture, 0x71a61f68b5bd8511ull},
+                      Case{"fastening", "run-in", M::Controller, 0x7687f2c796651fbaull}),
     caseName);
 
 TEST(RecordedTrial, ARealRecordingDrivingTheWorkbenchMatchesItsPinnedHash) {
