@@ -47,9 +47,10 @@ struct LoadedScene;
 struct LaunchOptions {
     QString scene = "workbench";
     QString task;
-    QString input = "desktop";  ///< desktop, script, leap, openxr, or a recording file
-    QString database;           ///< empty: the setting, else $HANDSON_DB, else the user's file
-    QString language;           ///< empty: the setting, else English
+    /// desktop, script, leap, openxr, or a recording or hand script (.json) file
+    QString input = "desktop";
+    QString database;  ///< empty: the setting, else $HANDSON_DB, else the user's file
+    QString language;  ///< empty: the setting, else English
 };
 
 class MainWindow : public QMainWindow {

@@ -85,8 +85,27 @@ void TrialController::setVariant(const MethodVariant& variant) {
     resetRun();
 }
 
+namespace {
+
+// a .json file that says it is a hand script (docs/scene-format.md), not a recording
+bool isHandScriptFile(const std::string& path) {
+    const auto ends = [&](const char* suffix) {
+        const std::string s(suffix);
+        return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
+    };
+    if (!ends(".json") || ends(".meta.json")) return false;
+    std::ifstream in(path, std::ios::binary);
+    std::string head(512, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    return head.find("\"handson-script\"") != std::string::npos;
+}
+
+}  // namespace
+
 std::pair<TrialInput, records::StoredInput> TrialController::compileScript() const {
-    const std::string path = referenceScript(scene_.name, task_);
+    const std::string path =
+        scriptFile_.empty() ? referenceScript(scene_.name, task_) : scriptFile_;
     if (path.empty()) throw std::runtime_error("task " + task_ + " has no reference hand script");
     const std::string text = readText(path);
     // the window seeks and replays: its frames are held in memory
@@ -117,26 +136,49 @@ void TrialController::setInput(InputKind kind, const QString& file, std::optiona
     switch (kind) {
         case InputKind::Script: {
             const std::optional<unsigned> previous = seed_;
+            const std::string previousFile = scriptFile_;
             seed_ = seed;
+            scriptFile_.clear();
             try {
                 std::tie(frames, keep) = compileScript();
             } catch (...) {
                 seed_ = previous;
+                scriptFile_ = previousFile;
                 throw;
             }
             break;
         }
-        case InputKind::Recording: {
-            auto source = openRecording(file.toStdString());
-            frames.frames = readAllFrames(*source);
-            frames.description = source->description();
-            if (frames.frames.empty()) throw std::runtime_error(file.toStdString() + ": no frames");
-            const double t0 = frames.frames.front().timestamp;
-            for (HandFrame& f : frames.frames)
-                f.timestamp -= t0;
-            keep = records::storeFrames(frames);
-            break;
-        }
+        case InputKind::Recording:
+            // a hand script of the user's own (as `handson-cli run --input FILE.json` takes
+            // it): compiled against the scene and method like the reference script
+            if (isHandScriptFile(file.toStdString())) {
+                const std::string previousFile = scriptFile_;
+                const std::optional<unsigned> previous = seed_;
+                scriptFile_ = file.toStdString();
+                seed_ = seed;
+                try {
+                    std::tie(frames, keep) = compileScript();
+                } catch (...) {
+                    scriptFile_ = previousFile;
+                    seed_ = previous;
+                    throw;
+                }
+                kind = InputKind::Script;
+                break;
+            }
+            {
+                auto source = openRecording(file.toStdString());
+                frames.frames = readAllFrames(*source);
+                frames.description = source->description();
+                if (frames.frames.empty())
+                    throw std::runtime_error(file.toStdString() + ": no frames");
+                const double t0 = frames.frames.front().timestamp;
+                for (HandFrame& f : frames.frames)
+                    f.timestamp -= t0;
+                keep = records::storeFrames(frames);
+                scriptFile_.clear();
+                break;
+            }
         case InputKind::Replay: {
             if (!stored) throw std::runtime_error("no stored trial to replay");
             frames = materialized(records::restoreInput(*stored, scene_, method_));

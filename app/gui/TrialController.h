@@ -122,6 +122,9 @@ class TrialController : public QObject {
     // scripted inputs: frames from t = 0, played by the playhead
     std::shared_ptr<const TrialInput> frames_ = std::make_shared<const TrialInput>();
     std::optional<unsigned> seed_;  ///< the script's synthetic trainee
+    /// a hand script file the user chose (the Recording input given a .json hand script);
+    /// empty: the task's reference script
+    std::string scriptFile_;
     records::StoredInput stored_;
     std::size_t next_ = 0;
     double playhead_ = 0.0;

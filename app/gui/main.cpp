@@ -80,8 +80,9 @@ int main(int argc, char** argv) {
                                    "NAME|FILE");
     const QCommandLineOption task("task", "the task to run", "ID");
     const QCommandLineOption input("input",
-                                   "desktop (default), script, leap, openxr, or a "
-                                   "recording file",
+                                   "desktop (default), script (the task's reference), "
+                                   "leap, openxr, a recording file, or a hand script "
+                                   "file (.json)",
                                    "SOURCE");
     const QCommandLineOption db("db",
                                 "the records: sqlite:PATH or postgresql://... (default: "

@@ -79,6 +79,7 @@ class GuiTest : public QObject {
     void theDesktopHandPicksAndPlacesTheFirstPartThroughTheWindow();
     void aRecordedGraspOpensWithItsObjectAndPlaysThroughTheHand();
     void aPartKnockedOffTheBenchLiesOnTheFloorAndIsPutBack();
+    void aHandScriptOfTheUsersOwnIsTheInputLikeTheReference();
 
   private:
     void waitLoaded();
@@ -707,4 +708,43 @@ void GuiTest::aPartKnockedOffTheBenchLiesOnTheFloorAndIsPutBack() {
     QTRY_VERIFY_WITH_TIMEOUT(!child<QLabel>(window_.get(), "live")->text().contains("on the floor"),
                              5000);
     QTRY_VERIFY_WITH_TIMEOUT(!window_->sceneView().floorShown(), 5000);
+}  // `handson --input FILE.json` with a hand script of the user's own (as `handson-cli run --input`
+// takes it): it is compiled against the scene and played, not refused as a malformed Leap
+// recording. Here three of the fastening task's regrips: the screw turns one turn in.
+void GuiTest::aHandScriptOfTheUsersOwnIsTheInputLikeTheReference() {
+    std::string actions = R"({"do": "wait", "seconds": 0.3})";
+    for (int i = 0; i < 3; ++i) {
+        actions += R"(, {"do": "reach", "part": "screw", "depth_mm": 2.6},
+            {"do": "grasp", "lift_mm": 0}, {"do": "turn", "degrees": -120}, {"do": "release"})";
+    }
+    const QString file = dir_.filePath("my-run-in.json");
+    {
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(QByteArray::fromStdString(
+            R"({"format": "handson-script", "version": 1, "scene": "fastening", "task": "run-in",
+  "hand": "right", "rate_hz": 90, "start": [0.0, 0.2, 0.15], "actions": [)" +
+            actions + "]}"));
+    }
+    handson::gui::LaunchOptions options;
+    options.scene = "fastening";
+    options.task = "run-in";
+    options.input = file;
+    options.database = "sqlite:" + dir_.filePath("own-script.sqlite");
+    options.language = "en";
+    MainWindow window(options);
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.sceneLoading(), 60000);
+    QVERIFY2(window.messageKind() != "error", qPrintable(window.messageText()));
+    handson::gui::TrialController& c = window.controller();
+    QCOMPARE(c.input(), handson::gui::InputKind::Script);
+    QVERIFY(c.inputDuration() > 5.0);
+    c.setPaused(true);
+    c.seek(c.inputDuration());
+    QTRY_VERIFY_WITH_TIMEOUT(!c.seeking(), 60000);
+    const handson::StepProgress& step = c.run()->runner().progress().at(0);
+    QVERIFY2(step.turns > 0.9 && step.turns < 1.1, qPrintable(QString::number(step.turns)));
+    QVERIFY(!step.done);  // one turn of four: not seated yet
 }
