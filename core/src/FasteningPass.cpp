@@ -147,15 +147,20 @@ void FasteningPass::updateTools(StepContext& ctx, double time) {
             bool off = !held;
             if (held) {
                 // pulled off the head: its holder's grip wants it elsewhere than on the head
-                // (the grip is taken anew on the head each substep: what it wants beyond is
-                // this substep's pull)
+                // along the fastener's axis (the grip is taken anew on the head each substep:
+                // what it wants beyond is this substep's pull; across the axis the hand swings
+                // the tool round the head, which is the turning, not a pull off it: summed, a
+                // 60 degree swing of a 115 mm lever took a torque wrench off at 3.9 N·m)
                 const PartState& ps = ctx.parts[static_cast<std::size_t>(t.part)];
+                const Vec3 axis =
+                    ctx.physics.pose(joints_[static_cast<std::size_t>(t.joint)].part).rotation *
+                    Vec3::UnitY();
                 for (Side s : kSides) {
                     const auto i = static_cast<std::size_t>(sideIndex(s));
                     if (!ps.status.heldBy[i]) continue;
                     const Vec3 wanted = compose(holdAnchor(ctx, ps, s), ps.hold.offset[i]).position;
                     const double forget = std::exp(-ctx.settings.substep / 1.0);
-                    t.pull = forget * t.pull + (wanted - t.placed.position);
+                    t.pull = forget * t.pull + axis * axis.dot(wanted - t.placed.position);
                     break;
                 }
                 off = t.pull.norm() > settings_.toolLeaveDistance;

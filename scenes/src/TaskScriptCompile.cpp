@@ -742,6 +742,31 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                 if (h.held.empty()) fail(a, "turn: grasp a part first");
                 const Quat turn(Eigen::AngleAxisd(degToRad(a.degrees), a.turnAxis));
                 const Pose part = compose(h.now.palm, h.partInPalm);
+                if (!a.about.empty()) {
+                    // a held tool swung about the fastener it is on: the palm goes round the
+                    // fastener's axis on the arc, in 10 degree keys, the tool with it
+                    const auto about = parts.find(a.about);
+                    if (about == parts.end())
+                        fail(a, "turn: no part '" + a.about + "' to turn about");
+                    if (a.about == h.held) fail(a, "turn: 'about' names the part the hand holds");
+                    const Vec3 centre = about->second.position;
+                    const double total =
+                        a.seconds.value_or(std::max(0.5, std::abs(a.degrees) / 90.0));
+                    const int pieces =
+                        std::max(1, static_cast<int>(std::ceil(std::abs(a.degrees) / 10.0)));
+                    const Pose from = h.now.palm;
+                    Pose palm;
+                    for (int k = 1; k <= pieces; ++k) {
+                        const Quat partial(Eigen::AngleAxisd(
+                            degToRad(a.degrees) * static_cast<double>(k) / pieces, a.turnAxis));
+                        palm.rotation = (partial * from.rotation).normalized();
+                        palm.position = centre + partial * (from.position - centre);
+                        key(h, total / pieces, palm, h.closedGrip, h.closed.pinch);
+                    }
+                    parts[h.held] = compose(palm, h.partInPalm);
+                    h.graspPalm = palm;
+                    break;
+                }
                 Pose palm;
                 palm.rotation = (turn * h.now.palm.rotation).normalized();
                 palm.position = part.position + turn * (h.now.palm.position - part.position);

@@ -180,11 +180,12 @@ ScriptAction action(const Reader& r, const JsonValue& given, const std::string& 
         seconds();
     } else if (kind == "turn") {
         if (v2) {
-            r.onlyKeys(v, field, {"do", "degrees", "seconds", "axis"});
+            r.onlyKeys(v, field, {"do", "degrees", "seconds", "axis", "about"});
             if (const JsonValue* x = v.find("axis")) a.turnAxis = direction(r, *x, field + ".axis");
         } else {
-            r.onlyKeys(v, field, {"do", "degrees", "seconds"});
+            r.onlyKeys(v, field, {"do", "degrees", "seconds", "about"});
         }
+        if (const JsonValue* x = v.find("about")) a.about = r.id(*x, field + ".about");
         a.kind = ScriptAction::Kind::Turn;
         a.degrees = r.between(r.require(v, "degrees", field), field + ".degrees", -3600.0, 3600.0,
                               "degrees");

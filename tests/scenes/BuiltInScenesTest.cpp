@@ -121,6 +121,27 @@ TEST(BuiltInScenes, TheFasteningRunInIsDoneByEveryMethodThatGrips) {
     EXPECT_FALSE(none.success);
 }
 
+// The torque task: run in by hand, then the click-type torque wrench put on the head and
+// swung about the screw's axis until it clicks at its 10 N·m setting (the step asks 10 ± 10 %
+// with that tool). Every method that grips does it; the torque is the wrench's setting, the
+// click is an event, nothing is over torque.
+TEST(BuiltInScenes, TheTorqueWrenchClicksAtItsSettingAndTheTorqueStepIsDone) {
+    for (InteractionMethod m :
+         {InteractionMethod::Ours, InteractionMethod::Gesture, InteractionMethod::Controller}) {
+        SCOPED_TRACE(std::string(methodName(m)));
+        const TrialReport r = trial({"fastening", "torque"}, m);
+        EXPECT_TRUE(r.success) << r.stepsCompleted << " of " << r.stepsTotal;
+        ASSERT_EQ(r.steps.size(), 2u);
+        EXPECT_TRUE(r.steps[1].done);
+        EXPECT_NEAR(r.steps[1].torque, 10.0, 0.2);
+        EXPECT_FALSE(r.steps[1].overTorque);
+        int clicks = 0;
+        for (const TaskEvent& e : r.events)
+            clicks += e.kind == TaskEvent::Kind::Click ? 1 : 0;
+        EXPECT_EQ(clicks, 1);
+    }
+}
+
 TEST(BuiltInScenes, GestureAndControllerCompleteTheWorkbenchTaskToo) {
     for (InteractionMethod m : {InteractionMethod::Gesture, InteractionMethod::Controller}) {
         SCOPED_TRACE(std::string(methodName(m)));

@@ -100,9 +100,9 @@ TEST(TaskScript, VersionTwoKeysAreRefusedInVersionOneAndCheckedInVersionTwo) {
     EXPECT_EQ(errorOf(v1),
               "s.json:8:89: actions[0].grip.across: expected \"x\" or \"z\" (a direction needs "
               "version 2)");
-    EXPECT_EQ(
-        errorOf(replaced(kScript, "\"degrees\": 45", "\"degrees\": 45, \"axis\": [1, 0, 0]")),
-        "s.json:10:43: actions[2].axis: unknown field; expected one of: do, degrees, seconds");
+    EXPECT_EQ(errorOf(replaced(kScript, "\"degrees\": 45", "\"degrees\": 45, \"axis\": [1, 0, 0]")),
+              "s.json:10:43: actions[2].axis: unknown field; expected one of: do, degrees, "
+              "seconds, about");
     EXPECT_EQ(
         errorOf(replaced(kScript, "\"hand\": \"right\",",
                          "\"hand\": \"right\", \"aim\": \"settled\",")),
@@ -146,6 +146,46 @@ Vec3 pinchLineAtGrasp(const CompiledScript& c) {
 
 // Version 2: a pinch in any direction (here along the diagonal, and vertically with the palm
 // facing the part from the side), and a turn about any axis (tilting the held part).
+// A turn about another part (a held tool swung about the fastener it is on): the palm goes
+// round that part's origin, and a part that does not exist, or the held part itself, is refused
+// with the action's place.
+TEST(TaskScript, ATurnAboutAnotherPartGoesRoundItsOriginOrIsRefused) {
+    const SceneDescription scene = findScene("fastening");
+    const auto compiled = [&](const std::string& about) {
+        const std::string text =
+            R"({"format": "handson-script", "version": 1, "scene": "fastening", "task": "torque",
+  "hand": "right", "rate_hz": 90, "start": [0.0, 0.2, 0.15], "actions": [
+    {"do": "reach", "part": "wrench"}, {"do": "grasp"},
+    {"do": "carry", "target": "wrench-on-screw"},
+    {"do": "turn", "degrees": -60, "about": ")" +
+            about + R"("}]})";
+        return compileTaskScript(parseTaskScript(text, "about.json"), scene);
+    };
+    const CompiledScript c = compiled("screw");
+    // the palm's distance from the screw's axis stays what it was as the turn began, and it
+    // ends turned 60 degrees about it
+    const Vec3 screw = scene.part("screw")->pose.position;
+    const auto radius = [&](const Vec3& p) {
+        return Vec3(p.x() - screw.x(), 0.0, p.z() - screw.z()).norm();
+    };
+    const auto& keys = c.keys;
+    ASSERT_GT(keys.size(), 8u);
+    const Vec3 end = keys.back().palm.position;
+    // six 10 degree keys back (the last key is the script's closing hold, where the turn ended)
+    const Vec3 before = keys[keys.size() - 8].palm.position;
+    EXPECT_NEAR(radius(end), radius(before), 1e-9);
+    const double angle = std::atan2(end.z() - screw.z(), end.x() - screw.x()) -
+                         std::atan2(before.z() - screw.z(), before.x() - screw.x());
+    EXPECT_NEAR(std::abs(radToDeg(std::remainder(angle, 2.0 * kPi))), 60.0, 1e-6);
+    try {
+        compiled("anvil");
+        ADD_FAILURE() << "a turn about a part that is not there compiled";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("no part 'anvil'"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(compiled("wrench"), std::exception);
+}
+
 TEST(TaskScript, VersionTwoPinchesInAnyDirectionAndTurnsAboutAnyAxis) {
     const std::string v2 = replaced(kScript, "\"version\": 1", "\"version\": 2");
     const SceneDescription bench = findScene("workbench");

@@ -141,10 +141,14 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"service-bench", "demands", M::Physics, 0x3e0384d9d878cf8dull},
                       Case{"service-bench", "demands", M::Gesture, 0x8cfbe4b5631652b1ull},
                       Case{"service-bench", "demands", M::Controller, 0xf1ccdb682384678eull},
-                      Case{"fastening", "run-in", M::Ours, 0x88916c483f4b93b7ull},
-                      Case{"fastening", "run-in", M::Physics, 0xb4fa407211d56e76ull},
-                      Case{"fastening", "run-in", M::Gesture, 0x71a61f68b5bd8511ull},
-                      Case{"fastening", "run-in", M::Controller, 0x7687f2c796651fbaull}),
+                      Case{"fastening", "run-in", M::Ours, 0xfd09fcffc20360a3ull},
+                      Case{"fastening", "run-in", M::Physics, 0x8e0a6a3ae107377eull},
+                      Case{"fastening", "run-in", M::Gesture, 0x15cd4ca2ecbf8cbbull},
+                      Case{"fastening", "run-in", M::Controller, 0xc2705935fc8f0934ull},
+                      Case{"fastening", "torque", M::Ours, 0x50a09f9eed1b3a4cull},
+                      Case{"fastening", "torque", M::Physics, 0x293ba87fbc0419fbull},
+                      Case{"fastening", "torque", M::Gesture, 0x6db864a3ba8e71b5ull},
+                      Case{"fastening", "torque", M::Controller, 0xabfc0a9b6a91d164ull}),
     caseName);
 
 TEST(RecordedTrial, ARealRecordingDrivingTheWorkbenchMatchesItsPinnedHash) {

@@ -53,6 +53,9 @@ struct ScriptAction {
     std::string target;  ///< Carry
     std::optional<double> seconds;
     double degrees = 0.0;  ///< Turn, about turnAxis through the part
+    /// Turn: about turnAxis through this part's origin instead (a held tool swung about the
+    /// fastener it is on)
+    std::string about;
     /// Grasp: m the closed hand lifts the part (0: it holds it where it is, a fastener in its
     /// hole turned where it stands)
     double lift = 0.10;
