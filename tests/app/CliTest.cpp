@@ -314,8 +314,8 @@ TEST(CliScenes, ListsTheBuiltInScenesAndTheirTasks) {
             EXPECT_FALSE(t["reference_script"].get<std::string>().empty()) << t["id"];
         }
     }
-    EXPECT_EQ(names, (std::set<std::string>{"a320-engine", "fasteners", "race-car", "service-bench",
-                                            "workbench"}));
+    EXPECT_EQ(names, (std::set<std::string>{"a320-engine", "fastening", "fasteners", "race-car",
+                                            "service-bench", "workbench"}));
     const CliRun text = cli("scenes", dir);
     EXPECT_NE(text.out.find("task place-all"), std::string::npos) << text.out;
 }
