@@ -103,21 +103,21 @@ bool isHandScriptFile(const std::string& path) {
 
 }  // namespace
 
-std::pair<TrialInput, records::StoredInput> TrialController::compileScript() const {
-    const std::string path =
-        scriptFile_.empty() ? referenceScript(scene_.name, task_) : scriptFile_;
+std::pair<TrialInput, records::StoredInput> TrialController::compileScript(
+    const std::string& file, std::optional<unsigned> seed) const {
+    const std::string path = file.empty() ? referenceScript(scene_.name, task_) : file;
     if (path.empty()) throw std::runtime_error("task " + task_ + " has no reference hand script");
     const std::string text = readText(path);
     // the window seeks and replays: its frames are held in memory
-    TrialInput frames = materialized(scriptTrialInput(text, path, scene_, method_, seed_, task_));
-    records::StoredInput keep = records::storeScript(text, path, seed_, frames.description);
+    TrialInput frames = materialized(scriptTrialInput(text, path, scene_, method_, seed, task_));
+    records::StoredInput keep = records::storeScript(text, path, seed, frames.description);
     return {std::move(frames), std::move(keep)};
 }
 
 void TrialController::recompileScript() {
     if (input_ != InputKind::Script || scene_.name.empty()) return;
     try {
-        auto [frames, stored] = compileScript();
+        auto [frames, stored] = compileScript(scriptFile_, seed_);
         frames_ = std::make_shared<const TrialInput>(std::move(frames));
         stored_ = std::move(stored);
     } catch (const std::exception& e) {
@@ -134,35 +134,18 @@ void TrialController::setInput(InputKind kind, const QString& file, std::optiona
     records::StoredInput keep;
     std::unique_ptr<Tracker> tracker;
     switch (kind) {
-        case InputKind::Script: {
-            const std::optional<unsigned> previous = seed_;
-            const std::string previousFile = scriptFile_;
+        case InputKind::Script:
+            std::tie(frames, keep) = compileScript("", seed);
             seed_ = seed;
             scriptFile_.clear();
-            try {
-                std::tie(frames, keep) = compileScript();
-            } catch (...) {
-                seed_ = previous;
-                scriptFile_ = previousFile;
-                throw;
-            }
             break;
-        }
         case InputKind::Recording:
             // a hand script of the user's own (as `handson-cli run --input FILE.json` takes
             // it): compiled against the scene and method like the reference script
             if (isHandScriptFile(file.toStdString())) {
-                const std::string previousFile = scriptFile_;
-                const std::optional<unsigned> previous = seed_;
-                scriptFile_ = file.toStdString();
+                std::tie(frames, keep) = compileScript(file.toStdString(), seed);
                 seed_ = seed;
-                try {
-                    std::tie(frames, keep) = compileScript();
-                } catch (...) {
-                    scriptFile_ = previousFile;
-                    seed_ = previous;
-                    throw;
-                }
+                scriptFile_ = file.toStdString();
                 kind = InputKind::Script;
                 break;
             }

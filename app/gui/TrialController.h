@@ -99,8 +99,10 @@ class TrialController : public QObject {
 
   private:
     void tick();
-    /// The task's reference script for this scene, method and seed, and its stored form.
-    std::pair<TrialInput, records::StoredInput> compileScript() const;
+    /// The hand script `file` (empty: the task's reference script) for this scene and method
+    /// as the trainee `seed`, and its stored form.
+    std::pair<TrialInput, records::StoredInput> compileScript(const std::string& file,
+                                                              std::optional<unsigned> seed) const;
     /// With the script input: compiles it again after a scene, task or method change.
     void recompileScript();
     void resetRun();

@@ -740,75 +740,67 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             }
             case ScriptAction::Kind::Turn: {
                 if (h.held.empty()) fail(a, "turn: grasp a part first");
-                const Quat turn(Eigen::AngleAxisd(degToRad(a.degrees), a.turnAxis));
                 const Pose part = compose(h.now.palm, h.partInPalm);
+                const double total = a.seconds.value_or(std::max(0.5, std::abs(a.degrees) / 90.0));
+                // keys of at most 10 degrees where the palm goes round on the arc
+                const int pieces =
+                    std::max(1, static_cast<int>(std::ceil(std::abs(a.degrees) / 10.0)));
+                // the palm `from` turned by `angle` (rad) about turnAxis through `centre`
+                const auto onArc = [&](const Vec3& centre, const Pose& from, double angle) {
+                    const Quat partial(Eigen::AngleAxisd(angle, a.turnAxis));
+                    Pose p;
+                    p.rotation = (partial * from.rotation).normalized();
+                    p.position = centre + partial * (from.position - centre);
+                    return p;
+                };
                 if (!a.about.empty()) {
                     // a held tool swung about the fastener it is on: the palm goes round the
-                    // fastener's axis on the arc, in 10 degree keys, the tool with it
+                    // fastener's axis on the arc, the tool with it
                     const auto about = parts.find(a.about);
                     if (about == parts.end())
                         fail(a, "turn: no part '" + a.about + "' to turn about");
                     if (a.about == h.held) fail(a, "turn: 'about' names the part the hand holds");
-                    const Vec3 centre = about->second.position;
-                    const double total =
-                        a.seconds.value_or(std::max(0.5, std::abs(a.degrees) / 90.0));
-                    const int pieces =
-                        std::max(1, static_cast<int>(std::ceil(std::abs(a.degrees) / 10.0)));
-                    const Pose from = h.now.palm;
+                    const Pose from = h.now.palm;  // (each key moves h.now)
                     Pose palm;
                     for (int k = 1; k <= pieces; ++k) {
-                        const Quat partial(Eigen::AngleAxisd(
-                            degToRad(a.degrees) * static_cast<double>(k) / pieces, a.turnAxis));
-                        palm.rotation = (partial * from.rotation).normalized();
-                        palm.position = centre + partial * (from.position - centre);
+                        palm = onArc(about->second.position, from,
+                                     degToRad(a.degrees) * static_cast<double>(k) / pieces);
                         key(h, total / pieces, palm, h.closedGrip, h.closed.pinch);
                     }
                     parts[h.held] = compose(palm, h.partInPalm);
                     h.graspPalm = palm;
                     break;
                 }
-                Pose palm;
-                palm.rotation = (turn * h.now.palm.rotation).normalized();
-                palm.position = part.position + turn * (h.now.palm.position - part.position);
+                Pose palm = onArc(part.position, h.now.palm, degToRad(a.degrees));
                 Pose p = compose(palm, h.partInPalm);
                 // a threaded part turned the tightening way runs in pitch x turns (out the
                 // other way), no farther than its seat nor out of its mouth: the hand goes with
                 // its head (docs/fastening.md)
-                double lastKey = a.seconds.value_or(std::max(0.5, std::abs(a.degrees) / 90.0));
+                double lastKey = total;
                 const SceneObject* threaded = scene.part(h.held);
                 if (threaded && threaded->thread) {
-                    // the palm goes round the head on the arc, in 10 degree keys (a straight
-                    // line between the ends of a third of a turn leaves the head by centimetres
-                    // halfway: the part stays where the thread has it)
-                    const double total = lastKey;
-                    const int pieces =
-                        std::max(1, static_cast<int>(std::ceil(std::abs(a.degrees) / 10.0)));
-                    const FastenerSpec& f0 = *threaded->thread;
-                    const Vec3 axis0 = part.rotation * Vec3::UnitY();
-                    const double sense0 = f0.thread.hand == ThreadHand::Right ? -1.0 : 1.0;
-                    const double in0 = threadedIn[h.held];
-                    const Pose from = h.now.palm;  // (each key moves h.now)
-                    for (int k = 1; k < pieces; ++k) {
-                        const double share = static_cast<double>(k) / pieces;
-                        const Quat partial(
-                            Eigen::AngleAxisd(degToRad(a.degrees) * share, a.turnAxis));
-                        Pose mid;
-                        mid.rotation = (partial * from.rotation).normalized();
-                        mid.position = part.position + partial * (from.position - part.position);
-                        const double turnsMid =
-                            sense0 * a.degrees * share / 360.0 * a.turnAxis.dot(axis0);
-                        const double toMid =
-                            std::clamp(in0 + f0.thread.pitch * turnsMid, 0.0, f0.threadLength);
-                        mid.position -= axis0 * (toMid - in0);
-                        key(h, total / pieces, mid, h.closedGrip, h.closed.pinch);
-                    }
-                    lastKey = total / pieces;
+                    // the palm goes round the head on the arc (a straight line between the ends
+                    // of a third of a turn leaves the head by centimetres halfway: the part
+                    // stays where the thread has it), and down its helix
                     const FastenerSpec& f = *threaded->thread;
                     const Vec3 axis = part.rotation * Vec3::UnitY();
                     const double sense = f.thread.hand == ThreadHand::Right ? -1.0 : 1.0;
-                    const double turns = sense * a.degrees / 360.0 * a.turnAxis.dot(axis);
                     double& in = threadedIn[h.held];
-                    const double to = std::clamp(in + f.thread.pitch * turns, 0.0, f.threadLength);
+                    // m: how far in it is, `share` of the way through the turn
+                    const auto inAt = [&](double share) {
+                        const double turns =
+                            sense * a.degrees * share / 360.0 * a.turnAxis.dot(axis);
+                        return std::clamp(in + f.thread.pitch * turns, 0.0, f.threadLength);
+                    };
+                    const Pose from = h.now.palm;  // (each key moves h.now)
+                    for (int k = 1; k < pieces; ++k) {
+                        const double share = static_cast<double>(k) / pieces;
+                        Pose mid = onArc(part.position, from, degToRad(a.degrees) * share);
+                        mid.position -= axis * (inAt(share) - in);
+                        key(h, total / pieces, mid, h.closedGrip, h.closed.pinch);
+                    }
+                    lastKey = total / pieces;
+                    const double to = inAt(1.0);
                     p.position -= axis * (to - in);
                     palm.position -= axis * (to - in);
                     in = to;
