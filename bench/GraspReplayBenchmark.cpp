@@ -5,7 +5,9 @@
 // 99th-percentile frame and of its median frame (ms), and the slowest frame seen.
 //  - BM_RealGraspReplay/0: method ours with the tracked-contacts rule (what grasp-replay runs);
 //  - BM_RealGraspReplay/1: ours with the skin-aperture rule (the workstation's default);
-//  - BM_RealGraspReplay/2: gesture binding (the grab classifier), the baseline in one run.
+//  - BM_RealGraspReplay/2: gesture binding (the grab classifier), the baseline in one run;
+//  - BM_RealGraspReplay/3: /0 without the finger stop (HandSettings::heldFingerDepth < 0): what
+//    turning the held fingers out of the part costs.
 // Target (issue 34): the median of the sequences' p99 frames at most 5 ms on 2 cores. Compare
 // ratios measured in one run, never absolute times across runs.
 
@@ -47,6 +49,7 @@ void BM_RealGraspReplay(benchmark::State& state) {
         state.range(0) == 1 ? GraspRule::SkinAperture : GraspRule::TrackedContacts;
     options.settings.gestureRule = GestureRule::GrabClassifier;
     if (state.range(0) == 2) method = InteractionMethod::Gesture;
+    if (state.range(0) == 3) options.settings.heldFingerDepth = -1.0;
     std::vector<double> p99, p50;
     double slowest = 0.0;
     std::size_t next = 0;
@@ -69,6 +72,7 @@ BENCHMARK(BM_RealGraspReplay)
     ->Arg(0)
     ->Arg(1)
     ->Arg(2)
+    ->Arg(3)
     ->Iterations(160)
     ->Unit(benchmark::kMillisecond);
 

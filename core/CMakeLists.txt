@@ -10,6 +10,7 @@ add_library(handson_core
   src/Effectors.cpp
   src/Fastening.cpp
   src/FasteningPass.cpp
+  src/FingerStop.cpp
   src/Follow.cpp
   src/FrameGate.cpp
   src/GestureBinding.cpp

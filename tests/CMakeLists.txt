@@ -31,6 +31,7 @@ handson_add_test(core_tests
     core/ContactWrenchTest.cpp
     core/EffectorsTest.cpp
     core/FasteningTest.cpp
+    core/FingerStopTest.cpp
     core/FrameGateTest.cpp
     core/GraspTestTest.cpp
     core/HandPoserTest.cpp

@@ -18,7 +18,7 @@ constexpr const char* kUsage =
     "usage: handson-cli grasp-replay FILE|DIR... [--method M|all] [--json] [--csv FILE]\n"
     "                                [--out-json FILE] [--grasp-rule R]\n"
     "                                [--gesture-rule R] [--no-force-balance]\n"
-    "                                [--no-load-phase] [--jobs N]\n"
+    "                                [--no-load-phase] [--no-finger-stop] [--jobs N]\n"
     "                                [--trace]\n"
     "\n"
     "Plays hand-object recordings (a person's 21 hand joints and the object's mesh, mass and\n"
@@ -45,6 +45,9 @@ constexpr const char* kUsage =
     "  --no-load-phase the tracked rule carries a part from the moment it grasps it (the\n"
     "                  ablation): no load phase in which the fingers settle on a part that\n"
     "                  still stands until the hand lifts it\n"
+    "  --no-finger-stop the tracked rule's hand touches with its fingers where the tracker\n"
+    "                  puts them, inside what it holds (the ablation): no finger stopped at\n"
+    "                  the held part's surface\n"
     "  --gesture-rule R  how gesture binding grabs: grab-classifier (default here: the Leap\n"
     "                  Interaction Engine's heuristic) or strength (grab or pinch above 0.8)\n"
     "  --jobs N        runs on N threads (default: the machine's cores); results do not\n"
@@ -76,6 +79,7 @@ int graspReplayCommand(const std::vector<std::string>& args) {
     GestureRule gestureRule = GestureRule::GrabClassifier;
     bool forceBalance = true;
     bool loadPhase = true;
+    bool fingerStop = true;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         const auto value = [&](const char* name) -> const std::string* {
@@ -129,6 +133,8 @@ int graspReplayCommand(const std::vector<std::string>& args) {
             forceBalance = false;
         } else if (a == "--no-load-phase") {
             loadPhase = false;
+        } else if (a == "--no-finger-stop") {
+            fingerStop = false;
         } else if (a == "--json") {
             json = true;
         } else if (a == "--trace") {
@@ -173,6 +179,7 @@ int graspReplayCommand(const std::vector<std::string>& args) {
     options.settings.gestureRule = gestureRule;
     options.settings.forceBalance = forceBalance;
     if (!loadPhase) options.settings.liftOnsetSpeed = 0.0;
+    if (!fingerStop) options.settings.heldFingerDepth = -1.0;
     if (trace) {
         options.trace = stderr;
         jobs = 1;

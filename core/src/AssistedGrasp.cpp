@@ -48,10 +48,18 @@ bool enclosed(const PartState& part, const std::array<bool, 2>& holders, const V
     return false;
 }
 
-// Whether the fingers of hand `side` hook the part (HandSettings::hookAngleDeg): two or more
-// of them under it, one beyond its centre from the palm facing away from the palm, and the
-// hand curled.
-bool hooks(const StepContext& ctx, const PartState& part, Side side, const Vec3& centre) {
+// One bone's touch for a hook: its mean contact point and (not normalised) normal; a zero
+// normal: it does not touch
+struct BoneTouch {
+    Vec3 point = Vec3::Zero();
+    Vec3 normal = Vec3::Zero();
+};
+using HandTouch = std::array<BoneTouch, kBoneCount>;
+
+// Whether the fingers of hand `side`, touching as `touch`, hook the part
+// (HandSettings::hookAngleDeg): two or more of them under it, one beyond its centre from the
+// palm facing away from the palm, and the hand curled.
+bool hooksBy(const StepContext& ctx, const HandTouch& touch, Side side, const Vec3& centre) {
     const HandSettings& settings = ctx.settings;
     const HandState& hand = ctx.hands.hand(side);
     if (!hand.active || hand.tracked.grabStrength < settings.hookGrab) return false;
@@ -68,14 +76,25 @@ bool hooks(const StepContext& ctx, const PartState& part, Side side, const Vec3&
     for (int b = 0; b < kBoneCount; ++b) {
         const int finger = boneFinger(b);
         if (finger < 1) continue;  // the palm and the thumb hold no hook
-        const BoneContactTotal& c =
-            part.contacts.bones[sideIndex(side)][static_cast<std::size_t>(b)];
-        if (c.weight <= 0.0 || c.normal.norm() < 1e-12) continue;
+        const BoneTouch& c = touch[static_cast<std::size_t>(b)];
+        if (c.normal.norm() < 1e-12) continue;
         const Vec3 n = c.normal.normalized();
         if (n.dot(down) >= cosUnder) under[static_cast<std::size_t>(finger)] = true;
-        if (n.dot(away) >= 0.5 && (c.point / c.weight - centre).dot(away) > 0.0) beyond = true;
+        if (n.dot(away) >= 0.5 && (c.point - centre).dot(away) > 0.0) beyond = true;
     }
     return beyond && std::count(under.begin(), under.end(), true) >= 2;
+}
+
+// hooksBy() on the contacts of hand `side`'s skin and bones with the part
+bool hooks(const StepContext& ctx, const PartState& part, Side side, const Vec3& centre) {
+    HandTouch touch{};
+    for (int b = 0; b < kBoneCount; ++b) {
+        const BoneContactTotal& c =
+            part.contacts.bones[sideIndex(side)][static_cast<std::size_t>(b)];
+        if (c.weight <= 0.0) continue;
+        touch[static_cast<std::size_t>(b)] = {c.point / c.weight, c.normal};
+    }
+    return hooksBy(ctx, touch, side, centre);
 }
 
 double palmDistance(const StepContext& ctx) {
@@ -687,11 +706,19 @@ void AssistedGrasp::updateTracked(StepContext& ctx, const PartModel& model, Part
         t.opposingHands = test.hands;
         st.opposition = test.best;
     }
+    // a hook, from where the tracker puts the fingers (the skin and the bones that touch stop
+    // at a held part's surface: FingerStop.h)
     std::array<bool, 2> hooking{};
-    if (st.contacts > 0) {
+    if (near || held) {
         const Vec3 centre = ctx.physics.centreOfMass(model.id);
-        for (Side s : kSides)
-            hooking[static_cast<std::size_t>(sideIndex(s))] = hooks(ctx, part, s, centre);
+        for (Side s : kSides) {
+            const auto i = static_cast<std::size_t>(sideIndex(s));
+            HandTouch touch{};
+            for (std::size_t b = 0; b < touch.size(); ++b) {
+                if (reach[i][b].gap <= gap[i]) touch[b] = {reach[i][b].point, reach[i][b].normal};
+            }
+            hooking[i] = hooksBy(ctx, touch, s, centre);
+        }
     }
     const bool hooked = hooking[0] || hooking[1];
     double needed = 0.0, capacity = 0.0;

@@ -18,7 +18,7 @@ namespace {
 Vec3 boneAxisPoint(const HandState& hand, const HandModel& model, int i) {
     const Vec3& x = hand.particles.position[static_cast<std::size_t>(i)];
     const int b = model.particleBones[static_cast<std::size_t>(i)];
-    const Pose& bone = hand.pose.bones[b];
+    const Pose& bone = hand.contactPose.bones[b];
     if (!isCapsuleBone(b)) return bone.position;
     const Vec3 axis = model.boneShapes[b].length * (bone.rotation * Vec3::UnitZ());
     const double t = std::clamp((x - bone.position).dot(axis) / axis.squaredNorm(), 0.0, 1.0);
@@ -134,7 +134,7 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
     for (const Vec3& x : particles.position)
         handBox.extend(x);
     for (int b = 0; b < kBoneCount; ++b)
-        handBox.extend(hand.pose.bones[b].position);
+        handBox.extend(hand.contactPose.bones[b].position);
     handBox.min() -= Vec3::Constant(0.03);
     handBox.max() += Vec3::Constant(0.03);
 
@@ -368,7 +368,7 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
                      4.0 * mass * settings.maxContactFrequency * settings.maxContactFrequency);
         for (int b = 0; b < kBoneCount; ++b) {
             if (!isCapsuleBone(b)) continue;
-            const Pose& bonePose = hand.pose.bones[b];
+            const Pose& bonePose = hand.contactPose.bones[b];
             const BoneShape& shape = model.boneShapes[b];
             const Vec3 a = toLocal * bonePose.position;
             const Vec3 e =

@@ -30,6 +30,7 @@ void HandSimulator::activate(HandState& h, const TrackedHand& tracked, double ti
     h.tracked = tracked;
     h.lastSeen = time;
     h.pose = skeletonFromHand(tracked);
+    h.contactPose = h.pose;
     h.fromPose = h.pose;
     h.targetPose = h.pose;
     h.palmVelocity = Vec3::Zero();
@@ -53,7 +54,7 @@ void HandSimulator::step(HandState& h) {
     // with one substep's jerk
     h.releaseVelocity += (h.palmVelocity - h.releaseVelocity) * (dt / (kReleaseWindow + dt));
     h.stiffness = skinStiffness(h.palmVelocity.norm(), settings_.stiffnessGain);
-    skinningMatrices(*h.model, h.pose, h.skinMatrices);
+    skinningMatrices(*h.model, h.contactPose, h.skinMatrices);
     // physics reads only the particles' vertices: the rest are skinned when drawn (skin())
     skinVertices(h.model->skin, h.skinMatrices, h.model->particleVertices, h.particleSkin);
     ++h.poseVersion;
@@ -139,13 +140,16 @@ bool HandSimulator::substepDue() const {
     return inFrame_ && simTime_ + dt <= targetTime_ + 1e-9 * dt;
 }
 
-double HandSimulator::substep() {
+double HandSimulator::substep(const ContactAdjust& adjust) {
     simTime_ += settings_.substep;
     const double span = targetTime_ - frameTime_;
     const double s = std::min(1.0, (simTime_ - frameTime_) / span);
-    for (HandState& h : hands_) {
+    for (Side side : kSides) {
+        HandState& h = hands_[sideIndex(side)];
         if (!h.active) continue;
         h.pose = interpolate(h.fromPose, h.targetPose, s);
+        h.contactPose = h.pose;
+        if (adjust) adjust(side, h.contactPose);
         step(h);
     }
     ++frameSteps_;

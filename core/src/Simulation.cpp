@@ -1,3 +1,4 @@
+#include <handson/core/FingerStop.h>
 #include <handson/core/Follow.h>
 #include <handson/core/Simulation.h>
 #include <handson/core/StepContext.h>
@@ -58,12 +59,26 @@ int Simulation::push(const HandFrame& frame, const ControllerFrame& controllers)
     effectors_.beginFrame(controllers, hands_.time(), frame.timestamp);
     if (!hands_.beginFrame(frame)) return 0;
     int steps = 0;
+    HandSimulator::ContactAdjust adjust;
+    if (settings_.graspRule == GraspRule::TrackedContacts && settings_.heldFingerDepth >= 0.0)
+        adjust = [this](Side side, SkeletonPose& pose) { stopHeldFingers(side, pose); };
     while (hands_.substepDue()) {
-        substep(hands_.substep());
+        substep(hands_.substep(adjust));
         ++steps;
     }
     hands_.endFrame();
     return steps;
+}
+
+void Simulation::stopHeldFingers(Side side, SkeletonPose& pose) const {
+    const HandState& hand = hands_.hand(side);
+    if (!hand.model) return;
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+        const PartStatus& st = parts_[i].status;
+        if (!isHeld(st.state) || !st.heldBy[static_cast<std::size_t>(sideIndex(side))]) continue;
+        const PartModel& m = models_[i];
+        stopFingersAt(*hand.model, m, physics_.pose(m.id), settings_.heldFingerDepth, pose);
+    }
 }
 
 void Simulation::substep(double time) {

@@ -280,6 +280,43 @@ TEST(GraspReplay, TheLoadPhaseCarriesThePartWhereThePersonHadIt) {
     }
 }
 
+// The finger stop (HandSettings::heldFingerDepth): the fingers the recordings put inside the
+// object they hold touch it, are skinned and are drawn at its surface, and the grasp, decided
+// from where the tracker puts them, holds no fewer. Without it (the ablation) the skin and the
+// bones touch it from up to a centimetre inside. The cans and boxes: 40 sequences.
+TEST(GraspReplay, TheFingerStopKeepsTheHeldHandOutOfThePart) {
+    if (!haveRealGrasps()) return;
+    std::vector<std::string> files;
+    for (const char* object :
+         {"002_master_chef_can", "004_sugar_box", "005_tomato_soup_can", "009_gelatin_box"}) {
+        const auto some = graspreplay::findRecordings({(realGrasps() / object).string()});
+        files.insert(files.end(), some.begin(), some.end());
+    }
+    ASSERT_EQ(files.size(), 40u);
+    graspreplay::ReplayOptions options;
+    options.settings.graspRule = GraspRule::TrackedContacts;
+    const auto with = graspreplay::replayAll(files, {InteractionMethod::Ours}, options, 0);
+    options.settings.heldFingerDepth = -1.0;
+    const auto without = graspreplay::replayAll(files, {InteractionMethod::Ours}, options, 0);
+    const graspreplay::Tally a = graspreplay::tally(with, InteractionMethod::Ours);
+    const graspreplay::Tally b = graspreplay::tally(without, InteractionMethod::Ours);
+    std::printf(
+        "held %ld with the finger stop, %ld without; penetration p90 (median of runs): skin "
+        "%.1f / %.1f mm, bones %.1f / %.1f mm, tracked bones %.1f / %.1f mm\n",
+        a.heldAtEnd, b.heldAtEnd, 1000.0 * a.particlePenetrationP90,
+        1000.0 * b.particlePenetrationP90, 1000.0 * a.bonePenetrationP90,
+        1000.0 * b.bonePenetrationP90, 1000.0 * a.trackedPenetrationP90,
+        1000.0 * b.trackedPenetrationP90);
+    EXPECT_GE(a.heldAtEnd, b.heldAtEnd);
+    EXPECT_LE(a.particlePenetrationP90, 0.005);
+    EXPECT_LE(a.bonePenetrationP90, 0.002);
+    EXPECT_GT(b.particlePenetrationP90, 0.005);
+    EXPECT_GT(b.bonePenetrationP90, 0.005);
+    // the tracked fingers are where the recording put them, deep inside, either way
+    EXPECT_GT(a.trackedPenetrationP90, 0.006);
+    EXPECT_GT(b.trackedPenetrationP90, 0.006);
+}
+
 TEST(GraspReplay, TheRealGraspsFolderHoldsAtLeastWhatItDid) {
     if (!haveRealGrasps()) return;
     const std::vector<std::string> files = graspreplay::findRecordings({realGrasps().string()});
@@ -298,6 +335,11 @@ TEST(GraspReplay, TheRealGraspsFolderHoldsAtLeastWhatItDid) {
     EXPECT_EQ(ours.personLifted, 159);  // one bowl sequence stops before the lift
     EXPECT_GE(ours.heldAtEnd, 132);
     EXPECT_GE(gesture.heldAtEnd, 30);
+    // the held hand touches from outside the part (issue 34: at most 5 mm at the 90th
+    // percentile), though the recordings put the fingers inside it
+    EXPECT_LE(ours.particlePenetrationP90, 0.005);
+    EXPECT_LE(ours.bonePenetrationP90, 0.005);
+    EXPECT_GT(ours.trackedPenetrationP90, ours.bonePenetrationP90);
     // one light bowl is flipped by a fingertip on its rim before any grasp (not fixed yet)
     EXPECT_LE(ours.flings, 1);
     // the frames' cost is the benchmark's (bench/GraspReplayBenchmark.cpp), not a timed test

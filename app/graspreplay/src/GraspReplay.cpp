@@ -171,6 +171,33 @@ std::shared_ptr<const ObjectPart> ObjectCache::get(const std::string& path) {
     return part;
 }
 
+namespace {
+
+// m: the deepest a bone capsule of `side`'s tracked skeleton (HandState::pose) lies inside the
+// part, at points along its axis; 0 when none is inside
+double trackedBoneDepth(const Simulation& sim, PartId id, Side side) {
+    const HandState& hand = sim.hands().hand(side);
+    if (!hand.active || !hand.model) return 0.0;
+    const PartModel& m = sim.model(id);
+    const Transform toLocal = sim.physics().pose(id).toTransform().inverse();
+    double deepest = 0.0;
+    for (int b = 0; b < kBoneCount; ++b) {
+        if (!isCapsuleBone(b)) continue;
+        const Pose& bone = hand.pose.bones[static_cast<std::size_t>(b)];
+        const BoneShape& shape = hand.model->boneShapes[static_cast<std::size_t>(b)];
+        for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+            const Vec3 local =
+                toLocal * (bone.position + t * shape.length * (bone.rotation * Vec3::UnitZ()));
+            if (m.localBounds.exteriorDistance(local) > shape.radius) continue;
+            const double gap = m.shape->signedDistanceBelow(local, shape.radius) - shape.radius;
+            deepest = std::max(deepest, -gap);
+        }
+    }
+    return deepest;
+}
+
+}  // namespace
+
 ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
                     InteractionMethod method, const ReplayOptions& options,
                     const StartCheck* startCheck) {
@@ -207,7 +234,7 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     out.startTurnDeg = check.turnDeg;
     const Vec3 start = d.pose.position;
     const Vec3 simStart = sim.physics().pose(id).position;
-    std::vector<double> follow, particleDepth, boneDepth, grip, frameMs;
+    std::vector<double> follow, particleDepth, boneDepth, trackedDepth, grip, frameMs;
     bool wasHeld = false, engaged = false;
     long proppedFlings = 0;
     double simLift = 0.0;
@@ -260,6 +287,7 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
             }
             particleDepth.push_back(particle);
             boneDepth.push_back(bone);
+            trackedDepth.push_back(trackedBoneDepth(sim, id, rec.side));
             grip.push_back(st.gripForce);
         }
         if (options.trace) {
@@ -291,6 +319,7 @@ ReplayResult replay(const HandObjectRecording& rec, const ObjectPart& object,
     out.particlePenetrationP90 = quantile(particleDepth, 0.9);
     out.bonePenetrationP50 = quantile(boneDepth, 0.5);
     out.bonePenetrationP90 = quantile(boneDepth, 0.9);
+    out.trackedPenetrationP90 = quantile(trackedDepth, 0.9);
     out.gripMedian = quantile(grip, 0.5);
     out.gripMax = grip.empty() ? 0.0 : *std::max_element(grip.begin(), grip.end());
     out.frameMsP50 = quantile(frameMs, 0.5);
@@ -361,7 +390,7 @@ std::string halfOf(const ReplayResult& r) {
 Tally tally(const std::vector<ReplayResult>& results, InteractionMethod method,
             const std::string& object, const std::string& half) {
     Tally t;
-    std::vector<double> follow, first, particle, bone, grip, frame;
+    std::vector<double> follow, first, particle, bone, tracked, grip, frame;
     for (const ReplayResult& r : results) {
         if (r.method != method || !r.error.empty()) continue;
         if (!object.empty() && r.object != object) continue;
@@ -382,12 +411,14 @@ Tally tally(const std::vector<ReplayResult>& results, InteractionMethod method,
         if (r.firstGrasp >= 0.0) first.push_back(r.firstGrasp);
         particle.push_back(r.particlePenetrationP90);
         bone.push_back(r.bonePenetrationP90);
+        tracked.push_back(r.trackedPenetrationP90);
         grip.push_back(r.gripMedian);
     }
     t.followMedian = quantile(follow, 0.5);
     t.firstGraspMedian = first.empty() ? -1.0 : quantile(first, 0.5);
     t.particlePenetrationP90 = quantile(particle, 0.5);
     t.bonePenetrationP90 = quantile(bone, 0.5);
+    t.trackedPenetrationP90 = quantile(tracked, 0.5);
     t.gripMedian = quantile(grip, 0.5);
     t.frameMsP99Median = quantile(frame, 0.5);
     return t;
@@ -428,6 +459,7 @@ nlohmann::json tallyJson(const Tally& t) {
                         {"first_grasp_median_s", t.firstGraspMedian},
                         {"particle_penetration_p90_median_m", t.particlePenetrationP90},
                         {"bone_penetration_p90_median_m", t.bonePenetrationP90},
+                        {"tracked_penetration_p90_median_m", t.trackedPenetrationP90},
                         {"grip_median_n", t.gripMedian},
                         {"frame_ms_p99_median", t.frameMsP99Median}};
     return j;
@@ -474,6 +506,7 @@ std::string resultsJson(const std::vector<ReplayResult>& results) {
                       {"particle_penetration_p90_m", r.particlePenetrationP90},
                       {"bone_penetration_p50_m", r.bonePenetrationP50},
                       {"bone_penetration_p90_m", r.bonePenetrationP90},
+                      {"tracked_penetration_p90_m", r.trackedPenetrationP90},
                       {"grip_median_n", r.gripMedian},
                       {"grip_max_n", r.gripMax},
                       {"weight_n", r.weight},
@@ -564,7 +597,8 @@ std::string resultsTable(const std::vector<ReplayResult>& results) {
           << " mm, first grasp median " << fixed(t.firstGraspMedian, 2) << " s, flings " << t.flings
           << ", penetration p90 (median of runs) skin "
           << fixed(1000.0 * t.particlePenetrationP90, 1) << " mm, bones "
-          << fixed(1000.0 * t.bonePenetrationP90, 1) << " mm, grip median "
+          << fixed(1000.0 * t.bonePenetrationP90, 1) << " mm (tracked bones "
+          << fixed(1000.0 * t.trackedPenetrationP90, 1) << " mm), grip median "
           << fixed(t.gripMedian, 1) << " N, frame p99 (median of runs) "
           << fixed(t.frameMsP99Median, 2) << " ms\n";
         if (t.propped > 0)

@@ -568,7 +568,7 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
         if (!h.active || !h.model) continue;
         if (v.depthCues && v.benchShown) {
             // the palm's drop line: how high above the bench, and over which point of it
-            const Vec3 palm = h.pose.bones[kPalmBone].position;
+            const Vec3 palm = h.contactPose.bones[kPalmBone].position;
             if (palm.y() > kShadowLift) {
                 const Vec3 foot(palm.x(), kShadowLift, palm.z());
                 v.drop.line(palm, foot, {250, 250, 235});
@@ -582,7 +582,7 @@ void SceneView::update(const SceneInstance& instance, const TaskRunner* runner) 
         if (o.bones) {
             for (int b = 0; b < kBoneCount; ++b) {
                 if (!isCapsuleBone(b)) continue;
-                const Pose& pose = h.pose.bones[static_cast<std::size_t>(b)];
+                const Pose& pose = h.contactPose.bones[static_cast<std::size_t>(b)];
                 const double len = h.model->boneShapes[static_cast<std::size_t>(b)].length;
                 const Vec3 end = pose.position + pose.rotation * Vec3(0.0, 0.0, len);
                 v.bones.line(pose.position, end, {255, 255, 255});

@@ -132,6 +132,14 @@ struct HandSettings {
     /// fitted hands), and a tracked bone shoved a jug 14 mm away in one frame before the fingers
     /// closed on it. The skin's particles still push (they stop at the surface)
     double trackedBoneSlack = 0.005;
+    /// m: the tracked rule: a finger bone of a hand that holds a part, tracked deeper than this
+    /// inside it, is turned out about its start joint to this depth in the skeleton that
+    /// touches, is skinned and is drawn (FingerStop.h; HandState::contactPose): 0, the fingers
+    /// stop at the surface (DexYCB's fitted fingers lie a median 10.5 mm inside a held object
+    /// at the 90th percentile). The grasp is still decided from where the tracker puts the
+    /// fingers. Negative: the fingers touch where the tracker puts them (the ablation
+    /// `--no-finger-stop`)
+    double heldFingerDepth = 0.0;
     /// m: a tracked digit this close to a part's surface (or inside it) touches it for the grasp:
     /// DexYCB's fitted fingertips sit a median 6-7 mm off a held object's surface (p90 14 mm)
     double trackingGap = 0.01;

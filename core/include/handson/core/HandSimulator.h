@@ -9,6 +9,7 @@
 #include <handson/core/SkinParticles.h>
 #include <handson/core/Skinning.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -19,8 +20,12 @@ struct HandState {
     bool active = false;
     long activation = 0;  ///< counts the times this hand became tracked (a new hand each time)
     std::shared_ptr<const HandModel> model;
-    TrackedHand tracked;               ///< the last tracker hand (grab, pinch, confidence ...)
-    SkeletonPose pose;                 ///< bone transforms at the current substep
+    TrackedHand tracked;  ///< the last tracker hand (grab, pinch, confidence ...)
+    SkeletonPose pose;    ///< bone transforms at the current substep
+    /// The skeleton as it touches, is skinned and drawn: `pose`, with fingers that a contact
+    /// adjustment stopped at the surface of what the hand holds (FingerStop.h). The grasp is
+    /// decided from `pose`, where the tracker puts the hand.
+    SkeletonPose contactPose;
     SkeletonPose fromPose;             ///< pose at the previous tracker frame (interpolation start)
     SkeletonPose targetPose;           ///< pose at the latest tracker frame (interpolation end)
     double lastSeen = 0.0;             ///< s, timestamp of the latest frame that had this hand
@@ -69,8 +74,12 @@ class HandSimulator {
     bool beginFrame(const HandFrame& frame);
     /// Whether another substep is due before the frame's time.
     bool substepDue() const;
-    /// Advances the hands one substep; returns its time (s).
-    double substep();
+    /// Turns the pose a hand touches with (HandState::contactPose) at a substep: given a side
+    /// and that pose, a copy of the tracked one, it may change the pose.
+    using ContactAdjust = std::function<void(Side, SkeletonPose&)>;
+    /// Advances the hands one substep; returns its time (s). `adjust`, if any, shapes each
+    /// active hand's contact pose before it is skinned.
+    double substep(const ContactAdjust& adjust = {});
     /// Completes the frame begun: the hands' new target poses, hands that re-appear.
     void endFrame();
 

@@ -78,6 +78,9 @@ class Simulation {
 
   private:
     void substep(double time);
+    /// The tracked rule's finger stop (HandSettings::heldFingerDepth): `side`'s contact pose
+    /// out of every part that hand holds.
+    void stopHeldFingers(Side side, SkeletonPose& pose) const;
 
     HandSettings settings_;
     HandSimulator hands_;

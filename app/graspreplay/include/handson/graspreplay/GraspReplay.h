@@ -89,9 +89,13 @@ struct ReplayResult {
     long flings = 0;
     long drops = 0;
     /// m: while held, per frame the deepest skin particle (before it is pushed out) and the
-    /// deepest tracked bone capsule in the part: medians and 90th percentiles over held frames
+    /// deepest bone capsule of the hand that touches (HandState::contactPose) in the part:
+    /// medians and 90th percentiles over held frames
     double particlePenetrationP50 = 0.0, particlePenetrationP90 = 0.0;
     double bonePenetrationP50 = 0.0, bonePenetrationP90 = 0.0;
+    /// m: the same for the bones where the tracker puts them (the recording's own error: the
+    /// fitted fingers inside the object), 90th percentile over held frames
+    double trackedPenetrationP90 = 0.0;
     double gripMedian = 0.0, gripMax = 0.0;  ///< N, the holders' grip force while held
     double weight = 0.0;                     ///< N
     double frameMsP50 = 0.0, frameMsP99 = 0.0, frameMsMax = 0.0;  ///< the cost of a frame
@@ -152,6 +156,7 @@ struct Tally {
     double followMedian = 0.0;       ///< m, the median over runs of each run's median
     double firstGraspMedian = -1.0;  ///< s, over runs that grasped
     double particlePenetrationP90 = 0.0, bonePenetrationP90 = 0.0;  ///< m, median of runs' p90
+    double trackedPenetrationP90 = 0.0;                             ///< m, median of runs' p90
     double gripMedian = 0.0;                                        ///< N
     double frameMsP99Median = 0.0;  ///< ms: the median over runs of each run's p99 frame
     double heldRate() const {
