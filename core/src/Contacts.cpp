@@ -161,8 +161,11 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         // fingers opening out of a part they had squeezed into pass through it until they are
         // out (or the hand is away from it: a hand that comes back touches it again)
         bool& passing = state.hold.passThrough[static_cast<std::size_t>(sideIndex(side))];
+        const auto si = static_cast<std::size_t>(sideIndex(side));
         if (!handBox.intersects(partBox)) {
             passing = false;
+            state.contacts.stored[si].clear();
+            state.contacts.storedBone[si].fill(0.0);
             continue;
         }
         if (passing && !isHeld(state.status.state)) {
@@ -291,7 +294,24 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
         double grip = 0.0;
         Vec3 velocitySum = Vec3::Zero();
         BoneContactTotal* totals = state.contacts.bones[sideIndex(side)].data();
+        // the grip's stored compression (PartContacts::stored): what this hand held it with
+        const bool holding = held && state.status.heldBy[si];
+        std::vector<std::pair<int, double>>& stored = state.contacts.stored[si];
+        storedNext_.clear();
         for (const Candidate& c : candidates_) {
+            double push = c.depth;  // the depth it pushes with
+            if (holding) {
+                storedNext_.emplace_back(c.particle, c.depth);
+            } else if (!stored.empty() && settings.storedCompression) {
+                const auto it = std::lower_bound(stored.begin(), stored.end(), c.particle,
+                                                 [](const std::pair<int, double>& e, int particle) {
+                                                     return e.first < particle;
+                                                 });
+                if (it != stored.end() && it->first == c.particle) {
+                    push = std::max(0.0, c.depth - it->second);
+                    storedNext_.emplace_back(c.particle, std::min(it->second, c.depth));
+                }
+            }
             const Vec3 normal = rotation * c.normal;
             const Vec3 point = toWorld * samples.points[c.sample];
             const Vec3& v = particles.velocity[c.particle];
@@ -306,13 +326,14 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
             if (squeeze > 0.0)
                 grip += std::min(settings.contactStiffness * squeeze, kMaxGripPerContact);
             velocitySum += v;
-            if (pushable) {
+            // (a particle that rests within the compression it held the part with does not push)
+            if (pushable && push > 0.0) {
                 const Vec3 relative = v - physics.pointVelocity(part.id, point);
                 const double vn = relative.dot(normal);
                 // a particle far inside (a vertex driven deep by the tracker) pushes no harder
                 // than one two radii in
                 const double fn =
-                    std::min(k * std::min(c.depth, 2.0 * r) + damping * std::max(0.0, -vn),
+                    std::min(k * std::min(push, 2.0 * r) + damping * std::max(0.0, -vn),
                              settings.maxContactForce);
                 const Vec3 vt = relative - vn * normal;
                 const double vtNorm = vt.norm();
@@ -337,6 +358,7 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
                 std::max(ctx.metrics.maxParticlePenetration, c.depth);
             contacts.push_back({part.id, side, c.particle, bone, point, normal, c.depth});
         }
+        stored.swap(storedNext_);
         // a whole hand presses no harder than a strong real one
         const double bound = total > settings.maxHandForce ? settings.maxHandForce / total : 1.0;
         // and turn it no stiffer than they push it: a light part touched far from its centre
@@ -376,7 +398,11 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
             Eigen::AlignedBox3d segmentBox(a.cwiseMin(e), a.cwiseMax(e));
             segmentBox.min() -= Vec3::Constant(shape.radius);
             segmentBox.max() += Vec3::Constant(shape.radius);
-            if (!segmentBox.intersects(part.localBounds)) continue;
+            double& boneStored = state.contacts.storedBone[si][static_cast<std::size_t>(b)];
+            if (!segmentBox.intersects(part.localBounds)) {
+                boneStored = 0.0;
+                continue;
+            }
             near_.clear();
             part.surface->allWithin(0.5 * (a + e), 0.5 * shape.length + shape.radius, near_);
             double deepest = 0.0;
@@ -391,12 +417,22 @@ void ContactPass::touch(StepContext& ctx, HandSimulator& hands, Side side,
                     deepestSample = q;
                 }
             }
-            if (deepestSample < 0) continue;
+            if (deepestSample < 0) {
+                boneStored = 0.0;
+                continue;
+            }
+            double boneDepth = deepest;  // the depth it pushes with (the stored compression's)
+            if (holding) {
+                boneStored = deepest;
+            } else if (settings.storedCompression) {
+                boneDepth = std::max(0.0, deepest - boneStored);
+                boneStored = std::min(boneStored, deepest);
+            }
             const Vec3 normal = rotation * samples.normals[deepestSample];
             const Vec3 point = toWorld * samples.points[deepestSample];
             if (pushable) {
                 const double f =
-                    std::min(boneK * std::max(0.0, deepest - boneSlack), settings.maxBoneForce);
+                    std::min(boneK * std::max(0.0, boneDepth - boneSlack), settings.maxBoneForce);
                 // a bone turns the part no stiffer than it pushes it (as the particles)
                 const Vec3 lever = (point - centre).cross(normal);
                 const double turns = boneK * lever.dot(inverseInertia * lever);  // (rad/s)^2

@@ -414,17 +414,26 @@ TEST(GraspMatrix, NewPartsWrittenAfterTheCode) {
 // the target is not met, and this test is the floor.
 TEST(GraspMatrix, AReleaseLeavesThePartWhereItWasPut) {
     std::vector<double> shifts, turns;
-    int within = 0;
+    int within = 0, withinAblated = 0;
+    HandSettings ablated;
+    ablated.storedCompression = false;
     for (const Cell& c : quickMatrix()) {
         if (!physicallyHoldable(c)) continue;
         const Outcome o = runCell(c, M::Ours);
+        const Outcome a = runCell(c, M::Ours, nullptr, ablated);
+        withinAblated += a.success && a.releaseShift <= 0.002 && a.releaseTurn <= 2.0 ? 1 : 0;
         if (!o.success) continue;
         shifts.push_back(o.releaseShift);
         turns.push_back(o.releaseTurn);
         within += o.releaseShift <= 0.002 && o.releaseTurn <= 2.0 ? 1 : 0;
-        std::printf("release %s: %.1f mm %.1f deg\n", c.label().c_str(), 1000.0 * o.releaseShift,
-                    o.releaseTurn);
+        std::printf("release %s: %.1f mm %.1f deg (every depth pushing: %.1f mm %.1f deg)\n",
+                    c.label().c_str(), 1000.0 * o.releaseShift, o.releaseTurn,
+                    1000.0 * a.releaseShift, a.releaseTurn);
     }
+    // the stored compression (HandSettings::storedCompression) is what keeps them there: with
+    // every depth pushing, the opening fingers shove more of them
+    std::printf("within 2 mm and 2 degrees: %d, every depth pushing %d\n", within, withinAblated);
+    EXPECT_GE(within, withinAblated + 5);
     ASSERT_FALSE(shifts.empty());
     std::sort(shifts.begin(), shifts.end());
     std::sort(turns.begin(), turns.end());
@@ -433,7 +442,7 @@ TEST(GraspMatrix, AReleaseLeavesThePartWhereItWasPut) {
                 turns.back());
     EXPECT_LT(shifts[shifts.size() / 2], 0.002);
     EXPECT_LT(turns[turns.size() / 2], 2.0);
-    EXPECT_GE(within, 20) << within << " of " << shifts.size();
+    EXPECT_GE(within, 28) << within << " of " << shifts.size();
 }
 
 }  // namespace

@@ -576,7 +576,11 @@ TEST(StoredInput, ATraineeTrialStoredBeforeReaimsReplaysWithoutThem) {
     const TraineeTrial blind = runTraineeTrial(scene, "front-hubs-and-wing", text, "wheel.json",
                                                InteractionMethod::Gesture, options);
     ASSERT_GE(aimed.stats.reaims, 1);
-    ASSERT_NE(aimed.input.frames.size(), blind.input.frames.size());
+    // the reaim moved the hands: the two inputs differ (in length, or frame by frame)
+    bool differ = aimed.input.frames.size() != blind.input.frames.size();
+    for (std::size_t i = 0; !differ && i < aimed.input.frames.size(); ++i)
+        differ = handFrameToJson(aimed.input.frames[i]) != handFrameToJson(blind.input.frames[i]);
+    ASSERT_TRUE(differ);
 
     options.reaim = true;
     records::StoredInput stored =

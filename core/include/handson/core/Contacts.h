@@ -53,6 +53,7 @@ class ContactPass {
     };
     // scratch, kept between calls
     std::vector<Candidate> candidates_;
+    std::vector<std::pair<int, double>> storedNext_;
     std::vector<std::pair<Vec3, Vec3>> forces_;  // force, world point
     std::vector<int> near_;
 };

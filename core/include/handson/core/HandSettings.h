@@ -140,6 +140,11 @@ struct HandSettings {
     /// fingers. Negative: the fingers touch where the tracker puts them (the ablation
     /// `--no-finger-stop`)
     double heldFingerDepth = 0.0;
+    /// A part a hand let go of is pushed by that hand's skin and bones only with the depth beyond
+    /// what they held it with (PartContacts::stored): the fingers that open off it do not shove
+    /// it. false: every particle and bone in it pushes with its whole depth, as eq. 2's skin
+    /// does (the ablation)
+    bool storedCompression = true;
     /// m: a tracked digit this close to a part's surface (or inside it) touches it for the grasp:
     /// DexYCB's fitted fingertips sit a median 6-7 mm off a held object's surface (p90 14 mm)
     double trackingGap = 0.01;

@@ -11,6 +11,7 @@
 #include <array>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace handson {
 
@@ -80,6 +81,14 @@ struct PartContacts {
     std::array<double, 2> grip{};  ///< N per side: contactStiffness x tracked skin depth
     std::array<Vec3, 2> handVelocity{
         Vec3::Zero(), Vec3::Zero()};  ///< m/s per side: the touching particles' mean velocity
+    /// The grip's stored compression, per side (kept across substeps): each touching skin
+    /// particle's depth in the part (by particle, ascending) and each bone's, as the hand held
+    /// it; once that hand no longer holds it, the least depth since. A part a hand let go of is
+    /// pushed by that hand's skin and bones only with depth beyond these: the fingers that open
+    /// off it do not shove it (a 30 mm ring pinched and let go slid 8.8 mm). Cleared for a
+    /// particle or bone that leaves the part, and for a hand away from it.
+    std::array<std::vector<std::pair<int, double>>, 2> stored{};
+    std::array<std::array<double, kBoneCount>, 2> storedBone{};
 };
 
 /// The interaction method's memory: when the grasp state last changed, when the part was last
