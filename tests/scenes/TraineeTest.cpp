@@ -50,6 +50,29 @@ TEST(Trainee, DoesTheWorkbenchTaskWithEveryMethodThatHolds) {
     }
 }
 
+// A screw is run in by many turns of the hand, each let go and taken again: the trainee goes
+// on turning from where each turn left it, and does not repeat a turn whose release did not
+// finish the step (it repeated the first turn until it gave up, and the torque task ran out
+// of time before the trainee took the wrench). Then it torques the screw with the wrench.
+TEST(Trainee, RunsAScrewInTurnByTurnAndTorquesIt) {
+    const SceneDescription scene = findScene("fastening");
+    const std::string file = referenceScript("fastening", "torque");
+    const std::string text = readFile(file);
+    int succeeded = 0;
+    for (unsigned seed : {2u, 3u, 4u}) {
+        SCOPED_TRACE(seed);
+        TraineeOptions o;
+        o.seed = seed;
+        const TraineeTrial t =
+            runTraineeTrial(scene, "torque", text, file, InteractionMethod::Ours, o);
+        EXPECT_EQ(t.stats.replacements, 0);
+        EXPECT_EQ(t.stats.givenUp, 0);
+        ASSERT_GE(t.report.stepsCompleted, 1) << "the screw was run in";
+        succeeded += t.report.success ? 1 : 0;
+    }
+    EXPECT_EQ(succeeded, 3) << "the wrench clicked at its setting";
+}
+
 TEST(Trainee, GraspsAgainAPartItDroppedAndStillDoesTheTask) {
     TraineeOptions calm;
     calm.seed = 5;

@@ -412,6 +412,18 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
         if (run.finished()) break;
         const std::optional<std::size_t> serves =
             move.part.empty() ? std::nullopt : stepFor(move.part);
+        // a turn of a threaded fastener is one of the several that run it in or out (a hand
+        // turns a screw a third of a turn at a time): let go, it is done whether or not the
+        // step is yet, and the next turn goes on from there (judging each turn by the step
+        // made the trainee repeat the first turn until it gave up, and a torque task ran out
+        // of time before its wrench was taken)
+        const bool turnsFastener =
+            !move.part.empty() &&
+            std::any_of(move.actions.begin(), move.actions.end(),
+                        [](const ScriptAction& a) { return a.kind == ScriptAction::Kind::Turn; }) &&
+            std::any_of(scene.parts.begin(), scene.parts.end(), [&](const SceneObject& o) {
+                return o.id == move.part && o.thread.has_value();
+            });
         int turns = 0;  // regrasps to turn, which are not failed attempts
         for (int attempt = 0; attempt < kMaxAttempts && !run.finished(); ++attempt) {
             ++moveNumber;
@@ -566,7 +578,7 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                 if (move.part.empty()) break;
                 // let go: look whether the step is done (the part settles meanwhile)
                 if (!holdStill(motor.reaction)) break;
-                if (!serves || run.runner().progress()[*serves].done) break;
+                if (!serves || run.runner().progress()[*serves].done || turnsFastener) break;
                 if (adapted.turnLimited && turns < kMaxAttempts) {
                     // set down turned as far as the grasp turned it: take it again
                     ++turns;
