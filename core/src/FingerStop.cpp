@@ -88,26 +88,27 @@ int stopFingersAt(const HandModel& hand, const PartModel& part, const Pose& at, 
                 // the nearest face is no way out by turning (a fingertip pushed into a face
                 // along its length, near an edge): the least turn either way that brings it out
                 // (or the one that brings it furthest out), in steps
+                // (each sign's steps grow: its first that brings the bone out is its least)
                 double best = 0.0, bestGap = d.gap;
+                bool out = false;
                 for (double sign : {1.0, -1.0}) {
                     for (int step = 1; step <= kSearchSteps; ++step) {
                         const double theta = sign * kSearchStep * step;
-                        if (best != 0.0 && bestGap >= -depth && std::abs(theta) >= std::abs(best))
+                        if (out && std::abs(theta) >= std::abs(best)) break;
+                        // the bone turned about its own start: only its rotation changes
+                        Pose turned = bone;
+                        turned.rotation =
+                            (Quat(Eigen::AngleAxisd(theta, flexion)) * bone.rotation).normalized();
+                        const double g = deepestPoint(part, toLocal, turned, shape).gap;
+                        if (g >= -depth) {
+                            best = theta;
+                            out = true;
                             break;
-                        SkeletonPose trial = pose;
-                        turnFinger(trial, b, bone.position,
-                                   Quat(Eigen::AngleAxisd(theta, flexion)));
-                        const double g =
-                            deepestPoint(part, toLocal, trial.bones[static_cast<std::size_t>(b)],
-                                         shape)
-                                .gap;
-                        if ((g >= -depth &&
-                             (bestGap < -depth || std::abs(theta) < std::abs(best))) ||
-                            (bestGap < -depth && g > bestGap)) {
+                        }
+                        if (!out && g > bestGap) {
                             best = theta;
                             bestGap = g;
                         }
-                        if (g >= -depth) break;
                     }
                 }
                 if (best != 0.0) {
