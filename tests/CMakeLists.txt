@@ -167,7 +167,7 @@ target_compile_definitions(scenes_tests PRIVATE
 
 handson_add_test(builtin_scenes_tests
   SOURCES scenes/BuiltInScenesTest.cpp scenes/CrowdTest.cpp scenes/TraineeTest.cpp
-    scenes/FasteningTrialTest.cpp
+    scenes/FasteningTrialTest.cpp scenes/EverydayPartsTest.cpp
   LIBS handson::trial)
 # (tests/scenes/untuned: a scene and script written after the trainee's motor models)
 target_compile_definitions(builtin_scenes_tests PRIVATE HANDSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -69,7 +69,7 @@ constexpr const char* kExperimentUsage =
     "                 methods (options given besides it win)\n"
     "  --ablations LIST  ablations crossed with ours, each a method 'ours+NAME' in the\n"
     "                 records and the report: no-bind, block-fast-grasps, eq2-undamped,\n"
-    "                 constant-stiffness, or all (docs/experiment.md)\n"
+    "                 constant-stiffness, no-pad-wrap, or all (docs/experiment.md)\n"
     "  --xapi         send each trial's xAPI statements to the LRS of --lrs or\n"
     "                 $HANDSON_XAPI_URL as it is stored, through the offline queue beside the\n"
     "                 database (what waits is sent first; docs/xapi.md)\n"

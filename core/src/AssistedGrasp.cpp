@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace handson {
 
@@ -176,6 +177,37 @@ void bindBySpeed(PartStatus& st, HoldOffsets& hold, double speed, const HandSett
         st.state = GraspState::Grasped;
         hold.unbound = true;
     }
+}
+
+// Where a pad's contacts (`sum`) lie within HandSettings::padWrap of an edge of the part, the
+// normal of the face across it: of the surface samples that near their mean point, the one
+// turned farthest from the pad's mean normal, if by more than 45 degrees and no more than 95
+// (a pad wraps round one edge, onto a face that still faces it, not under a thin part to its
+// far side) (world); else zero
+Vec3 edgeNormal(const StepContext& ctx, const PartModel& model, const BoneContactSum& sum) {
+    const double wrap = ctx.settings.padWrap;
+    if (!(wrap > 0.0) || !model.surface) return Vec3::Zero();
+    const Transform toWorld = ctx.physics.pose(model.id).toTransform();
+    const Mat3 rotation = toWorld.linear();
+    const Vec3 local = toWorld.inverse() * sum.point;
+    const Vec3 normal = rotation.transpose() * sum.normal;
+    const SurfaceSamples& samples = model.surface->samples();
+    thread_local std::vector<int> near;
+    near.clear();
+    // (the spacing added: a face's nearest sample may lie that far from its nearest point)
+    model.surface->allWithin(local, wrap + samples.spacing, near);
+    const double most = std::cos(degToRad(95.0));
+    double least = std::cos(degToRad(45.0));
+    Vec3 across = Vec3::Zero();
+    for (int q : near) {
+        const Vec3& n = samples.normals[static_cast<std::size_t>(q)];
+        const double c = n.dot(normal);
+        if (c < least && c >= most) {
+            least = c;
+            across = n;
+        }
+    }
+    return across.squaredNorm() > 0.0 ? Vec3(rotation * across) : Vec3::Zero();
 }
 
 // --- GraspRule::TrackedContacts: the tracked hand's bones against the part ---
@@ -498,6 +530,9 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                 sums[count++] = {s, kFingerGroup, group.point / group.weight,
                                  group.normal.normalized()};
         }
+        for (int k = 0; k < count; ++k)
+            sums[static_cast<std::size_t>(k)].edgeNormal =
+                edgeNormal(ctx, model, sums[static_cast<std::size_t>(k)]);
         // hysteresis: a held part keeps its grasp over a wider cone than it takes to grasp it
         const double cosPhi =
             std::cos(degToRad(isHeld(st.state) ? settings.keepAngleDeg : settings.graspAngleDeg));

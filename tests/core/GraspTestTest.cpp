@@ -119,5 +119,28 @@ TEST(GraspTest, TheBestPairIsTheOneWhoseWorseAngleIsSmallest) {
     EXPECT_EQ(r.best->pointB, sums[2].point);
 }
 
+// Two pads pressed on a shim's top at its rims: their mean normals lean up and away from each
+// other (75 degrees off the line between them) and do not oppose; wrapped round the rims, the
+// rims' normals do, and the best pair names them. (Leaning 60 degrees, one wrapped rim already
+// opposes the other pad as soft pads about one axis.)
+TEST(GraspTest, PadsWrappedRoundTwoRimsOpposeByTheRimsNormals) {
+    const double t = 75.0 * 3.14159265358979323846 / 180.0;
+    std::vector<BoneContactSum> sums = {
+        at(kRight, kThumb, Vec3(0, 0.0004, -0.0095), Vec3(0, std::sin(t), -std::cos(t))),
+        at(kRight, kIndex, Vec3(0, 0.0004, 0.0095), Vec3(0, std::sin(t), std::cos(t)))};
+    EXPECT_FALSE(graspTest(sums.data(), 2, cosDeg(35), 0.01).opposing);
+    sums[0].edgeNormal = Vec3(0, 0, -1);
+    EXPECT_FALSE(graspTest(sums.data(), 2, cosDeg(35), 0.01).opposing);  // one rim is not two
+    sums[1].edgeNormal = Vec3(0, 0, 1);
+    const GraspTestResult r = graspTest(sums.data(), 2, cosDeg(35), 0.01);
+    EXPECT_TRUE(r.opposing);
+    ASSERT_TRUE(r.best.has_value());
+    EXPECT_EQ(r.best->normalA, Vec3(0, 0, -1));
+    EXPECT_EQ(r.best->normalB, Vec3(0, 0, 1));
+    // an edge normal that faces the other pad's way is no help
+    sums[1].edgeNormal = Vec3(0, 0, -1);
+    EXPECT_FALSE(graspTest(sums.data(), 2, cosDeg(35), 0.01).opposing);
+}
+
 }  // namespace
 }  // namespace handson

@@ -318,7 +318,9 @@ TEST(Ablations, EachIsAMethodVariantWithItsOneSettingChanged) {
     EXPECT_EQ(methodVariantFromName("ours+eq2-undamped").settings().particleUpdate,
               ParticleUpdate::PaperLiteral);
     EXPECT_EQ(methodVariantFromName("ours+constant-stiffness").settings().stiffnessGain, 0.0);
-    EXPECT_EQ(ablations().size(), 4u);
+    EXPECT_EQ(methodVariantFromName("ours+no-pad-wrap").settings().padWrap, 0.0);
+    EXPECT_GT(plain.padWrap, 0.0);
+    EXPECT_EQ(ablations().size(), 5u);
     try {
         methodVariantFromName("ours+no-such");
         FAIL() << "an unknown ablation was taken";

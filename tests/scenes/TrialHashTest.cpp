@@ -121,7 +121,7 @@ TEST_P(ReferenceTrial, MatchesItsPinnedHash) {
 using M = InteractionMethod;
 INSTANTIATE_TEST_SUITE_P(
     BuiltIn, ReferenceTrial,
-    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0xc1e06290b65c9cc5ull},
+    ::testing::Values(Case{"workbench", "place-all", M::Ours, 0x805fe8747942e31aull},
                       Case{"workbench", "place-all", M::Physics, 0xc54ca8e44ba6610dull},
                       Case{"workbench", "place-all", M::Gesture, 0xccdaf58e26f480bbull},
                       Case{"workbench", "place-all", M::Controller, 0x4b8c04d43f67c149ull},
@@ -133,11 +133,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"a320-engine", "oil-filter-cover", M::Physics, 0xde16797a2583a61bull},
                       Case{"a320-engine", "oil-filter-cover", M::Gesture, 0xb9e1b6a7fab0712eull},
                       Case{"a320-engine", "oil-filter-cover", M::Controller, 0xed45749fd0f0c35bull},
-                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0xaa7d59916cec246aull},
+                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0x898ca248eb3626dbull},
                       Case{"race-car", "front-hubs-and-wing", M::Physics, 0x71c369ff30324d06ull},
                       Case{"race-car", "front-hubs-and-wing", M::Gesture, 0xfa5a9f6f214ed114ull},
                       Case{"race-car", "front-hubs-and-wing", M::Controller, 0xb666372f57117b5bull},
-                      Case{"service-bench", "demands", M::Ours, 0xec9b2fe6341f0744ull},
+                      Case{"service-bench", "demands", M::Ours, 0x4ada6444ce36a385ull},
                       Case{"service-bench", "demands", M::Physics, 0x3e0384d9d878cf8dull},
                       Case{"service-bench", "demands", M::Gesture, 0x8cfbe4b5631652b1ull},
                       Case{"service-bench", "demands", M::Controller, 0xf1ccdb682384678eull},

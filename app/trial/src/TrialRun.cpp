@@ -188,6 +188,9 @@ const std::vector<Ablation>& ablations() {
          [](HandSettings& s) { s.particleUpdate = ParticleUpdate::PaperLiteral; }},
         {"constant-stiffness", "skin stiffness held at beta = 0.5 instead of eq. 5's",
          [](HandSettings& s) { s.stiffnessGain = 0.0; }},
+        {"no-pad-wrap",
+         "a pad over an edge presses only along its contacts' mean normal (no edge wrap)",
+         [](HandSettings& s) { s.padWrap = 0.0; }},
     };
     return all;
 }

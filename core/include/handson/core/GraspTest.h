@@ -24,6 +24,11 @@ struct BoneContactSum {
     int finger = 0;  ///< the bone's finger (boneFinger()), the palm its own, or kFingerGroup
     Vec3 point = Vec3::Zero();   ///< m, the contacts' mean point
     Vec3 normal = Vec3::Zero();  ///< unit, the contacts' mean normal (out of the part)
+    /// unit, or zero: where the pad lies over an edge of the part, the normal of the face
+    /// across that edge. A soft pad pressed over an edge wraps round it and presses on both
+    /// faces (a fingertip on a shim's top at its rim pushes on the rim's 0.8 mm side), so
+    /// either normal may oppose (HandSettings::padWrap).
+    Vec3 edgeNormal = Vec3::Zero();
 };
 
 /// The pair that opposes best: its points and normals (for the overlays).
@@ -46,7 +51,8 @@ struct GraspTestResult {
 /// one axis w (from a's side through the part to b's) also opposes when b is not behind a along
 /// w and the pads' mean points lie within `patch` (m) of each other across w. This is what holds
 /// a thin plate or a washer, whose two contact points lie further apart sideways than through
-/// the part. `patch` 0: eq. 3 alone.
+/// the part. `patch` 0: eq. 3 alone. A sum with an edge normal is tried with either of its
+/// normals.
 GraspTestResult graspTest(const BoneContactSum* sums, int count, double cosPhi, double patch = 0.0);
 
 }  // namespace handson

@@ -177,6 +177,13 @@ struct HandSettings {
     /// m; two pads oppose across a thin part when their contact patches overlap within this
     /// (see graspTest(): a soft-finger contact, not eq. 3's points)
     double graspPatchRadius = 0.01;
+    /// m: a pad whose contacts' mean point lies this near an edge of the part (a surface
+    /// normal within it turned more than 45 degrees from the pad's) wraps round that edge and
+    /// may press on the face across it (BoneContactSum::edgeNormal): a fingertip pad on a
+    /// 0.8 mm shim's top at its rim pushes on the rim. Fingertip pulp deforms 2-3 mm under a
+    /// pinch's force (Serina et al. 1997, J Biomech 30:1035); 0: eq. 3 on the mean normals
+    /// alone (the ablation `ours+no-pad-wrap`)
+    double padWrap = 0.0025;
     /// share of the skin's contact forces that still acts on a grasped part: enough for the
     /// fingers to roll and turn it, not so much that the squeeze shoves it out of the grip
     double heldContactScale = 0.3;

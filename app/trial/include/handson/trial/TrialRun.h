@@ -103,7 +103,8 @@ struct Ablation {
 };
 /// no-bind (the hard bind above gamma never happens), block-fast-grasps (no grasp begins while
 /// the hand moves faster than 0.5 m/s: Masurovsky et al. 2020), eq2-undamped (eq. 2 as printed),
-/// constant-stiffness (beta held at 0.5 instead of eq. 5's speed-adaptive one).
+/// constant-stiffness (beta held at 0.5 instead of eq. 5's speed-adaptive one), no-pad-wrap (a
+/// pad over an edge presses only along its contacts' mean normal: HandSettings::padWrap 0).
 const std::vector<Ablation>& ablations();
 
 /// A method as the experiment and the records name it: "ours", or a method with an ablation,
