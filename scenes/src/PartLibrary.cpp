@@ -361,7 +361,20 @@ PartAsset build(const PartGeometry& g) {
                                         {hub - th * 0.4, hat - th * 0.3},
                                         {bore, hat - th * 0.3}};
         RenderMesh m = revolve(loop, kRound);
-        return centred(m, sectorHulls(m, 16));
+        // the plate's ring and the hat's, each in sectors: one hull per sector of both filled
+        // the step between them, a cone from the hat's top edge to the plate's rim, and a
+        // pinch on the hat's wall met that slope instead
+        const double wall = hub - th * 0.4;
+        const RenderMesh plate = revolve({{wall, th}, {R, th}, {R, 0}, {wall, 0}}, kRound);
+        const RenderMesh hatRing = revolve(
+            {{bore, hat}, {hub, hat}, {hub, th}, {wall, th}, {bore, hat - th * 0.3}}, kRound);
+        CompoundShape both;
+        for (const RenderMesh* ring : {&plate, &hatRing}) {
+            const auto sectors = sectorHulls(*ring, 16);
+            for (const auto& child : std::get<CompoundShape>(sectors->geometry).children)
+                both.children.push_back(child);
+        }
+        return centred(m, shapeOf(PartShape{std::move(both)}));
     }
     if (t == "fan_disc") {
         const double R = param(g, "radius"), hub = param(g, "hub_radius"),

@@ -32,7 +32,7 @@ TrialReport everyday(const std::string& task, InteractionMethod method,
 // without a drop or a fling, and the hand that holds it stays out of it within a pad's give.
 TEST(EverydayParts, OursPutsEachOnItsMatAsOftenAsGestureBinding) {
     int ours = 0, gesture = 0;
-    for (const char* task : {"washer", "shim", "sheet", "bottle", "can"}) {
+    for (const char* task : {"washer", "shim", "sheet", "bottle", "can", "disc"}) {
         SCOPED_TRACE(task);
         const TrialReport o = everyday(task, InteractionMethod::Ours);
         const TrialReport g = everyday(task, InteractionMethod::Gesture);

@@ -132,6 +132,26 @@ TEST(PartLibrary, AWheelHasACentreBoreThroughIt) {
     EXPECT_EQ(e->first, "bore_radius");
 }
 
+// A brake disc's hat stands on its plate with a step, as a hub bell does: a pinch on the hat's
+// outer wall meets that wall. (One hull per sector of both filled the step with a cone from
+// the hat's top edge to the plate's rim, and the pinch met the slope.)
+TEST(PartLibrary, ABrakeDiscsHatStandsOnItsPlateWithAStep) {
+    const PartAsset disc = buildLibraryPart(shape("brake_disc", {{"radius", 0.08},
+                                                                 {"thickness", 0.012},
+                                                                 {"hub_radius", 0.04},
+                                                                 {"bore_radius", 0.02},
+                                                                 {"hat_height", 0.03}}));
+    const PartShape& c = *disc.collision;
+    // the part's frame is its bounds' centre: the plate from y = -0.015 to -0.003, the hat's
+    // top at 0.015; halfway across a sector (on the cuts between sectors the distance is 0)
+    const Vec3 across(std::cos(kPi / 16), 0.0, std::sin(kPi / 16));
+    const Vec3 beside = 0.046 * across + Vec3(0, 0.006, 0);  // 6 mm off the hat's wall
+    EXPECT_NEAR(c.signedDistance(beside), 0.006, 0.0015);
+    EXPECT_LT(c.signedDistance(0.06 * across + Vec3(0, -0.009, 0)), -0.002);  // the plate
+    EXPECT_LT(c.signedDistance(0.03 * across + Vec3(0, 0.013, 0)), -0.001);   // the hat's top
+    EXPECT_GT(c.signedDistance(Vec3(0, 0.0, 0)), 0.015);                      // the bore
+}
+
 TEST(PartLibrary, RefusesImpossibleDimensions) {
     EXPECT_TRUE(checkGeometry(
         shape("tube", {{"outer_radius", 0.01}, {"inner_radius", 0.02}, {"height", 1}})));
