@@ -2,6 +2,7 @@
 // anything; stops at the first bad one with its file, line, column and field.
 
 #include <handson/core/HandSettings.h>
+#include <handson/scenes/MeshImport.h>
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/Scene.h>
 #include <handson/scenes/SceneInstance.h>
@@ -26,7 +27,8 @@ constexpr const char* kValidateUsage =
     "$HANDSON_MESH_PATH, and real meshes), ids, the order of each task's steps, and that every\n"
     "part can be built as `run` builds it. A hand script is compiled against its scene (a\n"
     "built-in one, one given before it on the command line, or SCENE.json beside it) with every\n"
-    "method, and its task must be one of that scene's.\n"
+    "method, and its task must be one of that scene's. A mesh part that is not closed is\n"
+    "warned of: it collides as its convex hull.\n"
     "Prints one line per good file; stops at the first bad one with its location.\n"
     "\n"
     "exit status: 0 every file is good, 1 a file is bad, 2 bad options\n";
@@ -100,6 +102,21 @@ int validateCommand(const std::vector<std::string>& args) {
             const SceneInstance instance(s, HandSettings{});
             (void)instance;
             scenes[s.name] = s;
+            // a mesh that is not closed collides as its convex hull: say so, it is rarely meant
+            // (a cup's inside and a handle's hole filled; a flipped face is enough)
+            for (const std::vector<SceneObject>* list : {&s.parts, &s.fixtures}) {
+                for (const SceneObject& o : *list) {
+                    if (o.geometry.type != "mesh") continue;
+                    MeshImportInfo info;
+                    importMesh(o.geometry.meshFile, o.geometry.meshUnit, &info);
+                    if (!info.closed && info.format.find("cloud") == std::string::npos)
+                        std::printf(
+                            "%s: warning: %s's mesh %s is not closed (an edge without its "
+                            "pair, or faces wound both ways): it collides as its convex "
+                            "hull, holes and hollows filled\n",
+                            file.c_str(), o.id.c_str(), o.geometry.meshFile.c_str());
+                }
+            }
             std::size_t steps = 0;
             for (const Task& t : s.tasks)
                 steps += t.steps.size();

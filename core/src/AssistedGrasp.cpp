@@ -556,17 +556,33 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
         case GraspState::Released:
             touchOrFree(st, t, contact, time, settings);
             break;
-        case GraspState::Touched:
+        case GraspState::Touched: {
+            // a hand that let go by opening fully takes it again only once it has closed from
+            // that grip, or its skin has left the part
+            bool reopened = false;
+            for (Side s : kSides) {
+                const auto i = static_cast<std::size_t>(sideIndex(s));
+                std::optional<Grip>& open = t.openedFully[i];
+                if (!open) continue;
+                const Grip now = ctx.effectors.grip(s);
+                if (part.contacts.bySide[i] == 0 || now.activation != open->activation ||
+                    now.aperture < open->aperture - settings.fullOpenMargin) {
+                    open.reset();
+                } else if (t.opposingHands[i]) {
+                    reopened = true;
+                }
+            }
             // a fixture, or a part locked into its target, is touched but never held
             // a grasp begins where eq. 3 finds opposition and the opposing hands squeeze hard
             // enough for the part's weight and its moment (weakGripShare of them at least)
             // or the fingers hook it (its weight rests on them: no friction is asked of them)
-            if (((t.opposing && !gripTooWeak(ctx, model, part, t.opposingHands)) || hooked) &&
+            if (((t.opposing && !reopened && !gripTooWeak(ctx, model, part, t.opposingHands)) ||
+                 hooked) &&
                 holdable(ctx, model) && !movingTooFast(ctx, part)) {
                 if (!t.oppositionSince) t.oppositionSince = time;
                 if (time - *t.oppositionSince >= settings.graspOnSeconds - 1e-12) {
                     std::array<bool, 2> holders = hooking;
-                    if (t.opposing && !gripTooWeak(ctx, model, part, t.opposingHands))
+                    if (t.opposing && !reopened && !gripTooWeak(ctx, model, part, t.opposingHands))
                         holders = t.opposingHands;
                     beginGrasp(ctx, model, part, holders);
                     t.lastHolderContact = {time, time};
@@ -578,6 +594,7 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
             }
             untouchedToFree(st, t, contact, time, settings);
             break;
+        }
         case GraspState::Grasped:
         case GraspState::Bound: {
             // who held it as this substep began: a hand that opens lets go of the part with its
@@ -622,10 +639,18 @@ void AssistedGrasp::updatePart(StepContext& ctx, const PartModel& model, PartSta
                 // that hand opened: its pinch parted, or its grab eased, from the firmest it
                 // held the part with (a pinch that took hold while still closing lets go when it
                 // opens from where it closed to, not from where it first touched)
+                // (or it opened as wide as the hand opens: a pinch across a part nearly that
+                // wide has less than openAperture left)
                 Grip& firmest = part.hold.gripAtGrasp[i];
                 if (ctx.effectors.opened(s, firmest)) {
                     st.heldBy[i] = false;
                     letGo = ReleaseReason::Opened;
+                    continue;
+                }
+                if (ctx.effectors.openedFully(s, firmest)) {
+                    st.heldBy[i] = false;
+                    letGo = ReleaseReason::Opened;
+                    t.openedFully[static_cast<std::size_t>(i)] = ctx.effectors.grip(s);
                     continue;
                 }
                 const Grip now = ctx.effectors.grip(s);

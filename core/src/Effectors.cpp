@@ -1,4 +1,6 @@
 #include <handson/core/Effectors.h>
+#include <handson/core/HandModel.h>
+#include <handson/core/HandPoser.h>
 
 #include <algorithm>
 
@@ -46,6 +48,23 @@ bool Effectors::opened(Side side, const Grip& then) const {
     const Grip now = grip(side);
     return now.aperture > then.aperture + settings_.openAperture ||
            now.grab < then.grab - settings_.openGrab;
+}
+
+bool Effectors::openedFully(Side side, const Grip& then) const {
+    if (settings_.method == InteractionMethod::Controller || !(settings_.fullOpenMargin > 0.0))
+        return false;
+    const HandState& h = hands_.hand(side);
+    if (!h.active || !h.model || then.activation != h.activation) return false;
+    const auto i = static_cast<std::size_t>(sideIndex(side));
+    if (openModel_[i] != h.model.get()) {
+        const TrackedHand open =
+            poseHand(h.model->dimensions, side, HandPose::fromGrip(Pose{}, 0.0, 0.0));
+        openSpan_[i] = (open.joint(0, kTip) - open.joint(1, kTip)).norm();
+        openModel_[i] = h.model.get();
+    }
+    const Grip now = grip(side);
+    return now.aperture >= openSpan_[i] - 0.001 &&
+           now.aperture >= then.aperture + settings_.fullOpenMargin;
 }
 
 Pose Effectors::anchor(Side side) const {

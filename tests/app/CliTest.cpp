@@ -337,6 +337,30 @@ TEST(CliValidate, GoodFilesPassAndTheFirstBadOneStopsWithItsLocation) {
     EXPECT_EQ(cli("validate", dir).status, 2);
 }
 
+// A mesh part that is not closed collides as its convex hull (a cup's inside, a handle's hole
+// filled): validate says so, and says nothing of a closed one (the untuned mug).
+TEST(CliValidate, AMeshThatIsNotClosedIsWarnedOf) {
+    test::TempDir dir;
+    // a 20 mm cube with its top face missing
+    dir.file("open.obj", {"v 0 0 0", "v 20 0 0", "v 20 0 20", "v 0 0 20", "v 0 20 0", "v 20 20 0",
+                          "v 20 20 20", "v 0 20 20", "f 1 2 3", "f 1 3 4", "f 1 5 6", "f 1 6 2",
+                          "f 2 6 7", "f 2 7 3", "f 3 7 8", "f 3 8 4", "f 4 8 5", "f 4 5 1"});
+    const auto scene = dir.file(
+        "cup.json",
+        {"{", "  \"format\": \"handson-scene\",", "  \"version\": 1,", "  \"name\": \"cup\",",
+         "  \"parts\": [{\"id\": \"cup\", \"shape\": {\"type\": \"mesh\", \"file\": "
+         "\"open.obj\", \"unit\": \"mm\"}, \"mass\": 0.1}]",
+         "}"});
+    const CliRun open = cli("validate " + scene.string(), dir);
+    ASSERT_EQ(open.status, 0) << open.err;
+    EXPECT_NE(open.out.find("warning: cup's mesh"), std::string::npos) << open.out;
+    EXPECT_NE(open.out.find("is not closed"), std::string::npos) << open.out;
+    const CliRun closed = cli(
+        "validate " + std::string(HANDSON_SOURCE_DIR) + "/tests/scenes/untuned/everyday.json", dir);
+    ASSERT_EQ(closed.status, 0) << closed.err;
+    EXPECT_EQ(closed.out.find("warning"), std::string::npos) << closed.out;
+}
+
 // --events lists the grasps and releases (with the part) among the steps; without it, steps
 // only. The fasteners' reference trial grasps and releases each of its six parts once.
 TEST(CliRun, EventsListsEveryGraspAndReleaseOfTheTrial) {

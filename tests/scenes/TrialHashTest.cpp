@@ -133,7 +133,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"a320-engine", "oil-filter-cover", M::Physics, 0xde16797a2583a61bull},
                       Case{"a320-engine", "oil-filter-cover", M::Gesture, 0xb9e1b6a7fab0712eull},
                       Case{"a320-engine", "oil-filter-cover", M::Controller, 0xed45749fd0f0c35bull},
-                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0x898ca248eb3626dbull},
+                      Case{"race-car", "front-hubs-and-wing", M::Ours, 0xb3a9e86539beb6c2ull},
                       Case{"race-car", "front-hubs-and-wing", M::Physics, 0x71c369ff30324d06ull},
                       Case{"race-car", "front-hubs-and-wing", M::Gesture, 0xfa5a9f6f214ed114ull},
                       Case{"race-car", "front-hubs-and-wing", M::Controller, 0xb666372f57117b5bull},

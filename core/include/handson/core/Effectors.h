@@ -37,6 +37,12 @@ class Effectors {
     /// Whether the grip of `side` has opened since it was `then` (a hand tracked anew, or gone,
     /// has opened).
     bool opened(Side side, const Grip& then) const;
+    /// Whether the pinch of `side` has opened as wide as this hand opens (within 1 mm of its
+    /// model's open hand, thumb tip to index tip) and at least HandSettings::fullOpenMargin
+    /// wider than `then`: a pinch on a part nearly as wide as the hand opens (a mug pinched
+    /// across its 82 mm body) has less than openAperture left to open. false for wands and
+    /// where fullOpenMargin is not positive.
+    bool openedFully(Side side, const Grip& then) const;
     /// m/s: the palm's speed, or the wand's over the last frame.
     double speed(Side side) const;
     /// m/s: the palm's velocity over the last ~40 ms, or the wand's over the last frame: what a
@@ -55,6 +61,10 @@ class Effectors {
     double start_ = 0.0;
     double end_ = 0.0;
     double time_ = 0.0;
+    /// m: the thumb-to-index span of each side's model open (pinch and grip 0), and the model
+    /// it was measured on
+    mutable std::array<const HandModel*, 2> openModel_{};
+    mutable std::array<double, 2> openSpan_{};
 };
 
 }  // namespace handson

@@ -189,8 +189,12 @@ struct HandSettings {
     double heldContactScale = 0.3;
     double graspOnSeconds = 0.02;       ///< opposition must hold this long before a part is grasped
     double releaseAfterSeconds = 0.12;  ///< opposition lost this long releases the part
-    double openAperture = 0.015;   ///< m; the thumb and index tips parting this much opens the grip
-    double openGrab = 0.25;        ///< grab strength falling this much opens the grip
+    double openAperture = 0.015;  ///< m; the thumb and index tips parting this much opens the grip
+    double openGrab = 0.25;       ///< grab strength falling this much opens the grip
+    /// m: a pinch that opened at least this much and is as wide as the hand opens has opened
+    /// too (Effectors::openedFully), however little it had left: a mug pinched across its body
+    /// was carried on by the open hand. Skin rule only; 0: the aperture and grab alone
+    double fullOpenMargin = 0.005;
     double followGain = 0.5;       ///< eq. 4 alpha: share of the pose error closed each substep
     double offsetAdaptRate = 1.0;  ///< 1/s; how fast the grasp offset follows finger rolling
     double maxOffsetTurnRate =

@@ -106,6 +106,11 @@ struct GraspTiming {
     /// trackingGap of the part, closing on it: its skin pushes the part as it would a held one
     /// (heldContactScale), so tracking error does not nudge it away before the grasp
     std::array<bool, 2> enclosing{};
+    /// per side: the grip a hand let go of the part with by opening as wide as it opens
+    /// (Effectors::openedFully). That hand takes the part again only once it has closed from it
+    /// by fullOpenMargin, or its skin has left the part: an open hand rising from a mug it let
+    /// go of, its thumb outside the wall and a finger inside, took it again at once.
+    std::array<std::optional<Grip>, 2> openedFully{};
 };
 
 /// No digit near: the gap of a digit that nothing of is within reach.

@@ -35,7 +35,7 @@ for a, b in zip(rings, rings[1:]):
             faces.append((a[k], a[k1], b[k1]))
             faces.append((a[k], b[k1], b[k]))
 
-# the handle: a 12 (along y... no: 10 thick in z, 12 deep radially) bar swept on a half ellipse
+# the handle: a bar 12 mm deep (in the path's plane) and 10 mm thick (z) swept on a half ellipse
 # in the x-y plane from (R - 2, 25) out to x = R + 32 and back to (R - 2, 80)
 m = 24
 cy, ay, ax = 52.5, 27.5, 34.0
@@ -59,11 +59,11 @@ for a, b in zip(sec, sec[1:]):
         faces.append((a[k], b[k1], a[k1]))
 # caps
 a = sec[0]
-faces.append((a[0], a[2], a[1]))
-faces.append((a[0], a[3], a[2]))
+faces.append((a[0], a[1], a[2]))
+faces.append((a[0], a[2], a[3]))
 b = sec[-1]
-faces.append((b[0], b[1], b[2]))
-faces.append((b[0], b[2], b[3]))
+faces.append((b[0], b[2], b[1]))
+faces.append((b[0], b[3], b[2]))
 
 # wind every shell outward: flip a shell whose signed volume is negative
 def volume(fs):
