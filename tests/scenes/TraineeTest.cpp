@@ -53,13 +53,15 @@ TEST(Trainee, DoesTheWorkbenchTaskWithEveryMethodThatHolds) {
 // A screw is run in by many turns of the hand, each let go and taken again: the trainee goes
 // on turning from where each turn left it, and does not repeat a turn whose release did not
 // finish the step (it repeated the first turn until it gave up, and the torque task ran out
-// of time before the trainee took the wrench). Then it torques the screw with the wrench.
+// of time before the trainee took the wrench). Then it torques the screw with the wrench,
+// whose socket the last part of the approach guides onto the head (seed 1 put it 4.5 mm off
+// with the aim error of a part put down on a spot, and it never clicked).
 TEST(Trainee, RunsAScrewInTurnByTurnAndTorquesIt) {
     const SceneDescription scene = findScene("fastening");
     const std::string file = referenceScript("fastening", "torque");
     const std::string text = readFile(file);
     int succeeded = 0;
-    for (unsigned seed : {2u, 3u, 4u}) {
+    for (unsigned seed : {1u, 2u, 3u, 4u}) {
         SCOPED_TRACE(seed);
         TraineeOptions o;
         o.seed = seed;
@@ -70,7 +72,7 @@ TEST(Trainee, RunsAScrewInTurnByTurnAndTorquesIt) {
         ASSERT_GE(t.report.stepsCompleted, 1) << "the screw was run in";
         succeeded += t.report.success ? 1 : 0;
     }
-    EXPECT_EQ(succeeded, 3) << "the wrench clicked at its setting";
+    EXPECT_EQ(succeeded, 4) << "the wrench clicked at its setting";
 }
 
 TEST(Trainee, GraspsAgainAPartItDroppedAndStillDoesTheTask) {

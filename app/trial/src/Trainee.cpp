@@ -406,12 +406,31 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
         return std::nullopt;
     };
 
+    // a tool turned about a fastener serves the step that demands that tool on it (none has
+    // the tool as its part): a torque wrench's pull that did not click is pulled again, where
+    // it was taken as done whatever it did (half the torque trials of a seed ended at 5.9 N·m)
+    const auto toolStepFor =
+        [&](const std::string& part,
+            const std::vector<ScriptAction>& actions) -> std::optional<std::size_t> {
+        const auto tool =
+            std::find_if(scene.parts.begin(), scene.parts.end(),
+                         [&](const SceneObject& o) { return o.id == part && o.tool.has_value(); });
+        if (tool == scene.parts.end()) return std::nullopt;
+        for (const ScriptAction& a : actions) {
+            if (a.kind != ScriptAction::Kind::Turn || a.about.empty()) continue;
+            const std::optional<std::size_t> step = stepFor(a.about);
+            if (step && task.steps[*step].tool && *task.steps[*step].tool == tool->tool->kind)
+                return step;
+        }
+        return std::nullopt;
+    };
+
     const std::vector<Move> moves = movesOf(script.actions);
     unsigned moveNumber = 0;
     for (const Move& move : moves) {
         if (run.finished()) break;
-        const std::optional<std::size_t> serves =
-            move.part.empty() ? std::nullopt : stepFor(move.part);
+        std::optional<std::size_t> serves = move.part.empty() ? std::nullopt : stepFor(move.part);
+        if (!serves && !move.part.empty()) serves = toolStepFor(move.part, move.actions);
         // a turn of a threaded fastener is one of the several that run it in or out (a hand
         // turns a screw a third of a turn at a time): let go, it is done whether or not the
         // step is yet, and the next turn goes on from there (judging each turn by the step
@@ -423,6 +442,15 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                         [](const ScriptAction& a) { return a.kind == ScriptAction::Kind::Turn; }) &&
             std::any_of(scene.parts.begin(), scene.parts.end(), [&](const SceneObject& o) {
                 return o.id == move.part && o.thread.has_value();
+            });
+        // a tool carried onto a fastener: its socket or blade is guided onto the head by the
+        // last, corrective part of the approach, as a part into its seat (the torque wrench put
+        // 4.5 mm off the screw by the aim error, its socket never engaged, and the torque task
+        // failed for half the trainees of every method)
+        const bool carriesTool =
+            !move.part.empty() &&
+            std::any_of(scene.parts.begin(), scene.parts.end(), [&](const SceneObject& o) {
+                return o.id == move.part && o.tool.has_value();
             });
         int turns = 0;  // regrasps to turn, which are not failed attempts
         for (int attempt = 0; attempt < kMaxAttempts && !run.finished(); ++attempt) {
@@ -446,7 +474,8 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
             const Adapted adapted =
                 adaptMove(seg.actions, now, scene, run.instance(), script, motor);
             // this placement's error: the carry aims where the trainee's accuracy puts it. A
-            // part put down on a spot only: one fitted into a seat along its insertion axis is
+            // part put down on a spot only (not a tool put on a head, nor a part fitted into a
+            // seat): one fitted into a seat along its insertion axis is
             // guided in by the last, corrective part of the approach (the optimised submovements
             // of Meyer et al., Psychological Review 95, 1988), and a 3 mm error jammed the
             // A320's igniter plug and bolts against their ports. And the tolerance of the
@@ -461,7 +490,7 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                     if (a.kind != ScriptAction::Kind::Carry) continue;
                     for (Target& t : now.targets) {
                         if (t.id != a.target) continue;
-                        if (!t.insertionAxis) t.pose.position += Vec3(dx, 0.0, dz);
+                        if (!t.insertionAxis && !carriesTool) t.pose.position += Vec3(dx, 0.0, dz);
                         tolerance = t.positionTolerance;
                     }
                 }
