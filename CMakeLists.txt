@@ -50,6 +50,8 @@ if(OpenCASCADE_VERSION VERSION_LESS 7.6)
 endif()
 # app/records: trainee records through Qt SQL (SQLite and PostgreSQL drivers are plugins)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Sql Widgets Concurrent Test LinguistTools)
+# the workstation's secrets in the system keyring (Debian: qtkeychain-qt5-dev)
+find_package(Qt5Keychain REQUIRED)
 # the experiment report's charts and the scene view (VTK's headers stay in their .cpp files)
 find_package(VTK 9.1 REQUIRED COMPONENTS ChartsCore ViewsContext2D RenderingContextOpenGL2
              RenderingOpenGL2 RenderingFreeType IOImage InteractionStyle FiltersCore

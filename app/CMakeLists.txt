@@ -121,9 +121,14 @@ qt5_add_resources(HANDSON_I18N_SRC ${HANDSON_I18N_QRC})
 add_library(handson_gui STATIC
   gui/AppSettings.cpp
   gui/Dialogs.cpp
+  gui/LearningRecords.cpp
   gui/LivePanel.cpp
+  gui/MainMenus.cpp
   gui/MainWindow.cpp
+  gui/MessageBar.cpp
+  gui/RecordsDesk.cpp
   gui/RecordsSession.cpp
+  gui/SecretStore.cpp
   gui/ReplayPanel.cpp
   gui/ResultsPanel.cpp
   gui/SceneLoader.cpp
@@ -138,8 +143,8 @@ target_include_directories(handson_gui PUBLIC gui)
 target_link_libraries(handson_gui
   PUBLIC handson::records handson::report handson::view handson::devices handson::xapi
          handson::graspreplay Qt5::Widgets
-  PRIVATE handson::display Qt5::Concurrent VTK::GUISupportQt VTK::RenderingOpenGL2
-          VTK::CommonCore)
+  PRIVATE handson::display Qt5::Concurrent Qt5Keychain::Qt5Keychain VTK::GUISupportQt
+          VTK::RenderingOpenGL2 VTK::CommonCore)
 vtk_module_autoinit(TARGETS handson_gui MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt)
 handson_target_defaults(handson_gui)
 add_executable(handson gui/main.cpp)

@@ -20,8 +20,15 @@ packages=(
   # records: Qt SQL with its SQLite and PostgreSQL drivers; the tests start a real PostgreSQL
   # server; the report's charts are VTK's, drawn offscreen under Xvfb
   libqt5sql5-sqlite libqt5sql5-psql postgresql-15 libvtk9-dev libvtk9-qt-dev xvfb xauth
-  # the workstation: Qt Widgets with VTK's Qt widget; Qt Linguist for the Chinese translation
-  qttools5-dev qttools5-dev-tools
+  # the workstation: Qt Widgets with VTK's Qt widget; Qt Linguist for the Chinese translation;
+  # its secrets in the system keyring (QtKeychain), and the keyring the tests start (GNOME
+  # Keyring's Secret Service in a D-Bus session of their own; secret-tool to look inside)
+  qttools5-dev qttools5-dev-tools qtkeychain-qt5-dev gnome-keyring dbus libsecret-tools
+  # the tests' certificate authority for the LRS behind TLS
+  openssl
+  # the experiment's shards as a Slurm job array: a single-node Slurm the tests start (munge
+  # for its authentication; python3 finds free ports)
+  slurmctld slurmd slurm-client munge python3
   # a font with the Chinese characters of the translation
   fonts-wqy-microhei
   # tests and benchmarks

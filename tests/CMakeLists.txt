@@ -205,6 +205,10 @@ handson_add_records_test(records_export_tests records/ExportTest.cpp)
 handson_add_records_test(records_experiment_tests records/ExperimentTest.cpp)
 target_link_libraries(records_experiment_tests PRIVATE handson::report)
 add_dependencies(records_experiment_tests handson-cli)
+# the shards as a Slurm job array on a single-node Slurm the test starts (issue 37)
+handson_add_records_test(records_slurm_tests records/SlurmTest.cpp)
+target_compile_definitions(records_slurm_tests PRIVATE HANDSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(records_slurm_tests handson-cli)
 
 # learning records: xAPI statements, and a real LRS (tests/lrs, installed by the setup script)
 handson_add_records_test(xapi_tests xapi/XapiTest.cpp)
@@ -224,11 +228,31 @@ target_compile_definitions(gui_tests PRIVATE HANDSON_GUI="$<TARGET_FILE:handson>
 add_dependencies(gui_tests handson monado_runtime)
 handson_target_defaults(gui_tests)
 add_test(NAME gui_tests COMMAND gui_tests)
-set_tests_properties(gui_tests PROPERTIES TIMEOUT 900)
+# no D-Bus session: no keyring is asked (workstation_tests checks both ways)
+set_tests_properties(gui_tests PROPERTIES TIMEOUT 900
+                     ENVIRONMENT "DBUS_SESSION_BUS_ADDRESS=unix:path=/nonexistent/handson-no-bus")
 if(HANDSON_SANITIZE)
   set_tests_properties(gui_tests PROPERTIES TIMEOUT ${HANDSON_TEST_TIMEOUT}
                        ENVIRONMENT "${HANDSON_THIRD_PARTY_TEST_ENV};QTEST_FUNCTION_TIMEOUT=2400000")
 endif()
+
+# the workstation kept open all day (issue 37): a hanging LRS, background exports, the secrets
+# in the system keyring: once with GNOME Keyring running in a D-Bus session of the test's own,
+# once with no keyring at all
+add_executable(workstation_tests gui/WorkstationTest.cpp)
+set_target_properties(workstation_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(workstation_tests PRIVATE handson::gui handson::display Qt5::Test
+                      Qt5::Network VTK::GUISupportQt)
+vtk_module_autoinit(TARGETS workstation_tests MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt)
+handson_target_defaults(workstation_tests)
+find_program(HANDSON_DBUS_RUN_SESSION dbus-run-session REQUIRED)
+add_test(NAME workstation_tests COMMAND workstation_tests)
+set_tests_properties(workstation_tests PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "HANDSON_TEST_KEYRING=none;DBUS_SESSION_BUS_ADDRESS=unix:path=/nonexistent/handson-no-bus")
+add_test(NAME workstation_keyring_tests
+         COMMAND ${HANDSON_DBUS_RUN_SESSION} -- sh ${CMAKE_CURRENT_SOURCE_DIR}/gui/with-keyring.sh
+                 $<TARGET_FILE:workstation_tests>)
+set_tests_properties(workstation_keyring_tests PROPERTIES TIMEOUT 600)
 
 # screenshot baselines of the scene view (tests/baselines), compared with a tolerance
 add_executable(view_tests view/ScreenshotTest.cpp)

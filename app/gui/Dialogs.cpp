@@ -1,6 +1,19 @@
 #include "Dialogs.h"
 
 #include <handson/devices/DesktopHand.h>
+#include <handson/records/TrialData.h>
+#include <handson/scenes/CadImport.h>
+
+#include <QFileDialog>
+#include <QInputDialog>
+
+#include <vtkVersion.h>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QMessageBox>
+#include <QTextBrowser>
+
+#include <Eigen/Core>
 
 #include <QCoreApplication>
 #include <QDialogButtonBox>
@@ -159,6 +172,89 @@ QString helpHtml() {
                 "line), with their normals (yellow): why a part is held") +
             "</li></ul>";
     return html;
+}
+
+void showHelp(QWidget* parent) {
+    auto* dialog = new QDialog(parent);
+    dialog->setObjectName("help");
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(QObject::tr("HandsOn help"));
+    auto* layout = new QVBoxLayout(dialog);
+    auto* text = new QTextBrowser;
+    text->setHtml(helpHtml());
+    layout->addWidget(text);
+    dialog->resize(640, 560);
+    dialog->show();
+}
+
+void showAbout(QWidget* parent) {
+    QMessageBox::about(
+        parent, QObject::tr("About HandsOn"),
+        QObject::tr(
+            "<h3>HandsOn %1</h3><p>Assembly training with a physics-based virtual hand: a rigid "
+            "capsule skeleton, a skinned mesh and physical particles on the skin, with an "
+            "assisted grasp.</p><p>Qt %2 · VTK %3 · Eigen %4.%5.%6</p>")
+            .arg(QString::fromStdString(records::appVersion()), qVersion(),
+                 vtkVersion::GetVTKVersion())
+            .arg(EIGEN_WORLD_VERSION)
+            .arg(EIGEN_MAJOR_VERSION)
+            .arg(EIGEN_MINOR_VERSION));
+}
+
+std::optional<std::pair<QString, double>> choosePartFile(QWidget* parent) {
+    const QString file = QFileDialog::getOpenFileName(
+        parent, QObject::tr("Import a part"), QString(),
+        QObject::tr("CAD parts, meshes and scans (*.step *.stp *.iges *.igs *.stl *.obj *.ply "
+                    "*.pcd);;All files (*)"));
+    if (file.isEmpty()) return std::nullopt;
+    if (isCadFile(file.toStdString())) return std::make_pair(file, 1.0);  // its own unit
+    bool ok = false;
+    const QStringList units = {QObject::tr("millimetres"), QObject::tr("metres"),
+                               QObject::tr("inches")};
+    const QString unit =
+        QInputDialog::getItem(parent, QObject::tr("Import a part"), QObject::tr("The file's unit:"),
+                              units, 0, false, &ok);
+    if (!ok) return std::nullopt;
+    return std::make_pair(file, unit == units[1] ? 1.0 : unit == units[2] ? 0.0254 : 0.001);
+}
+
+std::optional<AppSettings> chooseLrs(QWidget* parent, const AppSettings& s) {
+    QDialog dialog(parent);
+    dialog.setObjectName("lrsDialog");
+    dialog.setWindowTitle(QObject::tr("Learning record store (xAPI)"));
+    auto* form = new QFormLayout(&dialog);
+    auto* url = new QLineEdit(s.lrsUrl);
+    url->setPlaceholderText("https://lrs.example.com/data/xAPI/");
+    auto* key = new QLineEdit(s.lrsKey);
+    auto* secret = new QLineEdit(s.lrsSecret);
+    secret->setEchoMode(QLineEdit::Password);
+    auto* ca = new QLineEdit(s.lrsCaFile);
+    ca->setPlaceholderText(QObject::tr("the system's certificate authorities"));
+    auto* actor = new QComboBox;
+    actor->addItem(QObject::tr("an account on this workstation"), "account");
+    actor->addItem(QObject::tr("the trainee's e-mail address (their name)"), "mbox");
+    actor->setCurrentIndex(s.lrsActor == "mbox" ? 1 : 0);
+    auto* pseudo = new QCheckBox(QObject::tr("send pseudonyms, not names"));
+    pseudo->setChecked(s.lrsPseudonymise);
+    form->addRow(QObject::tr("xAPI endpoint (empty: none)"), url);
+    form->addRow(QObject::tr("Key"), key);
+    form->addRow(QObject::tr("Secret (kept in the system keyring)"), secret);
+    form->addRow(QObject::tr("Certificate authority file (HTTPS)"), ca);
+    form->addRow(QObject::tr("The trainee as"), actor);
+    form->addRow(pseudo);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    form->addRow(buttons);
+    if (dialog.exec() != QDialog::Accepted) return std::nullopt;
+    AppSettings changed = s;
+    changed.lrsUrl = url->text().trimmed();
+    changed.lrsKey = key->text();
+    changed.lrsSecret = secret->text();
+    changed.lrsCaFile = ca->text().trimmed();
+    changed.lrsActor = actor->currentData().toString();
+    changed.lrsPseudonymise = pseudo->isChecked();
+    return changed;
 }
 
 }  // namespace handson::gui

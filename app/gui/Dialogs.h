@@ -1,12 +1,16 @@
 #pragma once
 // The small windows of the workstation: the questionnaire after a trial, the trainer's sign-in,
-// the help page.
+// the learning record store's settings, the help page and the about box.
 
 #include <handson/records/Records.h>
 
 #include <QDialog>
 
 #include <array>
+#include <optional>
+#include <utility>
+
+#include "AppSettings.h"
 
 class QLineEdit;
 class QPlainTextEdit;
@@ -47,5 +51,16 @@ class TrainerDialog : public QDialog {
 
 /// The desktop hand's keys and what the overlays show.
 QString helpHtml();
+/// The help page (helpHtml), a window of its own.
+void showHelp(QWidget* parent);
+void showAbout(QWidget* parent);
+
+/// File > Import a part: the file, and the metres a unit of it (asked for a mesh or scan; a
+/// STEP or IGES file says its own). None when cancelled.
+std::optional<std::pair<QString, double>> choosePartFile(QWidget* parent);
+
+/// File > Learning record store: the LRS's endpoint, key, secret, certificate authority,
+/// actor and pseudonyms, from `current`. The settings changed, or none when cancelled.
+std::optional<AppSettings> chooseLrs(QWidget* parent, const AppSettings& current);
 
 }  // namespace handson::gui

@@ -37,6 +37,10 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(live_);
     layout->addWidget(device_);
     layout->addWidget(xapi_);
+    export_ = new QLabel;
+    export_->setObjectName("exportStatus");
+    export_->hide();
+    layout->addWidget(export_);
     layout->addWidget(keys_);
     setMaximumHeight(140);
     layout->setSpacing(2);
@@ -51,6 +55,11 @@ void LivePanel::retranslate() {
 
 void LivePanel::setXapiStatus(const QString& text) {
     xapi_->setText(text);
+}
+
+void LivePanel::setExportStatus(const QString& text) {
+    export_->setText(text);
+    export_->setVisible(!text.isEmpty());
 }
 
 void LivePanel::startUsbScan() {

@@ -20,12 +20,15 @@ class LivePanel : public QWidget {
     void startUsbScan();
     /// What the learning records' queue holds (the LRS, what waits, why).
     void setXapiStatus(const QString& text);
+    /// An export being written ("" when none).
+    void setExportStatus(const QString& text);
 
   private:
     QLabel* live_ = nullptr;
     QLabel* device_ = nullptr;
     QLabel* keys_ = nullptr;
     QLabel* xapi_ = nullptr;
+    QLabel* export_ = nullptr;
     QString usb_;
 };
 

@@ -3,45 +3,31 @@
 #include <handson/devices/HandObjectRecording.h>
 #include <handson/graspreplay/GraspReplay.h>
 #include <handson/records/Database.h>
-#include <handson/records/Export.h>
-#include <handson/scenes/CadImport.h>
 #include <handson/scenes/Resources.h>
 #include <handson/scenes/SceneInstance.h>
 #include <handson/view/SceneView.h>
-#include <handson/xapi/Lrs.h>
 
 #include <QAction>
 #include <QApplication>
-#include <QCheckBox>
 #include <QCloseEvent>
-#include <QComboBox>
-#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFormLayout>
-#include <QFrame>
-#include <QHBoxLayout>
-#include <QInputDialog>
-#include <QLabel>
 #include <QLibraryInfo>
-#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
-#include <QPushButton>
 #include <QStatusBar>
-#include <QTextBrowser>
 #include <QVBoxLayout>
 
-#include <vtkVersion.h>
-
-#include <algorithm>
 #include <utility>
 
 #include "AppSettings.h"
 #include "Dialogs.h"
 #include "LivePanel.h"
+#include "MainMenus.h"
+#include "MessageBar.h"
+#include "RecordsDesk.h"
 #include "RecordsSession.h"
 #include "ReplayPanel.h"
 #include "ResultsPanel.h"
@@ -66,13 +52,10 @@ QString qs(const std::string& s) {
 }  // namespace
 
 MainWindow::MainWindow(const LaunchOptions& options, QWidget* parent)
-    : QMainWindow(parent),
-      controller_(std::make_unique<TrialController>()),
-      session_(std::make_unique<RecordsSession>()) {
+    : QMainWindow(parent), controller_(std::make_unique<TrialController>()) {
     setObjectName("mainWindow");
     initTranslationResources();
     buildUi();
-    buildMenus();
     connectPanels();
     restoreSettings(options);
     retranslate();
@@ -83,8 +66,11 @@ MainWindow::MainWindow(const LaunchOptions& options, QWidget* parent)
 MainWindow::~MainWindow() {
     // the view, the panels and their timers refer to the controller and the records, which go
     // with this class's members: they go first (QWidget's own destructor would still send them
-    // events, the view's filter among them, after the controller is gone; found by ASan)
+    // events, the view's filter among them, after the controller is gone; found by ASan). The
+    // records first of all: an LRS request in flight is cancelled.
     liveTimer_.stop();
+    delete desk_;
+    desk_ = nullptr;
     delete viewport_;
     viewport_ = nullptr;
     qDeleteAll(findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly));
@@ -97,22 +83,8 @@ void MainWindow::buildUi() {
     auto* layout = new QVBoxLayout(central);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
-    auto* bar = new QFrame;
-    bar->setObjectName("messageBar");
-    auto* barLayout = new QHBoxLayout(bar);
-    barLayout->setContentsMargins(8, 4, 8, 4);
-    message_ = new QLabel;
-    message_->setObjectName("message");
-    message_->setWordWrap(true);
-    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    auto* close = new QPushButton("×");
-    close->setFlat(true);
-    close->setFixedWidth(28);
-    connect(close, &QPushButton::clicked, this, &MainWindow::clearMessage);
-    barLayout->addWidget(message_, 1);
-    barLayout->addWidget(close);
-    bar->hide();
-    layout->addWidget(bar);
+    messageBar_ = new MessageBar;
+    layout->addWidget(messageBar_);
 
     viewport_ = new Viewport(*controller_, this);
     layout->addWidget(viewport_->widget(), 1);
@@ -141,60 +113,37 @@ void MainWindow::buildUi() {
     loading_->setMaximumWidth(160);
     loading_->hide();
     statusBar()->addPermanentWidget(loading_);
-}
 
-void MainWindow::buildMenus() {
-    fileMenu_ = menuBar()->addMenu("");
-    openAction_ = fileMenu_->addAction("", this, &MainWindow::openSceneFile, QKeySequence::Open);
-    importAction_ = fileMenu_->addAction("", this, &MainWindow::importPart, QKeySequence("Ctrl+I"));
-    graspAction_ =
-        fileMenu_->addAction("", this, &MainWindow::chooseRecordedGrasp, QKeySequence("Ctrl+G"));
-    databaseAction_ = fileMenu_->addAction("", this, &MainWindow::chooseDatabase);
-    lrsAction_ = fileMenu_->addAction("", this, &MainWindow::chooseLrs);
-    exportAction_ =
-        fileMenu_->addAction("", this, &MainWindow::exportRecords, QKeySequence("Ctrl+E"));
-    fileMenu_->addSeparator();
-    quitAction_ = fileMenu_->addAction("", this, &QWidget::close, QKeySequence::Quit);
+    MenuHandlers h;
+    h.openScene = [this] { openSceneFile(); };
+    h.importPart = [this] { importPart(); };
+    h.openGrasp = [this] { chooseRecordedGrasp(); };
+    h.database = [this] { desk_->chooseDatabase(); };
+    h.lrs = [this] { desk_->chooseLrs(); };
+    h.exportRecords = [this] { desk_->exportRecords(); };
+    h.quit = [this] { close(); };
+    h.loadScene = [this](const QString& n) { loadScene(n); };
+    h.language = [this](const QString& code) { setLanguage(code); };
+    h.start = [this] { startTrial(); };
+    h.stop = [this] { stopTrial(); };
+    h.resetParts = [this] { resetParts(); };
+    h.camera = [this](int i) { viewport_->setCamera(i); };
+    h.overlaysChanged = [this] { applyOverlays(); };
+    h.help = [this] { showHelp(this); };
+    h.about = [this] { showAbout(this); };
+    menus_ = new MainMenus(menuBar(), {trialDock_, taskDock_, liveDock_, resultsDock_},
+                           std::move(h), this);
 
-    sceneMenu_ = menuBar()->addMenu("");
-    for (const std::string& name : builtInScenes()) {
-        sceneMenu_->addAction(qs(name), this, [this, n = qs(name)] { loadScene(n); });
-    }
-
-    trialMenu_ = menuBar()->addMenu("");
-    startAction_ = trialMenu_->addAction("", this, &MainWindow::startTrial, QKeySequence("F5"));
-    stopAction_ = trialMenu_->addAction("", this, &MainWindow::stopTrial, QKeySequence("Shift+F5"));
-    resetAction_ = trialMenu_->addAction("", this, &MainWindow::resetParts, QKeySequence("Ctrl+R"));
-
-    viewMenu_ = menuBar()->addMenu("");
-    for (int i = 0; i < 3; ++i) {
-        cameraActions_[i] = viewMenu_->addAction(
-            "", this, [this, i] { viewport_->setCamera(i); },
-            QKeySequence(QString("Ctrl+%1").arg(i + 1)));
-    }
-    viewMenu_->addSeparator();
-    overlayMenu_ = viewMenu_->addMenu("");
-    const char* shortcuts[5] = {"Ctrl+Shift+P", "Ctrl+Shift+B", "Ctrl+Shift+C", "Ctrl+Shift+G",
-                                "Ctrl+Shift+O"};
-    for (int i = 0; i < 5; ++i) {
-        overlayActions_[i] = overlayMenu_->addAction("");
-        overlayActions_[i]->setCheckable(true);
-        overlayActions_[i]->setShortcut(QKeySequence(shortcuts[i]));
-        connect(overlayActions_[i], &QAction::toggled, this, &MainWindow::applyOverlays);
-    }
-    viewMenu_->addSeparator();
-    viewMenu_->addAction(trialDock_->toggleViewAction());
-    viewMenu_->addAction(taskDock_->toggleViewAction());
-    viewMenu_->addAction(liveDock_->toggleViewAction());
-    viewMenu_->addAction(resultsDock_->toggleViewAction());
-
-    languageMenu_ = menuBar()->addMenu("");
-    languageMenu_->addAction("English", this, [this] { setLanguage("en"); });
-    languageMenu_->addAction("简体中文", this, [this] { setLanguage("zh_CN"); });
-
-    helpMenu_ = menuBar()->addMenu("");
-    helpAction_ = helpMenu_->addAction("", this, &MainWindow::showHelp, QKeySequence::HelpContents);
-    aboutAction_ = helpMenu_->addAction("", this, &MainWindow::showAbout);
+    DeskParts parts;
+    parts.window = this;
+    parts.controller = controller_.get();
+    parts.trialPanel = trialPanel_;
+    parts.resultsPanel = resultsPanel_;
+    parts.livePanel = livePanel_;
+    parts.menus = menus_;
+    parts.message = [this](const QString& text, const QString& kind) { showMessage(text, kind); };
+    parts.status = [this](const QString& text) { statusBar()->showMessage(text, 5000); };
+    desk_ = new RecordsDesk(std::move(parts), this);
 }
 
 void MainWindow::connectPanels() {
@@ -211,7 +160,7 @@ void MainWindow::connectPanels() {
     connect(trialPanel_, &TrialPanel::sceneChosen, this,
             [this](const QString& s) { loadScene(s); });
     connect(trialPanel_, &TrialPanel::taskChosen, this, &MainWindow::onTaskChosen);
-    connect(trialPanel_, &TrialPanel::traineeChosen, this, &MainWindow::onTraineeChosen);
+    connect(trialPanel_, &TrialPanel::traineeChosen, desk_, &RecordsDesk::onTraineeChosen);
     connect(trialPanel_, &TrialPanel::methodChosen, this, &MainWindow::onMethodChosen);
     connect(trialPanel_, &TrialPanel::inputChosen, this, &MainWindow::onInputChosen);
     connect(trialPanel_, &TrialPanel::seedChanged, this, [this] {
@@ -222,8 +171,8 @@ void MainWindow::connectPanels() {
     connect(trialPanel_, &TrialPanel::startClicked, this, &MainWindow::startTrial);
     connect(trialPanel_, &TrialPanel::stopClicked, this, &MainWindow::stopTrial);
 
-    connect(resultsPanel_, &ResultsPanel::signInClicked, this, &MainWindow::signInTrainer);
-    connect(resultsPanel_, &ResultsPanel::exportClicked, this, &MainWindow::exportRecords);
+    connect(resultsPanel_, &ResultsPanel::signInClicked, desk_, &RecordsDesk::signInTrainer);
+    connect(resultsPanel_, &ResultsPanel::exportClicked, desk_, &RecordsDesk::exportRecords);
     connect(resultsPanel_, &ResultsPanel::problem, this,
             [this](const QString& text) { showMessage(text, "error"); });
     connect(&resultsPanel_->replay(), &ReplayPanel::replayClicked, this,
@@ -238,35 +187,9 @@ void MainWindow::retranslate() {
     resultsDock_->setWindowTitle(tr("Results"));
     trialPanel_->retranslate();
     livePanel_->retranslate();
-    resultsPanel_->retranslate(session_->trainerName());
-    fileMenu_->setTitle(tr("&File"));
-    openAction_->setText(tr("&Open scene file…"));
-    importAction_->setText(tr("&Import a part (STEP, IGES, STL, OBJ, PLY, PCD)…"));
-    graspAction_->setText(tr("Open a recorded &grasp (hand and object)…"));
-    databaseAction_->setText(tr("&Records database…"));
-    lrsAction_->setText(tr("&Learning record store (xAPI)…"));
-    exportAction_->setText(tr("&Export records…"));
-    quitAction_->setText(tr("&Quit"));
-    sceneMenu_->setTitle(tr("&Scene"));
-    trialMenu_->setTitle(tr("&Trial"));
-    startAction_->setText(tr("&Start"));
-    stopAction_->setText(tr("S&top"));
-    resetAction_->setText(tr("&Put the parts back"));
-    viewMenu_->setTitle(tr("&View"));
-    cameraActions_[0]->setText(tr("Trainee's view"));
-    cameraActions_[1]->setText(tr("Overview"));
-    cameraActions_[2]->setText(tr("Close-up on the current step"));
-    overlayMenu_->setTitle(tr("Overlays"));
-    const QString overlays[] = {tr("Skin particles"), tr("Bone capsules"),
-                                tr("Contacts and normals"), tr("Grasp state of each part"),
-                                tr("Opposing contact pair")};
-    for (int i = 0; i < 5; ++i)
-        overlayActions_[i]->setText(overlays[i]);
-    languageMenu_->setTitle(tr("&Language"));
-    helpMenu_->setTitle(tr("&Help"));
-    helpAction_->setText(tr("Desktop hand and overlays"));
-    aboutAction_->setText(tr("&About HandsOn"));
-    refreshResults();
+    resultsPanel_->retranslate(desk_->session().trainerName());
+    menus_->retranslate();
+    desk_->refreshResults();
 }
 
 void MainWindow::changeEvent(QEvent* event) {
@@ -304,16 +227,7 @@ void MainWindow::restoreSettings(const LaunchOptions& options) {
     controller_->setMethod(methodFromName(trialPanel_->method().toStdString()));
     controller_->setSpeed(trialPanel_->speed());
     trialPanel_->setTraineeText(s.trainee);
-    const view::Overlays o = [&] {
-        try {
-            return view::Overlays::parse(s.overlays.toStdString());
-        } catch (const std::invalid_argument&) {
-            return view::Overlays{};
-        }
-    }();
-    const bool on[5] = {o.particles, o.bones, o.contacts, o.graspState, o.graspPair};
-    for (int i = 0; i < 5; ++i)
-        overlayActions_[i]->setChecked(on[i]);
+    menus_->setOverlays(s.overlaySet());
     applyOverlays();
     viewport_->setCamera(s.camera);
 
@@ -328,8 +242,8 @@ void MainWindow::restoreSettings(const LaunchOptions& options) {
         trialPanel_->setRecording(input);
     }
 
-    dbUrl_ = options.database.isEmpty() ? s.database : options.database;
-    openRecords(dbUrl_);
+    if (!s.secretsNote.isEmpty()) showMessage(s.secretsNote, "info");
+    desk_->open(options.database.isEmpty() ? s.database : options.database);
 
     // a recorded grasp brings its own scene (the input given, or the last session's scene)
     const QString scene = options.scene.isEmpty() ? s.scene : options.scene;
@@ -346,13 +260,7 @@ void MainWindow::saveSettings() {
     AppSettings s;
     s.geometry = saveGeometry();
     s.windowState = saveState();
-    // a built-in scene by name; a scene file or a recorded grasp by its file (found again)
-    const SceneDescription& shown = controller_->scene();
-    const std::vector<std::string> builtIn = builtInScenes();
-    s.scene =
-        std::find(builtIn.begin(), builtIn.end(), shown.name) != builtIn.end() || shown.file.empty()
-            ? qs(shown.name)
-            : qs(shown.file);
+    s.scene = AppSettings::sceneKey(controller_->scene());
     s.task = qs(controller_->task());
     s.method = trialPanel_->method();
     s.speed = trialPanel_->speed();
@@ -360,7 +268,7 @@ void MainWindow::saveSettings() {
     s.overlays = qs(viewport_->view().overlays().names());
     s.camera = viewport_->camera();
     s.language = language_;
-    s.database = dbUrl_;
+    s.database = desk_->url();
     s.save();
 }
 
@@ -378,254 +286,47 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->accept();
 }
 
-// --- records -------------------------------------------------------------------------------
-
-void MainWindow::openRecords(const QString& url) {
-    try {
-        session_->open(url.toStdString());
-        trialPanel_->setTrainees({});
-        if (session_->connected()) {
-            std::vector<QString> names;
-            for (const records::Trainee& t : session_->records()->trainees())
-                names.push_back(qs(t.name));
-            trialPanel_->setTrainees(names);
-        } else {
-            showMessage(tr("The records server %1 cannot be reached: trials are kept on this "
-                           "workstation and sent when it is back.")
-                            .arg(qs(session_->records()->url().redacted())),
-                        "info");
-        }
-        trialPanel_->setTraineeText(AppSettings::savedTrainee());
-    } catch (const std::exception& e) {
-        showMessage(
-            tr("The records cannot be opened, so trials will not be saved: %1").arg(qs(e.what())),
-            "error");
-    }
-    openXapi();
-}
-
-// --- learning records (xAPI) ------------------------------------------------------------------
-
-void MainWindow::openXapi() {
-    xapi_.reset();
-    const AppSettings s = AppSettings::load();
-    xapi::LrsConfig base;
-    base.endpoint = s.lrsUrl.toStdString();
-    base.key = s.lrsKey.toStdString();
-    base.secret = s.lrsSecret.toStdString();
-    base.actor.kind =
-        s.lrsActor == "mbox" ? xapi::ActorOptions::Kind::Mbox : xapi::ActorOptions::Kind::Account;
-    base.actor.pseudonymise = s.lrsPseudonymise;
-    base.timeoutS = 5.0;
-    const xapi::LrsConfig config = xapi::lrsConfigFromEnvironment(base);
-    if (config.endpoint.empty()) {
-        showXapi();
-        return;
-    }
-    try {
-        const std::string db =
-            dbUrl_.isEmpty() ? records::defaultDatabaseUrl() : dbUrl_.toStdString();
-        xapi_ = std::make_unique<xapi::XapiSink>(config, xapi::defaultQueuePath(db));
-        // what waited since the last session goes first
-        const xapi::FlushResult r = xapi_->flush();
-        showXapi(qs(r.error));
-    } catch (const std::exception& e) {
-        xapi_.reset();
-        showXapi(qs(e.what()));
-    }
-}
-
-void MainWindow::showXapi(const QString& problem) {
-    if (!xapi_) {
-        livePanel_->setXapiStatus(
-            problem.isEmpty() ? tr("Learning records (xAPI): no LRS (File ▸ Learning record store)")
-                              : tr("Learning records (xAPI): off: %1").arg(problem));
-        return;
-    }
-    const xapi::QueueStatus st = xapi_->status();
-    const QString lrs = qs(xapi::redactedEndpoint(xapi_->config().endpoint));
-    QString text =
-        st.waiting == 0
-            ? tr("Learning records (xAPI): all sent to %1 (%2 trials)").arg(lrs).arg(st.trialsSent)
-            : tr("Learning records (xAPI): %1 statements waiting for %2").arg(st.waiting).arg(lrs);
-    if (st.refused > 0) text += " " + tr("(%1 refused by the LRS)").arg(st.refused);
-    if (!problem.isEmpty()) text += ": " + problem;
-    livePanel_->setXapiStatus(text);
-}
-
-QString MainWindow::xapiStatusText() const {
-    const auto* label = livePanel_->findChild<QLabel*>("xapiStatus");
-    return label ? label->text() : QString();
-}
-
-void MainWindow::setLrs(const QString& url, const QString& key, const QString& secret) {
-    AppSettings s = AppSettings::load();
-    s.lrsUrl = url.trimmed();
-    s.lrsKey = key;
-    s.lrsSecret = secret;
-    s.saveLrs();
-    openXapi();
-}
-
-void MainWindow::chooseLrs() {
-    const AppSettings s = AppSettings::load();
-    QDialog dialog(this);
-    dialog.setWindowTitle(tr("Learning record store (xAPI)"));
-    auto* form = new QFormLayout(&dialog);
-    auto* url = new QLineEdit(s.lrsUrl);
-    url->setPlaceholderText("https://lrs.example.com/data/xAPI/");
-    auto* key = new QLineEdit(s.lrsKey);
-    auto* secret = new QLineEdit(s.lrsSecret);
-    secret->setEchoMode(QLineEdit::Password);
-    auto* actor = new QComboBox;
-    actor->addItem(tr("an account on this workstation"), "account");
-    actor->addItem(tr("the trainee's e-mail address (their name)"), "mbox");
-    actor->setCurrentIndex(s.lrsActor == "mbox" ? 1 : 0);
-    auto* pseudo = new QCheckBox(tr("send pseudonyms, not names"));
-    pseudo->setChecked(s.lrsPseudonymise);
-    form->addRow(tr("xAPI endpoint (empty: none)"), url);
-    form->addRow(tr("Key"), key);
-    form->addRow(tr("Secret"), secret);
-    form->addRow(tr("The trainee as"), actor);
-    form->addRow(pseudo);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    form->addRow(buttons);
-    if (dialog.exec() != QDialog::Accepted) return;
-    AppSettings changed = s;
-    changed.lrsUrl = url->text().trimmed();
-    changed.lrsKey = key->text();
-    changed.lrsSecret = secret->text();
-    changed.lrsActor = actor->currentData().toString();
-    changed.lrsPseudonymise = pseudo->isChecked();
-    changed.saveLrs();
-    openXapi();
-}
+// --- records (RecordsDesk) ---------------------------------------------------------------
 
 records::Records* MainWindow::records() {
-    return session_->records();
+    return desk_->records();
 }
-
-void MainWindow::chooseDatabase() {
-    bool ok = false;
-    records::Records* r = session_->records();
-    const QString current = r ? qs(r->url().redacted()) : dbUrl_;
-    const QString url = QInputDialog::getText(
-        this, tr("Records database"),
-        tr("sqlite:PATH, or postgresql://USER:PASSWORD@HOST:PORT/DATABASE (empty: this "
-           "workstation's file)"),
-        QLineEdit::Normal, current.contains("***") ? QString() : current, &ok);
-    if (!ok) return;
-    dbUrl_ = url.trimmed();
-    openRecords(dbUrl_);
-    AppSettings::saveDatabase(dbUrl_);
-    retranslate();
-}
-
-void MainWindow::onTraineeChosen() {
-    const QString name = trialPanel_->trainee();
-    if (!session_->records() || name.isEmpty()) {
-        trialPanel_->setTrialNumber({});
-        return;
-    }
-    try {
-        if (session_->chooseTrainee(name.toStdString())) trialPanel_->addTrainee(name);
-        const int n = session_->nextTrialNumber(controller_->scene().name, controller_->task(),
-                                                controller_->method());
-        trialPanel_->setTrialNumber(
-            n > 0 ? tr("next: trial %1 of this task with this method").arg(n) : QString());
-        refreshResults();
-    } catch (const std::exception& e) {
-        showMessage(qs(e.what()), "error");
-    }
-}
-
-void MainWindow::refreshResults() {
-    exportAction_->setEnabled(session_->trainer().has_value());
-    resultsPanel_->refresh(session_->records(), session_->trainer(), session_->trainee());
-}
-
 QuestionnaireDialog* MainWindow::questionnaire() const {
-    return questionnaire_.data();
+    return desk_->questionnaire();
 }
-
 int MainWindow::resultRows() const {
     return resultsPanel_->rows();
 }
-
-void MainWindow::signInTrainer() {
-    if (!session_->records()) return;
-    TrainerDialog dialog(this);
-    if (dialog.exec() != QDialog::Accepted) return;
-    try {
-        if (session_->signIn(dialog.name().toStdString(), dialog.password().toStdString())) {
-            showMessage(
-                tr("Trainer account %1 created: the first of these records.").arg(dialog.name()),
-                "success");
-        }
-    } catch (const std::exception& e) {
-        showMessage(qs(e.what()), "error");
-        return;
-    }
-    retranslate();
-    resultsPanel_->showSummary();
-}
-
-void MainWindow::exportRecords() {
-    if (!session_->records() || !session_->trainer()) {
-        showMessage(tr("Only a signed-in trainer may export."), "error");
-        return;
-    }
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export the records into"));
-    if (dir.isEmpty()) return;
-    const auto pick = QMessageBox::question(
-        this, tr("Pseudonymise?"),
-        tr("Replace trainee names by pseudonyms (for sharing outside the company)?"));
-    exportTo(dir, pick == QMessageBox::Yes);
-}
-
 bool MainWindow::exportTo(const QString& dir, bool pseudonymise) {
-    if (!session_->records() || !session_->trainer()) {
-        showMessage(tr("Only a signed-in trainer may export."), "error");
-        return false;
-    }
-    try {
-        const records::ExportResult r =
-            records::exportRecords(*session_->records(), *session_->trainer(), dir.toStdString(),
-                                   records::ExportFormat::Csv, pseudonymise);
-        showMessage(tr("Exported %1 trials into %2.").arg(r.trials).arg(dir), "success");
-        return true;
-    } catch (const std::exception& e) {
-        showMessage(tr("The export failed: %1").arg(qs(e.what())), "error");
-        return false;
-    }
+    return desk_->exportTo(dir, pseudonymise);
+}
+bool MainWindow::exporting() const {
+    return desk_->exporting();
+}
+void MainWindow::setLrs(const QString& url, const QString& key, const QString& secret) {
+    desk_->setLrs(url, key, secret);
+}
+QString MainWindow::xapiStatusText() const {
+    return desk_->xapiStatusText();
+}
+bool MainWindow::xapiBusy() const {
+    return desk_->xapiBusy();
 }
 
 // --- messages ------------------------------------------------------------------------------
 
 void MainWindow::showMessage(const QString& text, const QString& kind) {
-    messageKind_ = kind;
-    message_->setText(text);
-    const char* style = kind == "error"     ? "background:#fbe3e1;color:#7a1712;"
-                        : kind == "success" ? "background:#e1f5e4;color:#145c24;"
-                                            : "background:#e3edfb;color:#173a7a;";
-    message_->parentWidget()->setStyleSheet(QString("QFrame#messageBar{%1}").arg(style));
-    message_->parentWidget()->show();
+    messageBar_->show(text, kind);
     statusBar()->showMessage(text.left(120), 8000);
 }
-
 void MainWindow::clearMessage() {
-    message_->clear();
-    messageKind_.clear();
-    message_->parentWidget()->hide();
+    messageBar_->clear();
 }
-
 QString MainWindow::messageText() const {
-    return message_->text();
+    return messageBar_->text();
 }
 QString MainWindow::messageKind() const {
-    return messageKind_;
+    return messageBar_->kind();
 }
 
 // --- scenes --------------------------------------------------------------------------------
@@ -651,22 +352,7 @@ bool MainWindow::startLoad(std::function<SceneDescription()> make, const QString
 
 void MainWindow::importPart() {
     if (controller_->scene().name.empty()) return;
-    const QString file = QFileDialog::getOpenFileName(
-        this, tr("Import a part"), QString(),
-        tr("CAD parts, meshes and scans (*.step *.stp *.iges *.igs *.stl *.obj *.ply *.pcd);;"
-           "All files (*)"));
-    if (file.isEmpty()) return;
-    // a STEP or IGES file says its own unit
-    if (isCadFile(file.toStdString())) {
-        importPartFile(file, 1.0);
-        return;
-    }
-    bool ok = false;
-    const QStringList units = {tr("millimetres"), tr("metres"), tr("inches")};
-    const QString unit = QInputDialog::getItem(this, tr("Import a part"), tr("The file's unit:"),
-                                               units, 0, false, &ok);
-    if (!ok) return;
-    importPartFile(file, unit == units[1] ? 1.0 : unit == units[2] ? 0.0254 : 0.001);
+    if (const auto part = choosePartFile(this)) importPartFile(part->first, part->second);
 }
 
 bool MainWindow::importPartFile(const QString& file, double unit) {
@@ -690,9 +376,8 @@ void MainWindow::resetParts() {
 }
 
 void MainWindow::chooseRecordedGrasp() {
-    const QString file =
-        QFileDialog::getOpenFileName(this, tr("Open a recorded grasp"), QString(),
-                                     tr("Hand-object recordings (*.json);;All files (*)"));
+    const QString file = QFileDialog::getOpenFileName(this, tr("Open a recorded grasp"), {},
+                                                      tr("Hand-object recordings (*.json)"));
     if (!file.isEmpty()) openRecordedGrasp(file);
 }
 
@@ -775,7 +460,7 @@ void MainWindow::onMethodChosen() {
     } catch (const std::exception& e) {
         showMessage(qs(e.what()), "error");
     }
-    onTraineeChosen();
+    desk_->onTraineeChosen();
 }
 
 void MainWindow::onInputChosen() {
@@ -818,12 +503,12 @@ void MainWindow::onInputChosen() {
 
 void MainWindow::startTrial() {
     if (sceneLoading()) return;
-    if (session_->records() && trialPanel_->trainee().isEmpty()) {
+    if (desk_->records() && trialPanel_->trainee().isEmpty()) {
         showMessage(tr("Type or choose the trainee's name first."), "error");
         trialPanel_->focusTrainee();
         return;
     }
-    onTraineeChosen();
+    desk_->onTraineeChosen();
     if (controller_->input() == InputKind::Replay) {
         // a replay took the replayed trial's method (and ablation): the trial is the panel's
         onMethodChosen();
@@ -852,74 +537,34 @@ void MainWindow::onTrialFinished(const TrialReport& report, const records::Store
     trialPanel_->setTrialRunning(false);
     QString text = TaskPanel::outcomeText(report);
     taskPanel_->showOutcome(text, report.success);
-    if (!session_->records() || !session_->trainee()) {
+    RecordsSession& session = desk_->session();
+    if (!session.records() || !session.trainee()) {
         showMessage(text + " " + tr("(Not saved: the records are not available.)"),
                     report.success ? "success" : "error");
         return;
     }
     try {
-        const records::SaveResult saved =
-            session_->saveTrial(report, input, startedAt_.toStdString());
-        if (saved.where == records::SaveResult::Where::Queued)
-            text += " " + tr("Saved on this workstation; it is sent when the records server is "
-                             "back.");
-        if (xapi_ && session_->lastSaved() && session_->trainee()) {
-            const records::TrialRecord& t = *session_->lastSaved();
-            std::string pseudonym;
-            if (xapi_->config().actor.pseudonymise && session_->connected())
-                pseudonym = session_->records()->pseudonymOf(t.traineeId);
-            const xapi::FlushResult r =
-                xapi_->send(t, *session_->trainee(), pseudonym, &controller_->scene());
-            QString problem = qs(r.error);
-            for (const std::string& why : r.refusals)
-                problem += (problem.isEmpty() ? "" : "; ") + qs(why);
-            showXapi(problem);
-        }
+        const QString more = desk_->saveTrial(report, input, startedAt_);
+        if (!more.isEmpty()) text += " " + more;
     } catch (const std::exception& e) {
         showMessage(text + " " + tr("The trial could not be saved: %1").arg(qs(e.what())), "error");
         return;
     }
     showMessage(text, report.success ? "success" : "error");
-    refreshResults();
-    onTraineeChosen();
-    questionnaire_ = new QuestionnaireDialog(this);
-    questionnaire_->setAttribute(Qt::WA_DeleteOnClose);
-    connect(questionnaire_, &QDialog::finished, this, &MainWindow::onQuestionnaireDone);
-    questionnaire_->open();
-}
-
-void MainWindow::onQuestionnaireDone(int result) {
-    if (result != QDialog::Accepted || !questionnaire_) return;
-    if (!session_->canAnswer()) {
-        showMessage(tr("The answers cannot be saved while the trial waits to be sent."), "info");
-        return;
-    }
-    try {
-        session_->saveAnswers(questionnaire_->answers());
-        statusBar()->showMessage(tr("Thank you: the answers are saved."), 5000);
-    } catch (const std::exception& e) {
-        showMessage(tr("The answers could not be saved: %1").arg(qs(e.what())), "error");
-    }
-    refreshResults();
+    desk_->askQuestionnaire();
 }
 
 void MainWindow::replaySelected() {
     const std::string id = resultsPanel_->selectedTrial();
-    if (id.empty() || !session_->records()) {
+    if (id.empty() || !desk_->records()) {
         showMessage(tr("Choose a trial in the list to replay it."), "info");
         return;
     }
     try {
-        const auto trial = session_->trial(id);
+        const auto trial = desk_->session().trial(id);
         if (!trial) throw std::runtime_error("the trial is gone");
-        if (trial->scene != controller_->scene().name) {
-            controller_->setScene(findScene(trial->scene), trial->task);
-            fillTasks();
-        } else if (trial->task != controller_->task()) {
-            controller_->setTask(trial->task);
-        }
-        controller_->setVariant(methodVariantFromName(trial->method));
-        controller_->setInput(InputKind::Replay, {}, {}, &trial->input);
+        controller_->prepareReplay(*trial);
+        fillTasks();
         resultsPanel_->replay().begin(controller_->inputDuration());
         controller_->startTrial();
         showMessage(tr("Replaying trial %1 of %2 (%3).")
@@ -942,38 +587,7 @@ view::SceneView& MainWindow::sceneView() {
 }
 
 void MainWindow::applyOverlays() {
-    view::Overlays o;
-    o.particles = overlayActions_[0]->isChecked();
-    o.bones = overlayActions_[1]->isChecked();
-    o.contacts = overlayActions_[2]->isChecked();
-    o.graspState = overlayActions_[3]->isChecked();
-    o.graspPair = overlayActions_[4]->isChecked();
-    viewport_->setOverlays(o);
-}
-
-void MainWindow::showHelp() {
-    auto* dialog = new QDialog(this);
-    dialog->setObjectName("help");
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
-    dialog->setWindowTitle(tr("HandsOn help"));
-    auto* layout = new QVBoxLayout(dialog);
-    auto* text = new QTextBrowser;
-    text->setHtml(helpHtml());
-    layout->addWidget(text);
-    dialog->resize(640, 560);
-    dialog->show();
-}
-
-void MainWindow::showAbout() {
-    QMessageBox::about(
-        this, tr("About HandsOn"),
-        tr("<h3>HandsOn %1</h3><p>Assembly training with a physics-based virtual hand: a rigid "
-           "capsule skeleton, a skinned mesh and physical particles on the skin, with an "
-           "assisted grasp.</p><p>Qt %2 · VTK %3 · Eigen %4.%5.%6</p>")
-            .arg(qs(records::appVersion()), qVersion(), vtkVersion::GetVTKVersion())
-            .arg(EIGEN_WORLD_VERSION)
-            .arg(EIGEN_MAJOR_VERSION)
-            .arg(EIGEN_MINOR_VERSION));
+    viewport_->setOverlays(menus_->overlays());
 }
 
 }  // namespace handson::gui

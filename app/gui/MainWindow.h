@@ -2,22 +2,20 @@
 // The trainer workstation's window: it wires the panels to the trial controller and the
 // records. The scene view in the middle (Viewport), the trial (TrialPanel) on the left, the
 // task's steps and timer (TaskPanel) and the results with replay (ResultsPanel, ReplayPanel) on
-// the right, live figures and the device's state (LivePanel) below; the menus, the message bar,
-// scene loading (SceneLoader) and the settings (AppSettings). Every control has an object name
-// the GUI tests find it by.
+// the right, live figures and the device's state (LivePanel) below; the menus (MainMenus), the
+// message bar, scene loading (SceneLoader), the records, the LRS and exports (RecordsDesk) and
+// the settings (AppSettings). Every control has an object name the GUI tests find it by.
 
 #include <handson/records/Records.h>
 #include <handson/trial/TrialRun.h>
 
 #include <QMainWindow>
-#include <QPointer>
 #include <QTimer>
 #include <QTranslator>
 
 #include <functional>
 #include <memory>
 
-class QAction;
 class QDockWidget;
 class QLabel;
 class QProgressBar;
@@ -27,15 +25,13 @@ namespace handson::view {
 class SceneView;
 }
 
-namespace handson::xapi {
-class XapiSink;
-}
-
 namespace handson::gui {
 
 class LivePanel;
+class MainMenus;
+class MessageBar;
 class QuestionnaireDialog;
-class RecordsSession;
+class RecordsDesk;
 class ResultsPanel;
 class SceneLoader;
 class TaskPanel;
@@ -90,12 +86,16 @@ class MainWindow : public QMainWindow {
     double renderRate() const;
     view::SceneView& sceneView();
     void setLanguage(const QString& code);  ///< "en" or "zh_CN"
-    /// The signed-in trainer's export into `dir` (CSV). False, with a message, otherwise.
+    /// Starts the signed-in trainer's export into `dir` (CSV) in the background (the message
+    /// says when it is written). False, with a message, when it cannot start.
     bool exportTo(const QString& dir, bool pseudonymise);
+    bool exporting() const;
     /// Learning records: the LRS the trials go to (empty: none), as the settings dialog sets it.
     void setLrs(const QString& url, const QString& key, const QString& secret);
     /// What the live panel says of the learning records' queue.
     QString xapiStatusText() const;
+    /// Whether a request to the LRS is on its way (on the learning records' own thread).
+    bool xapiBusy() const;
 
   protected:
     void closeEvent(QCloseEvent* event) override;
@@ -103,12 +103,10 @@ class MainWindow : public QMainWindow {
 
   private:
     void buildUi();
-    void buildMenus();
     void connectPanels();
     void retranslate();
     void restoreSettings(const LaunchOptions& options);
     void saveSettings();
-    void openRecords(const QString& url);
 
     void showMessage(const QString& text, const QString& kind);
     void clearMessage();
@@ -120,30 +118,18 @@ class MainWindow : public QMainWindow {
     void onTaskChosen();
     void onMethodChosen();
     void onInputChosen();
-    void onTraineeChosen();
     void startTrial();
     void stopTrial();
     void onTrialFinished(const TrialReport& report, const records::StoredInput& input);
-    void onQuestionnaireDone(int result);
-    void refreshResults();
-    void signInTrainer();
-    void exportRecords();
     void replaySelected();
     void openSceneFile();
     void importPart();
     void chooseRecordedGrasp();
-    void chooseDatabase();
-    void chooseLrs();
-    void openXapi();
-    void showXapi(const QString& problem = {});
-    void showHelp();
-    void showAbout();
     void applyOverlays();
 
     std::unique_ptr<TrialController> controller_;
-    std::unique_ptr<RecordsSession> session_;
-    std::unique_ptr<xapi::XapiSink> xapi_;  ///< learning records; none without an LRS
-    QString dbUrl_;
+    RecordsDesk* desk_ = nullptr;
+    MainMenus* menus_ = nullptr;
     QString startedAt_;  ///< when the running trial started (ISO 8601 UTC)
 
     Viewport* viewport_ = nullptr;
@@ -152,38 +138,13 @@ class MainWindow : public QMainWindow {
     TaskPanel* taskPanel_ = nullptr;
     LivePanel* livePanel_ = nullptr;
     ResultsPanel* resultsPanel_ = nullptr;
-    QLabel* message_ = nullptr;
-    QString messageKind_;
+    MessageBar* messageBar_ = nullptr;
     QProgressBar* loading_ = nullptr;
     QDockWidget* trialDock_ = nullptr;
     QDockWidget* taskDock_ = nullptr;
     QDockWidget* liveDock_ = nullptr;
     QDockWidget* resultsDock_ = nullptr;
-    QPointer<QuestionnaireDialog> questionnaire_;
-
-    // menus and actions (retranslated)
-    QMenu* fileMenu_ = nullptr;
-    QMenu* sceneMenu_ = nullptr;
-    QMenu* trialMenu_ = nullptr;
-    QMenu* viewMenu_ = nullptr;
-    QMenu* overlayMenu_ = nullptr;
-    QMenu* languageMenu_ = nullptr;
-    QMenu* helpMenu_ = nullptr;
-    QAction* openAction_ = nullptr;
-    QAction* importAction_ = nullptr;
-    QAction* graspAction_ = nullptr;
     QString pendingRecording_;  ///< a recorded grasp whose scene loads: its input once it has
-    QAction* databaseAction_ = nullptr;
-    QAction* lrsAction_ = nullptr;
-    QAction* exportAction_ = nullptr;
-    QAction* quitAction_ = nullptr;
-    QAction* startAction_ = nullptr;
-    QAction* stopAction_ = nullptr;
-    QAction* resetAction_ = nullptr;
-    QAction* cameraActions_[3] = {};
-    QAction* overlayActions_[5] = {};
-    QAction* helpAction_ = nullptr;
-    QAction* aboutAction_ = nullptr;
 
     QTimer liveTimer_;
     bool inputApplied_ = false;  ///< the input box's choice has reached the controller

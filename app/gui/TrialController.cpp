@@ -192,6 +192,15 @@ void TrialController::setInput(InputKind kind, const QString& file, std::optiona
     resetRun();
 }
 
+void TrialController::prepareReplay(const records::TrialRecord& trial) {
+    if (trial.scene != scene().name)
+        setScene(findScene(trial.scene), trial.task);
+    else if (trial.task != task())
+        setTask(trial.task);
+    setVariant(methodVariantFromName(trial.method));
+    setInput(InputKind::Replay, {}, {}, &trial.input);
+}
+
 void TrialController::setSpeed(double speed) {
     speed_ = speed < 0.0 ? 0.0 : speed;
 }

@@ -47,6 +47,9 @@ class TrialController : public QObject {
     /// runtime); the previous input stays.
     void setInput(InputKind kind, const QString& file = {}, std::optional<unsigned> seed = {},
                   const records::StoredInput* stored = nullptr);
+    /// A stored trial as the input: its scene (found by name) and task, its method and
+    /// ablation, its recorded input, ready to start. Throws as setScene and setInput do.
+    void prepareReplay(const records::TrialRecord& trial);
     /// Playback speed of scripts, recordings and replays: 1 real time, 0 as fast as possible.
     void setSpeed(double speed);
     void setPaused(bool paused);

@@ -35,6 +35,7 @@
 #include "../support/Ports.h"
 #include "Dialogs.h"
 #include "MainWindow.h"
+#include "TestWindow.h"
 #include "TrialController.h"
 
 using handson::gui::MainWindow;
@@ -89,15 +90,8 @@ class GuiTest : public QObject {
 
 void GuiTest::initTestCase() {
     QVERIFY(dir_.isValid());
-    handson::gui::LaunchOptions options;
-    options.scene = "workbench";
-    options.input = "desktop";
-    options.database = "sqlite:" + dir_.filePath("records.sqlite");
-    options.language = "en";
-    window_ = std::make_unique<MainWindow>(options);
-    window_->resize(1280, 800);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_ = handson::test::openTestWindow(dir_);
+    QVERIFY(window_);
     waitLoaded();
     QCOMPARE(window_->sceneName(), QString("workbench"));
 }
@@ -139,21 +133,23 @@ void GuiTest::aScriptedTrialSucceedsIsRatedAndListed() {
     // learning records to an LRS that is away: the trial's statements wait in the queue
     const QString lrs = QString("http://127.0.0.1:%1/xAPI/").arg(handson::test::freeLoopbackPort());
     window_->setLrs(lrs, "key", "hidden-secret");
-    QVERIFY2(window_->xapiStatusText().contains("all sent to " + lrs),
-             qPrintable(window_->xapiStatusText()));
+    QTRY_VERIFY2(window_->xapiStatusText().contains("all sent to " + lrs),
+                 qPrintable(window_->xapiStatusText()));
     QTest::mouseClick(child<QPushButton>(window_.get(), "startButton"), Qt::LeftButton);
     QVERIFY(window_->controller().trialRunning());
     QVERIFY(!child<QPushButton>(window_.get(), "startButton")->isEnabled());
     QTRY_VERIFY_WITH_TIMEOUT(!window_->controller().trialRunning(), 240000);
     QCOMPARE(window_->messageKind(), QString("success"));
     QVERIFY2(window_->messageText().startsWith("Success"), qPrintable(window_->messageText()));
-    QVERIFY2(window_->xapiStatusText().contains("9 statements waiting for " + lrs),
-             qPrintable(window_->xapiStatusText()));
+    // sent on the learning records' own thread: the status follows
+    QTRY_VERIFY2_WITH_TIMEOUT(window_->xapiStatusText().contains("9 statements waiting for " + lrs),
+                              qPrintable(window_->xapiStatusText()), 15000);
     QVERIFY2(window_->xapiStatusText().contains("did not answer"),
              qPrintable(window_->xapiStatusText()));
     QVERIFY(!window_->xapiStatusText().contains("hidden-secret"));
     window_->setLrs("", "", "");
-    QVERIFY2(window_->xapiStatusText().contains("no LRS"), qPrintable(window_->xapiStatusText()));
+    QTRY_VERIFY2(window_->xapiStatusText().contains("no LRS"),
+                 qPrintable(window_->xapiStatusText()));
 
     // the questionnaire opens after the trial; answer it with its own controls
     QTRY_VERIFY_WITH_TIMEOUT(window_->questionnaire() != nullptr, 5000);
@@ -269,7 +265,9 @@ void GuiTest::aTrainerSignsInSeesEveryonesSummaryAndExports() {
     QTRY_VERIFY(summary->rowCount() >= 1);
     QCOMPARE(summary->item(0, 1)->text(), QString("ours"));
     QVERIFY(!child<QLabel>(window_.get(), "chart")->pixmap(Qt::ReturnByValue).isNull());
-    QVERIFY(window_->exportTo(out, true));
+    QVERIFY(window_->exportTo(out, true));  // written in the background
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->exporting(), 30000);
+    QCOMPARE(window_->messageKind(), QString("success"));
     QVERIFY(QFile::exists(out + "/trials.csv"));
     QVERIFY(QFile::exists(out + "/summary.csv"));
     QFile csv(out + "/trials.csv");
@@ -601,19 +599,7 @@ void GuiTest::theDesktopHandPicksAndPlacesTheFirstPartThroughTheWindow() {
 }
 
 int main(int argc, char** argv) {
-    std::string why;
-    if (!handson::ensureDisplay(&why)) {
-        std::fprintf(stderr, "gui_tests: %s\n", why.c_str());
-        return 1;
-    }
-    QTemporaryDir config;
-    qputenv("XDG_CONFIG_HOME", config.path().toUtf8());  // the tests' own settings
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName("HandsOn-tests");
-    QApplication::setApplicationName("HandsOn-tests");
-    GuiTest test;
-    return QTest::qExec(&test, argc, argv);
+    return handson::test::runGuiSuite<GuiTest>("gui_tests", argc, argv);
 }
 
 #include "GuiTest.moc"

@@ -440,16 +440,8 @@ TEST(ExperimentShards, ThreeShardsMergedStoreAndReportWhatOneRunDoes) {
     ASSERT_EQ(cli("merge --into '" + db("merged") + "' " + shards, &out), 0);
     EXPECT_NE(out.find("0 trials copied, 3 already there"), std::string::npos) << out;
 
-    const std::string trials =
-        "SELECT t.name, r.scene, r.task, r.method, r.trial_number, r.completion_time_s, "
-        "r.success, r.steps_completed, r.frame_rate_hz, r.frames, r.drops, r.flings, "
-        "r.wrong_order, r.max_penetration_mm, r.max_slip_mm, r.input_format, "
-        "r.input_description, r.input_data FROM trials r JOIN trainees t ON t.id = "
-        "r.trainee_id ORDER BY t.name, r.scene, r.task, r.method, r.trial_number";
-    const std::string events =
-        "SELECT t.name, r.scene, r.task, r.method, e.seq, e.time_s, e.kind, e.step, e.part, "
-        "e.detail FROM trial_events e JOIN trials r ON r.id = e.trial_id JOIN trainees t ON "
-        "t.id = r.trainee_id ORDER BY t.name, r.scene, r.task, r.method, r.trial_number, e.seq";
+    const std::string trials = test::kComparableTrials;
+    const std::string events = test::kComparableEvents;
     const auto one = rawQuery(db("one"), trials);
     ASSERT_EQ(one.size(), 8u);
     EXPECT_EQ(rawQuery(db("merged"), trials), one);

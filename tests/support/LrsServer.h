@@ -4,6 +4,7 @@
 // npm ci) in memory, on a free loopback port, its keys checked for real by the client-info stub
 // (tests/lrs/auth-stub.js, AUTH_REPO=fetch). Started by the test, stopped by its process id.
 
+#include "Files.h"
 #include "Ports.h"
 
 #include <signal.h>
@@ -41,6 +42,7 @@ class LrsServer {
         start();
     }
     ~LrsServer() {
+        halt(tls_);
         stop();
         halt(auth_);
     }
@@ -83,6 +85,27 @@ class LrsServer {
     /// Stops the LRS by its process id.
     void stop() { halt(lrs_); }
 
+    /// The same LRS behind TLS (tests/lrs/tls-proxy.js) with this certificate and key, on a
+    /// port of its own: its endpoint "https://HOST:PORT/xAPI/". Waits until it listens.
+    std::string startTls(const std::filesystem::path& cert, const std::filesystem::path& key,
+                         const std::string& host = "127.0.0.1") {
+        halt(tls_);
+        const std::filesystem::path lrs(HANDSON_LRS_DIR);
+        tlsPort_ = freeLoopbackPort();
+        tls_ = spawn({"node", (lrs / "tls-proxy.js").string(), std::to_string(tlsPort_),
+                      cert.string(), key.string(), std::to_string(port_)},
+                     {}, work_ / "tls.log");
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+        while (std::chrono::steady_clock::now() < until) {
+            if (test::slurp(work_ / "tls.log").find("tls proxy on " + std::to_string(tlsPort_)) !=
+                std::string::npos)
+                return "https://" + host + ":" + std::to_string(tlsPort_) + "/xAPI/";
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+        throw std::runtime_error("the LRS's TLS proxy did not start (see " +
+                                 (work_ / "tls.log").string() + ")");
+    }
+
   private:
     static pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
                        const std::filesystem::path& log) {
@@ -114,8 +137,8 @@ class LrsServer {
         pid = -1;
     }
     std::filesystem::path work_;
-    int port_ = 0, authPort_ = 0;
-    pid_t lrs_ = -1, auth_ = -1;
+    int port_ = 0, authPort_ = 0, tlsPort_ = 0;
+    pid_t lrs_ = -1, auth_ = -1, tls_ = -1;
 };
 
 }  // namespace handson::test

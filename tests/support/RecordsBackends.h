@@ -49,6 +49,20 @@ class BackendTest : public ::testing::TestWithParam<Backend> {
     std::string url_;
 };
 
+/// Every stored measure and the stored input of each trial, in a fixed order: what two runs of
+/// one plan (sharded, merged, on a cluster) must store alike. Clock times are left out.
+inline const char* const kComparableTrials =
+    "SELECT t.name, r.scene, r.task, r.method, r.trial_number, r.completion_time_s, "
+    "r.success, r.steps_completed, r.frame_rate_hz, r.frames, r.drops, r.flings, "
+    "r.wrong_order, r.max_penetration_mm, r.max_slip_mm, r.input_format, "
+    "r.input_description, r.input_data FROM trials r JOIN trainees t ON t.id = "
+    "r.trainee_id ORDER BY t.name, r.scene, r.task, r.method, r.trial_number";
+/// Every event of every trial, in the same order.
+inline const char* const kComparableEvents =
+    "SELECT t.name, r.scene, r.task, r.method, e.seq, e.time_s, e.kind, e.step, e.part, "
+    "e.detail FROM trial_events e JOIN trials r ON r.id = e.trial_id JOIN trainees t ON "
+    "t.id = r.trainee_id ORDER BY t.name, r.scene, r.task, r.method, r.trial_number, e.seq";
+
 /// Rows of a statement run on the database directly (not through Records), as text.
 inline std::vector<std::vector<std::string>> rawQuery(const std::string& url,
                                                       const std::string& sql) {

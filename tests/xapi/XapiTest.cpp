@@ -23,6 +23,7 @@
 #include "../support/LrsServer.h"
 #include "../support/RunCli.h"
 #include "../support/TempDir.h"
+#include "../support/TestCertificates.h"
 
 namespace handson {
 namespace {
@@ -341,6 +342,69 @@ TEST_F(Lrs, AWrongKeyIsRefusedWithTheLrsMessageAndNothingLeavesTheQueue) {
     EXPECT_TRUE(r.error.empty()) << r.error;
     EXPECT_EQ(stored(xapi::LrsClient(lrs_->config())).size(), 9u);
     EXPECT_EQ(right.status().trialsSent, 1);
+}
+
+// The LRS behind TLS with a certificate authority the test makes (issue 37): trusted only when
+// the client is given that authority; an unknown authority, a certificate for another host and
+// an authority file that cannot be read are refused with a message that says which, and every
+// statement waits in the queue until a good connection takes it.
+TEST_F(Lrs, OverHttpsTheLrsIsTrustedThroughItsAuthorityAndForItsHostNameOnly) {
+    const test::TestCertificates certs = test::makeTestCertificates(dir_.path() / "tls");
+    const records::TrialRecord t = workbenchTrial(true);
+    records::Trainee ada{t.traineeId, "Ada Lovelace", ""};
+    const auto queue = (dir_.path() / "q.sqlite").string();
+    xapi::LrsConfig https = lrs_->config();
+    https.endpoint = lrs_->startTls(certs.cert, certs.key);
+    ASSERT_EQ(https.endpoint.rfind("https://127.0.0.1:", 0), 0u) << https.endpoint;
+    {
+        // the system's authorities do not know the test's
+        xapi::XapiSink sink(https, queue);
+        const xapi::FlushResult r = sink.send(t, ada, "", nullptr);
+        EXPECT_EQ(r.sent, 0);
+        EXPECT_EQ(r.waiting, 9);
+        EXPECT_NE(r.error.find("its certificate is not one to trust"), std::string::npos)
+            << r.error;
+        EXPECT_NE(r.error.find("HANDSON_XAPI_CA_FILE"), std::string::npos) << r.error;
+        EXPECT_EQ(r.error.find(test::LrsServer::kSecret), std::string::npos);
+    }
+    {
+        xapi::LrsConfig missing = https;
+        missing.caFile = (dir_.path() / "no-such-ca.pem").string();
+        xapi::XapiSink sink(missing, queue);
+        const xapi::FlushResult r = sink.flush();
+        EXPECT_EQ(r.sent, 0);
+        EXPECT_NE(r.error.find(missing.caFile), std::string::npos) << r.error;
+    }
+    EXPECT_TRUE(stored(xapi::LrsClient(lrs_->config())).empty());
+    {
+        // given the authority, the same queue goes, once
+        xapi::LrsConfig trusted = https;
+        trusted.caFile = certs.caCert.string();
+        xapi::XapiSink sink(trusted, queue);
+        const xapi::FlushResult r = sink.flush();
+        EXPECT_TRUE(r.error.empty()) << r.error;
+        EXPECT_EQ(r.sent, 9);
+        EXPECT_EQ(r.waiting, 0);
+        EXPECT_EQ(stored(xapi::LrsClient(trusted)).size(), 9u);  // read back over HTTPS too
+    }
+    {
+        // the same authority's certificate for another host name is refused
+        xapi::LrsConfig other = https;
+        other.endpoint = lrs_->startTls(certs.otherCert, certs.otherKey);
+        other.caFile = certs.caCert.string();
+        xapi::XapiSink sink(other, queue);
+        const xapi::FlushResult r = sink.send(workbenchTrial(false), ada, "", nullptr);
+        EXPECT_EQ(r.sent, 0);
+        EXPECT_GT(r.waiting, 0);
+        EXPECT_NE(r.error.find("not signed by " + certs.caCert.string() + " for this host name"),
+                  std::string::npos)
+            << r.error;
+    }
+    EXPECT_EQ(stored(xapi::LrsClient(lrs_->config())).size(), 9u);
+    // the authority from the environment, as the program and the CLI read it
+    ::setenv("HANDSON_XAPI_CA_FILE", certs.caCert.c_str(), 1);
+    EXPECT_EQ(xapi::lrsConfigFromEnvironment().caFile, certs.caCert.string());
+    ::unsetenv("HANDSON_XAPI_CA_FILE");
 }
 
 TEST_F(Lrs, SendingTwiceStoresOnceAndARefusedStatementNamesTheLrsMessage) {

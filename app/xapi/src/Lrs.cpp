@@ -37,6 +37,36 @@ std::string statementsUrl(const std::string& endpoint) {
     return url + "statements";
 }
 
+int progress(void* cancel, curl_off_t, curl_off_t, curl_off_t, curl_off_t) {
+    const auto* flag = static_cast<const std::atomic<bool>*>(cancel);
+    return flag && flag->load() ? 1 : 0;  // non-zero aborts the transfer
+}
+
+/// What a failed exchange says, with what to do where the cause is the LRS's certificate.
+std::string transportError(CURLcode rc, const char* errors, const LrsConfig& config) {
+    const std::string lrs = redactedEndpoint(config.endpoint);
+    const std::string detail = errors[0] ? errors : curl_easy_strerror(rc);
+    switch (rc) {
+        case CURLE_PEER_FAILED_VERIFICATION:
+            return "the LRS at " + lrs + " was refused: its certificate is not one to trust (" +
+                   detail + "). " +
+                   (config.caFile.empty()
+                        ? "If the LRS uses its organisation's own certificate authority, give "
+                          "that authority's certificate (the certificate authority file, or "
+                          "$HANDSON_XAPI_CA_FILE)."
+                        : "It is not signed by " + config.caFile + " for this host name.");
+        case CURLE_SSL_CACERT_BADFILE:
+            return "the certificate authority file " + config.caFile + " cannot be read (" +
+                   detail + ")";
+        case CURLE_SSL_CONNECT_ERROR:
+            return "no secure connection to the LRS at " + lrs + ": " + detail;
+        case CURLE_ABORTED_BY_CALLBACK:
+            return "cancelled";
+        default:
+            return "the LRS at " + lrs + " did not answer: " + detail;
+    }
+}
+
 std::size_t collect(char* data, std::size_t size, std::size_t n, void* out) {
     static_cast<std::string*>(out)->append(data, size * n);
     return size * n;
@@ -51,6 +81,7 @@ LrsConfig lrsConfigFromEnvironment(LrsConfig base) {
     if (const std::string v = env("HANDSON_XAPI_URL"); !v.empty()) base.endpoint = v;
     if (const std::string v = env("HANDSON_XAPI_KEY"); !v.empty()) base.key = v;
     if (const std::string v = env("HANDSON_XAPI_SECRET"); !v.empty()) base.secret = v;
+    if (const std::string v = env("HANDSON_XAPI_CA_FILE"); !v.empty()) base.caFile = v;
     if (const std::string v = env("HANDSON_XAPI_ACTOR"); !v.empty())
         base.actor.kind = v == "mbox" ? ActorOptions::Kind::Mbox : ActorOptions::Kind::Account;
     if (const std::string v = env("HANDSON_XAPI_HOME_PAGE"); !v.empty()) base.actor.homePage = v;
@@ -83,7 +114,8 @@ std::string LrsReply::message() const {
     return body.empty() ? "HTTP " + std::to_string(status) : body.substr(0, 500);
 }
 
-LrsClient::LrsClient(LrsConfig config) : config_(std::move(config)) {
+LrsClient::LrsClient(LrsConfig config, const std::atomic<bool>* cancel)
+    : config_(std::move(config)), cancel_(cancel) {
     static std::once_flag once;
     std::call_once(once, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
 }
@@ -115,6 +147,15 @@ LrsReply LrsClient::request(const std::string& method, const std::string& url,
     curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, collect);
     curl_easy_setopt(curl, CURLOPT_WRITEDATA, &reply.body);
     curl_easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
+    // the certificate and its host name are checked (libcurl's defaults, stated)
+    curl_easy_setopt(curl, CURLOPT_SSL_VERIFYPEER, 1L);
+    curl_easy_setopt(curl, CURLOPT_SSL_VERIFYHOST, 2L);
+    if (!config_.caFile.empty()) curl_easy_setopt(curl, CURLOPT_CAINFO, config_.caFile.c_str());
+    if (cancel_) {
+        curl_easy_setopt(curl, CURLOPT_NOPROGRESS, 0L);
+        curl_easy_setopt(curl, CURLOPT_XFERINFOFUNCTION, progress);
+        curl_easy_setopt(curl, CURLOPT_XFERINFODATA, const_cast<std::atomic<bool>*>(cancel_));
+    }
     if (method == "POST") {
         curl_easy_setopt(curl, CURLOPT_POST, 1L);
         curl_easy_setopt(curl, CURLOPT_POSTFIELDS, body->data());
@@ -124,8 +165,7 @@ LrsReply LrsClient::request(const std::string& method, const std::string& url,
     if (rc == CURLE_OK) {
         curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &reply.status);
     } else {
-        reply.error = std::string("the LRS at ") + redactedEndpoint(config_.endpoint) +
-                      " did not answer: " + (errors[0] ? errors : curl_easy_strerror(rc));
+        reply.error = transportError(rc, errors, config_);
     }
     curl_slist_free_all(headers);
     curl_easy_cleanup(curl);
@@ -365,8 +405,8 @@ std::string defaultQueuePath(const std::string& databaseUrl) {
 
 // --- the sink -----------------------------------------------------------------------------------
 
-XapiSink::XapiSink(LrsConfig config, const std::string& queuePath)
-    : client_(std::move(config)), queue_(queuePath) {}
+XapiSink::XapiSink(LrsConfig config, const std::string& queuePath, const std::atomic<bool>* cancel)
+    : client_(std::move(config), cancel), queue_(queuePath) {}
 
 FlushResult XapiSink::send(const records::TrialRecord& trial, const records::Trainee& trainee,
                            const std::string& pseudonym, const SceneDescription* scene) {

@@ -11,6 +11,7 @@
 
 #include <handson/xapi/Statements.h>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,13 +25,17 @@ struct LrsConfig {
     std::string endpoint;
     std::string key, secret;  ///< Basic authentication
     double timeoutS = 10.0;   ///< a whole request
+    /// HTTPS: a PEM file of the certificate authorities to trust for the LRS (a company's own
+    /// CA); empty: the system's. The certificate and its host name are always checked: no
+    /// option turns that off.
+    std::string caFile;
     ActorOptions actor;
 };
 
 /// The configuration from the environment: HANDSON_XAPI_URL, HANDSON_XAPI_KEY,
-/// HANDSON_XAPI_SECRET, HANDSON_XAPI_ACTOR ("account" or "mbox"), HANDSON_XAPI_HOME_PAGE,
-/// HANDSON_XAPI_PSEUDONYMISE ("1"). Values already in `base` are kept where the variable is
-/// not set.
+/// HANDSON_XAPI_SECRET, HANDSON_XAPI_CA_FILE, HANDSON_XAPI_ACTOR ("account" or "mbox"),
+/// HANDSON_XAPI_HOME_PAGE, HANDSON_XAPI_PSEUDONYMISE ("1"). Values already in `base` are kept where
+/// the variable is not set.
 LrsConfig lrsConfigFromEnvironment(LrsConfig base = {});
 
 /// The endpoint without a user or password in it (what may be shown).
@@ -47,7 +52,9 @@ struct LrsReply {
 
 class LrsClient {
   public:
-    explicit LrsClient(LrsConfig config);
+    /// `cancel`, when given, ends a request in flight (an error "cancelled") once it is set:
+    /// what lets a program close while an LRS hangs.
+    explicit LrsClient(LrsConfig config, const std::atomic<bool>* cancel = nullptr);
     /// POSTs a JSON array of statements to ENDPOINT/statements.
     LrsReply postStatements(const std::string& jsonArray) const;
     /// GETs ENDPOINT/statements with this query ("statementId=..."; "" for the first page).
@@ -58,6 +65,7 @@ class LrsClient {
     LrsReply request(const std::string& method, const std::string& url,
                      const std::string* body) const;
     LrsConfig config_;
+    const std::atomic<bool>* cancel_ = nullptr;
 };
 
 struct QueueStatus {
@@ -109,7 +117,8 @@ std::string defaultQueuePath(const std::string& databaseUrl);
 /// given) and send what waits. Holds no secret in anything it returns.
 class XapiSink {
   public:
-    XapiSink(LrsConfig config, const std::string& queuePath);
+    XapiSink(LrsConfig config, const std::string& queuePath,
+             const std::atomic<bool>* cancel = nullptr);
     /// Builds the trial's statements (scene names from `scene` when given) and queues them;
     /// then flushes. A trial that cannot become statements (StatementError) is returned as an
     /// error in the result and nothing is queued for it.

@@ -1,0 +1,96 @@
+#pragma once
+// The records side of the workstation's window: the records database (RecordsSession), the
+// learning records sent to an LRS (LearningRecords, on a thread of its own), the trainer's
+// sign-in and export (in the background), the trainee chosen, the trial saved and its
+// questionnaire. The window wires its panels and menus to it; what goes wrong is a message.
+
+#include <handson/records/Records.h>
+#include <handson/trial/TrialRun.h>
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QPointer>
+#include <QString>
+
+#include <functional>
+#include <memory>
+
+namespace handson::gui {
+
+class LearningRecords;
+class LivePanel;
+class MainMenus;
+class QuestionnaireDialog;
+class RecordsSession;
+class ResultsPanel;
+class TrialController;
+class TrialPanel;
+
+struct DeskParts {
+    QWidget* window = nullptr;  ///< the parent of the dialogs
+    TrialController* controller = nullptr;
+    TrialPanel* trialPanel = nullptr;
+    ResultsPanel* resultsPanel = nullptr;
+    LivePanel* livePanel = nullptr;
+    MainMenus* menus = nullptr;
+    /// shows a message in the window's bar ("error", "success", "info")
+    std::function<void(const QString& text, const QString& kind)> message;
+    std::function<void(const QString& text)> status;  ///< a passing word in the status bar
+};
+
+class RecordsDesk : public QObject {
+    Q_OBJECT
+  public:
+    explicit RecordsDesk(DeskParts parts, QObject* parent = nullptr);
+    ~RecordsDesk() override;
+
+    /// Opens the records at `url` (empty: this workstation's file) and the LRS of the settings.
+    void open(const QString& url);
+    const QString& url() const { return url_; }
+    records::Records* records();
+    RecordsSession& session() { return *session_; }
+
+    /// File > Records database: asks for a URL and opens it.
+    void chooseDatabase();
+    /// File > Learning record store: the dialog, then the LRS it names.
+    void chooseLrs();
+    void setLrs(const QString& url, const QString& key, const QString& secret);
+    QString xapiStatusText() const;
+    bool xapiBusy() const;
+
+    void onTraineeChosen();
+    void refreshResults();
+    void signInTrainer();
+    /// File > Export: asks where and whether to pseudonymise.
+    void exportRecords();
+    /// Starts the signed-in trainer's export into `dir` (CSV) in the background: false, with a
+    /// message, when it cannot start; the message says how it ended.
+    bool exportTo(const QString& dir, bool pseudonymise);
+    bool exporting() const;
+
+    /// Saves a finished trial and hands its statements to the LRS; returns what the message
+    /// adds ("" when nothing), throws when it cannot be saved.
+    QString saveTrial(const TrialReport& report, const records::StoredInput& input,
+                      const QString& startedAt);
+    /// After a saved trial: the questionnaire, opened for the trainee.
+    void askQuestionnaire();
+    QuestionnaireDialog* questionnaire() const { return questionnaire_.data(); }
+
+  signals:
+    /// An export ended (its message is shown).
+    void exported(bool ok);
+
+  private:
+    void openXapi();
+    void onQuestionnaireDone(int result);
+
+    DeskParts p_;
+    std::unique_ptr<RecordsSession> session_;
+    LearningRecords* xapi_ = nullptr;
+    QString url_;
+    QPointer<QuestionnaireDialog> questionnaire_;
+    QFutureWatcher<QString>* export_ = nullptr;
+    bool exporting_ = false;
+};
+
+}  // namespace handson::gui
