@@ -37,6 +37,9 @@ constexpr const char* kXapiUsage =
     "  --lrs URL      the LRS's xAPI endpoint (or $HANDSON_XAPI_URL), e.g.\n"
     "                 https://lrs.example.com/data/xAPI/; the key and secret come from\n"
     "                 $HANDSON_XAPI_KEY and $HANDSON_XAPI_SECRET and are never printed\n"
+    "  --lrs-ca FILE  HTTPS: the certificate authorities (PEM) to trust for the LRS, e.g. the\n"
+    "                 company's own (or $HANDSON_XAPI_CA_FILE; default the system's); the\n"
+    "                 certificate and host name are always checked\n"
     "  --queue FILE   the offline queue (default beside the database)\n"
     "actor options (or $HANDSON_XAPI_ACTOR, $HANDSON_XAPI_HOME_PAGE, $HANDSON_XAPI_PSEUDONYMISE):\n"
     "  --actor account|mbox  the trainee as an account (id on --home-page; the default) or\n"
@@ -111,6 +114,8 @@ int xapiCommand(const std::vector<std::string>& args) {
             o.trainer = args[++i];
         } else if (a == "--lrs" && value) {
             o.config.endpoint = args[++i];
+        } else if (a == "--lrs-ca" && value) {
+            o.config.caFile = args[++i];
         } else if (a == "--queue" && value) {
             o.queue = args[++i];
         } else if (a == "--actor" && value) {

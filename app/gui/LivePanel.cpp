@@ -41,6 +41,10 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
     export_->setObjectName("exportStatus");
     export_->hide();
     layout->addWidget(export_);
+    save_ = new QLabel;
+    save_->setObjectName("saveStatus");
+    save_->hide();
+    layout->addWidget(save_);
     layout->addWidget(keys_);
     setMaximumHeight(140);
     layout->setSpacing(2);
@@ -55,6 +59,11 @@ void LivePanel::retranslate() {
 
 void LivePanel::setXapiStatus(const QString& text) {
     xapi_->setText(text);
+}
+
+void LivePanel::setSaveStatus(const QString& text) {
+    save_->setText(text);
+    save_->setVisible(!text.isEmpty());
 }
 
 void LivePanel::setExportStatus(const QString& text) {

@@ -22,6 +22,8 @@ class LivePanel : public QWidget {
     void setXapiStatus(const QString& text);
     /// An export being written ("" when none).
     void setExportStatus(const QString& text);
+    /// A trial being saved ("" when none).
+    void setSaveStatus(const QString& text);
 
   private:
     QLabel* live_ = nullptr;
@@ -29,6 +31,7 @@ class LivePanel : public QWidget {
     QLabel* keys_ = nullptr;
     QLabel* xapi_ = nullptr;
     QLabel* export_ = nullptr;
+    QLabel* save_ = nullptr;
     QString usb_;
 };
 

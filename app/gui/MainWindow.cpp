@@ -543,15 +543,21 @@ void MainWindow::onTrialFinished(const TrialReport& report, const records::Store
                     report.success ? "success" : "error");
         return;
     }
+    const QString kind = report.success ? "success" : "error";
+    showMessage(text, kind);
+    const auto saved = [this, text, kind](const QString& more, const QString& error) {
+        if (!error.isEmpty()) {
+            showMessage(text + " " + tr("The trial could not be saved: %1").arg(error), "error");
+            return;
+        }
+        if (!more.isEmpty()) showMessage(text + " " + more, kind);
+        desk_->askQuestionnaire();
+    };
     try {
-        const QString more = desk_->saveTrial(report, input, startedAt_);
-        if (!more.isEmpty()) text += " " + more;
+        desk_->saveTrial(report, input, startedAt_, saved);  // on the records' saving thread
     } catch (const std::exception& e) {
-        showMessage(text + " " + tr("The trial could not be saved: %1").arg(qs(e.what())), "error");
-        return;
+        saved({}, qs(e.what()));
     }
-    showMessage(text, report.success ? "success" : "error");
-    desk_->askQuestionnaire();
 }
 
 void MainWindow::replaySelected() {

@@ -8,6 +8,7 @@
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "AppSettings.h"
@@ -29,8 +30,21 @@ QString qs(const std::string& s) {
 
 }  // namespace
 
+struct RecordsDesk::Saver {
+    std::string url;
+    std::unique_ptr<records::Records> records;  ///< opened and used on the saving thread only
+};
+
 RecordsDesk::RecordsDesk(DeskParts parts, QObject* parent)
-    : QObject(parent), p_(std::move(parts)), session_(std::make_unique<RecordsSession>()) {
+    : QObject(parent),
+      p_(std::move(parts)),
+      session_(std::make_unique<RecordsSession>()),
+      saverState_(std::make_shared<Saver>()) {
+    saverThread_.setObjectName("records-saver");
+    saver_ = new QObject;
+    saver_->moveToThread(&saverThread_);
+    connect(&saverThread_, &QThread::finished, saver_, &QObject::deleteLater);
+    saverThread_.start();
     xapi_ = new LearningRecords(this);
     connect(xapi_, &LearningRecords::statusChanged, this,
             [this](const QString& text) { p_.livePanel->setXapiStatus(text); });
@@ -39,6 +53,15 @@ RecordsDesk::RecordsDesk(DeskParts parts, QObject* parent)
 
 RecordsDesk::~RecordsDesk() {
     if (export_) export_->waitForFinished();  // the export's own connection ends with it
+    // a save in flight is finished, not dropped; the connection closes on its own thread
+    QMetaObject::invokeMethod(
+        saver_,
+        [state = saverState_] {
+            state->records.reset();
+            QThread::currentThread()->quit();
+        },
+        Qt::QueuedConnection);
+    saverThread_.wait();
 }
 
 records::Records* RecordsDesk::records() {
@@ -236,10 +259,52 @@ bool RecordsDesk::exportTo(const QString& dir, bool pseudonymise) {
 
 // --- a finished trial -------------------------------------------------------------------------
 
-QString RecordsDesk::saveTrial(const TrialReport& report, const records::StoredInput& input,
-                               const QString& startedAt) {
+void RecordsDesk::saveTrial(const TrialReport& report, const records::StoredInput& input,
+                            const QString& startedAt,
+                            std::function<void(const QString&, const QString&)> done) {
+    records::TrialRecord record = session_->recordOf(report, input, startedAt.toStdString());
+    const std::string url = url_.isEmpty() ? records::defaultDatabaseUrl() : url_.toStdString();
+    ++saving_;
+    p_.livePanel->setSaveStatus(tr("Saving trial %1 to the records…").arg(record.trialNumber));
+    QPointer<RecordsDesk> self(this);
+    QMetaObject::invokeMethod(
+        saver_,
+        [self, state = saverState_, url, record, done = std::move(done)]() mutable {
+            records::SaveResult saved;
+            QString error;
+            try {
+                if (!state->records || state->url != url) {
+                    state->records.reset();
+                    state->records = records::Records::open(url);
+                    state->url = url;
+                }
+                saved = state->records->saveTrial(record);
+            } catch (const std::exception& e) {
+                error = qs(e.what());
+            }
+            QMetaObject::invokeMethod(
+                self.data(),
+                [self, record = std::move(record), saved, error, done = std::move(done)] {
+                    RecordsDesk* me = self.data();
+                    if (me == nullptr) return;
+                    me->finishSave(record, saved, error, done);
+                },
+                Qt::QueuedConnection);
+        },
+        Qt::QueuedConnection);
+}
+
+void RecordsDesk::finishSave(const records::TrialRecord& record, const records::SaveResult& saved,
+                             const QString& error,
+                             const std::function<void(const QString&, const QString&)>& done) {
+    --saving_;
+    if (saving_ == 0) p_.livePanel->setSaveStatus({});
+    if (!error.isEmpty()) {
+        done({}, error);
+        return;
+    }
+    session_->noteSaved(record, saved);
     QString text;
-    const records::SaveResult saved = session_->saveTrial(report, input, startedAt.toStdString());
     if (saved.where == records::SaveResult::Where::Queued)
         text = tr("Saved on this workstation; it is sent when the records server is back.");
     if (xapi_->configured() && session_->lastSaved() && session_->trainee()) {
@@ -251,7 +316,7 @@ QString RecordsDesk::saveTrial(const TrialReport& report, const records::StoredI
     }
     refreshResults();
     onTraineeChosen();
-    return text;
+    done(text, {});
 }
 
 void RecordsDesk::askQuestionnaire() {

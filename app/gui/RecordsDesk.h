@@ -11,6 +11,7 @@
 #include <QObject>
 #include <QPointer>
 #include <QString>
+#include <QThread>
 
 #include <functional>
 #include <memory>
@@ -68,10 +69,14 @@ class RecordsDesk : public QObject {
     bool exportTo(const QString& dir, bool pseudonymise);
     bool exporting() const;
 
-    /// Saves a finished trial and hands its statements to the LRS; returns what the message
-    /// adds ("" when nothing), throws when it cannot be saved.
-    QString saveTrial(const TrialReport& report, const records::StoredInput& input,
-                      const QString& startedAt);
+    /// Saves a finished trial on the records' saving thread (its own connection to the
+    /// records), then hands its statements to the LRS and calls `done` with what the message
+    /// adds ("" when nothing) or why it could not be saved. Throws when there is no trainee.
+    void saveTrial(const TrialReport& report, const records::StoredInput& input,
+                   const QString& startedAt,
+                   std::function<void(const QString& more, const QString& error)> done);
+    /// Trials handed over and not yet saved.
+    int saving() const { return saving_; }
     /// After a saved trial: the questionnaire, opened for the trainee.
     void askQuestionnaire();
     QuestionnaireDialog* questionnaire() const { return questionnaire_.data(); }
@@ -82,6 +87,9 @@ class RecordsDesk : public QObject {
 
   private:
     void openXapi();
+    void finishSave(const records::TrialRecord& record, const records::SaveResult& saved,
+                    const QString& error,
+                    const std::function<void(const QString&, const QString&)>& done);
     void onQuestionnaireDone(int result);
 
     DeskParts p_;
@@ -91,6 +99,12 @@ class RecordsDesk : public QObject {
     QPointer<QuestionnaireDialog> questionnaire_;
     QFutureWatcher<QString>* export_ = nullptr;
     bool exporting_ = false;
+    // the saving thread: one connection of its own, opened there, for the url it was given
+    QThread saverThread_;
+    QObject* saver_ = nullptr;
+    struct Saver;
+    std::shared_ptr<Saver> saverState_;
+    int saving_ = 0;
 };
 
 }  // namespace handson::gui

@@ -44,21 +44,21 @@ bool RecordsSession::signIn(const std::string& name, const std::string& password
     return created;
 }
 
-records::SaveResult RecordsSession::saveTrial(const TrialReport& report,
+records::TrialRecord RecordsSession::recordOf(const TrialReport& report,
                                               const records::StoredInput& input,
                                               const std::string& startedAt) {
-    lastTrialId_.clear();
-    lastSaved_.reset();
     if (!records_ || !trainee_) throw std::runtime_error("the records are not available");
     records::TrialRecord record =
         records::recordFromReport(report, trainee_->id, session_->id, input);
     record.startedAt = startedAt;
     record.endedAt = records::utcNow();
-    lastSaved_ = record;
-    const records::SaveResult saved = records_->saveTrial(std::move(record));
-    lastSaved_->id = saved.trialId;
+    return record;
+}
+
+void RecordsSession::noteSaved(records::TrialRecord record, const records::SaveResult& saved) {
+    record.id = saved.trialId;
+    lastSaved_ = std::move(record);
     lastTrialId_ = saved.where == records::SaveResult::Where::Stored ? saved.trialId : "";
-    return saved;
 }
 
 void RecordsSession::saveAnswers(const records::Questionnaire& answers) {

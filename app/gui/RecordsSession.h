@@ -37,9 +37,12 @@ class RecordsSession {
     /// account was created.
     bool signIn(const std::string& name, const std::string& password);
 
-    /// Saves a finished trial of the chosen trainee.
-    records::SaveResult saveTrial(const TrialReport& report, const records::StoredInput& input,
+    /// A finished trial of the chosen trainee as the records keep it (not yet saved: that is
+    /// done off the window's thread, RecordsDesk). Throws when there is no trainee.
+    records::TrialRecord recordOf(const TrialReport& report, const records::StoredInput& input,
                                   const std::string& startedAt);
+    /// The trial was saved so (its id in `saved`): the last one, for its questionnaire.
+    void noteSaved(records::TrialRecord record, const records::SaveResult& saved);
     /// The last trial saved, as it went to the records (its id filled in).
     const std::optional<records::TrialRecord>& lastSaved() const { return lastSaved_; }
     /// Whether the last trial saved can take its questionnaire (it is stored, not queued).

@@ -173,7 +173,7 @@
     </message>
     <message>
         <location filename="../Dialogs.cpp" line="206"/>
-        <location filename="../Dialogs.cpp" line="214"/>
+        <location filename="../Dialogs.cpp" line="215"/>
         <source>Import a part</source>
         <translation>导入零件</translation>
     </message>
@@ -257,37 +257,37 @@
     <name>handson::gui::LearningRecords</name>
     <message>
         <location filename="../LearningRecords.cpp" line="32"/>
-        <location filename="../LearningRecords.cpp" line="146"/>
+        <location filename="../LearningRecords.cpp" line="147"/>
         <source>Learning records (xAPI): no LRS (File ▸ Learning record store)</source>
         <translation>学习记录 (xAPI)：未设置 LRS（文件 ▸ 学习记录存储）</translation>
     </message>
     <message>
-        <location filename="../LearningRecords.cpp" line="91"/>
+        <location filename="../LearningRecords.cpp" line="92"/>
         <source>Learning records (xAPI): sending what waits to %1…</source>
         <translation>学习记录（xAPI）：正在把等待中的语句发送到 %1…</translation>
     </message>
     <message>
-        <location filename="../LearningRecords.cpp" line="118"/>
+        <location filename="../LearningRecords.cpp" line="119"/>
         <source>Learning records (xAPI): sending trial %1 to %2…</source>
         <translation>学习记录（xAPI）：正在把第 %1 次试验发送到 %2…</translation>
     </message>
     <message>
-        <location filename="../LearningRecords.cpp" line="148"/>
+        <location filename="../LearningRecords.cpp" line="149"/>
         <source>Learning records (xAPI): off: %1</source>
         <translation>学习记录 (xAPI)：已关闭：%1</translation>
     </message>
     <message>
-        <location filename="../LearningRecords.cpp" line="152"/>
+        <location filename="../LearningRecords.cpp" line="153"/>
         <source>Learning records (xAPI): all sent to %1 (%2 trials)</source>
         <translation>学习记录 (xAPI)：已全部发送到 %1（%2 次试验）</translation>
     </message>
     <message>
-        <location filename="../LearningRecords.cpp" line="155"/>
+        <location filename="../LearningRecords.cpp" line="156"/>
         <source>Learning records (xAPI): %1 statements waiting for %2</source>
         <translation>学习记录 (xAPI)：%1 条语句等待发送到 %2</translation>
     </message>
     <message>
-        <location filename="../LearningRecords.cpp" line="158"/>
+        <location filename="../LearningRecords.cpp" line="159"/>
         <source>(%1 refused by the LRS)</source>
         <translation>（LRS 拒绝了 %1 条）</translation>
     </message>
@@ -295,52 +295,52 @@
 <context>
     <name>handson::gui::LivePanel</name>
     <message>
-        <location filename="../LivePanel.cpp" line="51"/>
+        <location filename="../LivePanel.cpp" line="55"/>
         <source>Desktop hand: mouse or WASD/arrows move, wheel or PageUp/PageDown depth, Space grips, Shift pinches, Q/E R/F Z/C turn, G locks the grip, H switches hands, Backspace resets; Alt+drag turns the camera. (F1: help)</source>
         <translation>桌面手：鼠标或 WASD/方向键移动，滚轮或 PageUp/PageDown 调整深度，空格握拳，Shift 捏合，Q/E R/F Z/C 转动，G 锁定握持，H 切换左右手，Backspace 复位；Alt+拖动旋转相机。（F1：帮助）</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="70"/>
+        <location filename="../LivePanel.cpp" line="79"/>
         <source>USB: cannot be read (%1)</source>
         <translation>USB：无法读取（%1）</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="72"/>
+        <location filename="../LivePanel.cpp" line="81"/>
         <source>USB: no hand tracker attached (%1 devices)</source>
         <translation>USB：未连接手部跟踪器（%1 个设备）</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="78"/>
+        <location filename="../LivePanel.cpp" line="87"/>
         <source>USB: %1 (suggested input: %2)</source>
         <translation>USB：%1（建议输入：%2）</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="87"/>
+        <location filename="../LivePanel.cpp" line="96"/>
         <source>seeking in the replay…</source>
         <translation>正在回放中定位…</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="101"/>
+        <location filename="../LivePanel.cpp" line="110"/>
         <source>view %1 fps · simulation %2 frames/s · %3 ms a frame · %4 contacts · held: %5</source>
         <translation>视图 %1 fps · 仿真 %2 帧/秒 · 每帧 %3 毫秒 · %4 个接触 · 握持：%5</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="107"/>
+        <location filename="../LivePanel.cpp" line="116"/>
         <source>nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="110"/>
+        <location filename="../LivePanel.cpp" line="119"/>
         <source> · on the floor: %1 (Trial ▸ Put the parts back)</source>
         <translation> · 掉在地上：%1（试验 ▸ 把零件放回原处）</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="113"/>
+        <location filename="../LivePanel.cpp" line="122"/>
         <source>%1: %2, %3 Hz, confidence %4</source>
         <translation>%1：%2，%3 Hz，置信度 %4</translation>
     </message>
     <message>
-        <location filename="../LivePanel.cpp" line="121"/>
+        <location filename="../LivePanel.cpp" line="130"/>
         <source>%1: %2 s of %3 s</source>
         <translation>%1：%2 秒 / %3 秒</translation>
     </message>
@@ -486,143 +486,143 @@
 <context>
     <name>handson::gui::MainWindow</name>
     <message>
-        <location filename="../MainWindow.cpp" line="184"/>
+        <location filename="../MainWindow.cpp" line="183"/>
         <source>HandsOn — assembly training</source>
         <translation>HandsOn — 装配培训</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="185"/>
+        <location filename="../MainWindow.cpp" line="184"/>
         <source>Trial</source>
         <translation>试验</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="186"/>
+        <location filename="../MainWindow.cpp" line="185"/>
         <source>Task</source>
         <translation>任务</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="187"/>
+        <location filename="../MainWindow.cpp" line="186"/>
         <source>Live</source>
         <translation>实时</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="188"/>
+        <location filename="../MainWindow.cpp" line="187"/>
         <source>Results</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="381"/>
+        <location filename="../MainWindow.cpp" line="380"/>
         <source>Hand-object recordings (*.json)</source>
         <translation>手与物体的录制（*.json）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="279"/>
-        <location filename="../MainWindow.cpp" line="368"/>
+        <location filename="../MainWindow.cpp" line="278"/>
+        <location filename="../MainWindow.cpp" line="367"/>
         <source>A trial is running</source>
         <translation>试验进行中</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="280"/>
+        <location filename="../MainWindow.cpp" line="279"/>
         <source>Quit and drop the trial that is running? It will not be saved.</source>
         <translation>退出并放弃正在进行的试验？它不会被保存。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="343"/>
+        <location filename="../MainWindow.cpp" line="342"/>
         <source>A scene is still loading.</source>
         <translation>场景仍在加载。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="349"/>
+        <location filename="../MainWindow.cpp" line="348"/>
         <source>Loading %1…</source>
         <translation>正在加载 %1…</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="369"/>
+        <location filename="../MainWindow.cpp" line="368"/>
         <source>End the trial that is running (it will not be saved) and put the parts back?</source>
         <translation>结束正在进行的试验（不会保存）并把零件放回原处？</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="376"/>
+        <location filename="../MainWindow.cpp" line="375"/>
         <source>The parts are back where the scene has them.</source>
         <translation>零件已放回场景中的原位。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="380"/>
+        <location filename="../MainWindow.cpp" line="379"/>
         <source>Open a recorded grasp</source>
         <translation>打开录制的抓取</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="406"/>
+        <location filename="../MainWindow.cpp" line="405"/>
         <source>The scene cannot be loaded: %1</source>
         <translation>无法加载场景：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="413"/>
+        <location filename="../MainWindow.cpp" line="412"/>
         <source>The scene cannot be shown: %1</source>
         <translation>无法显示场景：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="435"/>
+        <location filename="../MainWindow.cpp" line="434"/>
         <source>%1 loaded</source>
         <translation>%1 已加载</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="443"/>
+        <location filename="../MainWindow.cpp" line="442"/>
         <source>Open a scene file</source>
         <translation>打开场景文件</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="444"/>
+        <location filename="../MainWindow.cpp" line="443"/>
         <source>HandsOn scenes (*.json)</source>
         <translation>HandsOn 场景 (*.json)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="483"/>
+        <location filename="../MainWindow.cpp" line="482"/>
         <source>Play a recording</source>
         <translation>播放录制文件</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="484"/>
+        <location filename="../MainWindow.cpp" line="483"/>
         <source>Hand recordings (*.jsonl *.json.lz *.lz);;All files (*)</source>
         <translation>手部录制 (*.jsonl *.json.lz *.lz);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="494"/>
+        <location filename="../MainWindow.cpp" line="493"/>
         <source>This input cannot be used: %1</source>
         <translation>无法使用此输入：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="508"/>
+        <location filename="../MainWindow.cpp" line="507"/>
         <source>Type or choose the trainee&apos;s name first.</source>
         <translation>请先输入或选择学员姓名。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="533"/>
+        <location filename="../MainWindow.cpp" line="532"/>
         <source>The trial was stopped; it is not saved.</source>
         <translation>试验已停止，未保存。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="543"/>
+        <location filename="../MainWindow.cpp" line="542"/>
         <source>(Not saved: the records are not available.)</source>
         <translation>（未保存：记录不可用。）</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="551"/>
+        <location filename="../MainWindow.cpp" line="550"/>
         <source>The trial could not be saved: %1</source>
         <translation>无法保存试验：%1</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="561"/>
+        <location filename="../MainWindow.cpp" line="566"/>
         <source>Choose a trial in the list to replay it.</source>
         <translation>请在列表中选择要回放的试验。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="571"/>
+        <location filename="../MainWindow.cpp" line="576"/>
         <source>Replaying trial %1 of %2 (%3).</source>
         <translation>正在回放第 %1 次试验：%2（%3）。</translation>
     </message>
     <message>
-        <location filename="../MainWindow.cpp" line="576"/>
+        <location filename="../MainWindow.cpp" line="581"/>
         <source>This trial cannot be replayed: %1</source>
         <translation>无法回放此试验：%1</translation>
     </message>
@@ -678,93 +678,98 @@
 <context>
     <name>handson::gui::RecordsDesk</name>
     <message>
-        <location filename="../RecordsDesk.cpp" line="59"/>
+        <location filename="../RecordsDesk.cpp" line="82"/>
         <source>The records server %1 cannot be reached: trials are kept on this workstation and sent when it is back.</source>
         <translation>无法连接记录服务器 %1：试验保存在本工作站，服务器恢复后发送。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="67"/>
+        <location filename="../RecordsDesk.cpp" line="90"/>
         <source>The records cannot be opened, so trials will not be saved: %1</source>
         <translation>无法打开记录，试验将不会被保存：%1</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="78"/>
+        <location filename="../RecordsDesk.cpp" line="101"/>
         <source>Records database</source>
         <translation>记录数据库</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="79"/>
+        <location filename="../RecordsDesk.cpp" line="102"/>
         <source>sqlite:PATH, or postgresql://USER:PASSWORD@HOST:PORT/DATABASE (empty: this workstation&apos;s file; the password is kept in the system keyring)</source>
         <translation>sqlite:路径，或 postgresql://用户:密码@主机:端口/数据库（留空：本工作站的文件；密码保存在系统钥匙环中）</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="147"/>
+        <location filename="../RecordsDesk.cpp" line="170"/>
         <source>next: trial %1 of this task with this method</source>
         <translation>下一次：此任务此方法的第 %1 次试验</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="166"/>
+        <location filename="../RecordsDesk.cpp" line="189"/>
         <source>Trainer account %1 created: the first of these records.</source>
         <translation>已创建培训师账户 %1：这些记录的第一个账户。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="180"/>
-        <location filename="../RecordsDesk.cpp" line="197"/>
+        <location filename="../RecordsDesk.cpp" line="203"/>
+        <location filename="../RecordsDesk.cpp" line="220"/>
         <source>Only a signed-in trainer may export.</source>
         <translation>只有已登录的培训师可以导出。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="183"/>
+        <location filename="../RecordsDesk.cpp" line="206"/>
         <source>Export the records into</source>
         <translation>将记录导出到</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="186"/>
+        <location filename="../RecordsDesk.cpp" line="209"/>
         <source>Pseudonymise?</source>
         <translation>匿名化？</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="187"/>
+        <location filename="../RecordsDesk.cpp" line="210"/>
         <source>Replace trainee names by pseudonyms (for sharing outside the company)?</source>
         <translation>用化名替换学员姓名（用于在公司外部共享）？</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="201"/>
+        <location filename="../RecordsDesk.cpp" line="224"/>
         <source>An export is still being written.</source>
         <translation>上一次导出仍在写入。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="215"/>
+        <location filename="../RecordsDesk.cpp" line="238"/>
         <source>Exported %1 trials into %2.</source>
         <translation>已将 %1 次试验导出到 %2。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="218"/>
+        <location filename="../RecordsDesk.cpp" line="241"/>
         <source>The export failed: %1</source>
         <translation>导出失败：%1</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="223"/>
+        <location filename="../RecordsDesk.cpp" line="246"/>
         <source>Exporting the records into %1…</source>
         <translation>正在把记录导出到 %1…</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="244"/>
+        <location filename="../RecordsDesk.cpp" line="268"/>
+        <source>Saving trial %1 to the records…</source>
+        <translation>正在把第 %1 次试验保存到记录…</translation>
+    </message>
+    <message>
+        <location filename="../RecordsDesk.cpp" line="309"/>
         <source>Saved on this workstation; it is sent when the records server is back.</source>
         <translation>已保存在本工作站；记录服务器恢复后发送。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="268"/>
+        <location filename="../RecordsDesk.cpp" line="333"/>
         <source>The answers cannot be saved while the trial waits to be sent.</source>
         <translation>试验等待发送期间无法保存答卷。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="273"/>
+        <location filename="../RecordsDesk.cpp" line="338"/>
         <source>Thank you: the answers are saved.</source>
         <translation>谢谢：答卷已保存。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="275"/>
+        <location filename="../RecordsDesk.cpp" line="340"/>
         <source>The answers could not be saved: %1</source>
         <translation>无法保存答卷：%1</translation>
     </message>
