@@ -106,6 +106,7 @@ void RecordsDesk::chooseDatabase() {
     open(url.trimmed());
     const QString note = AppSettings::saveDatabase(url_);
     if (!note.isEmpty()) p_.message(note, "info");
+    p_.resultsPanel->retranslate(session_->trainerName());  // signed out of the old records
     refreshResults();
 }
 
