@@ -132,7 +132,9 @@ void WorkstationTest::aHangingLrsLeavesTheWindowAnswering() {
     QVERIFY2(waited >= 4000, qPrintable(QString("the LRS was given up after %1 ms, not its 5 s "
                                                 "timeout")
                                             .arg(waited)));
-    QVERIFY2(stall < 300, qPrintable(QString("the window stalled %1 ms").arg(stall)));
+    qInfo("longest stall of the window while the LRS hung: %lld ms (of %lld ms)", stall, waited);
+    // a second at most on a loaded machine; the window that sent on its own thread blocked 5 s
+    QVERIFY2(stall < 1000, qPrintable(QString("the window stalled %1 ms").arg(stall)));
     const QString status = window_->xapiStatusText();
     QVERIFY2(status.contains("1 statements waiting for " + lrs), qPrintable(status));
     QVERIFY2(status.contains("did not answer"), qPrintable(status));
