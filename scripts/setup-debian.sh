@@ -27,8 +27,8 @@ packages=(
   # the tests' certificate authority for the LRS behind TLS
   openssl
   # the experiment's shards as a Slurm job array: a single-node Slurm the tests start (munge
-  # for its authentication; python3 finds free ports)
-  slurmctld slurmd slurm-client munge python3
+  # for its authentication)
+  slurmctld slurmd slurm-client munge
   # a font with the Chinese characters of the translation
   fonts-wqy-microhei
   # tests and benchmarks

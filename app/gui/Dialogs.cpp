@@ -4,27 +4,26 @@
 #include <handson/records/TrialData.h>
 #include <handson/scenes/CadImport.h>
 
-#include <QFileDialog>
-#include <QInputDialog>
-
-#include <vtkVersion.h>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QMessageBox>
-#include <QTextBrowser>
-
-#include <Eigen/Core>
-
 #include <QCoreApplication>
 #include <QDialogButtonBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSlider>
+#include <QTextBrowser>
 #include <QVBoxLayout>
+
+#include <vtkVersion.h>
+
+#include <Eigen/Core>
 
 namespace handson::gui {
 

@@ -1,6 +1,5 @@
 #include "LearningRecords.h"
 
-#include <QMetaObject>
 #include <QPointer>
 
 #include <functional>
@@ -23,12 +22,9 @@ QString problemOf(const xapi::FlushResult& r) {
 }  // namespace
 
 LearningRecords::LearningRecords(QObject* parent)
-    : QObject(parent), sink_(std::make_shared<std::unique_ptr<xapi::XapiSink>>()) {
-    thread_.setObjectName("learning-records");
-    worker_ = new QObject;
-    worker_->moveToThread(&thread_);
-    connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
-    thread_.start();
+    : QObject(parent),
+      thread_("learning-records"),
+      sink_(std::make_shared<std::unique_ptr<xapi::XapiSink>>()) {
     text_ = tr("Learning records (xAPI): no LRS (File ▸ Learning record store)");
 }
 
@@ -36,36 +32,19 @@ LearningRecords::~LearningRecords() {
     closing_ = true;
     cancel_ = true;  // a request in flight ends now, and every job still queued is quick
     // the sink (its SQLite connection) is closed on the thread that opened it, after the jobs
-    QMetaObject::invokeMethod(
-        worker_,
-        [sink = sink_] {
-            sink->reset();
-            QThread::currentThread()->quit();
-        },
-        Qt::QueuedConnection);
-    thread_.wait();
+    thread_.close([sink = sink_] { sink->reset(); });
 }
 
 void LearningRecords::post(std::function<Outcome()> job, int generation) {
     ++pending_;
-    QPointer<LearningRecords> self(this);
-    QMetaObject::invokeMethod(
-        worker_,
-        [self, job = std::move(job), generation] {
-            const Outcome o = job();
-            if (!self) return;
-            QMetaObject::invokeMethod(
-                self.data(),
-                [self, o, generation] {
-                    LearningRecords* me = self.data();
-                    if (me == nullptr) return;
-                    --me->pending_;
-                    if (generation == me->generation_) me->show(o);
-                    emit me->finished();
-                },
-                Qt::QueuedConnection);
-        },
-        Qt::QueuedConnection);
+    thread_.post([self = QPointer<LearningRecords>(this), job = std::move(job), generation] {
+        const Outcome o = job();
+        SerialThread::reply<LearningRecords>(self, [o, generation](LearningRecords& me) {
+            --me.pending_;
+            if (generation == me.generation_) me.show(o);
+            emit me.finished();
+        });
+    });
 }
 
 void LearningRecords::open(const xapi::LrsConfig& config, const std::string& queuePath) {

@@ -11,11 +11,13 @@
 
 #include <QObject>
 #include <QString>
-#include <QThread>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
+
+#include "SerialThread.h"
 
 namespace handson::gui {
 
@@ -52,8 +54,7 @@ class LearningRecords : public QObject {
     void post(std::function<Outcome()> job, int generation);
     void show(const Outcome& o);
 
-    QThread thread_;
-    QObject* worker_ = nullptr;  ///< lives on thread_: what the jobs run on
+    SerialThread thread_;
     std::shared_ptr<std::unique_ptr<xapi::XapiSink>> sink_;  ///< touched on thread_ only
     std::atomic<bool> cancel_{false};
     std::atomic<bool> closing_{false};

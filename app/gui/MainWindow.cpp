@@ -242,8 +242,7 @@ void MainWindow::restoreSettings(const LaunchOptions& options) {
         trialPanel_->setRecording(input);
     }
 
-    if (!s.secretsNote.isEmpty()) showMessage(s.secretsNote, "info");
-    desk_->open(options.database.isEmpty() ? s.database : options.database);
+    desk_->open(options.database.isEmpty() ? s.database : options.database, s);
 
     // a recorded grasp brings its own scene (the input given, or the last session's scene)
     const QString scene = options.scene.isEmpty() ? s.scene : options.scene;

@@ -8,7 +8,6 @@
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMessageBox>
-#include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "AppSettings.h"
@@ -39,12 +38,8 @@ RecordsDesk::RecordsDesk(DeskParts parts, QObject* parent)
     : QObject(parent),
       p_(std::move(parts)),
       session_(std::make_unique<RecordsSession>()),
+      saver_("records-saver"),
       saverState_(std::make_shared<Saver>()) {
-    saverThread_.setObjectName("records-saver");
-    saver_ = new QObject;
-    saver_->moveToThread(&saverThread_);
-    connect(&saverThread_, &QThread::finished, saver_, &QObject::deleteLater);
-    saverThread_.start();
     xapi_ = new LearningRecords(this);
     connect(xapi_, &LearningRecords::statusChanged, this,
             [this](const QString& text) { p_.livePanel->setXapiStatus(text); });
@@ -54,21 +49,18 @@ RecordsDesk::RecordsDesk(DeskParts parts, QObject* parent)
 RecordsDesk::~RecordsDesk() {
     if (export_) export_->waitForFinished();  // the export's own connection ends with it
     // a save in flight is finished, not dropped; the connection closes on its own thread
-    QMetaObject::invokeMethod(
-        saver_,
-        [state = saverState_] {
-            state->records.reset();
-            QThread::currentThread()->quit();
-        },
-        Qt::QueuedConnection);
-    saverThread_.wait();
+    saver_.close([state = saverState_] { state->records.reset(); });
+}
+
+std::string RecordsDesk::databaseUrl() const {
+    return url_.isEmpty() ? records::defaultDatabaseUrl() : url_.toStdString();
 }
 
 records::Records* RecordsDesk::records() {
     return session_->records();
 }
 
-void RecordsDesk::open(const QString& url) {
+void RecordsDesk::open(const QString& url, const AppSettings& settings) {
     url_ = url;
     try {
         session_->open(url.toStdString());
@@ -90,7 +82,8 @@ void RecordsDesk::open(const QString& url) {
             tr("The records cannot be opened, so trials will not be saved: %1").arg(qs(e.what())),
             "error");
     }
-    openXapi();
+    if (!settings.secretsNote.isEmpty()) p_.message(settings.secretsNote, "info");
+    openXapi(settings);
 }
 
 void RecordsDesk::chooseDatabase() {
@@ -103,7 +96,7 @@ void RecordsDesk::chooseDatabase() {
            "workstation's file; the password is kept in the system keyring)"),
         QLineEdit::Normal, current.contains("***") ? QString() : current, &ok);
     if (!ok) return;
-    open(url.trimmed());
+    open(url.trimmed(), AppSettings::load());
     const QString note = AppSettings::saveDatabase(url_);
     if (!note.isEmpty()) p_.message(note, "info");
     p_.resultsPanel->retranslate(session_->trainerName());  // signed out of the old records
@@ -112,9 +105,7 @@ void RecordsDesk::chooseDatabase() {
 
 // --- learning records (xAPI) ------------------------------------------------------------------
 
-void RecordsDesk::openXapi() {
-    const AppSettings s = AppSettings::load();
-    if (!s.secretsNote.isEmpty()) p_.message(s.secretsNote, "info");
+void RecordsDesk::openXapi(const AppSettings& s) {
     xapi::LrsConfig base;
     base.endpoint = s.lrsUrl.toStdString();
     base.key = s.lrsKey.toStdString();
@@ -125,8 +116,8 @@ void RecordsDesk::openXapi() {
     base.actor.pseudonymise = s.lrsPseudonymise;
     base.timeoutS = 5.0;
     const xapi::LrsConfig config = xapi::lrsConfigFromEnvironment(base);
-    const std::string db = url_.isEmpty() ? records::defaultDatabaseUrl() : url_.toStdString();
-    xapi_->open(config, config.endpoint.empty() ? std::string() : xapi::defaultQueuePath(db));
+    xapi_->open(config,
+                config.endpoint.empty() ? std::string() : xapi::defaultQueuePath(databaseUrl()));
 }
 
 QString RecordsDesk::xapiStatusText() const {
@@ -144,7 +135,7 @@ void RecordsDesk::setLrs(const QString& url, const QString& key, const QString& 
     s.lrsSecret = secret;
     const QString note = s.saveLrs();
     if (!note.isEmpty()) p_.message(note, "info");
-    openXapi();
+    openXapi(s);
 }
 
 void RecordsDesk::chooseLrs() {
@@ -152,7 +143,7 @@ void RecordsDesk::chooseLrs() {
     if (!changed) return;
     const QString note = changed->saveLrs();
     if (!note.isEmpty()) p_.message(note, "info");
-    openXapi();
+    openXapi(*changed);
 }
 
 // --- trainees, trainers, exports --------------------------------------------------------------
@@ -226,7 +217,7 @@ bool RecordsDesk::exportTo(const QString& dir, bool pseudonymise) {
         return false;
     }
     // on a thread of its own, through a connection of its own: the window goes on meanwhile
-    const std::string url = url_.isEmpty() ? records::defaultDatabaseUrl() : url_.toStdString();
+    const std::string url = databaseUrl();
     const records::Viewer trainer = *session_->trainer();
     const std::string out = dir.toStdString();
     delete export_;
@@ -264,35 +255,26 @@ void RecordsDesk::saveTrial(const TrialReport& report, const records::StoredInpu
                             const QString& startedAt,
                             std::function<void(const QString&, const QString&)> done) {
     records::TrialRecord record = session_->recordOf(report, input, startedAt.toStdString());
-    const std::string url = url_.isEmpty() ? records::defaultDatabaseUrl() : url_.toStdString();
     ++saving_;
     p_.livePanel->setSaveStatus(tr("Saving trial %1 to the records…").arg(record.trialNumber));
-    QPointer<RecordsDesk> self(this);
-    QMetaObject::invokeMethod(
-        saver_,
-        [self, state = saverState_, url, record, done = std::move(done)]() mutable {
-            records::SaveResult saved;
-            QString error;
-            try {
-                if (!state->records || state->url != url) {
-                    state->records.reset();
-                    state->records = records::Records::open(url);
-                    state->url = url;
-                }
-                saved = state->records->saveTrial(record);
-            } catch (const std::exception& e) {
-                error = qs(e.what());
+    saver_.post([self = QPointer<RecordsDesk>(this), state = saverState_, url = databaseUrl(),
+                 record = std::move(record), done = std::move(done)] {
+        records::SaveResult saved;
+        QString error;
+        try {
+            if (!state->records || state->url != url) {
+                state->records.reset();
+                state->records = records::Records::open(url);
+                state->url = url;
             }
-            QMetaObject::invokeMethod(
-                self.data(),
-                [self, record = std::move(record), saved, error, done = std::move(done)] {
-                    RecordsDesk* me = self.data();
-                    if (me == nullptr) return;
-                    me->finishSave(record, saved, error, done);
-                },
-                Qt::QueuedConnection);
-        },
-        Qt::QueuedConnection);
+            saved = state->records->saveTrial(record);
+        } catch (const std::exception& e) {
+            error = qs(e.what());
+        }
+        SerialThread::reply<RecordsDesk>(self, [record, saved, error, done](RecordsDesk& me) {
+            me.finishSave(record, saved, error, done);
+        });
+    });
 }
 
 void RecordsDesk::finishSave(const records::TrialRecord& record, const records::SaveResult& saved,

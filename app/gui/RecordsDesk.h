@@ -11,13 +11,16 @@
 #include <QObject>
 #include <QPointer>
 #include <QString>
-#include <QThread>
 
 #include <functional>
 #include <memory>
+#include <string>
+
+#include "SerialThread.h"
 
 namespace handson::gui {
 
+struct AppSettings;
 class LearningRecords;
 class LivePanel;
 class MainMenus;
@@ -45,8 +48,10 @@ class RecordsDesk : public QObject {
     explicit RecordsDesk(DeskParts parts, QObject* parent = nullptr);
     ~RecordsDesk() override;
 
-    /// Opens the records at `url` (empty: this workstation's file) and the LRS of the settings.
-    void open(const QString& url);
+    /// Opens the records at `url` (empty: this workstation's file) and the LRS of `settings`
+    /// (read once by the caller: each read asks the keyring), saying what the keyring could
+    /// not do.
+    void open(const QString& url, const AppSettings& settings);
     const QString& url() const { return url_; }
     records::Records* records();
     RecordsSession& session() { return *session_; }
@@ -86,7 +91,9 @@ class RecordsDesk : public QObject {
     void exported(bool ok);
 
   private:
-    void openXapi();
+    /// The records opened: url(), or this workstation's file.
+    std::string databaseUrl() const;
+    void openXapi(const AppSettings& settings);
     void finishSave(const records::TrialRecord& record, const records::SaveResult& saved,
                     const QString& error,
                     const std::function<void(const QString&, const QString&)>& done);
@@ -100,8 +107,7 @@ class RecordsDesk : public QObject {
     QFutureWatcher<QString>* export_ = nullptr;
     bool exporting_ = false;
     // the saving thread: one connection of its own, opened there, for the url it was given
-    QThread saverThread_;
-    QObject* saver_ = nullptr;
+    SerialThread saver_;
     struct Saver;
     std::shared_ptr<Saver> saverState_;
     int saving_ = 0;

@@ -70,6 +70,23 @@ qint64 longestStall(const std::function<void()>& act, const std::function<bool()
     return worst;
 }
 
+/// Where the window's learning records queue lives for the test's records.
+std::string queuePath(const QTemporaryDir& dir) {
+    return handson::xapi::defaultQueuePath(
+        ("sqlite:" + dir.filePath("records.sqlite")).toStdString());
+}
+
+/// A statement waiting for `lrs` since a last session, as the queue keeps one.
+bool queueOne(const std::string& path, const QString& lrs, const std::string& trial,
+              const std::string& id) {
+    handson::xapi::StatementQueue queue(path);
+    const nlohmann::json s = {{"id", id},
+                              {"actor", {{"mbox", "mailto:a@example.com"}}},
+                              {"verb", {{"id", "http://adlnet.gov/expapi/verbs/attempted"}}},
+                              {"object", {{"id", "https://example.com/activity"}}}};
+    return queue.enqueue(lrs.toStdString(), trial, {s});
+}
+
 }  // namespace
 
 class WorkstationTest : public QObject {
@@ -107,15 +124,8 @@ void WorkstationTest::aHangingLrsLeavesTheWindowAnswering() {
     QTcpServer hanging;  // listens, never accepts: the kernel completes the handshake
     QVERIFY(hanging.listen(QHostAddress::LocalHost));
     const QString lrs = QString("http://127.0.0.1:%1/xAPI/").arg(hanging.serverPort());
-    {
-        handson::xapi::StatementQueue queue(handson::xapi::defaultQueuePath(
-            ("sqlite:" + dir_.filePath("records.sqlite")).toStdString()));
-        const nlohmann::json s = {{"id", "6a1f7c1e-2b1d-4e53-9c1b-0d3e5f7a9b11"},
-                                  {"actor", {{"mbox", "mailto:a@example.com"}}},
-                                  {"verb", {{"id", "http://adlnet.gov/expapi/verbs/attempted"}}},
-                                  {"object", {{"id", "https://example.com/activity"}}}};
-        QVERIFY(queue.enqueue(lrs.toStdString(), "waiting-trial", {s}));
-    }
+    QVERIFY(
+        queueOne(queuePath(dir_), lrs, "waiting-trial", "6a1f7c1e-2b1d-4e53-9c1b-0d3e5f7a9b11"));
     bool busy = false;
     QString sending;
     qint64 waited = 0;
@@ -193,16 +203,8 @@ void WorkstationTest::closingWhileTheLrsHangsTakesNoTime() {
     QTcpServer hanging;
     QVERIFY(hanging.listen(QHostAddress::LocalHost));
     const QString lrs = QString("http://127.0.0.1:%1/xAPI/").arg(hanging.serverPort());
-    const std::string queuePath = handson::xapi::defaultQueuePath(
-        ("sqlite:" + dir_.filePath("records.sqlite")).toStdString());
-    {
-        handson::xapi::StatementQueue queue(queuePath);
-        const nlohmann::json s = {{"id", "6a1f7c1e-2b1d-4e53-9c1b-0d3e5f7a9b12"},
-                                  {"actor", {{"mbox", "mailto:a@example.com"}}},
-                                  {"verb", {{"id", "http://adlnet.gov/expapi/verbs/attempted"}}},
-                                  {"object", {{"id", "https://example.com/activity"}}}};
-        QVERIFY(queue.enqueue(lrs.toStdString(), "waiting-trial-2", {s}));
-    }
+    QVERIFY(
+        queueOne(queuePath(dir_), lrs, "waiting-trial-2", "6a1f7c1e-2b1d-4e53-9c1b-0d3e5f7a9b12"));
     window_->setLrs(lrs, "key", "s");
     QVERIFY(window_->xapiBusy());
     QTest::qWait(300);  // the request is on its way
@@ -211,7 +213,7 @@ void WorkstationTest::closingWhileTheLrsHangsTakesNoTime() {
     window_.reset();
     QVERIFY2(clock.elapsed() < 2500,  // libcurl looks at the flag once a second
              qPrintable(QString("closing took %1 ms").arg(clock.elapsed())));
-    handson::xapi::StatementQueue queue(queuePath);
+    handson::xapi::StatementQueue queue(queuePath(dir_));
     QCOMPARE(queue.status(lrs.toStdString()).waiting, 1);
 }
 

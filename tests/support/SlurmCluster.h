@@ -10,13 +10,16 @@
 #include <string>
 
 #include "Files.h"
+#include "Ports.h"
 
 namespace handson::test {
 
 class SlurmCluster {
   public:
     explicit SlurmCluster(std::filesystem::path dir) : dir_(std::move(dir)) {
-        const std::string start = script() + " start '" + dir_.string() + "' > '" +
+        const std::string start = script() + " start '" + dir_.string() + "' " +
+                                  std::to_string(freeLoopbackPort()) + " " +
+                                  std::to_string(freeLoopbackPort()) + " > '" +
                                   (dir_.string() + "-start.log") + "' 2>&1";
         if (std::system(start.c_str()) != 0)
             throw std::runtime_error("the test's Slurm cluster did not start:\n" +

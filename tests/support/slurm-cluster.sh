@@ -4,7 +4,8 @@
 # one node with this machine's cores and one partition. Nothing of the system's Slurm or munge
 # configuration is read or changed: every client command needs SLURM_CONF=DIR/slurm.conf.
 #
-#   slurm-cluster.sh start DIR     writes DIR/slurm.conf, starts the daemons, waits for the node
+#   slurm-cluster.sh start DIR CTLD_PORT SLURMD_PORT
+#                                  writes DIR/slurm.conf, starts the daemons, waits for the node
 #   slurm-cluster.sh stop DIR      stops them (by their pid files)
 set -euo pipefail
 cmd=${1:?start|stop}
@@ -34,6 +35,8 @@ if [ "$cmd" = stop ]; then
   exit 0
 fi
 
+ctld_port=${3:?the controller port}
+slurmd_port=${4:?the slurmd port}
 for tool in munged slurmctld slurmd sinfo sbatch; do
   command -v "$tool" >/dev/null || PATH=$PATH:/usr/sbin
   command -v "$tool" >/dev/null || {
@@ -41,10 +44,6 @@ for tool in munged slurmctld slurmd sinfo sbatch; do
     exit 1
   }
 done
-
-free_port() {
-  python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'
-}
 
 mkdir -p "$dir"/{munge,state,log}
 chmod 700 "$dir/munge"
@@ -63,8 +62,6 @@ socket=$sockets/munge.socket
 munged --force --key-file="$dir/munge/munge.key" --socket="$socket" \
   --pid-file="$dir/munged.pid" --log-file="$dir/log/munged.log" --seed-file="$dir/munge/seed"
 
-ctld_port=$(free_port)
-slurmd_port=$(free_port)
 cat > "$dir/slurm.conf" <<CONF
 ClusterName=handson-test
 SlurmctldHost=localhost(127.0.0.1)
