@@ -7,7 +7,7 @@ handson_target_defaults(handson_display)
 
 # handson_trial: one trial frame by frame (TrialRun), for the CLI, the experiment, the GUI and the
 # benchmarks
-add_library(handson_trial trial/src/TrialRun.cpp trial/src/Trainee.cpp)
+add_library(handson_trial trial/src/TrialRun.cpp trial/src/TrialKeyframes.cpp trial/src/Trainee.cpp)
 add_library(handson::trial ALIAS handson_trial)
 target_include_directories(handson_trial PUBLIC trial/include)
 target_link_libraries(handson_trial PUBLIC handson::scenes)

@@ -71,3 +71,10 @@ target_link_libraries(grasp_bench PRIVATE handson::graspreplay benchmark::benchm
 target_compile_definitions(grasp_bench PRIVATE
   HANDSON_REAL_GRASPS_DIR="${PROJECT_SOURCE_DIR}/../shared/real-grasps")
 handson_target_defaults(grasp_bench)
+
+# seeks in a stored trial from its keyframes (the window's seek bar): the longest built-in
+# reference trial and a five-minute A320 trial, backward and forward
+add_executable(seek_bench SeekBenchmark.cpp)
+target_link_libraries(seek_bench PRIVATE handson::trial benchmark::benchmark
+                                         benchmark::benchmark_main)
+handson_target_defaults(seek_bench)

@@ -172,6 +172,11 @@ handson_add_test(builtin_scenes_tests
 # (tests/scenes/untuned: a scene and script written after the trainee's motor models)
 target_compile_definitions(builtin_scenes_tests PRIVATE HANDSON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# seeks from keyframes, bit for bit against the trial played straight
+handson_add_test(seek_tests
+  SOURCES scenes/KeyframeSeekTest.cpp
+  LIBS handson::trial handson::devices)
+
 # pinned hashes of whole trials (the constants hold for the optimised build)
 handson_add_test(trial_hash_tests
   SOURCES scenes/TrialHashTest.cpp

@@ -41,7 +41,9 @@ TrialController::TrialController(QObject* parent) : QObject(parent) {
 
 TrialController::~TrialController() {
     if (seekCancel_) *seekCancel_ = true;
+    if (keyframesCancel_) *keyframesCancel_ = true;
     seekWatcher_.waitForFinished();
+    keyframesJob_.waitForFinished();
     if (tracker_) tracker_->stop();
 }
 
@@ -68,7 +70,7 @@ void TrialController::setTask(const std::string& taskId) {
 
 void TrialController::resetScene() {
     counting_ = false;
-    resetRun();
+    resetRun(true);
 }
 
 void TrialController::setMethod(InteractionMethod method) {
@@ -227,11 +229,12 @@ QString TrialController::inputDescription() const {
     return frames_ ? QString::fromStdString(frames_->description) : QString();
 }
 
-void TrialController::resetRun() {
+void TrialController::resetRun(bool sameTrial) {
     // a seek still working is for the run this one replaces
     ++seekToken_;
     if (seekCancel_) *seekCancel_ = true;
     pendingSeek_.reset();
+    if (!sameTrial || !keyframes_) rebuildKeyframes();
     if (scene_.name.empty()) return;
     // the new run before the old one goes: the part models stay cached between them
     auto fresh = std::make_unique<TrialRun>(scene_, task_, method_,
@@ -245,9 +248,25 @@ void TrialController::resetRun() {
     emit advanced();
 }
 
+void TrialController::rebuildKeyframes() {
+    if (keyframesCancel_) *keyframesCancel_ = true;  // the old ones finish on their own
+    keyframes_.reset();
+    keyframesCancel_.reset();
+    if (tracker_ || scene_.name.empty() || !frames_ || frames_->frames.empty()) return;
+    keyframes_ = std::make_shared<TrialKeyframes>(
+        frames_, [scene = scene_, task = task_, method = method_, settings = settings_,
+                  description = inputDescription().toStdString()] {
+            return std::make_unique<TrialRun>(scene, task, method, description, settings);
+        });
+    keyframesCancel_ = std::make_shared<std::atomic<bool>>(false);
+    keyframesJob_ = QtConcurrent::run([keyframes = keyframes_, cancel = keyframesCancel_] {
+        keyframes->build([&cancel] { return cancel->load(); });
+    });
+}
+
 void TrialController::startTrial() {
     if (scene_.name.empty()) throw std::runtime_error("no scene is loaded");
-    resetRun();
+    resetRun(true);
     counting_ = true;
     paused_ = false;
     emit trialStarted();
@@ -255,11 +274,11 @@ void TrialController::startTrial() {
 
 void TrialController::abortTrial() {
     counting_ = false;
-    resetRun();
+    resetRun(true);
 }
 
 void TrialController::seek(double seconds) {
-    if (tracker_ || scene_.name.empty()) return;  // live sources cannot seek
+    if (tracker_ || scene_.name.empty() || !keyframes_) return;  // live sources cannot seek
     if (seeking_) {
         // the newest seek wins: the one running stops where it is and this one follows it
         pendingSeek_ = seconds;
@@ -270,33 +289,30 @@ void TrialController::seek(double seconds) {
 }
 
 void TrialController::startSeek(double seconds) {
-    // forward: the run goes on from where it is (the same frames in the same order give the
-    // same state, bit for bit); backward: a fresh run from the first frame
-    const bool forward = run_ && seconds >= playhead_;
+    // from the latest keyframe before it, or on from where the run is when that is nearer
+    // (TrialKeyframes::seek); the run goes to the worker: nothing is shown or pushed meanwhile
     // (held through a shared pointer: Qt 5's QtConcurrent::run copies what it runs)
-    auto held = std::make_shared<std::unique_ptr<TrialRun>>(forward ? std::move(run_) : nullptr);
-    const std::size_t from = forward ? next_ : 0;
-    run_.reset();  // nothing is shown or pushed while the seek works
+    auto held = std::make_shared<TrialKeyframes::Position>();
+    held->run = std::move(run_);
+    held->next = next_;
     seeking_ = true;
     seekCancel_ = std::make_shared<std::atomic<bool>>(false);
-    seekWatcher_.setFuture(QtConcurrent::run([held, from, seconds, frames = frames_, scene = scene_,
-                                              task = task_, method = method_, settings = settings_,
-                                              description = inputDescription().toStdString(),
-                                              cancel = seekCancel_, token = seekToken_]() {
-        std::unique_ptr<TrialRun> run = std::move(*held);
-        auto out = std::make_shared<SeekResult>();
-        out->token = token;
-        out->fresh = !run;
-        if (!run) run = std::make_unique<TrialRun>(scene, task, method, description, settings);
-        FrameCursor cursor(*frames, from);
-        playFrames(*run, cursor, seconds, [&cancel] { return cancel->load(); });
-        const std::size_t next = cursor.index();
-        out->run = std::move(run);
-        out->next = next;
-        // stopped by a newer seek: the playhead is the last frame it pushed
-        out->playhead = *cancel ? (next > 0 ? frames->frames[next - 1].timestamp : 0.0) : seconds;
-        return out;
-    }));
+    seekWatcher_.setFuture(
+        QtConcurrent::run([held, seconds, frames = frames_, keyframes = keyframes_,
+                           cancel = seekCancel_, token = seekToken_]() {
+            auto out = std::make_shared<SeekResult>();
+            out->token = token;
+            const TrialRun* before = held->run.get();
+            TrialKeyframes::Position at =
+                keyframes->seek(seconds, std::move(*held), [&cancel] { return cancel->load(); });
+            out->fresh = at.run.get() != before;
+            out->run = std::move(at.run);
+            out->next = at.next;
+            // stopped by a newer seek: the playhead is the last frame it pushed
+            out->playhead =
+                *cancel ? (at.next > 0 ? frames->frames[at.next - 1].timestamp : 0.0) : seconds;
+            return out;
+        }));
 }
 
 void TrialController::seekDone() {
@@ -323,7 +339,7 @@ void TrialController::pushFrame(const HandFrame& frame, const ControllerFrame& c
     if (!run_) return;
     if (run_->finished()) {
         if (counting_) return;
-        resetRun();  // free play reached the goal: start over
+        resetRun(true);  // free play reached the goal: start over
     }
     run_->push(frame, controllers);
     ++rateFrames_;

@@ -9,6 +9,7 @@
 #include <handson/devices/DesktopHand.h>
 #include <handson/devices/Tracker.h>
 #include <handson/records/Records.h>
+#include <handson/trial/TrialKeyframes.h>
 #include <handson/trial/TrialRun.h>
 
 #include <QElapsedTimer>
@@ -54,12 +55,16 @@ class TrialController : public QObject {
     void setSpeed(double speed);
     void setPaused(bool paused);
     /// Replays and scripts: jump to `seconds`, in the background (the window stays responsive;
-    /// run() is empty until it is there). Forward from where the run is, backward re-simulated
-    /// from the first frame: either way the state is the one playing would reach, bit for bit.
-    /// A seek while one works replaces it.
+    /// run() is empty until it is there). From the latest keyframe before it (keyframes(),
+    /// built in the background as the input is chosen), or from where the run is when that is
+    /// nearer: either way the state is the one playing reaches, bit for bit. A seek while one
+    /// works replaces it.
     void seek(double seconds);
     /// From seek() until its result (and any seek that replaced it) is in run().
     bool seeking() const { return seeking_; }
+    /// The keyframes of the input being played (scripts, recordings, replays; null for live
+    /// sources), as far as they are built.
+    const TrialKeyframes* keyframes() const { return keyframes_.get(); }
 
     /// A fresh trial from time zero, counting toward the task.
     void startTrial();
@@ -108,7 +113,10 @@ class TrialController : public QObject {
                                                               std::optional<unsigned> seed) const;
     /// With the script input: compiles it again after a scene, task or method change.
     void recompileScript();
-    void resetRun();
+    /// A fresh run. `sameTrial`: the scene, task, method and input are the ones the keyframes
+    /// were built for (they are kept); otherwise they are built again.
+    void resetRun(bool sameTrial = false);
+    void rebuildKeyframes();
     void finish();
     void pushFrame(const HandFrame& frame, const ControllerFrame& controllers);
     void startSeek(double seconds);
@@ -153,6 +161,9 @@ class TrialController : public QObject {
     std::optional<double> pendingSeek_;
     bool seeking_ = false;
     long seekToken_ = 0;  ///< changes with every resetRun(): a seek's result is for its run
+    std::shared_ptr<TrialKeyframes> keyframes_;
+    std::shared_ptr<std::atomic<bool>> keyframesCancel_;
+    QFuture<void> keyframesJob_;
 
     QTimer timer_;
     QElapsedTimer clock_;

@@ -9,6 +9,19 @@ namespace handson {
 Effectors::Effectors(const HandSettings& settings, const HandSimulator& hands)
     : settings_(settings), hands_(hands) {}
 
+Effectors::Effectors(const Effectors& other, const HandSettings& settings,
+                     const HandSimulator& hands)
+    : settings_(settings),
+      hands_(hands),
+      controllers_(other.controllers_),
+      previous_(other.previous_),
+      controllerSpeed_(other.controllerSpeed_),
+      start_(other.start_),
+      end_(other.end_),
+      time_(other.time_),
+      openModel_(other.openModel_),
+      openSpan_(other.openSpan_) {}
+
 void Effectors::beginFrame(const ControllerFrame& controllers, double start, double end) {
     previous_ = controllers_;
     controllers_ = controllers;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 namespace handson {
@@ -123,11 +124,17 @@ std::vector<Vec3> prism(double radius, double halfHeight) {
 }  // namespace
 
 struct PhysicsWorld::Impl {
+    // A part's Bullet shapes, made once and shared by every copy of the world (a keyframe's
+    // copy steps with the very shapes the original does; Bullet reads a shape, never writes it,
+    // while it steps)
+    struct Shapes {
+        std::unique_ptr<btCollisionShape> shape;  // the body's (centred on the centre of mass)
+        std::vector<std::unique_ptr<btCollisionShape>> children;
+        btVector3 inertia{0, 0, 0};  // the local inertia the body was made with
+    };
     struct Part {
         BodyDescription description;
-        std::unique_ptr<btCollisionShape>
-            shape;  // the body's shape (centred on the centre of mass)
-        std::vector<std::unique_ptr<btCollisionShape>> children;
+        std::shared_ptr<Shapes> shapes;
         std::unique_ptr<btDefaultMotionState> motion;
         std::unique_ptr<btRigidBody> body;
         btTransform partInBody;  // the part frame seen from the body (centre of mass) frame
@@ -145,9 +152,129 @@ struct PhysicsWorld::Impl {
     btSequentialImpulseConstraintSolver solver;
     btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
     std::vector<Part> parts;
-    std::unique_ptr<btBoxShape> benchShape;
+    std::shared_ptr<btBoxShape> benchShape;
     std::unique_ptr<btRigidBody> bench;
     double time = 0.0;
+    // the pairs setPassThrough() let through each other (first id < second)
+    std::set<std::pair<PartId, PartId>> passThrough;
+
+    explicit Impl(const PhysicsSettings& s) : settings(s) {
+        // Bullet grows every bounding box by this (2 cm by default) and joins bodies whose
+        // boxes overlap into one island: parts 2 cm apart then all stay awake while any one
+        // moves. At millimetre scale 5 mm is plenty for keeping contacts. (A Bullet global:
+        // same for all.)
+        gContactBreakingThreshold = 0.005;
+        world.setGravity(bt(settings.gravity));
+        // only moving bodies' bounds are brought up to date each step (a sleeping part does
+        // not move; one given a pose is woken, and its bounds follow)
+        world.setForceUpdateAllAabbs(false);
+    }
+
+    void addBench(std::shared_ptr<btBoxShape> shape) {
+        benchShape = std::move(shape);
+        btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, benchShape.get());
+        info.m_startWorldTransform.setIdentity();
+        info.m_startWorldTransform.setOrigin(btVector3(0.0, -settings.benchHalfExtents.y(), 0.0));
+        info.m_friction = settings.benchFriction;
+        bench = std::make_unique<btRigidBody>(info);
+        bench->setUserIndex(-1);
+        world.addRigidBody(bench.get());
+    }
+
+    // A body for `p` (its description, shapes and motion state set) as addPart makes it, at
+    // `bodyPose`, static when `locked`; not yet in the world.
+    void makeBody(Part& p, const btTransform& bodyPose, PartId id) const {
+        const BodyDescription& d = p.description;
+        const double mass = p.locked ? 0.0 : d.mass;
+        btRigidBody::btRigidBodyConstructionInfo info(
+            mass, p.motion.get(), p.shapes->shape.get(),
+            p.locked ? btVector3(0, 0, 0) : p.shapes->inertia);
+        info.m_friction = d.friction;
+        info.m_restitution = d.restitution;
+        // rolling resistance (kRollingFriction): a ball, a capsule or a lying rod set down
+        // stops instead of rolling on for ever on a flat bench
+        info.m_rollingFriction = kRollingFriction;
+        info.m_spinningFriction = kRollingFriction;
+        p.body = std::make_unique<btRigidBody>(info);
+        // (the body begins where its motion state is; a copy's is where the original drew it)
+        p.body->setWorldTransform(bodyPose);
+        p.body->setInterpolationWorldTransform(bodyPose);
+        p.body->updateInertiaTensor();
+        p.body->setUserIndex(static_cast<int>(id));
+        p.body->setSleepingThresholds(settings.sleepLinear, settings.sleepAngular);
+        if (p.locked) {
+            p.body->setCollisionFlags(p.body->getCollisionFlags() |
+                                      btCollisionObject::CF_STATIC_OBJECT);
+        }
+        // small fast parts: sweep them so they cannot tunnel through the bench
+        const Eigen::AlignedBox3d b = d.shape->bounds();
+        const double smallest = b.sizes().minCoeff();
+        p.body->setCcdMotionThreshold(0.5 * smallest);
+        p.body->setCcdSweptSphereRadius(0.4 * smallest);
+    }
+
+    // A world in the state of this one, bit for bit in everything a body carries (poses,
+    // velocities, forces, sleep, gravity, the parts locked, let through or on the floor), with
+    // Bullet's caches made anew: its pairs found and its contact points made from the poses as
+    // they are (no warm start, no points kept from earlier steps). Made the same way twice,
+    // two copies step alike; a copy of a copy is the copy.
+    std::unique_ptr<Impl> copy() const {
+        auto c = std::make_unique<Impl>(settings);
+        c->time = time;
+        c->passThrough = passThrough;
+        c->dispatcher.thresholds = dispatcher.thresholds;
+        if (bench) c->addBench(benchShape);
+        c->parts.reserve(parts.size());
+        for (std::size_t i = 0; i < parts.size(); ++i) {
+            const Part& o = parts[i];
+            const btRigidBody& ob = *o.body;
+            Part p;
+            p.description = o.description;
+            p.shapes = o.shapes;
+            p.partInBody = o.partInBody;
+            p.locked = o.locked;
+            p.onFloor = o.onFloor;
+            p.motion = std::make_unique<btDefaultMotionState>(*o.motion);
+            c->makeBody(p, ob.getWorldTransform(), static_cast<PartId>(i));
+            btRigidBody& b = *p.body;
+            b.setInterpolationWorldTransform(ob.getInterpolationWorldTransform());
+            b.setFlags(ob.getFlags());
+            c->world.addRigidBody(&b);
+            b.setGravity(ob.getGravity());
+            b.setLinearVelocity(ob.getLinearVelocity());
+            b.setAngularVelocity(ob.getAngularVelocity());
+            b.setInterpolationLinearVelocity(ob.getInterpolationLinearVelocity());
+            b.setInterpolationAngularVelocity(ob.getInterpolationAngularVelocity());
+            b.clearForces();
+            b.applyCentralForce(ob.getTotalForce());
+            b.applyTorque(ob.getTotalTorque());
+            b.setHitFraction(ob.getHitFraction());
+            b.forceActivationState(ob.getActivationState());
+            b.setDeactivationTime(ob.getDeactivationTime());
+            c->parts.push_back(std::move(p));
+        }
+        for (const auto& [a, b] : passThrough) {
+            c->parts[static_cast<std::size_t>(a)].body->setIgnoreCollisionCheck(
+                c->parts[static_cast<std::size_t>(b)].body.get(), true);
+            c->parts[static_cast<std::size_t>(b)].body->setIgnoreCollisionCheck(
+                c->parts[static_cast<std::size_t>(a)].body.get(), true);
+        }
+        // the contacts of every movable part, awake or asleep, found once from where the parts
+        // lie (supported() reads them before the next step; a sleeping part's contacts are
+        // otherwise never looked at again until it wakes), the sleep then as it was
+        std::vector<int> states;
+        for (Part& p : c->parts) {
+            states.push_back(p.body->getActivationState());
+            if (p.body->getInvMass() != 0.0) p.body->forceActivationState(ACTIVE_TAG);
+        }
+        c->world.performDiscreteCollisionDetection();
+        for (std::size_t i = 0; i < c->parts.size(); ++i) {
+            btRigidBody& b = *c->parts[i].body;
+            b.forceActivationState(states[i]);
+            b.setDeactivationTime(parts[i].body->getDeactivationTime());
+        }
+        return c;
+    }
 
     ~Impl() {
         for (auto& p : parts)
@@ -211,27 +338,19 @@ struct PhysicsWorld::Impl {
     }
 };
 
-PhysicsWorld::PhysicsWorld(const PhysicsSettings& settings) : impl_(std::make_unique<Impl>()) {
-    // Bullet grows every bounding box by this (2 cm by default) and joins bodies whose boxes
-    // overlap into one island: parts 2 cm apart then all stay awake while any one moves. At
-    // millimetre scale 5 mm is plenty for keeping contacts. (A Bullet global: same for all.)
-    gContactBreakingThreshold = 0.005;
-    impl_->settings = settings;
-    impl_->world.setGravity(bt(settings.gravity));
-    // only moving bodies' bounds are brought up to date each step (a sleeping part does not
-    // move; one given a pose is woken, and its bounds follow)
-    impl_->world.setForceUpdateAllAabbs(false);
+PhysicsWorld::PhysicsWorld(const PhysicsSettings& settings)
+    : impl_(std::make_unique<Impl>(settings)) {
     if (settings.bench) {
-        impl_->benchShape = std::make_unique<btBoxShape>(bt(settings.benchHalfExtents));
-        impl_->benchShape->setMargin(0.001);
-        btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, impl_->benchShape.get());
-        info.m_startWorldTransform.setIdentity();
-        info.m_startWorldTransform.setOrigin(btVector3(0.0, -settings.benchHalfExtents.y(), 0.0));
-        info.m_friction = settings.benchFriction;
-        impl_->bench = std::make_unique<btRigidBody>(info);
-        impl_->bench->setUserIndex(-1);
-        impl_->world.addRigidBody(impl_->bench.get());
+        auto shape = std::make_shared<btBoxShape>(bt(settings.benchHalfExtents));
+        shape->setMargin(0.001);
+        impl_->addBench(std::move(shape));
     }
+}
+
+PhysicsWorld::PhysicsWorld(const PhysicsWorld& other) : impl_(other.impl_->copy()) {}
+
+void PhysicsWorld::renewCaches() {
+    impl_ = impl_->copy();
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
@@ -246,6 +365,7 @@ PartId PhysicsWorld::addPart(const BodyDescription& d) {
     if (!(d.mass >= 0.0)) throw std::invalid_argument("part '" + d.name + "' has a negative mass");
     Impl::Part p;
     p.description = d;
+    p.shapes = std::make_shared<Impl::Shapes>();
     const Vec3 com = centreOfVolume(*d.shape);
     // the body's shape, shifted so that its origin is the centre of mass; `padded`: with the
     // bounds it once had (Bullet's default margin in them), for its contact threshold only
@@ -263,40 +383,26 @@ PartId PhysicsWorld::addPart(const BodyDescription& d) {
         keep.push_back(std::move(inner));
         return shifted;
     };
-    p.shape = bodyShape(p.children, false);
+    p.shapes->shape = bodyShape(p.shapes->children, false);
     // Bullet takes a hull's or compound's inertia from its bounds (as a box), and the padded
     // bounds are what every part was tuned with (a small part turns as a larger box would):
     // its inertia and contact threshold come from the padded shape
-    btVector3 inertia(0, 0, 0);
     {
         std::vector<std::unique_ptr<btCollisionShape>> scratch;
         const auto padded = bodyShape(scratch, true);
-        impl_->dispatcher.thresholds[p.shape.get()] =
+        impl_->dispatcher.thresholds[p.shapes->shape.get()] =
             padded->getContactBreakingThreshold(gContactBreakingThreshold);
-        if (d.mass > 0.0) padded->calculateLocalInertia(d.mass, inertia);
+        if (d.mass > 0.0) padded->calculateLocalInertia(d.mass, p.shapes->inertia);
     }
     p.partInBody.setIdentity();
     p.partInBody.setOrigin(bt(-com));
-    btTransform bodyPose = bt(d.pose) * p.partInBody.inverse();
+    const btTransform bodyPose = bt(d.pose) * p.partInBody.inverse();
     p.motion = std::make_unique<btDefaultMotionState>(bodyPose);
-    btRigidBody::btRigidBodyConstructionInfo info(d.mass, p.motion.get(), p.shape.get(), inertia);
-    info.m_friction = d.friction;
-    info.m_restitution = d.restitution;
-    // rolling resistance (kRollingFriction): a ball, a capsule or a lying rod set down stops
-    // instead of rolling on for ever on a flat bench
-    info.m_rollingFriction = kRollingFriction;
-    info.m_spinningFriction = kRollingFriction;
-    p.body = std::make_unique<btRigidBody>(info);
-    p.body->setUserIndex(static_cast<int>(impl_->parts.size()));
-    p.body->setSleepingThresholds(impl_->settings.sleepLinear, impl_->settings.sleepAngular);
-    // small fast parts: sweep them so they cannot tunnel through the bench
-    const Eigen::AlignedBox3d b = d.shape->bounds();
-    const double smallest = b.sizes().minCoeff();
-    p.body->setCcdMotionThreshold(0.5 * smallest);
-    p.body->setCcdSweptSphereRadius(0.4 * smallest);
+    const auto id = static_cast<PartId>(impl_->parts.size());
+    impl_->makeBody(p, bodyPose, id);
     impl_->world.addRigidBody(p.body.get());
     impl_->parts.push_back(std::move(p));
-    return static_cast<PartId>(impl_->parts.size()) - 1;
+    return id;
 }
 
 int PhysicsWorld::partCount() const {
@@ -437,6 +543,11 @@ void PhysicsWorld::setPassThrough(PartId a, PartId b, bool through) {
     btRigidBody& y = *impl_->at(b).body;
     x.setIgnoreCollisionCheck(&y, through);
     y.setIgnoreCollisionCheck(&x, through);
+    const std::pair<PartId, PartId> pair(std::min(a, b), std::max(a, b));
+    if (through)
+        impl_->passThrough.insert(pair);
+    else
+        impl_->passThrough.erase(pair);
     // the pair's cached contacts go with the change
     btOverlappingPairCache* pairs = impl_->world.getBroadphase()->getOverlappingPairCache();
     if (x.getBroadphaseHandle() && y.getBroadphaseHandle())

@@ -12,6 +12,19 @@ Simulation::Simulation(const HandSettings& settings, const PhysicsSettings& phys
       effectors_(settings_, hands_),
       interaction_(makeInteraction(settings.method)) {}
 
+Simulation::Simulation(const Simulation& other)
+    : settings_(other.settings_),
+      hands_(other.hands_),
+      physics_(other.physics_),
+      effectors_(other.effectors_, settings_, hands_),
+      interaction_(other.interaction_->clone()),
+      contactPass_(other.contactPass_),
+      fastening_(other.fastening_),
+      models_(other.models_),
+      parts_(other.parts_),
+      contacts_(other.contacts_),
+      metrics_(other.metrics_) {}
+
 Simulation::~Simulation() = default;
 
 PartId Simulation::addPart(const BodyDescription& description, double spacing) {

@@ -38,6 +38,11 @@ std::shared_ptr<const PartAsset> partAsset(const PartGeometry& geometry) {
     return model;
 }
 
+SceneInstance::SceneInstance(const SceneInstance& other)
+    : scene_(other.scene_),
+      simulation_(std::make_unique<Simulation>(*other.simulation_)),
+      parts_(other.parts_) {}
+
 SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& settings)
     : scene_(scene) {
     PhysicsSettings physics;

@@ -180,5 +180,53 @@ TEST(PhysicsWorld, AFullWorldRefusesTheNextPartInsteadOfCrashing) {
     w.step(1.0 / 240.0);  // and the world still steps
 }
 
+TEST(PhysicsWorld, ACopyTakenAsItsCachesAreRenewedStepsExactlyAsTheWorldDoes) {
+    // a stack of boxes still settling and a ball rolling into it: contacts, warm starts, sleep
+    PhysicsWorld world;
+    BodyDescription box;
+    box.shape = std::make_shared<PartShape>(PartShape{BoxShape{Vec3(0.02, 0.02, 0.02)}});
+    box.mass = 0.3;
+    for (int i = 0; i < 4; ++i) {
+        box.pose.position = Vec3(0.001 * i, 0.021 + 0.041 * i, 0.0);
+        world.addPart(box);
+    }
+    BodyDescription ball;
+    ball.shape = std::make_shared<PartShape>(PartShape{SphereShape{0.015}});
+    ball.mass = 0.1;
+    ball.pose.position = Vec3(-0.2, 0.016, 0.0);
+    const PartId b = world.addPart(ball);
+    // a pin (a hull: polyhedral contacts) lying across the bench, let through the top box
+    BodyDescription pin;
+    pin.shape = std::make_shared<PartShape>(PartShape{CylinderShape{0.004, 0.03}});
+    pin.mass = 0.02;
+    pin.pose.position = Vec3(0.1, 0.005, 0.05);
+    pin.pose.rotation = Quat(Eigen::AngleAxisd(0.5 * kPi, Vec3::UnitZ()));
+    const PartId p = world.addPart(pin);
+    world.setPassThrough(p, 3, true);
+    world.setVelocity(b, Vec3(0.6, 0.0, 0.0), Vec3::Zero());
+    for (int i = 0; i < 40; ++i)
+        world.step(1.0 / 900.0);
+    world.renewCaches();
+    PhysicsWorld copy(world);
+    for (int i = 0; i < 900; ++i) {
+        world.step(1.0 / 900.0);
+        copy.step(1.0 / 900.0);
+        for (PartId k = 0; k < world.partCount(); ++k) {
+            const Pose a = world.pose(k);
+            const Pose c = copy.pose(k);
+            ASSERT_EQ(std::memcmp(a.position.data(), c.position.data(), sizeof(double) * 3), 0)
+                << "part " << k << " at step " << i;
+            ASSERT_EQ(std::memcmp(a.rotation.coeffs().data(), c.rotation.coeffs().data(),
+                                  sizeof(double) * 4),
+                      0)
+                << "part " << k << " at step " << i;
+            ASSERT_EQ(world.isAsleep(k), copy.isAsleep(k));
+            ASSERT_EQ(world.supported(k), copy.supported(k));
+        }
+    }
+    // the ball reached the stack: something moved
+    EXPECT_GT(world.pose(b).position.x(), -0.1);
+}
+
 }  // namespace
 }  // namespace handson

@@ -20,6 +20,8 @@ struct TrialRun::Impl {
     TrialReport report;
     double firstTime = 0.0;
     std::vector<double> stepMs;
+    bool atKeyframe = false;
+    double lastKeyframe = 0.0;  ///< s, the simulation's time at the last keyframe
 };
 
 TrialRun::TrialRun(const SceneDescription& scene, const std::string& taskId,
@@ -52,9 +54,32 @@ TrialRun::TrialRun(const SceneDescription& scene, const std::string& taskId,
     r.stepsTotal = static_cast<int>(m.task->steps.size());
     for (const TaskStep& step : m.task->steps)
         r.stepIds.push_back(step.id);
+    // the first keyframe: the scene as it settled, before the first frame
+    sim.keyframe();
+    m.atKeyframe = true;
+}
+
+TrialRun::TrialRun(const TrialRun& other) : impl_(std::make_unique<Impl>()) {
+    const Impl& o = *other.impl_;
+    Impl& m = *impl_;
+    m.scene = o.scene;
+    m.task = m.scene.task(o.task->id);
+    m.method = o.method;
+    m.instance = std::make_unique<SceneInstance>(*o.instance);
+    m.runner = std::make_unique<TaskRunner>(*o.runner);
+    m.gate = std::make_unique<FrameGate>(*o.gate);
+    m.report = o.report;
+    m.firstTime = o.firstTime;
+    m.stepMs = o.stepMs;
+    m.atKeyframe = o.atKeyframe;
+    m.lastKeyframe = o.lastKeyframe;
 }
 
 TrialRun::~TrialRun() = default;
+
+bool TrialRun::atKeyframe() const {
+    return impl_->atKeyframe;
+}
 
 SceneInstance& TrialRun::instance() {
     return *impl_->instance;
@@ -75,6 +100,7 @@ double TrialRun::time() const {
 bool TrialRun::push(const HandFrame& input, const ControllerFrame& controllers) {
     Impl& m = *impl_;
     if (finished()) return false;
+    m.atKeyframe = false;
     Simulation& sim = m.instance->simulation();
     HandFrame f = input;
     const auto rejected = m.gate->admit(f);
@@ -93,8 +119,13 @@ bool TrialRun::push(const HandFrame& input, const ControllerFrame& controllers) 
     }
     const auto start = std::chrono::steady_clock::now();
     sim.push(f, wands);
-    if (m.report.frames == 0) m.firstTime = sim.time();
+    if (m.report.frames == 0) m.firstTime = m.lastKeyframe = sim.time();
     m.runner->update(sim);
+    if (sim.time() - m.lastKeyframe >= kKeyframeSeconds && !finished()) {
+        sim.keyframe();
+        m.atKeyframe = true;
+        m.lastKeyframe = sim.time();
+    }
     m.stepMs.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count());

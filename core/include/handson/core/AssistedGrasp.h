@@ -47,6 +47,9 @@ class AssistedGrasp final : public Interaction {
   public:
     /// `graspTest` false: the physics-only ablation (InteractionMethod::Physics).
     explicit AssistedGrasp(bool graspTest) : graspTest_(graspTest) {}
+    std::unique_ptr<Interaction> clone() const override {
+        return std::make_unique<AssistedGrasp>(*this);
+    }
     void update(StepContext& ctx, double time) override;
 
   private:

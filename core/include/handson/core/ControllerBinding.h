@@ -10,6 +10,9 @@ namespace handson {
 
 class ControllerBinding final : public Interaction {
   public:
+    std::unique_ptr<Interaction> clone() const override {
+        return std::make_unique<ControllerBinding>(*this);
+    }
     bool touchesWithSkin() const override { return false; }
     void update(StepContext& ctx, double time) override;
 };

@@ -24,6 +24,10 @@ struct Grip {
 class Effectors {
   public:
     Effectors(const HandSettings& settings, const HandSimulator& hands);
+    /// `other`'s state, for `settings` and `hands` (a copy of the simulation's).
+    Effectors(const Effectors& other, const HandSettings& settings, const HandSimulator& hands);
+    Effectors(const Effectors&) = delete;
+    Effectors& operator=(const Effectors&) = delete;
 
     /// A new frame's wands, valid from `start` to `end` (s): the previous frame's become the
     /// interpolation's start, and each wand's speed is measured over the span.

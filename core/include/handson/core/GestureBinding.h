@@ -25,6 +25,9 @@ namespace handson {
 
 class GestureBinding final : public Interaction {
   public:
+    std::unique_ptr<Interaction> clone() const override {
+        return std::make_unique<GestureBinding>(*this);
+    }
     void update(StepContext& ctx, double time) override;
 
   private:

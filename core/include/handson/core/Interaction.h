@@ -15,6 +15,8 @@ struct StepContext;
 class Interaction {
   public:
     virtual ~Interaction() = default;
+    /// The method in the same state (a keyframe's copy of the simulation).
+    virtual std::unique_ptr<Interaction> clone() const = 0;
     /// Whether the skin and bones touch the parts (the contact pass runs) with this method.
     virtual bool touchesWithSkin() const { return true; }
     /// The grasp state of every part at the substep at `time` (s), after the contact pass.

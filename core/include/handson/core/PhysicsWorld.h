@@ -45,8 +45,19 @@ class PhysicsWorld {
   public:
     explicit PhysicsWorld(const PhysicsSettings& settings = {});
     ~PhysicsWorld();
-    PhysicsWorld(const PhysicsWorld&) = delete;
+    /// A world in this one's state with Bullet's caches made anew: every body's pose, velocity,
+    /// force, sleep and gravity bit for bit, the parts locked, let through each other or on the
+    /// floor, the clock; its pairs and contact points found again from where the parts lie (no
+    /// contact points kept from earlier steps, no warm start). Bullet's caches cannot be
+    /// copied exactly, so a copy steps as this world does only after renewCaches(): a copy of
+    /// a world whose caches were just renewed steps exactly as that world does from then on.
+    /// The collision shapes are shared (Bullet only reads them while it steps).
+    PhysicsWorld(const PhysicsWorld& other);
     PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+    /// Makes Bullet's caches anew, as a copy has them (see the copy constructor): what a
+    /// keyframe does (Simulation::keyframe). The parts lose the contact points earlier steps
+    /// kept (the solver's warm start at resting contacts) and nothing else.
+    void renewCaches();
 
     /// Bodies the world holds at most (the bench included): Bullet's sweep-and-prune
     /// broadphase has 16,384 handles and crashes beyond them.

@@ -32,8 +32,16 @@ class Simulation {
   public:
     explicit Simulation(const HandSettings& settings = {}, const PhysicsSettings& physics = {});
     ~Simulation();
-    Simulation(const Simulation&) = delete;
+    /// The simulation in `other`'s state: the hands, the grasps, the parts' states and models
+    /// (shared), the fastening, the measures, and a copy of its physics (PhysicsWorld's copy:
+    /// Bullet's caches made anew). It steps exactly as `other` does from then on when `other`
+    /// was copied right after keyframe().
+    Simulation(const Simulation& other);
     Simulation& operator=(const Simulation&) = delete;
+
+    /// Makes this moment a keyframe: Bullet's caches are made anew (PhysicsWorld::renewCaches),
+    /// so that a copy taken now steps exactly as this simulation does. Between frames only.
+    void keyframe() { physics_.renewCaches(); }
 
     /// Adds a part and samples its surface (HandSettings::sampleSpacing unless `spacing` > 0).
     /// Parts given the same shape object share one set of samples and one kd-tree.

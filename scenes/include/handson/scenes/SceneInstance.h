@@ -37,6 +37,10 @@ constexpr double kRestSeconds = 4.0;
 class SceneInstance {
   public:
     explicit SceneInstance(const SceneDescription& scene, const HandSettings& settings = {});
+    /// `other` in its state now: its simulation copied (Simulation's copy), its parts' assets
+    /// shared.
+    SceneInstance(const SceneInstance& other);
+    SceneInstance& operator=(const SceneInstance&) = delete;
 
     Simulation& simulation() { return *simulation_; }
     const Simulation& simulation() const { return *simulation_; }

@@ -51,8 +51,19 @@ class TrialRun {
     TrialRun(const SceneDescription& scene, const std::string& taskId, InteractionMethod method,
              const std::string& inputDescription, const HandSettings& settings = {});
     ~TrialRun();
-    TrialRun(const TrialRun&) = delete;
+    /// The run in `other`'s state (every part of its simulation, task and frame gate: see
+    /// Simulation's copy). Taken while other.atKeyframe(), the copy plays the frames that
+    /// follow exactly as `other` does, bit for bit; what the window's seeks start from.
+    TrialRun(const TrialRun& other);
     TrialRun& operator=(const TrialRun&) = delete;
+
+    /// s of simulation between keyframes: each run makes one (Simulation::keyframe: Bullet's
+    /// caches made anew) at the end of the first frame this long after the last, and one when
+    /// it is made, so that every run of the same frames has them at the same moments.
+    static constexpr double kKeyframeSeconds = 2.0;
+    /// Whether the run is at a keyframe now: made, or its last push() ended with one. A copy
+    /// taken then steps as this run does.
+    bool atKeyframe() const;
 
     /// Simulates up to the frame's time and evaluates the task. False once the task has ended
     /// (the frame is then ignored).
