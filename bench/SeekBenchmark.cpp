@@ -12,11 +12,13 @@
 // to build them (one pass over the trial, s). Target (issue 37): p99 under a second.
 
 #include <handson/scenes/Resources.h>
+#include <handson/scenes/SceneInstance.h>
 #include <handson/scenes/TaskScript.h>
 #include <handson/trial/TrialKeyframes.h>
 
 #include <benchmark/benchmark.h>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -142,6 +144,29 @@ BENCHMARK(BM_Seek)
     ->ArgsProduct({{0, 1}, {0, 1}})
     ->Iterations(40)
     ->Unit(benchmark::kMillisecond);
+
+// What a keyframe costs the run that makes it (Bullet's caches renewed: the frame it ends) and
+// what keeping one costs (a copy of the run), mid-trial in the A320 scene: the hand on a bolt.
+void BM_Keyframe(benchmark::State& state) {
+    Trial& t = trial(0);
+    const bool copy = state.range(0) == 1;
+    TrialKeyframes::Position at = t.keyframes->seek(12.0);
+    for (auto _ : state) {
+        if (copy) {
+            TrialRun kept(*at.run);
+            benchmark::DoNotOptimize(kept.frames());
+        } else {
+            at.run->instance().simulation().keyframe();
+        }
+    }
+    if (copy) {
+        // the heap one kept copy holds
+        const auto before = mallinfo2().uordblks;
+        auto kept = std::make_unique<TrialRun>(*at.run);
+        state.counters["copy_KiB"] = static_cast<double>(mallinfo2().uordblks - before) / 1024.0;
+    }
+}
+BENCHMARK(BM_Keyframe)->ArgName("copy")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace handson

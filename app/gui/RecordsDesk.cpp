@@ -316,13 +316,32 @@ void RecordsDesk::onQuestionnaireDone(int result) {
         p_.message(tr("The answers cannot be saved while the trial waits to be sent."), "info");
         return;
     }
-    try {
-        session_->saveAnswers(questionnaire_->answers());
-        p_.status(tr("Thank you: the answers are saved."));
-    } catch (const std::exception& e) {
-        p_.message(tr("The answers could not be saved: %1").arg(qs(e.what())), "error");
-    }
-    refreshResults();
+    // on the records' saving thread, after the trial's own save (the window goes on)
+    ++saving_;
+    p_.livePanel->setSaveStatus(tr("Saving the answers to the records…"));
+    saver_.post([self = QPointer<RecordsDesk>(this), state = saverState_, url = databaseUrl(),
+                 id = session_->lastTrialId(), answers = questionnaire_->answers()] {
+        QString error;
+        try {
+            if (!state->records || state->url != url) {
+                state->records.reset();
+                state->records = records::Records::open(url);
+                state->url = url;
+            }
+            state->records->saveQuestionnaire(id, answers);
+        } catch (const std::exception& e) {
+            error = qs(e.what());
+        }
+        SerialThread::reply<RecordsDesk>(self, [error](RecordsDesk& me) {
+            --me.saving_;
+            if (me.saving_ == 0) me.p_.livePanel->setSaveStatus({});
+            if (error.isEmpty())
+                me.p_.status(tr("Thank you: the answers are saved."));
+            else
+                me.p_.message(tr("The answers could not be saved: %1").arg(error), "error");
+            me.refreshResults();
+        });
+    });
 }
 
 }  // namespace handson::gui

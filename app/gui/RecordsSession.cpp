@@ -61,11 +61,6 @@ void RecordsSession::noteSaved(records::TrialRecord record, const records::SaveR
     lastTrialId_ = saved.where == records::SaveResult::Where::Stored ? saved.trialId : "";
 }
 
-void RecordsSession::saveAnswers(const records::Questionnaire& answers) {
-    if (!records_ || lastTrialId_.empty()) throw std::runtime_error("no stored trial to answer");
-    records_->saveQuestionnaire(lastTrialId_, answers);
-}
-
 std::optional<records::TrialRecord> RecordsSession::trial(const std::string& id) {
     if (!records_) return std::nullopt;
     const records::Viewer viewer =

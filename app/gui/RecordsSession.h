@@ -47,7 +47,8 @@ class RecordsSession {
     const std::optional<records::TrialRecord>& lastSaved() const { return lastSaved_; }
     /// Whether the last trial saved can take its questionnaire (it is stored, not queued).
     bool canAnswer() const { return !lastTrialId_.empty(); }
-    void saveAnswers(const records::Questionnaire& answers);
+    /// The stored trial the questionnaire answers (empty: none).
+    const std::string& lastTrialId() const { return lastTrialId_; }
     /// A stored trial, as the trainer (or else the trainee) may see it.
     std::optional<records::TrialRecord> trial(const std::string& id);
 

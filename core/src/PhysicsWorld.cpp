@@ -143,12 +143,27 @@ struct PhysicsWorld::Impl {
     };
 
     PhysicsSettings settings;
-    btDefaultCollisionConfiguration configuration;
+    // Bullet's pools hold 4096 contact manifolds and 4096 collision algorithms by default (8 MB
+    // a world, allocated up front); beyond its pools Bullet allocates each from the heap. The
+    // window keeps a world for every keyframe of a trial: a five-minute A320 trial kept 1.5 GB
+    // of keyframes with the default pools and the broadphase sized for 16,384 bodies, 186 MB
+    // with pools of 256 and a broadphase that grows (seek_bench). Pools of 32: a keyframe's
+    // copy of the run 0.5 MB (256: 0.9 MB).
+    static btDefaultCollisionConstructionInfo pools() {
+        btDefaultCollisionConstructionInfo info;
+        info.m_defaultMaxPersistentManifoldPoolSize = 32;
+        info.m_defaultMaxCollisionAlgorithmPoolSize = 32;
+        return info;
+    }
+    btDefaultCollisionConfiguration configuration{pools()};
     ThresholdDispatcher dispatcher{&configuration};
+    // the bodies the broadphase has room for: it grows (the world made anew, as a copy is) when
+    // a part does not fit, up to 16,384
+    int capacity;
     // sweep and prune over a 200 m workshop: Bullet's dynamic AABB tree fattens every box by
     // 5 cm, which joins parts 2 cm apart into one island that no part can leave to sleep
     // (measured: 100 resting boxes kept awake by one pushed block)
-    btAxisSweep3 broadphase{btVector3(-100, -100, -100), btVector3(100, 100, 100)};
+    btAxisSweep3 broadphase;
     btSequentialImpulseConstraintSolver solver;
     btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
     std::vector<Part> parts;
@@ -158,7 +173,14 @@ struct PhysicsWorld::Impl {
     // the pairs setPassThrough() let through each other (first id < second)
     std::set<std::pair<PartId, PartId>> passThrough;
 
-    explicit Impl(const PhysicsSettings& s) : settings(s) {
+    static constexpr int kFirstCapacity = 64;
+    static constexpr int kMostCapacity = 16384;  // Bullet's sweep and prune: 16-bit handles
+
+    explicit Impl(const PhysicsSettings& s, int bodies = kFirstCapacity)
+        : settings(s),
+          capacity(bodies),
+          broadphase(btVector3(-100, -100, -100), btVector3(100, 100, 100),
+                     static_cast<unsigned short>(bodies)) {
         // Bullet grows every bounding box by this (2 cm by default) and joins bodies whose
         // boxes overlap into one island: parts 2 cm apart then all stay awake while any one
         // moves. At millimetre scale 5 mm is plenty for keeping contacts. (A Bullet global:
@@ -218,8 +240,8 @@ struct PhysicsWorld::Impl {
     // Bullet's caches made anew: its pairs found and its contact points made from the poses as
     // they are (no warm start, no points kept from earlier steps). Made the same way twice,
     // two copies step alike; a copy of a copy is the copy.
-    std::unique_ptr<Impl> copy() const {
-        auto c = std::make_unique<Impl>(settings);
+    std::unique_ptr<Impl> copy(int room = 0) const {
+        auto c = std::make_unique<Impl>(settings, std::max(room, capacity));
         c->time = time;
         c->passThrough = passThrough;
         c->dispatcher.thresholds = dispatcher.thresholds;
@@ -363,6 +385,10 @@ PartId PhysicsWorld::addPart(const BodyDescription& d) {
                                 " bodies): part '" + d.name + "' does not fit");
     }
     if (!(d.mass >= 0.0)) throw std::invalid_argument("part '" + d.name + "' has a negative mass");
+    // room for one more body (the bench takes one handle too); growing makes the world anew,
+    // as renewCaches() does: a scene grows it while it is built, before its trial begins
+    if (impl_->world.getNumCollisionObjects() + 1 >= impl_->capacity)
+        impl_ = impl_->copy(std::min(Impl::kMostCapacity, 2 * impl_->capacity));
     Impl::Part p;
     p.description = d;
     p.shapes = std::make_shared<Impl::Shapes>();

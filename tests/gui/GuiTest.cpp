@@ -172,6 +172,11 @@ void GuiTest::aScriptedTrialSucceedsIsRatedAndListed() {
     auto trainees = window_->records()->trainees();
     const auto who = window_->records()->traineeByName("Gui Tester, \"B\"");
     QVERIFY(who.has_value());
+    // the answers are saved on the records' saving thread
+    QTRY_VERIFY(window_->records()
+                    ->trials(window_->records()->asTrainee(who->id))
+                    .at(0)
+                    .questionnaire.has_value());
     const auto trials = window_->records()->trials(window_->records()->asTrainee(who->id));
     QCOMPARE(trials.size(), std::size_t(1));
     QVERIFY(trials[0].success);
@@ -221,6 +226,15 @@ void GuiTest::aScriptedTrialSucceedsIsRatedAndListed() {
     window_->controller().seek(3.0);
     QTRY_VERIFY_WITH_TIMEOUT(!window_->controller().seeking(), 10000);
     QVERIFY(poses() == reached);  // bit for bit, however the seeks went
+    // once the keyframes are built, a seek starts from the one before it: the same state
+    QVERIFY(window_->controller().keyframes() != nullptr);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->controller().keyframes()->complete(), 60000);
+    QVERIFY(window_->controller().keyframes()->size() >= 2);
+    window_->controller().seek(0.0);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->controller().seeking(), 10000);
+    window_->controller().seek(3.0);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->controller().seeking(), 10000);
+    QVERIFY(poses() == reached);
     child<QPushButton>(window_.get(), "pauseButton")->setChecked(false);
     window_->controller().abortTrial();
     // an ablation's trial replays with its settings ("ours+no-bind": no hard bind), and the
