@@ -59,6 +59,8 @@ if(HANDSON_BUILD_TESTS)
   add_test(NAME scene_bench_smoke
            COMMAND scene_bench --benchmark_min_time=0.01
                    --benchmark_filter=ReferenceTrial/workbench|Bench/parts:30/hand:0|BulletOnly/parts:30)
+  add_test(NAME seek_bench_smoke
+           COMMAND seek_bench --benchmark_filter=trial:0/forward:0|Keyframe)
   add_test(NAME render_bench_smoke
            COMMAND render_bench --benchmark_min_time=0.01 --benchmark_filter=/workbench/real_time$)
 endif()
