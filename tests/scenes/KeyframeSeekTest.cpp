@@ -167,6 +167,20 @@ TEST(KeyframeSeek, SeeksAreExactWithEveryMethod) {
     }
 }
 
+TEST(KeyframeSeek, SeeksIntoFasteningAndCrowdedTrialsAreExact) {
+    // bolts in their threads (the fastening pass's joints, fasteners let through their holes,
+    // the torque wrench) and the race car's parts: what a keyframe's copy must carry besides
+    // poses
+    for (const auto& [name, task] : {std::pair<const char*, const char*>{"fastening", "torque"},
+                                     {"fastening", "run-in"},
+                                     {"race-car", "front-hubs-and-wing"}}) {
+        SCOPED_TRACE(std::string(name) + "/" + task);
+        const SceneDescription scene = findScene(name);
+        const auto input = referenceInput(scene, task, InteractionMethod::Ours);
+        seekAndCompare(scene, task, InteractionMethod::Ours, input, randomTimes(*input, 8, 11u));
+    }
+}
+
 TEST(KeyframeSeek, SeeksIntoARealRecordingAreExact) {
     // two hands, frames with gaps and low confidence: a Leap recording, not a script
     const SceneDescription scene = findScene("workbench");
