@@ -32,6 +32,16 @@ QString qs(const std::string& s) {
 struct RecordsDesk::Saver {
     std::string url;
     std::unique_ptr<records::Records> records;  ///< opened and used on the saving thread only
+
+    /// The connection to `to`, opened (again) when it is another one. Throws as Records::open.
+    records::Records& at(const std::string& to) {
+        if (!records || url != to) {
+            records.reset();
+            records = records::Records::open(to);
+            url = to;
+        }
+        return *records;
+    }
 };
 
 RecordsDesk::RecordsDesk(DeskParts parts, QObject* parent)
@@ -262,12 +272,7 @@ void RecordsDesk::saveTrial(const TrialReport& report, const records::StoredInpu
         records::SaveResult saved;
         QString error;
         try {
-            if (!state->records || state->url != url) {
-                state->records.reset();
-                state->records = records::Records::open(url);
-                state->url = url;
-            }
-            saved = state->records->saveTrial(record);
+            saved = state->at(url).saveTrial(record);
         } catch (const std::exception& e) {
             error = qs(e.what());
         }
@@ -323,12 +328,7 @@ void RecordsDesk::onQuestionnaireDone(int result) {
                  id = session_->lastTrialId(), answers = questionnaire_->answers()] {
         QString error;
         try {
-            if (!state->records || state->url != url) {
-                state->records.reset();
-                state->records = records::Records::open(url);
-                state->url = url;
-            }
-            state->records->saveQuestionnaire(id, answers);
+            state->at(url).saveQuestionnaire(id, answers);
         } catch (const std::exception& e) {
             error = qs(e.what());
         }

@@ -290,11 +290,9 @@ struct PhysicsWorld::Impl {
             if (p.body->getInvMass() != 0.0) p.body->forceActivationState(ACTIVE_TAG);
         }
         c->world.performDiscreteCollisionDetection();
-        for (std::size_t i = 0; i < c->parts.size(); ++i) {
-            btRigidBody& b = *c->parts[i].body;
-            b.forceActivationState(states[i]);
-            b.setDeactivationTime(parts[i].body->getDeactivationTime());
-        }
+        // (forcing the state leaves the deactivation time as it was set above)
+        for (std::size_t i = 0; i < c->parts.size(); ++i)
+            c->parts[i].body->forceActivationState(states[i]);
         return c;
     }
 
