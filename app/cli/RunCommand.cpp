@@ -150,13 +150,29 @@ void traceLine(const Simulation& sim, PartId id, std::optional<Quat>& started) {
                  xyz(h.tracked.palm.position) + " thumb" + xyz(h.tracked.joint(0, kTip)) +
                  " index" + xyz(h.tracked.joint(1, kTip));
     }
+    // a threaded fastener: its thread; a tool: the fastener it is on
+    std::string fastening;
+    const FasteningPass& fp = sim.fastening();
+    if (const int j = fp.jointOf(id); j >= 0) {
+        char text[96];
+        std::snprintf(text, sizeof text, " thread %s %.2f turns %.2f N·m",
+                      std::string(threadPhaseName(fp.thread(j).phase)).c_str(),
+                      fp.thread(j).turns(), fp.thread(j).torque);
+        fastening = text;
+    }
+    if (const int t = fp.toolOf(id); t >= 0) {
+        const int on = fp.toolJoint(t);
+        fastening =
+            on < 0 ? " tool off" : " tool on " + sim.physics().description(fp.fastener(on)).name;
+    }
     std::fprintf(stderr,
                  "%.3f %-8s %s held %d%d contacts %3d grip %6.2f N weight %6.2f N at %8.4f %8.4f "
-                 "%8.4f turned %5.1f deg bones%s%s\n",
+                 "%8.4f turned %5.1f deg%s bones%s%s\n",
                  sim.time(), std::string(graspStateName(st.state)).c_str(),
                  st.opposition ? "opp" : "---", st.heldBy[0], st.heldBy[1], st.contacts,
                  st.gripForce, st.weight, pose.position.x(), pose.position.y(), pose.position.z(),
-                 radToDeg(pose.rotation.angularDistance(*started)), bones.c_str(), hands.c_str());
+                 radToDeg(pose.rotation.angularDistance(*started)), fastening.c_str(),
+                 bones.c_str(), hands.c_str());
 }
 
 }  // namespace

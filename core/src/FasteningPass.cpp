@@ -2,6 +2,7 @@
 #include <handson/core/Hold.h>
 #include <handson/core/StepContext.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -15,6 +16,9 @@ namespace {
 double tighteningSense(ThreadHand hand) {
     return hand == ThreadHand::Right ? -1.0 : 1.0;
 }
+
+// m a fastener that came free is set off its feature's mouth
+constexpr double kThreadClearance = 0.0005;
 
 std::string millimetres(double m) {
     char text[32];
@@ -59,6 +63,33 @@ int FasteningPass::addJoint(const StepContext& ctx, PartId fastener, const Faste
     j.feature = feature;
     joints_.push_back(j);
     return static_cast<int>(joints_.size()) - 1;
+}
+
+void FasteningPass::fit(StepContext& ctx, int joint, double torque) {
+    Joint& j = joints_.at(static_cast<std::size_t>(joint));
+    if (!(torque >= 0.0) || !std::isfinite(torque))
+        throw std::invalid_argument("threaded joint " + ctx.physics.description(j.part).name +
+                                    ": a fitted torque must be >= 0");
+    const Pose pose = ctx.physics.pose(j.part);
+    const Vec3 axis = j.feature.rotation * Vec3::UnitY();
+    const double sense = tighteningSense(j.spec.thread.hand);
+    j.state = ThreadState{};
+    j.state.phase = ThreadPhase::Seated;
+    j.state.angle =
+        j.spec.seatAngle() + std::max(0.0, torque - j.spec.runningTorque) / j.spec.seatStiffness;
+    j.state.torque = std::max(torque, j.spec.runningTorque);
+    j.state.peakTorque = j.state.torque;
+    // where it would have started to end here: at the mouth, turned back by the angle
+    const Quat aligned =
+        (Quat::FromTwoVectors(pose.rotation * Vec3::UnitY(), axis) * pose.rotation).normalized();
+    j.start.rotation =
+        (Quat(Eigen::AngleAxisd(-sense * j.state.angle, axis)) * aligned).normalized();
+    j.start.position = j.feature.position + axis * j.spec.threadLength;
+    j.lastTarget.reset();
+    j.holder = -1;
+    ctx.physics.setPose(j.part, threadedPose(j.spec, j.start, j.state.angle));
+    ctx.physics.setGravityEnabled(j.part, false);
+    if (j.carrier >= 0) ctx.physics.setPassThrough(j.part, j.carrier, true);
 }
 
 int FasteningPass::addTool(const StepContext& ctx, PartId part, const ToolSpec& spec) {
@@ -159,11 +190,25 @@ void FasteningPass::updateTools(StepContext& ctx, double time) {
                     const auto i = static_cast<std::size_t>(sideIndex(s));
                     if (!ps.status.heldBy[i]) continue;
                     const Vec3 wanted = compose(holdAnchor(ctx, ps, s), ps.hold.offset[i]).position;
+                    // (away from the head only: a hand still coming down as the socket went
+                    // on pushes it on, which does not count toward a later pull)
                     const double forget = std::exp(-ctx.settings.substep / 1.0);
-                    t.pull = forget * t.pull + axis * axis.dot(wanted - t.placed.position);
+                    t.pull = axis * std::max(0.0, axis.dot(forget * t.pull) +
+                                                      axis.dot(wanted - t.placed.position));
                     break;
                 }
                 off = t.pull.norm() > settings_.toolLeaveDistance;
+                if (off) {
+                    // pulled off: it comes away with the hand as the hand held it before the
+                    // head kept it back (its grip was taken anew on the head each substep)
+                    PartState& taken = ctx.parts[static_cast<std::size_t>(t.part)];
+                    for (Side s : kSides) {
+                        const auto i = static_cast<std::size_t>(sideIndex(s));
+                        if (!taken.status.heldBy[i]) continue;
+                        taken.hold.offset[i].position +=
+                            holdAnchor(ctx, taken, s).rotation.conjugate() * t.pull;
+                    }
+                }
             }
             if (off) {
                 t.cameOff = t.joint;
@@ -211,11 +256,16 @@ void FasteningPass::updateTools(StepContext& ctx, double time) {
                 }
                 continue;
             }
-            // on: the drive seated on the head, its axis along the fastener's
+            // on: the drive centred on the head, its axis along the fastener's; along the axis
+            // it stays where the hand brought it, the socket part way on (pulled down onto the
+            // head, a tool held by its handle's sides slid out of the pads: a 0.8 kg wrench
+            // was let go as it went on 10 mm above its seat)
             Pose snapped = toolPose;
             snapped.rotation =
                 (Quat::FromTwoVectors(driveAxis, -axis) * toolPose.rotation).normalized();
-            snapped.position = head - snapped.rotation * t.spec.drivePoint;
+            const double standoff =
+                std::clamp(axis.dot(drive - head), 0.0, settings_.toolEngageDistance);
+            snapped.position = head + axis * standoff - snapped.rotation * t.spec.drivePoint;
             t.onFastener = compose(inverse(fp), snapped);
             t.extra = 0.0;
             t.joint = static_cast<int>(ji);
@@ -282,11 +332,24 @@ void FasteningPass::update(StepContext& ctx, double time) {
             record({crooked ? FasteningEvent::Kind::CrossThreaded : FasteningEvent::Kind::Started,
                     time, static_cast<int>(ji), tool ? j.tool : -1, 0.0, detail});
         }
+        // what loosened it is what broke it loose (a bolt broken loose with the ratchet and spun
+        // out by hand was undone with the ratchet); one never tightened, what turned it back
+        const auto tight = [&] {
+            return !j.state.brokenAway && j.state.peakTorque > j.spec.runningTorque + 1e-9;
+        };
+        const bool tightBefore = tight();
         const TurnResult r = turnThread(j.spec, j.state, turn, available);
         const std::optional<ToolKind> by =
             tool ? std::optional<ToolKind>(tool->spec.kind) : std::nullopt;
-        if (r.turned > 0.0) j.tightenedWith = by;
-        if (r.turned < 0.0) j.loosenedWith = by;
+        if (r.turned > 0.0) {
+            j.tightenedWith = by;
+            if (!by) j.tightenedByHand = true;
+        }
+        if (r.turned < 0.0 && (tightBefore || !j.brokeLoose)) {
+            j.loosenedWith = by;
+            j.brokeLoose = tightBefore;
+        }
+        if (tight()) j.brokeLoose = false;  // tight again: what loosens it next breaks it
         if (r.seated) {
             record({FasteningEvent::Kind::Seated, time, static_cast<int>(ji), tool ? j.tool : -1,
                     j.state.torque, ""});
@@ -321,6 +384,12 @@ void FasteningPass::update(StepContext& ctx, double time) {
         if (r.cameFree) {
             record({FasteningEvent::Kind::CameFree, time, static_cast<int>(ji), tool ? j.tool : -1,
                     0.0, ""});
+            // off its thread's first flank: clear of the part its thread is cut in (at the
+            // mouth it touched it, and the contact as it came back shoved the hand's grip)
+            Pose clear = now;
+            clear.position += axis * kThreadClearance;
+            ctx.physics.setPose(j.part, clear);
+            takeHoldHere(ctx, j.part, clear);
             if (!isHeld(ctx.parts[static_cast<std::size_t>(j.part)].status.state))
                 ctx.physics.setGravityEnabled(j.part, true);
             if (j.carrier >= 0) ctx.physics.setPassThrough(j.part, j.carrier, false);

@@ -55,6 +55,11 @@ int Simulation::addThreadedJoint(PartId fastener, const FastenerSpec& spec, cons
     return fastening_.addJoint(ctx, fastener, spec, feature, carrier);
 }
 
+void Simulation::fitThreadedJoint(int joint, double torque) {
+    StepContext ctx{settings_, hands_, effectors_, physics_, models_, parts_, metrics_};
+    fastening_.fit(ctx, joint, torque);
+}
+
 int Simulation::addTool(PartId part, const ToolSpec& spec) {
     const StepContext ctx{settings_, hands_, effectors_, physics_, models_, parts_, metrics_};
     return fastening_.addTool(ctx, part, spec);

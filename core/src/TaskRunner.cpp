@@ -245,7 +245,7 @@ void TaskRunner::update(Simulation& sim) {
             progress_[i].turns = th.turns();
             if (th.phase != ThreadPhase::Free) wasThreaded_[i] = true;
             if (step.action == StepAction::Thread) {
-                goal = th.phase == ThreadPhase::Seated;
+                goal = th.phase == ThreadPhase::Seated && sim.fastening().tightened(joint);
             } else if (step.action == StepAction::Tighten) {
                 const double lo = step.torque * (1.0 - step.torqueTolerance);
                 const double hi = step.torque * (1.0 + step.torqueTolerance);
@@ -262,10 +262,12 @@ void TaskRunner::update(Simulation& sim) {
                     !step.tool || sim.fastening().tightenedWith(joint) == step.tool;
                 // done once the hand or the tool has left it (it is not being turned on)
                 const bool leftAlone = !isHeld(state) && sim.fastening().jointTool(joint) < 0;
+                // tightened in the trial: a bolt in service is not done by standing there
+                const bool tightened = sim.fastening().tightened(joint);
                 goal = th.phase == ThreadPhase::Seated && th.peakTorque >= lo &&
-                       th.peakTorque <= hi && rightTool && leftAlone;
+                       th.peakTorque <= hi && rightTool && leftAlone && tightened;
                 if (th.phase == ThreadPhase::Seated && th.peakTorque >= lo && !rightTool &&
-                    !wrongToolLatched_[i]) {
+                    tightened && !wrongToolLatched_[i]) {
                     wrongToolLatched_[i] = true;
                     record({TaskEvent::Kind::WrongTool, t, step.id, step.part,
                             "tightened with " + toolName(sim.fastening().tightenedWith(joint)) +

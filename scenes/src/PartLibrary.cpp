@@ -492,6 +492,19 @@ PartAsset build(const PartGeometry& g) {
             if (x1 - x0 > 1e-6)
                 add(Vec3((x1 - x0) / 2, th / 2, hole / 2), Vec3((x0 + x1) / 2, 0, 0));
         }
+        // a tapped hole: at the foot of each hole the thread's narrower bore (a bolt lowered
+        // into the hole stands on it, at its thread's mouth, until it is turned in)
+        const double depth = param(g, "tapped_depth"), tap = 2 * param(g, "tapped_radius");
+        if (depth > 0.0) {
+            const double y = -th / 2 + depth / 2, ring = (hole - tap) / 2;
+            for (int k = 0; k < holes; ++k) {
+                const double x = -l / 2 + (k + 0.5) * pitch;
+                add(Vec3(hole / 2, depth / 2, ring / 2), Vec3(x, y, -(tap + ring) / 2));
+                add(Vec3(hole / 2, depth / 2, ring / 2), Vec3(x, y, (tap + ring) / 2));
+                add(Vec3(ring / 2, depth / 2, tap / 2), Vec3(x - (tap + ring) / 2, y, 0));
+                add(Vec3(ring / 2, depth / 2, tap / 2), Vec3(x + (tap + ring) / 2, y, 0));
+            }
+        }
         return centred(m, shapeOf(PartShape{std::move(c)}));
     }
     if (t == "steering_wheel") {
@@ -639,7 +652,9 @@ const std::vector<ShapeType>& partLibrary() {
           {"width", 0.04, "m"},
           {"thickness", 0.02, "m"},
           {"holes", 2, "count", true},
-          {"hole_radius", 0.005, "m, half the hole's side"}}},
+          {"hole_radius", 0.005, "m, half the hole's side"},
+          {"tapped_depth", 0.0, "m, a tapped bore this deep at the foot of each hole (0: none)"},
+          {"tapped_radius", 0.0, "m, half the tapped bore's side (less than hole_radius)"}}},
         {"steering_wheel",
          "a steering wheel with three spokes",
          {{"radius", 0.14, "m, to the rim's centre"},
@@ -689,6 +704,24 @@ std::optional<std::pair<std::string, std::string>> checkGeometry(const PartGeome
             return std::make_pair(std::string("bore_radius"),
                                   std::string("must be less than the root radius"));
         }
+    }
+    if (t == "lug_plate" && (p("tapped_depth") > 0.0 || p("tapped_radius") > 0.0)) {
+        if (p("tapped_depth") <= 0.0 || p("tapped_radius") <= 0.0)
+            return std::make_pair(
+                std::string(p("tapped_depth") > 0.0 ? "tapped_radius" : "tapped_depth"),
+                std::string("a tapped bore needs both tapped_depth and "
+                            "tapped_radius"));
+        if (auto e = less("tapped_radius", "hole_radius")) return e;
+        if (auto e = less("tapped_depth", "thickness")) return e;
+    }
+    if (t == "lug_plate" && (p("tapped_depth") > 0.0 || p("tapped_radius") > 0.0)) {
+        if (p("tapped_depth") <= 0.0 || p("tapped_radius") <= 0.0)
+            return std::make_pair(
+                std::string(p("tapped_depth") > 0.0 ? "tapped_radius" : "tapped_depth"),
+                std::string("a tapped bore needs both tapped_depth and "
+                            "tapped_radius"));
+        if (auto e = less("tapped_radius", "hole_radius")) return e;
+        if (auto e = less("tapped_depth", "thickness")) return e;
     }
     if (t == "l_bracket") {
         if (p("thickness") >= p("height"))
@@ -754,7 +787,9 @@ PartAsset buildLibraryPart(const PartGeometry& geometry) {
     for (const ShapeParam& p : type->params) {
         auto it = g.params.find(p.name);
         if (it == g.params.end()) g.params[p.name] = p.defaultValue;
-        if (!(g.params[p.name] > 0.0)) {
+        // (a parameter whose default is 0 is optional: 0 is none of it, a tapped bore)
+        const double v = g.params[p.name];
+        if (!(v > 0.0) && !(p.defaultValue == 0.0 && v == 0.0)) {
             throw std::invalid_argument(g.type + "." + p.name + " must be positive");
         }
     }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -146,11 +147,12 @@ std::optional<double> isoHexAcrossFlats(double diameterMm) {
 }
 
 FastenerSpec fastener(const Reader& r, const JsonValue& v, const std::string& field,
-                      std::string* into, std::string* in) {
+                      std::string* into, std::string* in, std::optional<double>* fitted) {
     r.object(v, field);
     r.onlyKeys(v, field,
                {"size", "length_mm", "into", "in", "drive", "drive_size_mm", "drive_point_mm",
-                "running_torque_nm", "seat_stiffness_nm_per_deg", "breakaway_ratio"});
+                "running_torque_nm", "seat_stiffness_nm_per_deg", "breakaway_ratio",
+                "capture_radius_mm", "fitted_nm"});
     FastenerSpec f;
     const JsonValue& size = r.require(v, "size", field);
     try {
@@ -196,6 +198,13 @@ FastenerSpec fastener(const Reader& r, const JsonValue& v, const std::string& fi
     }
     if (const JsonValue* d = v.find("breakaway_ratio"))
         f.breakawayRatio = r.between(*d, field + ".breakaway_ratio", 0.0, 10.0, "");
+    if (const JsonValue* d = v.find("capture_radius_mm")) {
+        f.captureRadius = r.atMost(*d, field + ".capture_radius_mm",
+                                   r.positive(*d, field + ".capture_radius_mm", "mm"), 50.0, "mm") *
+                          1e-3;
+    }
+    if (const JsonValue* d = v.find("fitted_nm"))
+        *fitted = r.between(*d, field + ".fitted_nm", 0.0, 5000.0, "N·m");
     return f;
 }
 
@@ -295,7 +304,8 @@ SceneObject sceneObject(const Reader& r, const JsonValue& v, const std::string& 
     if (threadValue && toolValue)
         r.fail(*toolValue, field + ".tool", "a part is a fastener or a tool, not both");
     if (threadValue)
-        o.thread = fastener(r, *threadValue, field + ".thread", &o.threadInto, &o.threadIn);
+        o.thread = fastener(r, *threadValue, field + ".thread", &o.threadInto, &o.threadIn,
+                            &o.threadFitted);
     if (toolValue) o.tool = tool(r, *toolValue, field + ".tool");
     return o;
 }
@@ -640,8 +650,24 @@ SceneDescription parseScene(const std::string& text, const std::string& file) {
             if (!o.thread) continue;
             const JsonValue& tv = *list->array[i].find("thread");
             const std::string f = o.field + ".thread";
-            if (!scene.target(o.threadInto))
+            const Target* into = scene.target(o.threadInto);
+            if (!into)
                 r.fail(*tv.find("into"), f + ".into", "no target with id \"" + o.threadInto + "\"");
+            if (o.threadFitted) {
+                // in service: it stands seated in its feature, where the scene puts it
+                const double off = (o.pose.position - into->pose.position).norm();
+                const double tilt = std::acos(std::clamp(
+                    (o.pose.rotation * Vec3::UnitY()).dot(into->pose.rotation * Vec3::UnitY()),
+                    -1.0, 1.0));
+                if (off > 0.001 || tilt > degToRad(2.0)) {
+                    char what[160];
+                    std::snprintf(what, sizeof what,
+                                  "a fitted fastener stands seated in its feature: its pose is "
+                                  "%.1f mm and %.1f degrees from target \"%s\"'s",
+                                  off * 1e3, radToDeg(tilt), o.threadInto.c_str());
+                    r.fail(*tv.find("fitted_nm"), f + ".fitted_nm", what);
+                }
+            }
             if (!o.threadIn.empty() && !objectIds.count(o.threadIn))
                 r.fail(*tv.find("in"), f + ".in",
                        "no part or fixture with id \"" + o.threadIn + "\"");

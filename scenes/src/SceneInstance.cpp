@@ -96,8 +96,9 @@ SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& 
             if (o.thread) {
                 const Target* into = scene.target(o.threadInto);
                 const PartId carrier = o.threadIn.empty() ? -1 : part(o.threadIn).simId;
-                simulation_->addThreadedJoint(part(o.id).simId, *o.thread,
-                                              into ? into->pose : Pose{}, carrier);
+                const int joint = simulation_->addThreadedJoint(
+                    part(o.id).simId, *o.thread, into ? into->pose : Pose{}, carrier);
+                if (o.threadFitted) simulation_->fitThreadedJoint(joint, *o.threadFitted);
             }
             if (o.tool) simulation_->addTool(part(o.id).simId, *o.tool);
         } catch (const std::exception& e) {
@@ -109,6 +110,15 @@ SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& 
     // and sleep, instead of every part staying awake through the trial's first two seconds
     // (measured: 100 bench parts awake cost 2.2 ms a frame, asleep 0.05).
     simulation_->physics().settle(settings.substep, kRestSeconds);
+    // a fastener in service is held by its thread, not by rest: the contacts of its seat pushed
+    // it off while the scene settled alone (no fastening pass runs then): fitted again, it
+    // stands where its thread has it, still
+    int joint = 0;
+    for (const SceneObject& o : scene.parts) {
+        if (!o.thread) continue;
+        if (o.threadFitted) simulation_->fitThreadedJoint(joint, *o.threadFitted);
+        ++joint;
+    }
 }
 
 std::map<std::string, PartId> SceneInstance::movableParts() const {

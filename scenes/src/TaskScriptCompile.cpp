@@ -192,6 +192,17 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
         for (const SceneObject& p : scene.parts)
             parts[p.id] = p.pose;
     }
+    // a threaded part standing in its feature is as far in as it stands (a bolt in service is
+    // all the way in; one a trainee ran in halfway, halfway); anywhere else it starts at 0
+    for (const SceneObject& p : scene.parts) {
+        const Target* feature = p.thread ? scene.target(p.threadInto) : nullptr;
+        if (!feature) continue;
+        const ThreadApproach at = threadApproach(parts[p.id], feature->pose);
+        if (at.offAxis <= p.thread->effectiveCaptureRadius() && at.tilt <= p.thread->captureAngle &&
+            at.along < p.thread->threadLength)
+            threadedIn[p.id] =
+                std::clamp(p.thread->threadLength - at.along, 0.0, p.thread->threadLength);
+    }
     // a scene object's world bounds at `pose`
     auto boundsAt = [](const SceneObject& o, const Pose& pose) {
         return worldBounds(*partAsset(o.geometry)->collision, pose);
@@ -278,6 +289,9 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
         double closedGrip = 0.0, thumbShare = 1.0;
         Pose graspPalm;
         Pose partInPalm;  // the held part's frame seen from the palm
+        // the held tool's drive is on a fastener (swung about it), or the held fastener was
+        // turned out of its thread: a carry draws it off along this axis first
+        std::optional<Vec3> toolOff;
     };
     std::vector<Track> tracks;
     auto addTrack = [&](Side side, std::vector<MotionKey>& keys) {
@@ -695,6 +709,16 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             }
             case ScriptAction::Kind::Carry: {
                 if (h.held.empty()) fail(a, "carry: grasp a part first");
+                if (h.toolOff) {
+                    // off the head, or out of the hole, along the fastener's axis first (a
+                    // sideways pull is a swing, and the head keeps the socket: the hand lost
+                    // the tool so; a bolt's shank stood in its bore)
+                    Pose off = h.now.palm;
+                    off.position += 0.03 * *h.toolOff;
+                    key(h, 0.4, off, h.closedGrip, h.closed.pinch);
+                    parts[h.held].position += 0.03 * *h.toolOff;
+                    h.toolOff.reset();
+                }
                 const Target& target = targetOf(a);
                 Pose place = compose(target.pose, inverse(h.partInPalm));
                 place.position.y() += 0.002;
@@ -761,12 +785,37 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                         fail(a, "turn: no part '" + a.about + "' to turn about");
                     if (a.about == h.held) fail(a, "turn: 'about' names the part the hand holds");
                     const Pose from = h.now.palm;  // (each key moves h.now)
+                    // a tool that drives the fastener this way turns it on its helix: the palm
+                    // goes with it, in or out (a ratchet's and a torque wrench's return swing
+                    // freewheels and leaves it)
+                    const SceneObject* fastener = scene.part(a.about);
+                    const SceneObject* tool = scene.part(h.held);
+                    double advance = 0.0;  // m it runs in over the whole swing (out: < 0)
+                    Vec3 axis = Vec3::UnitY();
+                    if (fastener && fastener->thread && tool && tool->tool) {
+                        const FastenerSpec& f = *fastener->thread;
+                        axis = about->second.rotation * Vec3::UnitY();
+                        const double sense = f.thread.hand == ThreadHand::Right ? -1.0 : 1.0;
+                        const double tightening = sense * a.degrees * a.turnAxis.dot(axis);
+                        const bool ratchets = tool->tool->kind == ToolKind::Ratchet ||
+                                              tool->tool->kind == ToolKind::TorqueWrench;
+                        if (!ratchets || (tightening > 0.0) == tool->tool->ratchetTightens) {
+                            double& in = threadedIn[a.about];
+                            const double to = std::clamp(in + f.thread.pitch * tightening / 360.0,
+                                                         0.0, f.threadLength);
+                            advance = to - in;
+                            in = to;
+                        }
+                    }
                     Pose palm;
                     for (int k = 1; k <= pieces; ++k) {
-                        palm = onArc(about->second.position, from,
-                                     degToRad(a.degrees) * static_cast<double>(k) / pieces);
+                        const double share = static_cast<double>(k) / pieces;
+                        palm = onArc(about->second.position, from, degToRad(a.degrees) * share);
+                        palm.position -= axis * (advance * share);
                         key(h, total / pieces, palm, h.closedGrip, h.closed.pinch);
                     }
+                    about->second.position -= axis * advance;
+                    h.toolOff = about->second.rotation * Vec3::UnitY();
                     parts[h.held] = compose(palm, h.partInPalm);
                     h.graspPalm = palm;
                     break;
@@ -804,6 +853,8 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     p.position -= axis * (to - in);
                     palm.position -= axis * (to - in);
                     in = to;
+                    // turned out of its thread: a carry draws it out of its hole first
+                    if (to <= 0.0) h.toolOff = axis;
                 }
                 key(h, lastKey, palm, h.closedGrip, h.closed.pinch);
                 parts[h.held] = p;
@@ -812,6 +863,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             }
             case ScriptAction::Kind::Release: {
                 if (h.held.empty()) fail(a, "release: the hand holds nothing");
+                h.toolOff.reset();
                 key(h, a.seconds.value_or(0.4), h.now.palm, 0.0,
                     (method == InteractionMethod::Gesture ? 0.0 : h.open.pinch));
                 h.now.holding = false;

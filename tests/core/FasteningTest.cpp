@@ -572,6 +572,70 @@ TEST(FasteningTask, RunDownByHandThenTorquedWithTheWrenchTheStepsAreDone) {
     EXPECT_EQ(rig.events(TaskEvent::Kind::OverTorque), 0);
 }
 
+// A bolt in service (fitted at 20 N·m): it stands seated at that torque, a push does not move
+// it, a task's tighten step is not done by its standing there; the ratchet set to loosen breaks
+// it loose and the hand spins it out: what undid it is the ratchet, which broke it loose.
+TEST(FasteningTask, AFittedBoltIsUndoneByWhatBreaksItLooseNotByTheHandThatSpinsItOut) {
+    FastenerSpec spec = m8Bolt();
+    spec.threadLength = 0.004;
+    ToolSpec ratchet;
+    ratchet.kind = ToolKind::Ratchet;
+    ratchet.size = 0.013;
+    ratchet.ratchetTightens = false;
+    TaskRig rig(spec, ratchet, 20.0, std::nullopt, 0.1);
+    rig.sim.fitThreadedJoint(rig.joint, 20.0);
+    const double fitted = spec.seatAngle() + (20.0 - spec.runningTorque) / spec.seatStiffness;
+    EXPECT_EQ(rig.thread().phase, ThreadPhase::Seated);
+    EXPECT_DOUBLE_EQ(rig.thread().peakTorque, 20.0);
+    EXPECT_DOUBLE_EQ(rig.thread().angle, fitted);
+    const double seatedAt = 0.05 - spec.thread.pitch * (fitted - spec.seatAngle()) / (2.0 * kPi);
+    EXPECT_NEAR(rig.height(), seatedAt, 1e-9);
+    EXPECT_THROW(rig.sim.fitThreadedJoint(rig.joint, -1.0), std::invalid_argument);
+    for (int i = 0; i < 30; ++i)
+        rig.go(0.0);
+    EXPECT_NEAR(rig.height(), seatedAt, 1e-9) << "it stays where the thread holds it";
+    EXPECT_FALSE(rig.runner->progress()[0].done) << "standing in service is no thread step";
+    EXPECT_FALSE(rig.runner->progress()[1].done) << "nor a tighten step";
+    EXPECT_EQ(rig.events(TaskEvent::Kind::WrongTool), 0);
+    // the ratchet breaks it loose: three swings the loosening way, freewheeling back
+    rig.putOn(spec);
+    ASSERT_EQ(rig.count(FasteningEvent::Kind::ToolOn), 1);
+    for (int k = 0; k < 3; ++k) {
+        rig.twist(-60.0, 20);
+        rig.twist(60.0, 20);
+    }
+    EXPECT_TRUE(rig.thread().brokenAway);
+    EXPECT_LT(rig.thread().angle, fitted - degToRad(90.0));
+    ASSERT_TRUE(rig.sim.fastening().loosenedWith(rig.joint).has_value());
+    EXPECT_EQ(*rig.sim.fastening().loosenedWith(rig.joint), ToolKind::Ratchet);
+    for (int i = 0; i < 30; ++i) {  // lifted off the head, and put down aside
+        rig.wandPose.position.y() += 0.001;
+        rig.frame(1.0);
+    }
+    for (int i = 0; i < 60; ++i) {
+        rig.wandPose.position.x() += 0.2 / 60.0;
+        rig.frame(1.0);
+    }
+    for (int i = 0; i < 30; ++i)
+        rig.frame(0.0);
+    EXPECT_EQ(rig.count(FasteningEvent::Kind::ToolOff), 1);
+    // spun out by hand (the wand on the bolt itself), quarter turns and regrips
+    rig.wandPose.position = rig.sim.physics().pose(rig.bolt).position + Vec3(0.0, 0.03, 0.0);
+    rig.wandPose.rotation = Quat::FromTwoVectors(-Vec3::UnitZ(), -Vec3::UnitY());
+    for (int k = 0; k < 16 && rig.count(FasteningEvent::Kind::CameFree) == 0; ++k) {
+        rig.go(0.0);
+        rig.twist(-90.0, 20, 1.0);
+        rig.go(0.0);
+        rig.twist(90.0, 20, 0.0);
+        rig.wandPose.position = rig.sim.physics().pose(rig.bolt).position + Vec3(0.0, 0.03, 0.0);
+    }
+    EXPECT_EQ(rig.count(FasteningEvent::Kind::CameFree), 1);
+    EXPECT_EQ(rig.thread().phase, ThreadPhase::Free);
+    ASSERT_TRUE(rig.sim.fastening().loosenedWith(rig.joint).has_value());
+    EXPECT_EQ(*rig.sim.fastening().loosenedWith(rig.joint), ToolKind::Ratchet)
+        << "what broke it loose undid it";
+}
+
 TEST(FasteningTask, PastTheToleranceWithASpannerIsOverTorqueAndAnotherToolIsNotTheStep) {
     FastenerSpec spec = m8Bolt();
     spec.threadLength = 0.0025;

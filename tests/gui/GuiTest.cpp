@@ -81,6 +81,7 @@ class GuiTest : public QObject {
     void aRecordedGraspOpensWithItsObjectAndPlaysThroughTheHand();
     void aPartKnockedOffTheBenchLiesOnTheFloorAndIsPutBack();
     void aHandScriptOfTheUsersOwnIsTheInputLikeTheReference();
+    void theTorqueWrenchsClickShowsInTheTaskPanel();
 
   private:
     void waitLoaded();
@@ -747,4 +748,52 @@ void GuiTest::aHandScriptOfTheUsersOwnIsTheInputLikeTheReference() {
     const handson::StepProgress& step = c.run()->runner().progress().at(0);
     QVERIFY2(step.turns > 0.9 && step.turns < 1.1, qPrintable(QString::number(step.turns)));
     QVERIFY(!step.done);  // one turn of four: not seated yet
+    // the task panel says how the screw stands: running in, its torque and turns
+    QTRY_VERIFY_WITH_TIMEOUT(child<QLabel>(&window, "fastening")->text().contains("running in"),
+                             5000);
+    QVERIFY(child<QLabel>(&window, "fastening")->isVisible());
+    const QString shown = child<QLabel>(&window, "fastening")->text();
+    QVERIFY2(shown.contains("Screw M8 hex head") && shown.contains("running in") &&
+                 shown.contains(QString::number(step.turns, 'f', 2) + " turns"),
+             qPrintable(shown));
+    QVERIFY2(!shown.contains("CLICK"), qPrintable(shown));
+}
+
+void GuiTest::theTorqueWrenchsClickShowsInTheTaskPanel() {
+    handson::gui::LaunchOptions options;
+    options.scene = "fastening";
+    options.task = "torque";
+    options.input = "script";  // the task's reference script
+    options.database = "sqlite:" + dir_.filePath("torque-click.sqlite");
+    options.language = "en";
+    MainWindow window(options);
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.sceneLoading(), 60000);
+    QVERIFY2(window.messageKind() != "error", qPrintable(window.messageText()));
+    handson::gui::TrialController& c = window.controller();
+    auto* label = child<QLabel>(&window, "fastening");
+    QVERIFY(label->text().isEmpty());  // nothing turned yet
+    c.setPaused(true);
+    // the wrench's swing: the click is in the last seconds of the reference script
+    const auto clicked = [&] {
+        for (const handson::FasteningEvent& e :
+             c.run()->instance().simulation().fastening().events())
+            if (e.kind == handson::FasteningEvent::Kind::Click) return e.time;
+        return -1.0;
+    };
+    c.seek(c.inputDuration());
+    QTRY_VERIFY_WITH_TIMEOUT(!c.seeking(), 60000);
+    const double at = clicked();
+    QVERIFY2(at > 0.0, "the reference script's wrench clicks");
+    c.seek(at + 0.5);  // just after it: shown, highlighted
+    QTRY_VERIFY_WITH_TIMEOUT(!c.seeking(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(label->text().contains("CLICK at 10.0 N·m (1 clicks)"), 5000);
+    QVERIFY2(label->text().contains("seated") && label->text().contains("#1d7a33"),
+             qPrintable(label->text()));
+    c.seek(at - 1.0);  // before it: the wrench on, no click yet
+    QTRY_VERIFY_WITH_TIMEOUT(!c.seeking(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(!label->text().contains("CLICK"), 5000);
+    QVERIFY2(label->text().contains("torque-wrench on"), qPrintable(label->text()));
 }

@@ -221,7 +221,12 @@ TEST(SceneRest, EveryBuiltInSceneBeginsAsleepWhereItIsDeclared) {
         SceneInstance instance(scene);
         const PhysicsWorld& physics = instance.simulation().physics();
         EXPECT_EQ(physics.time(), 0.0);
-        EXPECT_EQ(physics.awakeParts(), 0);
+        // (a fastener in service, `fitted_nm`, is held by its thread, put there after the scene
+        // settled)
+        int fitted = 0;
+        for (const SceneObject& o : scene.parts)
+            fitted += o.threadFitted.has_value();
+        EXPECT_EQ(physics.awakeParts(), fitted);
         for (const SceneObject& o : scene.parts) {
             const double moved =
                 (physics.pose(instance.part(o.id).simId).position - o.pose.position).norm();

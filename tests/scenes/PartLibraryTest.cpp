@@ -59,9 +59,31 @@ TEST(PartLibrary, EveryShapeBuildsAClosedMeshACollisionShapeAndSamples) {
             EXPECT_NEAR(s.normals[i].norm(), 1.0, 1e-9);
         }
         EXPECT_FALSE(type.description.empty());
+        // every parameter has a size, but an optional one (0: none of it, a lug plate's
+        // tapped bore)
         for (const ShapeParam& p : type.params)
-            EXPECT_GT(p.defaultValue, 0.0) << p.name;
+            EXPECT_TRUE(p.defaultValue > 0.0 ||
+                        (type.name == "lug_plate" && p.name.rfind("tapped_", 0) == 0))
+                << p.name;
     }
+}
+
+// A lug plate's tapped bores: at the foot of each hole a ring as deep as asked, its opening
+// the tapped radius; a bore given without its depth, or wider than the hole, is refused.
+TEST(PartLibrary, ALugPlatesTappedBoresNarrowTheFootOfEachHole) {
+    const PartAsset plain = buildLibraryPart(shape("lug_plate", {{"hole_radius", 0.0078}}));
+    const PartAsset tapped = buildLibraryPart(
+        shape("lug_plate",
+              {{"hole_radius", 0.0078}, {"tapped_depth", 0.0045}, {"tapped_radius", 0.0042}}));
+    // two holes, each a 15.6 mm square narrowed to 8.4 mm over 4.5 mm
+    const double ring = 2.0 * (0.0156 * 0.0156 - 0.0084 * 0.0084) * 0.0045;
+    EXPECT_NEAR(tapped.volume - plain.volume, ring, 1e-9);
+    EXPECT_NEAR(tapped.collision->volume() - plain.collision->volume(), ring, 1e-9);
+    EXPECT_THROW(buildLibraryPart(shape("lug_plate", {{"tapped_radius", 0.0042}})),
+                 std::invalid_argument);
+    EXPECT_THROW(
+        buildLibraryPart(shape("lug_plate", {{"tapped_depth", 0.004}, {"tapped_radius", 0.006}})),
+        std::invalid_argument);
 }
 
 TEST(PartLibrary, VolumesAgreeWithTheFormulas) {

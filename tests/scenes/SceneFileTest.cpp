@@ -320,6 +320,13 @@ TEST(SceneFile, FasteningMistakesAreLocated) {
     says("\"part\": \"bolt\", \"action\": \"thread\"",
          "\"part\": \"wrench\", \"action\": \"thread\"", "tasks[0].steps[0].action",
          "has no \"thread\"");
+    // a bolt fitted (in service) must stand in its feature
+    says("\"seat_stiffness_nm_per_deg\": 0.5}",
+         "\"seat_stiffness_nm_per_deg\": 0.5, \"fitted_nm\": 20}", "parts[0].thread.fitted_nm",
+         "20.0 mm and 0.0 degrees from target \"hole\"");
+    says("\"seat_stiffness_nm_per_deg\": 0.5}",
+         "\"seat_stiffness_nm_per_deg\": 0.5, \"fitted_nm\": -3}", "parts[0].thread.fitted_nm",
+         "-3");
     // a fixture has no thread
     says("\"pose\": {\"position\": [0, 0.02, 0]}}",
          "\"pose\": {\"position\": [0, 0.02, 0]}, \"thread\": {}}", "fixtures[0]", "unknown field");
@@ -334,6 +341,22 @@ TEST(SceneFile, AFasteningSceneBuildsItsJointAndToolAndItsTaskRuns) {
     EXPECT_EQ(sim.fastening().fastener(0), scene.part("bolt").simId);
     EXPECT_EQ(sim.fastening().toolPart(0), scene.part("wrench").simId);
     EXPECT_EQ(sim.fastening().thread(0).phase, ThreadPhase::Free);
+    {
+        // fitted: the same bolt in service, standing in its hole, seated at 20 N·m
+        SceneDescription fitted = parseScene(
+            replaced(
+                replaced(kFastening, "\"position\": [0, 0.06, 0]", "\"position\": [0, 0.04, 0]"),
+                "\"seat_stiffness_nm_per_deg\": 0.5}",
+                "\"seat_stiffness_nm_per_deg\": 0.5, \"fitted_nm\": 20}"),
+            "fastening.json");
+        ASSERT_TRUE(fitted.parts[0].threadFitted.has_value());
+        EXPECT_DOUBLE_EQ(*fitted.parts[0].threadFitted, 20.0);
+        SceneInstance in(fitted);
+        EXPECT_EQ(in.simulation().fastening().thread(0).phase, ThreadPhase::Seated);
+        EXPECT_DOUBLE_EQ(in.simulation().fastening().thread(0).peakTorque, 20.0);
+        EXPECT_NEAR(in.simulation().physics().pose(in.part("bolt").simId).position.y(), 0.04,
+                    0.001);
+    }
     // the task's fastening steps are accepted by the runner (their part has a thread)
     TaskRunner runner(d.tasks[0], d.targets, scene.movableParts(), sim);
     EXPECT_EQ(runner.currentStep(), 0);

@@ -145,10 +145,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"fastening", "run-in", M::Physics, 0x2dfe497bedb63afaull},
                       Case{"fastening", "run-in", M::Gesture, 0x15cd4ca2ecbf8cbbull},
                       Case{"fastening", "run-in", M::Controller, 0xc2705935fc8f0934ull},
-                      Case{"fastening", "torque", M::Ours, 0xf77a09743df77faeull},
+                      Case{"fastening", "torque", M::Ours, 0x7a81b1a369639839ull},
                       Case{"fastening", "torque", M::Physics, 0x7a590159987fe6f0ull},
-                      Case{"fastening", "torque", M::Gesture, 0x0477e2b3d08bfa0full},
-                      Case{"fastening", "torque", M::Controller, 0x2255687440033161ull}),
+                      Case{"fastening", "torque", M::Gesture, 0x0e2338b70fabd192ull},
+                      Case{"fastening", "torque", M::Controller, 0x830c9955b92d630full}),
     caseName);
 
 TEST(RecordedTrial, ARealRecordingDrivingTheWorkbenchMatchesItsPinnedHash) {

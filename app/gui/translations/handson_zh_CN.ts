@@ -678,93 +678,93 @@
 <context>
     <name>handson::gui::RecordsDesk</name>
     <message>
-        <location filename="../RecordsDesk.cpp" line="74"/>
+        <location filename="../RecordsDesk.cpp" line="84"/>
         <source>The records server %1 cannot be reached: trials are kept on this workstation and sent when it is back.</source>
         <translation>无法连接记录服务器 %1：试验保存在本工作站，服务器恢复后发送。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="82"/>
+        <location filename="../RecordsDesk.cpp" line="92"/>
         <source>The records cannot be opened, so trials will not be saved: %1</source>
         <translation>无法打开记录，试验将不会被保存：%1</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="94"/>
+        <location filename="../RecordsDesk.cpp" line="104"/>
         <source>Records database</source>
         <translation>记录数据库</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="95"/>
+        <location filename="../RecordsDesk.cpp" line="105"/>
         <source>sqlite:PATH, or postgresql://USER:PASSWORD@HOST:PORT/DATABASE (empty: this workstation&apos;s file; the password is kept in the system keyring)</source>
         <translation>sqlite:路径，或 postgresql://用户:密码@主机:端口/数据库（留空：本工作站的文件；密码保存在系统钥匙环中）</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="162"/>
+        <location filename="../RecordsDesk.cpp" line="172"/>
         <source>next: trial %1 of this task with this method</source>
         <translation>下一次：此任务此方法的第 %1 次试验</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="181"/>
+        <location filename="../RecordsDesk.cpp" line="191"/>
         <source>Trainer account %1 created: the first of these records.</source>
         <translation>已创建培训师账户 %1：这些记录的第一个账户。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="195"/>
-        <location filename="../RecordsDesk.cpp" line="212"/>
+        <location filename="../RecordsDesk.cpp" line="205"/>
+        <location filename="../RecordsDesk.cpp" line="222"/>
         <source>Only a signed-in trainer may export.</source>
         <translation>只有已登录的培训师可以导出。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="198"/>
+        <location filename="../RecordsDesk.cpp" line="208"/>
         <source>Export the records into</source>
         <translation>将记录导出到</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="201"/>
+        <location filename="../RecordsDesk.cpp" line="211"/>
         <source>Pseudonymise?</source>
         <translation>匿名化？</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="202"/>
+        <location filename="../RecordsDesk.cpp" line="212"/>
         <source>Replace trainee names by pseudonyms (for sharing outside the company)?</source>
         <translation>用化名替换学员姓名（用于在公司外部共享）？</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="216"/>
+        <location filename="../RecordsDesk.cpp" line="226"/>
         <source>An export is still being written.</source>
         <translation>上一次导出仍在写入。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="230"/>
+        <location filename="../RecordsDesk.cpp" line="240"/>
         <source>Exported %1 trials into %2.</source>
         <translation>已将 %1 次试验导出到 %2。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="233"/>
+        <location filename="../RecordsDesk.cpp" line="243"/>
         <source>The export failed: %1</source>
         <translation>导出失败：%1</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="238"/>
+        <location filename="../RecordsDesk.cpp" line="248"/>
         <source>Exporting the records into %1…</source>
         <translation>正在把记录导出到 %1…</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="259"/>
+        <location filename="../RecordsDesk.cpp" line="269"/>
         <source>Saving trial %1 to the records…</source>
         <translation>正在把第 %1 次试验保存到记录…</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="292"/>
+        <location filename="../RecordsDesk.cpp" line="297"/>
         <source>Saved on this workstation; it is sent when the records server is back.</source>
         <translation>已保存在本工作站；记录服务器恢复后发送。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="316"/>
+        <location filename="../RecordsDesk.cpp" line="321"/>
         <source>The answers cannot be saved while the trial waits to be sent.</source>
         <translation>试验等待发送期间无法保存答卷。</translation>
     </message>
     <message>
-        <location filename="../RecordsDesk.cpp" line="321"/>
+        <location filename="../RecordsDesk.cpp" line="326"/>
         <source>Saving the answers to the records…</source>
         <translation>正在将答案保存到记录…</translation>
     </message>
@@ -901,47 +901,82 @@
 <context>
     <name>handson::gui::TaskPanel</name>
     <message>
-        <location filename="../TaskPanel.cpp" line="52"/>
+        <location filename="../TaskPanel.cpp" line="61"/>
         <source>All steps done.</source>
         <translation>所有步骤已完成。</translation>
     </message>
     <message>
-        <location filename="../TaskPanel.cpp" line="63"/>
+        <location filename="../TaskPanel.cpp" line="72"/>
         <source>  (%1 s)</source>
         <translation>  （%1 秒）</translation>
     </message>
     <message>
-        <location filename="../TaskPanel.cpp" line="70"/>
+        <location filename="../TaskPanel.cpp" line="82"/>
         <source>%1 s of %2 s</source>
         <translation>%1 秒 / %2 秒</translation>
     </message>
     <message>
-        <location filename="../TaskPanel.cpp" line="72"/>
+        <location filename="../TaskPanel.cpp" line="84"/>
         <source>replay %1 s of %2 s</source>
         <translation>回放 %1 秒 / %2 秒</translation>
     </message>
     <message>
-        <location filename="../TaskPanel.cpp" line="76"/>
+        <location filename="../TaskPanel.cpp" line="88"/>
         <source>time limit %1 s</source>
         <translation>时间限制 %1 秒</translation>
     </message>
     <message>
-        <location filename="../TaskPanel.cpp" line="88"/>
+        <location filename="../TaskPanel.cpp" line="117"/>
+        <source>free</source>
+        <translation>未拧入</translation>
+    </message>
+    <message>
+        <location filename="../TaskPanel.cpp" line="120"/>
+        <source>running in</source>
+        <translation>正在拧入</translation>
+    </message>
+    <message>
+        <location filename="../TaskPanel.cpp" line="123"/>
+        <source>seated</source>
+        <translation>已贴合</translation>
+    </message>
+    <message>
+        <location filename="../TaskPanel.cpp" line="126"/>
+        <source>cross-threaded: jammed</source>
+        <translation>错牙：卡住</translation>
+    </message>
+    <message>
+        <location filename="../TaskPanel.cpp" line="130"/>
+        <source>&lt;b&gt;%1&lt;/b&gt;: %2, %3 N·m (achieved %4 N·m), %5 turns</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;：%2，%3 N·m（达到 %4 N·m），%5 圈</translation>
+    </message>
+    <message>
+        <location filename="../TaskPanel.cpp" line="136"/>
+        <source>; %1 on</source>
+        <translation>；%1 已套上</translation>
+    </message>
+    <message>
+        <location filename="../TaskPanel.cpp" line="141"/>
+        <source>CLICK at %1 N·m (%2 clicks)</source>
+        <translation>咔嗒 %1 N·m（%2 次）</translation>
+    </message>
+    <message>
+        <location filename="../TaskPanel.cpp" line="159"/>
         <source>Success: all %1 steps in %2 s.</source>
         <translation>成功：%1 个步骤全部完成，用时 %2 秒。</translation>
     </message>
     <message>
-        <location filename="../TaskPanel.cpp" line="92"/>
+        <location filename="../TaskPanel.cpp" line="163"/>
         <source>Failed: the time limit ran out with %1 of %2 steps done.</source>
         <translation>失败：时间已到，完成了 %1/%2 个步骤。</translation>
     </message>
     <message>
-        <location filename="../TaskPanel.cpp" line="96"/>
+        <location filename="../TaskPanel.cpp" line="167"/>
         <source>Not finished: the input ended with %1 of %2 steps done.</source>
         <translation>未完成：输入结束时完成了 %1/%2 个步骤。</translation>
     </message>
     <message>
-        <location filename="../TaskPanel.cpp" line="100"/>
+        <location filename="../TaskPanel.cpp" line="171"/>
         <source>Drops: %1.</source>
         <translation>掉落：%1 次。</translation>
     </message>

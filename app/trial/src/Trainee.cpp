@@ -607,7 +607,18 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                 if (move.part.empty()) break;
                 // let go: look whether the step is done (the part settles meanwhile)
                 if (!holdStill(motor.reaction)) break;
-                if (!serves || run.runner().progress()[*serves].done || turnsFastener) break;
+                // a tool that loosens (a ratchet breaking a bolt loose and running it out)
+                // serves a step the hand finishes (spun out by hand, taken away): its swings
+                // done, the move is
+                const std::size_t servesAt = serves.value_or(task.steps.size());
+                const bool loosens =
+                    servesAt < task.steps.size() &&
+                    task.steps[servesAt].action == StepAction::Loosen &&
+                    std::any_of(scene.parts.begin(), scene.parts.end(),
+                                [&](const SceneObject& o) { return o.id == move.part && o.tool; });
+                if (servesAt >= task.steps.size() || run.runner().progress()[servesAt].done ||
+                    turnsFastener || loosens)
+                    break;
                 if (adapted.turnLimited && turns < kMaxAttempts) {
                     // set down turned as far as the grasp turned it: take it again
                     ++turns;

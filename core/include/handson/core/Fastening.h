@@ -174,12 +174,16 @@ struct FasteningSettings {
     /// N·m: what a hand turning a fastener directly reaches (finger-tight: a thumb and two
     /// fingers on an M8 head; docs/fastening.md)
     double fingerTightTorque = 1.2;
-    double handForce = 200.0;           ///< N a hand pushes a tool's handle with, sustained
-    double screwdriverTorque = 4.0;     ///< N·m a hand turns a screwdriver's handle with
-    double toolEngageDistance = 0.004;  ///< m: a tool's drive this close to a head engages it
+    double handForce = 200.0;        ///< N a hand pushes a tool's handle with, sustained
+    double screwdriverTorque = 4.0;  ///< N·m a hand turns a screwdriver's handle with
+    /// m: a tool's drive this close to a head engages it (a socket's lead-in; a trainee's
+    /// wrench put 4.05 mm off a bolt standing free in its bore did not go on at 4 mm)
+    double toolEngageDistance = 0.006;
     double toolEngageAngle = degToRad(12.0);
-    /// m: a tool's holder pulling it this far off the head takes it off
-    double toolLeaveDistance = 0.012;
+    /// m: a tool's holder pulling it this far off the head takes it off (a hand lifting a
+    /// ratchet off a bolt: its pads slid up a 12 mm handle's sides while the head kept it, and
+    /// at 12 mm the grasp had lost the tool, at 5 mm held it tilted; the tremor is 0.2 mm RMS)
+    double toolLeaveDistance = 0.003;
 };
 
 /// What the fastening pass reports (the task runner turns them into task events).

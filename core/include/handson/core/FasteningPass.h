@@ -25,6 +25,10 @@ class FasteningPass {
     int addJoint(const StepContext& ctx, PartId fastener, const FastenerSpec& spec,
                  const Pose& feature, PartId carrier = -1);
     int addTool(const StepContext& ctx, PartId part, const ToolSpec& spec);
+    /// Puts a joint in service before the first substep: seated in its feature and tightened to
+    /// `torque` (its achieved torque; loosening it needs the breakaway torque), the fastener
+    /// keeping its turn about its axis. Throws std::invalid_argument for a negative torque.
+    void fit(StepContext& ctx, int joint, double torque);
 
     /// After the rigid-body step of the substep ending at `time`.
     void update(StepContext& ctx, double time);
@@ -42,12 +46,19 @@ class FasteningPass {
     const ToolSpec& toolSpec(int tool) const {
         return tools_.at(static_cast<std::size_t>(tool)).spec;
     }
-    /// What last turned the joint tightening, and loosening (empty: a hand, or nothing yet).
+    /// What last turned the joint tightening, and what broke it loose (one never tightened:
+    /// what last turned it back) (empty: a hand, or nothing yet).
     std::optional<ToolKind> tightenedWith(int joint) const {
         return joints_.at(static_cast<std::size_t>(joint)).tightenedWith;
     }
     std::optional<ToolKind> loosenedWith(int joint) const {
         return joints_.at(static_cast<std::size_t>(joint)).loosenedWith;
+    }
+    /// Whether anything has turned the joint tightening since the scene was built (a fitted
+    /// fastener's torque is nobody's doing).
+    bool tightened(int joint) const {
+        return joints_.at(static_cast<std::size_t>(joint)).tightenedWith.has_value() ||
+               joints_.at(static_cast<std::size_t>(joint)).tightenedByHand;
     }
     /// The tool engaged on a joint's fastener (-1: none).
     int jointTool(int joint) const { return joints_.at(static_cast<std::size_t>(joint)).tool; }
@@ -72,6 +83,8 @@ class FasteningPass {
         int holder = -1;                 ///< the side index whose target that was
         int tool = -1;
         std::optional<ToolKind> tightenedWith, loosenedWith;  // empty: by hand
+        bool brokeLoose = false;  ///< loosenedWith is what broke it loose from tight
+        bool tightenedByHand = false;
     };
     struct Tool {
         PartId part = -1;

@@ -52,6 +52,8 @@ class Simulation {
     /// Throws as FasteningPass::addJoint does.
     int addThreadedJoint(PartId fastener, const FastenerSpec& spec, const Pose& feature,
                          PartId carrier = -1);
+    /// Puts a joint in service: seated and tightened to `torque` N·m (FasteningPass::fit).
+    void fitThreadedJoint(int joint, double torque);
     /// Makes `part` a tool whose drive may engage the joints' fasteners. Returns the tool.
     int addTool(PartId part, const ToolSpec& spec);
     const FasteningPass& fastening() const { return fastening_; }

@@ -62,6 +62,9 @@ struct SceneObject {
     /// pose (`threadInto`) and the part or fixture the hole is cut in (`threadIn`, may be empty)
     std::optional<FastenerSpec> thread;
     std::string threadInto, threadIn;
+    /// N·m: the fastener is in service, seated in its feature and tightened to this (a bolt to
+    /// be taken out); empty: it starts free
+    std::optional<double> threadFitted;
     std::optional<ToolSpec> tool;  ///< a tool whose drive engages fasteners' heads
     int line = 0;                  ///< where it is defined
     int column = 0;
