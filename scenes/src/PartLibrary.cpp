@@ -714,15 +714,6 @@ std::optional<std::pair<std::string, std::string>> checkGeometry(const PartGeome
         if (auto e = less("tapped_radius", "hole_radius")) return e;
         if (auto e = less("tapped_depth", "thickness")) return e;
     }
-    if (t == "lug_plate" && (p("tapped_depth") > 0.0 || p("tapped_radius") > 0.0)) {
-        if (p("tapped_depth") <= 0.0 || p("tapped_radius") <= 0.0)
-            return std::make_pair(
-                std::string(p("tapped_depth") > 0.0 ? "tapped_radius" : "tapped_depth"),
-                std::string("a tapped bore needs both tapped_depth and "
-                            "tapped_radius"));
-        if (auto e = less("tapped_radius", "hole_radius")) return e;
-        if (auto e = less("tapped_depth", "thickness")) return e;
-    }
     if (t == "l_bracket") {
         if (p("thickness") >= p("height"))
             return std::make_pair(std::string("thickness"),

@@ -91,6 +91,7 @@ SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& 
     for (const SceneObject& o : scene.fixtures)
         addLocated(o);
     // the threaded fasteners and the tools (docs/fastening.md)
+    std::vector<std::pair<int, double>> fitted;  // joints in service, and their torque
     for (const SceneObject& o : scene.parts) {
         try {
             if (o.thread) {
@@ -98,7 +99,10 @@ SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& 
                 const PartId carrier = o.threadIn.empty() ? -1 : part(o.threadIn).simId;
                 const int joint = simulation_->addThreadedJoint(
                     part(o.id).simId, *o.thread, into ? into->pose : Pose{}, carrier);
-                if (o.threadFitted) simulation_->fitThreadedJoint(joint, *o.threadFitted);
+                if (o.threadFitted) {
+                    simulation_->fitThreadedJoint(joint, *o.threadFitted);
+                    fitted.emplace_back(joint, *o.threadFitted);
+                }
             }
             if (o.tool) simulation_->addTool(part(o.id).simId, *o.tool);
         } catch (const std::exception& e) {
@@ -113,12 +117,8 @@ SceneInstance::SceneInstance(const SceneDescription& scene, const HandSettings& 
     // a fastener in service is held by its thread, not by rest: the contacts of its seat pushed
     // it off while the scene settled alone (no fastening pass runs then): fitted again, it
     // stands where its thread has it, still
-    int joint = 0;
-    for (const SceneObject& o : scene.parts) {
-        if (!o.thread) continue;
-        if (o.threadFitted) simulation_->fitThreadedJoint(joint, *o.threadFitted);
-        ++joint;
-    }
+    for (const auto& [joint, torque] : fitted)
+        simulation_->fitThreadedJoint(joint, torque);
 }
 
 std::map<std::string, PartId> SceneInstance::movableParts() const {

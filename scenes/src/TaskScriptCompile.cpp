@@ -291,7 +291,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
         Pose partInPalm;  // the held part's frame seen from the palm
         // the held tool's drive is on a fastener (swung about it), or the held fastener was
         // turned out of its thread: a carry draws it off along this axis first
-        std::optional<Vec3> toolOff;
+        std::optional<Vec3> drawOff;
     };
     std::vector<Track> tracks;
     auto addTrack = [&](Side side, std::vector<MotionKey>& keys) {
@@ -709,15 +709,15 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             }
             case ScriptAction::Kind::Carry: {
                 if (h.held.empty()) fail(a, "carry: grasp a part first");
-                if (h.toolOff) {
+                if (h.drawOff) {
                     // off the head, or out of the hole, along the fastener's axis first (a
                     // sideways pull is a swing, and the head keeps the socket: the hand lost
                     // the tool so; a bolt's shank stood in its bore)
                     Pose off = h.now.palm;
-                    off.position += 0.03 * *h.toolOff;
+                    off.position += 0.03 * *h.drawOff;
                     key(h, 0.4, off, h.closedGrip, h.closed.pinch);
-                    parts[h.held].position += 0.03 * *h.toolOff;
-                    h.toolOff.reset();
+                    parts[h.held].position += 0.03 * *h.drawOff;
+                    h.drawOff.reset();
                 }
                 const Target& target = targetOf(a);
                 Pose place = compose(target.pose, inverse(h.partInPalm));
@@ -815,7 +815,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                         key(h, total / pieces, palm, h.closedGrip, h.closed.pinch);
                     }
                     about->second.position -= axis * advance;
-                    h.toolOff = about->second.rotation * Vec3::UnitY();
+                    h.drawOff = about->second.rotation * Vec3::UnitY();
                     parts[h.held] = compose(palm, h.partInPalm);
                     h.graspPalm = palm;
                     break;
@@ -854,7 +854,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
                     palm.position -= axis * (to - in);
                     in = to;
                     // turned out of its thread: a carry draws it out of its hole first
-                    if (to <= 0.0) h.toolOff = axis;
+                    if (to <= 0.0) h.drawOff = axis;
                 }
                 key(h, lastKey, palm, h.closedGrip, h.closed.pinch);
                 parts[h.held] = p;
@@ -863,7 +863,7 @@ CompiledScript compileTaskScript(const TaskScriptFile& script, const SceneDescri
             }
             case ScriptAction::Kind::Release: {
                 if (h.held.empty()) fail(a, "release: the hand holds nothing");
-                h.toolOff.reset();
+                h.drawOff.reset();
                 key(h, a.seconds.value_or(0.4), h.now.palm, 0.0,
                     (method == InteractionMethod::Gesture ? 0.0 : h.open.pinch));
                 h.now.holding = false;

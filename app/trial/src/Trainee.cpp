@@ -611,11 +611,8 @@ TraineeTrial runTraineeTrial(const SceneDescription& scene, const std::string& t
                 // serves a step the hand finishes (spun out by hand, taken away): its swings
                 // done, the move is
                 const std::size_t servesAt = serves.value_or(task.steps.size());
-                const bool loosens =
-                    servesAt < task.steps.size() &&
-                    task.steps[servesAt].action == StepAction::Loosen &&
-                    std::any_of(scene.parts.begin(), scene.parts.end(),
-                                [&](const SceneObject& o) { return o.id == move.part && o.tool; });
+                const bool loosens = carriesTool && servesAt < task.steps.size() &&
+                                     task.steps[servesAt].action == StepAction::Loosen;
                 if (servesAt >= task.steps.size() || run.runner().progress()[servesAt].done ||
                     turnsFastener || loosens)
                     break;
